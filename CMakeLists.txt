@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.16)
+project(Poisson_mesh_editing VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(PME_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
+option(PME_BUILD_EXAMPLES "Build the examples and command-line tools" ${PROJECT_IS_TOP_LEVEL})
+option(PME_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
+option(PME_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
+
+# CTest must be included before CGAL: CGAL's scripts otherwise declare
+# BUILD_TESTING OFF and ctest finds no test.
+if(PME_BUILD_TESTS)
+  include(CTest)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(PoissonMeshEditingDependencies)
+
+add_library(Poisson_mesh_editing INTERFACE)
+add_library(Poisson_mesh_editing::Poisson_mesh_editing ALIAS Poisson_mesh_editing)
+target_include_directories(Poisson_mesh_editing INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Poisson_mesh_editing INTERFACE cxx_std_17)
+pme_link_dependencies(Poisson_mesh_editing)
+
+# ---- install and package export -------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/Poisson_mesh_editing DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Poisson_mesh_editing EXPORT Poisson_mesh_editingTargets)
+set(PME_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Poisson_mesh_editing)
+install(EXPORT Poisson_mesh_editingTargets NAMESPACE Poisson_mesh_editing::
+        DESTINATION ${PME_CMAKE_DIR})
+configure_package_config_file(cmake/Poisson_mesh_editingConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Poisson_mesh_editingConfig.cmake INSTALL_DESTINATION ${PME_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Poisson_mesh_editingConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Poisson_mesh_editingConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Poisson_mesh_editingConfigVersion.cmake
+              cmake/PoissonMeshEditingDependencies.cmake
+        DESTINATION ${PME_CMAKE_DIR})
+
+if(PME_BUILD_TESTS AND BUILD_TESTING)
+  add_subdirectory(test)
+endif()
+if(PME_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(PME_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()

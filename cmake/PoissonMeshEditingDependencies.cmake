@@ -1,0 +1,39 @@
+# Finds what the library needs and defines pme_link_dependencies(target).
+# Used by the build tree and, installed, by Poisson_mesh_editingConfig.cmake,
+# so that a consumer gets exactly the same dependencies.
+include_guard(GLOBAL)
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "Poisson_mesh_editing needs CGAL::Eigen3_support (Eigen 3.3 or later)")
+endif()
+
+if(NOT DEFINED PME_WITH_CHOLMOD)
+  set(PME_WITH_CHOLMOD ON)
+endif()
+set(PME_HAS_CHOLMOD OFF)
+if(PME_WITH_CHOLMOD)
+  find_path(PME_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(PME_CHOLMOD_LIBRARY cholmod)
+  if(PME_CHOLMOD_INCLUDE_DIR AND PME_CHOLMOD_LIBRARY)
+    set(PME_HAS_CHOLMOD ON)
+    if(NOT TARGET PME::CHOLMOD)
+      add_library(PME::CHOLMOD INTERFACE IMPORTED)
+      set_target_properties(PME::CHOLMOD PROPERTIES
+        INTERFACE_INCLUDE_DIRECTORIES "${PME_CHOLMOD_INCLUDE_DIR}"
+        INTERFACE_LINK_LIBRARIES "${PME_CHOLMOD_LIBRARY}"
+        INTERFACE_COMPILE_DEFINITIONS "PME_HAS_CHOLMOD")
+    endif()
+  endif()
+endif()
+message(STATUS "Poisson_mesh_editing: CHOLMOD ${PME_HAS_CHOLMOD}")
+
+function(pme_link_dependencies target)
+  target_link_libraries(${target} INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+  if(PME_HAS_CHOLMOD)
+    # Build tree only: the installed config re-finds CHOLMOD and links it.
+    target_link_libraries(${target} INTERFACE $<BUILD_INTERFACE:PME::CHOLMOD>)
+  endif()
+endfunction()

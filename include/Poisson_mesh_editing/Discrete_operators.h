@@ -1,0 +1,247 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_DISCRETE_OPERATORS_H
+#define PME_DISCRETE_OPERATORS_H
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SparseCore>
+
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// Piecewise-linear finite-element operators on a triangulated domain:
+/// per-face hat-function gradients and areas, the gradient of a PL field,
+/// the divergence of a per-face field and the cotangent Laplacian, with
+/// `L == Div * grad` (see the manual's engine chapter).
+///
+/// A face whose doubled area is below `degenerate_tolerance` times its
+/// squared longest edge is degenerate: it gets zero area and zero gradients,
+/// so it contributes nothing, and it is listed by `degenerate_faces()`.
+///
+/// The class works on index arrays; `make_discrete_operators()` builds it
+/// from any triangle `FaceGraph`.
+class Discrete_operators
+{
+public:
+  /// Default relative tolerance below which a face counts as degenerate.
+  static constexpr double default_degenerate_tolerance = 1e-12;
+
+  /// Builds the operators of the triangles `faces` over the vertex
+  /// positions `points` (one row per vertex). Throws `Invalid_input` if a
+  /// face names a vertex out of range or a coordinate is not finite.
+  Discrete_operators(const Point_matrix& points, std::vector<Triangle> faces,
+                     double degenerate_tolerance = default_degenerate_tolerance)
+    : n_(std::size_t(points.rows())), faces_(std::move(faces))
+  {
+    if(!(degenerate_tolerance >= 0.0 && degenerate_tolerance < 1.0))
+      throw Invalid_input("degenerate_tolerance must be in [0, 1), got " +
+                          std::to_string(degenerate_tolerance));
+    if(!points.allFinite())
+      throw Invalid_input("domain mesh: a vertex has a non-finite coordinate");
+    const std::size_t nf = faces_.size();
+    areas_.assign(nf, 0.0);
+    normals_.assign(nf, Eigen::Vector3d::Zero());
+    grads_.assign(nf, Eigen::Matrix3d::Zero());
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const Triangle& t = faces_[f];
+      for(int c = 0; c < 3; ++c)
+        if(t[c] < 0 || std::size_t(t[c]) >= n_)
+          throw Invalid_input("face " + std::to_string(f) + " refers to vertex " +
+                              std::to_string(t[c]) + ", out of range");
+      if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      {
+        degenerate_.push_back(int(f));
+        continue;
+      }
+      const Eigen::Vector3d p0 = points.row(t[0]).transpose();
+      const Eigen::Vector3d p1 = points.row(t[1]).transpose();
+      const Eigen::Vector3d p2 = points.row(t[2]).transpose();
+      const Eigen::Vector3d cr = (p1 - p0).cross(p2 - p0);
+      const double twice_area = cr.norm();
+      const double longest2 =
+        std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm()});
+      if(!(twice_area > degenerate_tolerance * longest2) || twice_area == 0.0)
+      {
+        degenerate_.push_back(int(f));
+        continue;
+      }
+      const Eigen::Vector3d n = cr / twice_area;
+      areas_[f] = 0.5 * twice_area;
+      normals_[f] = n;
+      // g_i = n x (x_k - x_j) / (2A): the edge opposite i rotated into the face.
+      grads_[f].col(0) = n.cross(p2 - p1) / twice_area;
+      grads_[f].col(1) = n.cross(p0 - p2) / twice_area;
+      grads_[f].col(2) = n.cross(p1 - p0) / twice_area;
+    }
+    build_laplacian();
+    build_components();
+  }
+
+  /// Number of vertices of the domain.
+  std::size_t number_of_vertices() const { return n_; }
+  /// Number of faces of the domain.
+  std::size_t number_of_faces() const { return faces_.size(); }
+  /// The triangles, by face index.
+  const std::vector<Triangle>& faces() const { return faces_; }
+  /// Area of face `f` (zero for a degenerate face).
+  double area(std::size_t f) const { return areas_[f]; }
+  /// Unit normal of face `f` (zero for a degenerate face).
+  const Eigen::Vector3d& normal(std::size_t f) const { return normals_[f]; }
+  /// Hat-function gradients of face `f`: column `c` is the gradient of the
+  /// hat function of corner `c` (zero for a degenerate face).
+  const Eigen::Matrix3d& hat_gradients(std::size_t f) const { return grads_[f]; }
+  /// Indices of the degenerate faces, increasing.
+  const std::vector<int>& degenerate_faces() const { return degenerate_; }
+
+  /// Gradient of the PL field `u` (one value per vertex), one row per face.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> gradient(const Eigen::VectorXd& u) const
+  {
+    check_rows(u.rows(), n_, "gradient: the field");
+    Eigen::Matrix<double, Eigen::Dynamic, 3> g(Eigen::Index(faces_.size()), 3);
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      const Triangle& t = faces_[f];
+      g.row(Eigen::Index(f)) =
+        (grads_[f] * Eigen::Vector3d(u[t[0]], u[t[1]], u[t[2]])).transpose();
+    }
+    return g;
+  }
+
+  /// Divergence of the per-face vector field `w` (one row per face):
+  /// `(Div w)_i = sum_{f ni i} A_f g_i|_f . w_f`.
+  Eigen::VectorXd divergence(const Eigen::Matrix<double, Eigen::Dynamic, 3>& w) const
+  {
+    check_rows(w.rows(), faces_.size(), "divergence: the field");
+    Eigen::VectorXd d = Eigen::VectorXd::Zero(Eigen::Index(n_));
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      const Eigen::Vector3d s = areas_[f] * (grads_[f].transpose() * w.row(Eigen::Index(f)).transpose());
+      for(int c = 0; c < 3; ++c) d[faces_[f][c]] += s[c];
+    }
+    return d;
+  }
+
+  /// The gradient as a sparse `3F x n` matrix (rows `3f`, `3f+1`, `3f+2`
+  /// are the x, y, z components on face `f`).
+  Eigen::SparseMatrix<double> gradient_matrix() const
+  {
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(9 * faces_.size());
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      for(int c = 0; c < 3; ++c)
+        for(int d = 0; d < 3; ++d)
+          if(grads_[f](d, c) != 0.0) trip.emplace_back(int(3 * f) + d, faces_[f][c], grads_[f](d, c));
+    Eigen::SparseMatrix<double> G(Eigen::Index(3 * faces_.size()), Eigen::Index(n_));
+    G.setFromTriplets(trip.begin(), trip.end());
+    return G;
+  }
+
+  /// The cotangent Laplacian, `L_ij = -(cot a_ij + cot b_ij)/2`,
+  /// `L_ii = -sum_j L_ij`: positive semidefinite, `x^T L x = sum_f A_f |grad x|^2`.
+  const Eigen::SparseMatrix<double>& cotangent_laplacian() const { return L_; }
+
+  /// Connected component of each vertex, through non-degenerate faces only
+  /// (the components the Laplacian sees). An isolated vertex is a component.
+  const std::vector<int>& vertex_components() const { return component_; }
+  /// Number of connected components (see `vertex_components()`).
+  std::size_t number_of_components() const { return n_components_; }
+
+private:
+  static void check_rows(Eigen::Index got, std::size_t want, const char* what)
+  {
+    if(std::size_t(got) != want)
+      throw Invalid_input(std::string(what) + " has " + std::to_string(got) + " rows, expected " +
+                          std::to_string(want));
+  }
+
+  void build_laplacian()
+  {
+    // Assembled from the same hat gradients as Div and grad: entry
+    // A_f g_a . g_b equals the cotangent formula, and L == Div grad exactly.
+    std::vector<Eigen::Triplet<double>> trip;
+    trip.reserve(9 * faces_.size());
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      if(areas_[f] == 0.0) continue;
+      const Eigen::Matrix3d K = areas_[f] * grads_[f].transpose() * grads_[f];
+      for(int a = 0; a < 3; ++a)
+        for(int b = 0; b < 3; ++b) trip.emplace_back(faces_[f][a], faces_[f][b], K(a, b));
+    }
+    L_.resize(Eigen::Index(n_), Eigen::Index(n_));
+    L_.setFromTriplets(trip.begin(), trip.end());
+    L_.makeCompressed();
+  }
+
+  static int find(std::vector<int>& parent, int i)
+  {
+    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
+    return i;
+  }
+
+  void build_components()
+  {
+    std::vector<int> parent(n_);
+    std::iota(parent.begin(), parent.end(), 0);
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      if(areas_[f] == 0.0) continue;
+      const int r0 = find(parent, faces_[f][0]);
+      for(int c = 1; c < 3; ++c)
+      {
+        const int r = find(parent, faces_[f][c]);
+        if(r != r0) parent[r] = r0;
+      }
+    }
+    component_.assign(n_, -1);
+    std::vector<int> label(n_, -1);
+    int next = 0;
+    for(std::size_t i = 0; i < n_; ++i)
+    {
+      const int r = find(parent, int(i));
+      if(label[r] < 0) label[r] = next++;
+      component_[i] = label[r];
+    }
+    n_components_ = std::size_t(next);
+  }
+
+  std::size_t n_;
+  std::vector<Triangle> faces_;
+  std::vector<double> areas_;
+  std::vector<Eigen::Vector3d> normals_;
+  std::vector<Eigen::Matrix3d> grads_;
+  std::vector<int> degenerate_;
+  Eigen::SparseMatrix<double> L_;
+  std::vector<int> component_;
+  std::size_t n_components_ = 0;
+};
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// Builds the operators of a triangle `FaceGraph`, read through the
+/// named parameters `vertex_point_map`, `vertex_index_map` and
+/// `face_index_map` (CGAL's defaults otherwise).
+/// Throws `Invalid_input` on a non-triangle face or a non-finite coordinate.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Discrete_operators make_discrete_operators(const TriangleMesh& tm,
+                                           const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  internal::Indexed_mesh<TriangleMesh> im(tm, np);
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              CGAL::get_const_property_map(CGAL::vertex_point, tm));
+  return Discrete_operators(im.read_points(vpm), im.triangles());
+}
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_DISCRETE_OPERATORS_H

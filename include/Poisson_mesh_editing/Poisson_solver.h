@@ -1,0 +1,202 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_POISSON_SOLVER_H
+#define PME_POISSON_SOLVER_H
+
+#include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Sparse_solver_traits.h>
+#include <Poisson_mesh_editing/exceptions.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// Solves `L x = b` for the cotangent Laplacian `L` of a domain, with
+/// Dirichlet values at constrained vertices, for any number of right-hand
+/// side columns at once (three per shape: x, y, z).
+///
+/// The reduced matrix `L_FF` is assembled and factored once, in the
+/// constructor; the object owns it. Every `solve()` is then a
+/// right-hand-side update and a back-substitution.
+///
+/// A connected component without a constrained vertex has no unique
+/// solution. The solver pins its lowest-index vertex (its *gauge vertex*),
+/// and after the solve translates the component so that its vertex-mean
+/// barycentre equals the barycentre of the values passed in (see `solve()`).
+///
+/// \tparam SolverTraits a model of `PoissonFactorizationTraits`
+template <class SolverTraits = Default_solver_traits>
+class Poisson_solver
+{
+public:
+  /// The factorization type.
+  using Solver_traits = SolverTraits;
+
+  /// Assembles and factors the system of `ops` with the vertices flagged
+  /// in `is_constrained` (one flag per vertex) held at given values.
+  /// Throws `Invalid_input` if the flag count is wrong, and
+  /// `Solver_failure` if the factorization fails.
+  Poisson_solver(const Discrete_operators& ops, const std::vector<bool>& is_constrained,
+                 SolverTraits traits = SolverTraits())
+    : n_(ops.number_of_vertices()), traits_(std::move(traits))
+  {
+    if(is_constrained.size() != n_)
+      throw Invalid_input("Poisson_solver: " + std::to_string(is_constrained.size()) +
+                          " constraint flags for " + std::to_string(n_) + " vertices");
+    const std::vector<int>& comp = ops.vertex_components();
+    const std::size_t nc = ops.number_of_components();
+    std::vector<char> has_constraint(nc, 0);
+    for(std::size_t i = 0; i < n_; ++i)
+      if(is_constrained[i]) has_constraint[std::size_t(comp[i])] = 1;
+
+    // Gauge: the lowest-index vertex of each component without a constraint.
+    std::vector<int> gauge_of_component(nc, -1);
+    fixed_.assign(n_, false);
+    for(std::size_t i = 0; i < n_; ++i)
+    {
+      const std::size_t c = std::size_t(comp[i]);
+      if(is_constrained[i]) { fixed_[i] = true; continue; }
+      if(!has_constraint[c] && gauge_of_component[c] < 0)
+      {
+        gauge_of_component[c] = int(i);
+        fixed_[i] = true;
+      }
+    }
+    component_of_vertex_ = comp;
+    gauge_component_index_.assign(nc, -1);
+    for(std::size_t c = 0; c < nc; ++c)
+      if(gauge_of_component[c] >= 0)
+      {
+        gauge_component_index_[c] = int(gauge_vertices_.size());
+        gauge_vertices_.push_back(gauge_of_component[c]);
+      }
+    gauge_component_sizes_.assign(gauge_vertices_.size(), 0);
+    for(std::size_t i = 0; i < n_; ++i)
+    {
+      const int g = gauge_component_index_[std::size_t(comp[i])];
+      if(g >= 0) ++gauge_component_sizes_[std::size_t(g)];
+    }
+
+    free_index_.assign(n_, -1);
+    fixed_index_.assign(n_, -1);
+    for(std::size_t i = 0; i < n_; ++i)
+    {
+      if(fixed_[i]) { fixed_index_[i] = int(fixed_list_.size()); fixed_list_.push_back(int(i)); }
+      else { free_index_[i] = int(free_list_.size()); free_list_.push_back(int(i)); }
+    }
+
+    const Eigen::SparseMatrix<double>& L = ops.cotangent_laplacian();
+    std::vector<Eigen::Triplet<double>> tff, tfc;
+    tff.reserve(std::size_t(L.nonZeros()));
+    for(int col = 0; col < L.outerSize(); ++col)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it)
+      {
+        const int r = int(it.row());
+        const int fr = free_index_[std::size_t(r)];
+        if(fr < 0) continue;
+        const int fc = free_index_[std::size_t(col)];
+        if(fc >= 0) tff.emplace_back(fr, fc, it.value());
+        else tfc.emplace_back(fr, fixed_index_[std::size_t(col)], it.value());
+      }
+    A_.resize(Eigen::Index(free_list_.size()), Eigen::Index(free_list_.size()));
+    A_.setFromTriplets(tff.begin(), tff.end());
+    A_.makeCompressed();
+    B_.resize(Eigen::Index(free_list_.size()), Eigen::Index(fixed_list_.size()));
+    B_.setFromTriplets(tfc.begin(), tfc.end());
+    B_.makeCompressed();
+
+    if(!free_list_.empty() && !traits_.factor(A_))
+      throw Solver_failure(std::string("Poisson_solver: the ") + SolverTraits::name() +
+                           " factorization of the " + std::to_string(free_list_.size()) +
+                           "-unknown system failed (is every face of a component degenerate?)");
+  }
+
+  Poisson_solver(const Poisson_solver&) = delete;            // the factorization may point at A_
+  Poisson_solver& operator=(const Poisson_solver&) = delete;
+
+  /// Solves for every column of `rhs` (`n x k`, typically the divergence of
+  /// a guidance field, three columns per shape).
+  ///
+  /// `x` (`n x k`) is read and written: on input, its rows at constrained
+  /// vertices hold their Dirichlet values, and over each component without
+  /// a constraint its column means give the requested barycentre; on
+  /// output it holds the solution. Throws `Invalid_input` on a size
+  /// mismatch and `Solver_failure` if the back-substitution fails; `x` is
+  /// then left as it was.
+  void solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) const
+  {
+    if(std::size_t(rhs.rows()) != n_ || std::size_t(x.rows()) != n_ || rhs.cols() != x.cols())
+      throw Invalid_input("Poisson_solver::solve: sizes " + std::to_string(rhs.rows()) + "x" +
+                          std::to_string(rhs.cols()) + " (rhs) and " + std::to_string(x.rows()) +
+                          "x" + std::to_string(x.cols()) + " (x) do not match " +
+                          std::to_string(n_) + " vertices");
+    const Eigen::Index k = rhs.cols();
+    Eigen::MatrixXd target_mean = Eigen::MatrixXd::Zero(Eigen::Index(gauge_vertices_.size()), k);
+    for(std::size_t i = 0; i < n_; ++i)
+    {
+      const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
+      if(g >= 0) target_mean.row(g) += x.row(Eigen::Index(i));
+    }
+    Eigen::MatrixXd xc(Eigen::Index(fixed_list_.size()), k);
+    for(std::size_t j = 0; j < fixed_list_.size(); ++j) xc.row(Eigen::Index(j)) = x.row(fixed_list_[j]);
+    Eigen::MatrixXd b(Eigen::Index(free_list_.size()), k);
+    for(std::size_t j = 0; j < free_list_.size(); ++j) b.row(Eigen::Index(j)) = rhs.row(free_list_[j]);
+    if(B_.nonZeros() > 0) b.noalias() -= B_ * xc;
+    Eigen::MatrixXd xf;
+    if(!free_list_.empty() && (!traits_.solve(b, xf) || !xf.allFinite()))
+      throw Solver_failure(std::string("Poisson_solver::solve: the ") + SolverTraits::name() +
+                           " back-substitution failed");
+    Eigen::MatrixXd out = x;
+    for(std::size_t j = 0; j < free_list_.size(); ++j) out.row(free_list_[j]) = xf.row(Eigen::Index(j));
+    if(!gauge_vertices_.empty())
+    {
+      Eigen::MatrixXd got_mean = Eigen::MatrixXd::Zero(Eigen::Index(gauge_vertices_.size()), k);
+      for(std::size_t i = 0; i < n_; ++i)
+      {
+        const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
+        if(g >= 0) got_mean.row(g) += out.row(Eigen::Index(i));
+      }
+      Eigen::MatrixXd shift = target_mean - got_mean;
+      for(std::size_t g = 0; g < gauge_vertices_.size(); ++g)
+        shift.row(Eigen::Index(g)) /= double(gauge_component_sizes_[g]);
+      for(std::size_t i = 0; i < n_; ++i)
+      {
+        const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
+        if(g >= 0) out.row(Eigen::Index(i)) += shift.row(g);
+      }
+    }
+    x.swap(out);
+  }
+
+  /// Number of vertices of the domain.
+  std::size_t number_of_vertices() const { return n_; }
+  /// Number of unknowns of the factored system.
+  std::size_t number_of_unknowns() const { return free_list_.size(); }
+  /// The pinned vertex of each component that had no constrained vertex.
+  const std::vector<int>& gauge_vertices() const { return gauge_vertices_; }
+  /// The reduced matrix `L_FF` that was factored.
+  const Eigen::SparseMatrix<double>& reduced_matrix() const { return A_; }
+  /// The factorization, for callers that want the bare back-substitution.
+  const SolverTraits& factorization() const { return traits_; }
+
+private:
+  std::size_t n_;
+  std::vector<bool> fixed_;
+  std::vector<int> component_of_vertex_;
+  std::vector<int> gauge_component_index_;
+  std::vector<int> gauge_vertices_;
+  std::vector<std::size_t> gauge_component_sizes_;
+  std::vector<int> free_index_, fixed_index_, free_list_, fixed_list_;
+  Eigen::SparseMatrix<double> A_; // owned: SolverTraits may refer to it
+  Eigen::SparseMatrix<double> B_; // L_FC
+  SolverTraits traits_;           // declared last: destroyed before A_
+};
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_POISSON_SOLVER_H

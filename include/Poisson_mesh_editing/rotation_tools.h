@@ -1,0 +1,238 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_ROTATION_TOOLS_H
+#define PME_ROTATION_TOOLS_H
+
+// Small, independent tools on 3x3 linear maps and rotations. Every
+// algorithm builds its per-face maps from these.
+
+#include <Poisson_mesh_editing/exceptions.h>
+
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The frame `[p1 - p0, p2 - p0, n]` of a triangle (columns), `n` its unit
+/// normal. For a degenerate triangle `n` is zero and the frame singular.
+inline Eigen::Matrix3d face_frame(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                  const Eigen::Vector3d& p2)
+{
+  Eigen::Matrix3d F;
+  F.col(0) = p1 - p0;
+  F.col(1) = p2 - p0;
+  const Eigen::Vector3d c = F.col(0).cross(F.col(1));
+  const double len = c.norm();
+  F.col(2) = len > 0.0 ? Eigen::Vector3d(c / len) : Eigen::Vector3d::Zero();
+  return F;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The linear map `H = F1 F0^-1` that takes the source triangle
+/// `(p0, p1, p2)` onto the target triangle `(q0, q1, q2)`: both edges and
+/// the unit normal. Returns false (and leaves `H` unchanged) when the
+/// source triangle is degenerate.
+inline bool deformation_gradient(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
+                                 const Eigen::Vector3d& p2, const Eigen::Vector3d& q0,
+                                 const Eigen::Vector3d& q1, const Eigen::Vector3d& q2,
+                                 Eigen::Matrix3d& H)
+{
+  const Eigen::Matrix3d F0 = face_frame(p0, p1, p2);
+  if(F0.col(2).squaredNorm() == 0.0) return false;
+  const Eigen::Matrix3d F1 = face_frame(q0, q1, q2);
+  Eigen::FullPivLU<Eigen::Matrix3d> lu(F0);
+  if(!lu.isInvertible()) return false;
+  H = F1 * lu.inverse();
+  return true;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// Result of `polar_decomposition()`: `H = R S` with `R` a proper rotation.
+struct Polar_decomposition
+{
+  Eigen::Matrix3d R;  ///< proper rotation (det +1)
+  Eigen::Matrix3d S;  ///< symmetric; positive semidefinite unless `reflection`
+  bool reflection;    ///< true when det H < 0: `S` then has one negative eigenvalue
+};
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// Polar decomposition `H = R S` with `R` a proper rotation, from the SVD
+/// `H = U Sigma V^T`. When det H < 0 no proper rotation with a positive
+/// `S` exists; the smallest singular direction is then reflected in `S`
+/// (deterministically) and `reflection` is set.
+inline Polar_decomposition polar_decomposition(const Eigen::Matrix3d& H)
+{
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU();
+  const Eigen::Matrix3d V = svd.matrixV();
+  Eigen::Vector3d sigma = svd.singularValues();
+  Polar_decomposition out;
+  out.reflection = false;
+  if((U * V.transpose()).determinant() < 0.0)
+  {
+    U.col(2) = -U.col(2);
+    sigma[2] = -sigma[2];
+    out.reflection = true;
+  }
+  out.R = U * V.transpose();
+  out.S = V * sigma.asDiagonal() * V.transpose();
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The rotation vector (axis times angle, angle in [0, pi]) of a rotation.
+inline Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R)
+{
+  const Eigen::AngleAxisd aa(R);
+  return aa.axis() * aa.angle();
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The rotation of a rotation vector (exponential map); any angle.
+inline Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& v)
+{
+  const double a = v.norm();
+  if(a == 0.0) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(a, v / a).toRotationMatrix();
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// Among the rotation vectors of the same rotation as `v` (its axis times
+/// angle + 2 pi k, for every integer k), the one closest to `reference`.
+/// Used to choose consistent angle branches on neighbouring faces.
+inline Eigen::Vector3d closest_equivalent_rotation_vector(const Eigen::Vector3d& v,
+                                                          const Eigen::Vector3d& reference)
+{
+  const double a = v.norm();
+  const double two_pi = 2.0 * M_PI;
+  if(a == 0.0)
+  {
+    // The identity: every multiple of 2 pi about any axis; the closest lies
+    // along `reference`.
+    const double r = reference.norm();
+    if(r == 0.0) return v;
+    const double k = std::round(r / two_pi);
+    return reference / r * (k * two_pi);
+  }
+  const Eigen::Vector3d axis = v / a;
+  // |axis (a + 2 pi k) - ref|^2 is minimised where a + 2 pi k is nearest axis.ref.
+  const double k = std::round((axis.dot(reference) - a) / two_pi);
+  return axis * (a + two_pi * k);
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// `R^t`: the rotation about the same axis by `t` times the angle of the
+/// rotation vector `v` (which may exceed pi, to follow a chosen branch).
+inline Eigen::Matrix3d rotation_power(const Eigen::Vector3d& v, double t)
+{
+  return rotation_from_vector(t * v);
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// `R^t` for a rotation matrix, along the shortest arc (angle in [0, pi]).
+inline Eigen::Matrix3d rotation_power(const Eigen::Matrix3d& R, double t)
+{
+  return rotation_power(rotation_vector(R), t);
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// Spherical linear interpolation between unit quaternions along the
+/// shorter arc: `t = 0` gives `q0`, `t = 1` gives `q1` (up to sign).
+inline Eigen::Quaterniond slerp(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q1,
+                                double t)
+{
+  return q0.slerp(t, q1);
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// Weighted average of unit quaternions, independent of their order and of
+/// their signs: the dominant eigenvector of `sum_i w_i q_i q_i^T` (Markley
+/// et al. 2007). Throws `Invalid_input` on a size mismatch, a negative
+/// weight or weights that sum to zero.
+inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Quaterniond>& q,
+                                                      const std::vector<double>& w)
+{
+  if(q.size() != w.size() || q.empty())
+    throw Invalid_input("weighted_quaternion_average: " + std::to_string(q.size()) +
+                        " quaternions and " + std::to_string(w.size()) + " weights");
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  double total = 0.0;
+  for(std::size_t i = 0; i < q.size(); ++i)
+  {
+    if(!(w[i] >= 0.0))
+      throw Invalid_input("weighted_quaternion_average: weight " + std::to_string(i) +
+                          " is negative or NaN");
+    const Eigen::Vector4d v = q[i].normalized().coeffs();
+    M += w[i] * v * v.transpose();
+    total += w[i];
+  }
+  if(!(total > 0.0)) throw Invalid_input("weighted_quaternion_average: the weights sum to zero");
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(M);
+  Eigen::Vector4d v = es.eigenvectors().col(3);
+  // A deterministic sign: the hemisphere of the largest-weight input.
+  std::size_t best = 0;
+  for(std::size_t i = 1; i < w.size(); ++i) if(w[i] > w[best]) best = i;
+  if(v.dot(q[best].coeffs()) < 0.0) v = -v;
+  Eigen::Quaterniond out;
+  out.coeffs() = v.normalized();
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// Weighted geometric mean `exp(sum w_i log s_i / sum w_i)` of positive
+/// scale factors. Throws `Invalid_input` on a non-positive scale, a
+/// negative weight, or weights that sum to zero.
+inline double weighted_geometric_mean(const std::vector<double>& s, const std::vector<double>& w)
+{
+  if(s.size() != w.size() || s.empty())
+    throw Invalid_input("weighted_geometric_mean: " + std::to_string(s.size()) + " scales and " +
+                        std::to_string(w.size()) + " weights");
+  double acc = 0.0, total = 0.0;
+  for(std::size_t i = 0; i < s.size(); ++i)
+  {
+    if(!(s[i] > 0.0) || !std::isfinite(s[i]))
+      throw Invalid_input("weighted_geometric_mean: scale " + std::to_string(i) + " is not positive");
+    if(!(w[i] >= 0.0))
+      throw Invalid_input("weighted_geometric_mean: weight " + std::to_string(i) + " is negative or NaN");
+    acc += w[i] * std::log(s[i]);
+    total += w[i];
+  }
+  if(!(total > 0.0)) throw Invalid_input("weighted_geometric_mean: the weights sum to zero");
+  return std::exp(acc / total);
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The rotation of smallest angle taking the direction of `a` to that of
+/// `b` (axis `a x b`). For opposite directions it is the half turn about an
+/// axis orthogonal to `a`, chosen deterministically. Throws
+/// `Invalid_input` if either vector is zero or not finite.
+inline Eigen::Matrix3d minimal_rotation(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  const double na = a.norm(), nb = b.norm();
+  if(!(na > 0.0) || !(nb > 0.0) || !std::isfinite(na) || !std::isfinite(nb))
+    throw Invalid_input("minimal_rotation: zero or non-finite direction");
+  const Eigen::Vector3d u = a / na, v = b / nb;
+  const Eigen::Vector3d c = u.cross(v);
+  const double s = c.norm(), d = u.dot(v);
+  if(s < 1e-12 && d > 0.0) return Eigen::Matrix3d::Identity();
+  if(s < 1e-12)
+  {
+    // Antiparallel: any orthogonal axis works; take the one least aligned with u.
+    Eigen::Index k;
+    u.cwiseAbs().minCoeff(&k);
+    const Eigen::Vector3d axis = u.cross(Eigen::Vector3d::Unit(k)).normalized();
+    return Eigen::AngleAxisd(M_PI, axis).toRotationMatrix();
+  }
+  return Eigen::AngleAxisd(std::atan2(s, d), c / s).toRotationMatrix();
+}
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_ROTATION_TOOLS_H

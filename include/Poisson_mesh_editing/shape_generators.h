@@ -1,0 +1,151 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_SHAPE_GENERATORS_H
+#define PME_SHAPE_GENERATORS_H
+
+// Meshes with known geometry, of any size: for examples, tests and
+// benchmarks. Each generator returns a triangle soup; `soup_to_mesh()`
+// builds any CGAL FaceGraph from it.
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// Vertex positions and consistently oriented triangles.
+struct Triangle_soup
+{
+  std::vector<Eigen::Vector3d> points;  ///< vertex positions
+  std::vector<Triangle> triangles;      ///< vertex indices, counter-clockwise seen from outside
+};
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A planar `nx` by `ny` grid of squares (each split in two triangles)
+/// covering `[0, width] x [0, height]` in the plane z = 0; normals +z.
+inline Triangle_soup make_grid(int nx, int ny, double width = 1.0, double height = 1.0)
+{
+  if(nx < 1 || ny < 1) throw Invalid_input("make_grid: nx and ny must be at least 1");
+  Triangle_soup s;
+  for(int j = 0; j <= ny; ++j)
+    for(int i = 0; i <= nx; ++i)
+      s.points.emplace_back(width * i / nx, height * j / ny, 0.0);
+  auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
+  for(int j = 0; j < ny; ++j)
+    for(int i = 0; i < nx; ++i)
+    {
+      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A closed tube along +z: `n_around` vertices per ring, `n_along`
+/// segments over `length`, radius `radius`, both ends closed by a fan
+/// around a centre vertex. Ring `r` (0 .. n_along) has vertices
+/// `r * n_around .. r * n_around + n_around - 1` at height `r * length / n_along`;
+/// the two centres come last.
+inline Triangle_soup make_capped_tube(int n_around, int n_along, double radius = 1.0,
+                                      double length = 1.0)
+{
+  if(n_around < 3 || n_along < 1)
+    throw Invalid_input("make_capped_tube: n_around must be at least 3 and n_along at least 1");
+  Triangle_soup s;
+  for(int r = 0; r <= n_along; ++r)
+    for(int k = 0; k < n_around; ++k)
+    {
+      const double a = 2.0 * M_PI * k / n_around;
+      s.points.emplace_back(radius * std::cos(a), radius * std::sin(a), length * r / n_along);
+    }
+  auto id = [n_around](int r, int k) { return r * n_around + ((k % n_around) + n_around) % n_around; };
+  for(int r = 0; r < n_along; ++r)
+    for(int k = 0; k < n_around; ++k)
+    {
+      s.triangles.push_back({{id(r, k), id(r, k + 1), id(r + 1, k + 1)}});
+      s.triangles.push_back({{id(r, k), id(r + 1, k + 1), id(r + 1, k)}});
+    }
+  const int bottom = int(s.points.size());
+  s.points.emplace_back(0.0, 0.0, 0.0);
+  const int top = int(s.points.size());
+  s.points.emplace_back(0.0, 0.0, length);
+  for(int k = 0; k < n_around; ++k)
+  {
+    s.triangles.push_back({{bottom, id(0, k + 1), id(0, k)}});
+    s.triangles.push_back({{top, id(n_along, k), id(n_along, k + 1)}});
+  }
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A closed UV sphere of radius `radius` centred at the origin: `n_lat`
+/// bands between the poles and `n_lon` vertices per ring (2 + (n_lat-1) n_lon vertices).
+inline Triangle_soup make_uv_sphere(int n_lat, int n_lon, double radius = 1.0)
+{
+  if(n_lat < 2 || n_lon < 3) throw Invalid_input("make_uv_sphere: n_lat >= 2 and n_lon >= 3 required");
+  Triangle_soup s;
+  s.points.emplace_back(0.0, 0.0, -radius);
+  for(int i = 1; i < n_lat; ++i)
+  {
+    const double th = M_PI * i / n_lat - M_PI / 2;
+    for(int k = 0; k < n_lon; ++k)
+    {
+      const double ph = 2.0 * M_PI * k / n_lon;
+      s.points.emplace_back(radius * std::cos(th) * std::cos(ph), radius * std::cos(th) * std::sin(ph),
+                            radius * std::sin(th));
+    }
+  }
+  s.points.emplace_back(0.0, 0.0, radius);
+  const int south = 0, north = int(s.points.size()) - 1;
+  auto id = [n_lon](int ring, int k) { return 1 + (ring - 1) * n_lon + ((k % n_lon) + n_lon) % n_lon; };
+  for(int k = 0; k < n_lon; ++k) s.triangles.push_back({{south, id(1, k + 1), id(1, k)}});
+  for(int i = 1; i + 1 < n_lat; ++i)
+    for(int k = 0; k < n_lon; ++k)
+    {
+      s.triangles.push_back({{id(i, k), id(i, k + 1), id(i + 1, k + 1)}});
+      s.triangles.push_back({{id(i, k), id(i + 1, k + 1), id(i + 1, k)}});
+    }
+  for(int k = 0; k < n_lon; ++k) s.triangles.push_back({{north, id(n_lat - 1, k), id(n_lat - 1, k + 1)}});
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// Fills the empty `FaceGraph` `tm` with the soup; vertex `i` of the soup
+/// is the `i`-th vertex created. Throws `Invalid_input` if `tm` is not
+/// empty or a triangle cannot be added (non-manifold soup).
+template <class TriangleMesh>
+void soup_to_mesh(const Triangle_soup& soup, TriangleMesh& tm)
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  if(num_vertices(tm) != 0) throw Invalid_input("soup_to_mesh: the output mesh is not empty");
+  auto vpm = get(CGAL::vertex_point, tm);
+  using Point = typename boost::property_traits<decltype(vpm)>::value_type;
+  std::vector<vertex_descriptor> vs;
+  vs.reserve(soup.points.size());
+  for(const Eigen::Vector3d& p : soup.points)
+  {
+    vertex_descriptor v = add_vertex(tm);
+    put(vpm, v, Point(p.x(), p.y(), p.z()));
+    vs.push_back(v);
+  }
+  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+  {
+    const Triangle& t = soup.triangles[f];
+    std::vector<vertex_descriptor> corners{vs[std::size_t(t[0])], vs[std::size_t(t[1])], vs[std::size_t(t[2])]};
+    if(CGAL::Euler::add_face(corners, tm) == boost::graph_traits<TriangleMesh>::null_face())
+      throw Invalid_input("soup_to_mesh: triangle " + std::to_string(f) + " cannot be added");
+  }
+}
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_SHAPE_GENERATORS_H

@@ -1,0 +1,25 @@
+find_package(Catch2 2.13 REQUIRED)
+find_package(OpenMesh CONFIG QUIET) # CONFIG: CGAL puts its own FindOpenMesh on the module path
+
+# One object library for Catch2's main: compiled once, shared by every test.
+add_library(pme_catch_main OBJECT catch_main.cpp)
+target_link_libraries(pme_catch_main PUBLIC Catch2::Catch2)
+
+# Where the project's shared test data lives (skipped cleanly when absent).
+# PME_DATA_DIR in the environment overrides it at run time.
+get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+
+function(pme_add_test name)
+  add_executable(${name} ${name}.cpp $<TARGET_OBJECTS:pme_catch_main>)
+  target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
+  target_compile_definitions(${name} PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")
+  if(OpenMesh_FOUND)
+    target_compile_definitions(${name} PRIVATE PME_TEST_OPENMESH)
+    target_link_libraries(${name} PRIVATE OpenMeshCore)
+  endif()
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+pme_add_test(test_rotation_tools)
+pme_add_test(test_engine)
+pme_add_test(test_engine_errors)

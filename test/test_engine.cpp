@@ -1,0 +1,267 @@
+// The shared engine on every supported mesh type: operator invariants,
+// exact, rigid and scaled reconstruction, constraints, gauge, degenerate
+// faces, and real meshes from the shared data folder.
+#include "test_support.h"
+
+#include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Poisson_solver.h>
+#include <Poisson_mesh_editing/face_map_guidance.h>
+#include <Poisson_mesh_editing/mesh_checks.h>
+#include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
+
+#include <catch2/catch.hpp>
+
+#include <CGAL/boost/graph/Dual.h>
+#include <boost/property_map/vector_property_map.hpp>
+
+#include <map>
+#include <random>
+
+namespace PME = Poisson_mesh_editing;
+using namespace pme_test;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+// A face map property map that gives every face the same matrix.
+template <class Mesh>
+struct Constant_face_map
+{
+  using key_type = typename boost::graph_traits<Mesh>::face_descriptor;
+  using value_type = Matrix3d;
+  using reference = Matrix3d;
+  using category = boost::readable_property_map_tag;
+  Matrix3d M;
+  friend Matrix3d get(const Constant_face_map& m, key_type) { return m.M; }
+};
+
+// The cotangent Laplacian from angles, independently of the hat gradients.
+Eigen::MatrixXd cotangent_laplacian_from_angles(const PME::Point_matrix& X,
+                                                const std::vector<PME::Triangle>& faces)
+{
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(X.rows(), X.rows());
+  for(const PME::Triangle& t : faces)
+    for(int c = 0; c < 3; ++c)
+    {
+      const int i = t[c], j = t[(c + 1) % 3], k = t[(c + 2) % 3];
+      const Vector3d a = X.row(j) - X.row(k), b = X.row(i) - X.row(k); // angle at k faces edge ij
+      const double cot = a.dot(b) / a.cross(b).norm();
+      L(i, j) -= 0.5 * cot;
+      L(j, i) -= 0.5 * cot;
+      L(i, i) += 0.5 * cot;
+      L(j, j) += 0.5 * cot;
+    }
+  return L;
+}
+
+template <class Mesh>
+void check_operator_invariants(const Mesh& m)
+{
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  const PME::Point_matrix X = points_of(m);
+  const Eigen::SparseMatrix<double>& L = ops.cotangent_laplacian();
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g(0.0, 1.0);
+  Eigen::VectorXd u(X.rows());
+  for(Eigen::Index i = 0; i < u.size(); ++i) u[i] = g(rng);
+
+  // L == Div o grad, applied to a random field and as matrices.
+  const Eigen::VectorXd Lu = L * u;
+  const Eigen::VectorXd DGu = ops.divergence(ops.gradient(u));
+  CHECK((Lu - DGu).norm() <= 1e-12 * (1.0 + Lu.norm()));
+  Eigen::SparseMatrix<double> G = ops.gradient_matrix();
+  Eigen::VectorXd area3(3 * Eigen::Index(ops.number_of_faces()));
+  for(std::size_t f = 0; f < ops.number_of_faces(); ++f) area3.segment<3>(3 * Eigen::Index(f)).setConstant(ops.area(f));
+  const Eigen::SparseMatrix<double> GtAG = G.transpose() * area3.asDiagonal() * G;
+  CHECK((Eigen::MatrixXd(GtAG) - Eigen::MatrixXd(L)).norm() <= 1e-10 * Eigen::MatrixXd(L).norm());
+
+  // The cotangent formula, and positive semidefiniteness with constants in the kernel.
+  const Eigen::MatrixXd Lcot = cotangent_laplacian_from_angles(X, ops.faces());
+  CHECK((Lcot - Eigen::MatrixXd(L)).norm() <= 1e-10 * Lcot.norm());
+  CHECK((L * Eigen::VectorXd::Ones(X.rows())).norm() <= 1e-10 * Lcot.norm());
+  const double energy = u.dot(Lu);
+  double face_energy = 0.0;
+  const auto gu = ops.gradient(u);
+  for(std::size_t f = 0; f < ops.number_of_faces(); ++f) face_energy += ops.area(f) * gu.row(Eigen::Index(f)).squaredNorm();
+  CHECK(energy == Approx(face_energy).epsilon(1e-12));
+  CHECK(energy > 0.0);
+  // The gradient of a linear field x.a is a projected into each face's plane.
+  const Vector3d a(0.3, -1.2, 2.0);
+  const Eigen::VectorXd lin = X * a;
+  const auto glin = ops.gradient(lin);
+  double worst = 0.0;
+  for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
+  {
+    const Vector3d n = ops.normal(f);
+    worst = std::max(worst, (glin.row(Eigen::Index(f)).transpose() - (a - a.dot(n) * n)).norm());
+  }
+  CHECK(worst < 1e-9 * a.norm());
+}
+
+} // namespace
+
+TEMPLATE_TEST_CASE("operators: L equals Div grad and the cotangent formula", "[engine]", PME_TEST_MESH_TYPES)
+{
+  SECTION("closed tube") { check_operator_invariants(make_mesh<TestType>(PME::make_capped_tube(12, 6, 0.7, 2.0))); }
+  SECTION("open grid") { check_operator_invariants(make_mesh<TestType>(PME::make_grid(7, 5, 2.0, 1.0))); }
+  SECTION("two components") { check_operator_invariants(make_mesh<TestType>(two_component_soup())); }
+}
+
+TEMPLATE_TEST_CASE("engine: identity maps reproduce the mesh", "[engine]", PME_TEST_MESH_TYPES)
+{
+  for(const PME::Triangle_soup& soup :
+      {PME::make_capped_tube(16, 10, 0.5, 3.0), PME::make_uv_sphere(10, 14, 2.0), two_component_soup()})
+  {
+    TestType m = make_mesh<TestType>(soup);
+    const PME::Point_matrix X0 = points_of(m);
+    const PME::Reconstruction_report rep = PME::reconstruct_from_face_maps(m, Constant_face_map<TestType>{Matrix3d::Identity()});
+    CHECK(max_row_distance(points_of(m), X0) < exact_tolerance<TestType>() * bbox_diagonal(X0));
+    CHECK(rep.degenerate_faces == 0);
+    CHECK(rep.gauge_components == PME::make_discrete_operators(m).number_of_components());
+  }
+}
+
+TEMPLATE_TEST_CASE("engine: one rotation or scale for all faces gives the moved mesh", "[engine]", PME_TEST_MESH_TYPES)
+{
+  const Matrix3d R = Eigen::AngleAxisd(2.1, Vector3d(1.0, -2.0, 0.5).normalized()).toRotationMatrix();
+  for(const Matrix3d& M : {Matrix3d(R), Matrix3d(1.7 * Matrix3d::Identity()), Matrix3d(0.4 * R)})
+  {
+    TestType m = make_mesh<TestType>(PME::make_capped_tube(16, 10, 0.5, 3.0));
+    const PME::Point_matrix X0 = points_of(m);
+    PME::reconstruct_from_face_maps(m, Constant_face_map<TestType>{M});
+    // No constraint: the barycentre (vertex mean) stays.
+    const Eigen::RowVector3d c = X0.colwise().mean();
+    const PME::Point_matrix expected = ((X0.rowwise() - c) * M.transpose()).rowwise() + c;
+    CHECK(max_row_distance(points_of(m), expected) < exact_tolerance<TestType>() * bbox_diagonal(X0));
+  }
+}
+
+TEMPLATE_TEST_CASE("solver: Dirichlet values are met and the rigid motion they imply follows", "[engine]", PME_TEST_MESH_TYPES)
+{
+  TestType m = make_mesh<TestType>(PME::make_capped_tube(20, 12, 0.5, 3.0));
+  const PME::Point_matrix X0 = points_of(m);
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  const Matrix3d R = Eigen::AngleAxisd(0.8, Vector3d::UnitX()).toRotationMatrix();
+  const Vector3d shift(0.3, -0.2, 1.0);
+  const PME::Point_matrix moved = (X0 * R.transpose()).rowwise() + shift.transpose();
+  // Constrain the bottom ring, at its moved positions; guide with R.
+  std::vector<bool> fixed(ops.number_of_vertices(), false);
+  for(int k = 0; k < 20; ++k) fixed[std::size_t(k)] = true;
+  PME::Poisson_solver<> solver(ops, fixed);
+  CHECK(solver.gauge_vertices().empty());
+  CHECK(solver.number_of_unknowns() == ops.number_of_vertices() - 20);
+  const Eigen::MatrixXd rhs = PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), R));
+  Eigen::MatrixXd X = X0;
+  for(int k = 0; k < 20; ++k) X.row(k) = moved.row(k);
+  solver.solve(rhs, X);
+  CHECK(max_row_distance(X, moved) < exact_tolerance<TestType>() * bbox_diagonal(X0));
+  for(int k = 0; k < 20; ++k) CHECK(X.row(k) == moved.row(k)); // exactly, not approximately
+
+  // Batches: several shapes in one solve equal the shapes solved one by one.
+  Eigen::MatrixXd rhs2(rhs.rows(), 6), X2(rhs.rows(), 6);
+  rhs2 << rhs, PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), Matrix3d::Identity()));
+  X2 << X, X0;
+  solver.solve(rhs2, X2);
+  CHECK(max_row_distance(X2.leftCols(3), moved) < exact_tolerance<TestType>() * bbox_diagonal(X0));
+  CHECK(max_row_distance(X2.rightCols(3), X0) < exact_tolerance<TestType>() * bbox_diagonal(X0));
+}
+
+TEMPLATE_TEST_CASE("solver: components without constraint keep the requested barycentre", "[engine]", PME_TEST_MESH_TYPES)
+{
+  TestType m = make_mesh<TestType>(two_component_soup());
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  REQUIRE(ops.number_of_components() == 2);
+  const PME::Point_matrix X0 = points_of(m);
+  const std::vector<int>& comp = ops.vertex_components();
+  // Constrain one vertex of component 0 only; component 1 is gauged.
+  std::vector<bool> fixed(ops.number_of_vertices(), false);
+  fixed[0] = true;
+  PME::Poisson_solver<> solver(ops, fixed);
+  REQUIRE(solver.gauge_vertices().size() == 1);
+  CHECK(comp[std::size_t(solver.gauge_vertices()[0])] == 1);
+  const Matrix3d S = 1.5 * Matrix3d::Identity();
+  const Eigen::MatrixXd rhs = PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), S));
+  // Request the second component's barycentre at a new place.
+  const Eigen::RowVector3d offset(0.0, 2.0, -1.0);
+  Eigen::MatrixXd X = X0;
+  Eigen::RowVector3d c1 = Eigen::RowVector3d::Zero();
+  int n1 = 0;
+  for(Eigen::Index i = 0; i < X.rows(); ++i)
+    if(comp[std::size_t(i)] == 1) { X.row(i) += offset; c1 += X0.row(i); ++n1; }
+  c1 /= n1;
+  solver.solve(rhs, X);
+  for(Eigen::Index i = 0; i < X.rows(); ++i)
+  {
+    const Eigen::RowVector3d expected =
+      comp[std::size_t(i)] == 0 ? Eigen::RowVector3d(1.5 * (X0.row(i) - X0.row(0)) + X0.row(0))
+                                : Eigen::RowVector3d(1.5 * (X0.row(i) - c1) + c1 + offset);
+    CHECK((X.row(i) - expected).norm() < exact_tolerance<TestType>() * bbox_diagonal(X0));
+  }
+}
+
+TEMPLATE_TEST_CASE("engine: degenerate faces get zero weight and are reported", "[engine]", PME_TEST_MESH_TYPES)
+{
+  PME::Triangle_soup s = PME::make_grid(6, 6);
+  // Vertex (1,0) onto the segment from (0,0) to (1,1): face 0 becomes a sliver of zero area.
+  s.points[1] = 0.5 * (s.points[0] + s.points[8]);
+  TestType m = make_mesh<TestType>(s);
+  const std::vector<int> degenerate = PME::degenerate_faces(m);
+  REQUIRE(degenerate.size() == 1);
+  CHECK(degenerate[0] == 0);
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  CHECK(ops.area(0) == 0.0);
+  CHECK(ops.hat_gradients(0).isZero(0.0));
+  const PME::Point_matrix X0 = points_of(m);
+  const PME::Reconstruction_report rep = PME::reconstruct_from_face_maps(m, Constant_face_map<TestType>{Matrix3d::Identity()});
+  CHECK(rep.degenerate_faces == 1);
+  CHECK(points_of(m).allFinite());
+  CHECK(max_row_distance(points_of(m), X0) < exact_tolerance<TestType>() * bbox_diagonal(X0));
+}
+
+TEMPLATE_TEST_CASE("engine: constrained vertices in the one-call function stay put", "[engine]", PME_TEST_MESH_TYPES)
+{
+  TestType m = make_mesh<TestType>(PME::make_grid(10, 10));
+  const PME::Point_matrix X0 = points_of(m);
+  using vd = typename boost::graph_traits<TestType>::vertex_descriptor;
+  PME::internal::Indexed_mesh<TestType> im(m, CGAL::parameters::default_values());
+  std::map<vd, bool> flags;
+  for(std::size_t i = 0; i < im.number_of_vertices(); ++i) flags[im.vertex(i)] = (i % 11 == 0); // the diagonal
+  const Matrix3d R = Eigen::AngleAxisd(0.5, Vector3d::UnitZ()).toRotationMatrix();
+  const PME::Reconstruction_report rep = PME::reconstruct_from_face_maps(
+    m, Constant_face_map<TestType>{R},
+    CGAL::parameters::vertex_is_constrained_map(boost::make_assoc_property_map(flags)));
+  CHECK(rep.gauge_components == 0);
+  const PME::Point_matrix X = points_of(m);
+  for(Eigen::Index i = 0; i < X.rows(); ++i)
+    if(i % 11 == 0) CHECK(X.row(i) == X0.row(i));
+  CHECK(max_row_distance(X, X0) > 0.05); // the rest did move
+}
+
+TEMPLATE_TEST_CASE("engine: real meshes reconstruct exactly", "[engine][data]", PME_TEST_MESH_TYPES)
+{
+  const std::string dir = data_dir();
+  if(dir.empty())
+  {
+    WARN("shared data folder not found: real-mesh reconstruction skipped");
+    return;
+  }
+  const Matrix3d R = Eigen::AngleAxisd(1.0, Vector3d(0.2, 1.0, -0.4).normalized()).toRotationMatrix();
+  for(const char* name : {"/compatible/sumner_cat/cat-reference.obj", "/standard/elephant.obj",
+                          "/compatible/sumner_horse/horse_ref.obj", "/standard/camelhead.off"})
+  {
+    INFO(name);
+    TestType m;
+    REQUIRE(read_mesh(dir + name, m));
+    const PME::Point_matrix X0 = points_of(m);
+    const double diag = bbox_diagonal(X0);
+    PME::reconstruct_from_face_maps(m, Constant_face_map<TestType>{Matrix3d::Identity()});
+    CHECK(max_row_distance(points_of(m), X0) < exact_tolerance<TestType>() * diag);
+    TestType r;
+    REQUIRE(read_mesh(dir + name, r));
+    PME::reconstruct_from_face_maps(r, Constant_face_map<TestType>{R});
+    const Eigen::RowVector3d c = X0.colwise().mean();
+    const PME::Point_matrix expected = ((X0.rowwise() - c) * R.transpose()).rowwise() + c;
+    CHECK(max_row_distance(points_of(r), expected) < exact_tolerance<TestType>() * diag);
+  }
+}

@@ -1,0 +1,116 @@
+// Shared helpers of the test programs: the mesh types every template test
+// runs on, building meshes from soups and files, and the shared data folder.
+#ifndef PME_TEST_SUPPORT_H
+#define PME_TEST_SUPPORT_H
+
+#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#ifdef PME_TEST_OPENMESH
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#include <CGAL/boost/graph/properties_TriMesh_ArrayKernelT.h>
+#endif
+
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace pme_test {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Surface_mesh = CGAL::Surface_mesh<Point>;
+using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+#ifdef PME_TEST_OPENMESH
+// Double-precision points: OpenMesh's default traits store floats, which
+// alone limits any reconstruction to about 1e-7 of the diagonal.
+struct OpenMesh_double_traits : public OpenMesh::DefaultTraits
+{
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+};
+using OpenMesh_tri = OpenMesh::TriMesh_ArrayKernelT<OpenMesh_double_traits>;
+#define PME_TEST_MESH_TYPES pme_test::Surface_mesh, pme_test::Polyhedron, pme_test::OpenMesh_tri
+#else
+#define PME_TEST_MESH_TYPES pme_test::Surface_mesh, pme_test::Polyhedron
+#endif
+
+// Relative tolerance of an exact reconstruction written through the mesh's
+// default point map. CGAL 5.5's OpenMesh point map casts to float in put()
+// (properties_OpenMesh.h), so written positions carry float rounding there.
+template <class Mesh> constexpr double exact_tolerance() { return 1e-9; }
+#ifdef PME_TEST_OPENMESH
+template <> constexpr double exact_tolerance<OpenMesh_tri>() { return 1e-6; }
+#endif
+
+// The shared data folder, or "" when it is absent.
+inline std::string data_dir()
+{
+  const char* env = std::getenv("PME_DATA_DIR");
+  std::string dir = env ? env : PME_DEFAULT_DATA_DIR;
+  std::ifstream probe(dir + "/SOURCES.md");
+  return probe ? dir : std::string();
+}
+
+// Reads a polygon file into any FaceGraph, keeping the file's vertex and
+// face order. Returns false when the file cannot be read.
+template <class Mesh>
+bool read_mesh(const std::string& path, Mesh& m)
+{
+  std::vector<Point> pts;
+  std::vector<std::vector<std::size_t>> polys;
+  if(!CGAL::IO::read_polygon_soup(path, pts, polys) || pts.empty()) return false;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, m);
+  return num_faces(m) == polys.size();
+}
+
+template <class Mesh>
+Mesh make_mesh(const Poisson_mesh_editing::Triangle_soup& s)
+{
+  Mesh m;
+  Poisson_mesh_editing::soup_to_mesh(s, m);
+  return m;
+}
+
+template <class Mesh>
+Poisson_mesh_editing::Point_matrix points_of(const Mesh& m)
+{
+  Poisson_mesh_editing::internal::Indexed_mesh<Mesh> im(m, CGAL::parameters::default_values());
+  return im.read_points(get(CGAL::vertex_point, m));
+}
+
+inline double bbox_diagonal(const Poisson_mesh_editing::Point_matrix& X)
+{
+  return (X.colwise().maxCoeff() - X.colwise().minCoeff()).norm();
+}
+
+inline double max_row_distance(const Poisson_mesh_editing::Point_matrix& A,
+                               const Poisson_mesh_editing::Point_matrix& B)
+{
+  return (A - B).rowwise().norm().maxCoeff();
+}
+
+// Two components in one soup: a sphere and a grid beside it.
+inline Poisson_mesh_editing::Triangle_soup two_component_soup()
+{
+  Poisson_mesh_editing::Triangle_soup a = Poisson_mesh_editing::make_uv_sphere(8, 12);
+  const Poisson_mesh_editing::Triangle_soup b = Poisson_mesh_editing::make_grid(6, 5, 2.0, 1.5);
+  const int off = int(a.points.size());
+  for(const auto& p : b.points) a.points.push_back(p + Eigen::Vector3d(3.0, 0.5, 0.2));
+  for(auto t : b.triangles) a.triangles.push_back({{t[0] + off, t[1] + off, t[2] + off}});
+  return a;
+}
+
+} // namespace pme_test
+
+#endif
