@@ -1,0 +1,54 @@
+// Timing and memory helpers shared by the benchmark programs.
+#ifndef PME_BENCHMARK_SUPPORT_H
+#define PME_BENCHMARK_SUPPORT_H
+
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace pme_bench {
+
+inline double now_seconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Best of `repeats` timings of f, in seconds.
+template <class F>
+double best_time(int repeats, F&& f)
+{
+  double best = 1e300;
+  for(int r = 0; r < repeats; ++r)
+  {
+    const double t0 = now_seconds();
+    f();
+    best = std::min(best, now_seconds() - t0);
+  }
+  return best;
+}
+
+// Runs `body` in a child process and returns the child's peak resident
+// memory in MiB (or -1 if it failed), so that each measurement's peak is
+// its own. The child's standard output is the parent's.
+inline double run_isolated(const std::function<void()>& body)
+{
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if(pid == 0)
+  {
+    body();
+    std::fflush(stdout);
+    _exit(0);
+  }
+  int status = 0;
+  struct rusage ru;
+  if(wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
+  return double(ru.ru_maxrss) / 1024.0;
+}
+
+} // namespace pme_bench
+
+#endif

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, whatever of the build and test
+# dependencies this machine lacks. Needs root (or sudo); does nothing when
+# everything is present.
+set -euo pipefail
+
+packages=(
+  g++ cmake make
+  libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev
+  catch2
+  libsuitesparse-dev   # optional: CHOLMOD, the faster factorization
+  libtbb-dev           # optional
+  libopenmesh-dev      # optional: OpenMesh in the tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "installing: ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing, then builds and runs
+# the whole test suite in the release preset and in the debug
+# AddressSanitizer/UBSan preset, then installs the library to a temporary
+# prefix and builds an outside project against it with find_package.
+#   scripts/test.sh            everything
+#   scripts/test.sh release    one preset only (release or sanitize)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-dependencies.sh
+jobs=$(nproc)
+presets=("$@")
+[ ${#presets[@]} -eq 0 ] && presets=(release sanitize)
+
+for preset in "${presets[@]}"; do
+  echo "=== preset $preset" >&2
+  cmake --preset "$preset" >/dev/null
+  cmake --build --preset "$preset" -j"$jobs"
+  ctest --preset "$preset" -j"$jobs"
+done
+
+echo "=== install and find_package from an outside project" >&2
+prefix=$(mktemp -d)
+consumer_build=$(mktemp -d)
+trap 'rm -rf "$prefix" "$consumer_build"' EXIT
+cmake --install build/"${presets[0]}" --prefix "$prefix" >/dev/null
+cmake -S test/consumer -B "$consumer_build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$consumer_build" -j"$jobs" >/dev/null
+"$consumer_build"/pme_consumer
