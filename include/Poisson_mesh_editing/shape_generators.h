@@ -119,6 +119,41 @@ inline Triangle_soup make_uv_sphere(int n_lat, int n_lon, double radius = 1.0)
 }
 
 /// \ingroup PkgPoissonMeshEditingGenerators
+/// A copy of `s` bent in the xz-plane: the segment `0 <= z <= length` of
+/// the z axis becomes a circular arc of the same length turning by `angle`
+/// radians toward +x; each point keeps its offset from the axis in the
+/// arc's moving frame (the shape is bent, not stretched, along the axis).
+inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double length)
+{
+  if(!(length > 0.0)) throw Invalid_input("bent_copy: length must be positive");
+  Triangle_soup out = s;
+  if(angle == 0.0) return out;
+  const double rho = length / angle;
+  for(Eigen::Vector3d& p : out.points)
+  {
+    const double phi = angle * p.z() / length;
+    const double r = rho - p.x();
+    p = Eigen::Vector3d(rho - r * std::cos(phi), p.y(), r * std::sin(phi));
+  }
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A copy of `s` twisted about the z axis: a point at height z turns by
+/// `angle * z / length` radians (counter-clockwise seen from +z).
+inline Triangle_soup twisted_copy(const Triangle_soup& s, double angle, double length)
+{
+  if(!(length > 0.0)) throw Invalid_input("twisted_copy: length must be positive");
+  Triangle_soup out = s;
+  for(Eigen::Vector3d& p : out.points)
+  {
+    const double a = angle * p.z() / length;
+    p = Eigen::Vector3d(std::cos(a) * p.x() - std::sin(a) * p.y(), std::sin(a) * p.x() + std::cos(a) * p.y(), p.z());
+  }
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
 /// Fills the empty `FaceGraph` `tm` with the soup; vertex `i` of the soup
 /// is the `i`-th vertex created. Throws `Invalid_input` if `tm` is not
 /// empty or a triangle cannot be added (non-manifold soup).

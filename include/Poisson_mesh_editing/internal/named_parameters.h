@@ -1,0 +1,62 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INTERNAL_NAMED_PARAMETERS_H
+#define PME_INTERNAL_NAMED_PARAMETERS_H
+
+// The library's own named parameters, in CGAL's form. CGAL 5.5 fixes its
+// list of tags (the member functions of Named_function_parameters), but its
+// get_parameter() and Lookup_named_param_def work for any tag type. So our
+// tags are enums of our own, and each comes as a free function that either
+// starts a pack or extends one:
+//   PME::parameters::anchor_vertex(v)
+//   PME::parameters::anchor_vertex(v, CGAL::parameters::vertex_point_map(vpm))
+// This leans on CGAL internals (Named_function_parameters' constructor
+// from a value and a base pack); it is kept here alone, and tested.
+
+#include <CGAL/Named_function_parameters.h>
+
+namespace Poisson_mesh_editing {
+namespace internal_np {
+
+enum anchor_vertex_t { anchor_vertex };
+enum domain_mesh_t { domain_mesh };
+enum progress_callback_t { progress_callback };
+
+} // namespace internal_np
+
+namespace parameters {
+
+#define PME_ADD_NAMED_PARAMETER(NAME)                                                              \
+  template <class T>                                                                               \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)                   \
+  {                                                                                                \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);                       \
+  }                                                                                                \
+  template <class T, class T2, class Tag2, class Base2>                                            \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t,                                        \
+                                  CGAL::Named_function_parameters<T2, Tag2, Base2>>                \
+  NAME(const T& value, const CGAL::Named_function_parameters<T2, Tag2, Base2>& base)               \
+  {                                                                                                \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t,                               \
+                                           CGAL::Named_function_parameters<T2, Tag2, Base2>>(value, base); \
+  }
+
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `anchor_vertex(v)`: a vertex (descriptor of the source mesh) that moves
+/// linearly from its source to its target position; the shape is placed
+/// by it instead of by its barycentre.
+PME_ADD_NAMED_PARAMETER(anchor_vertex)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `domain_mesh(&m)`: a pointer to the mesh on which the Poisson operators
+/// are built (same connectivity as the inputs; default: the source).
+PME_ADD_NAMED_PARAMETER(domain_mesh)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `progress_callback(f)`: `f(done, total)` is called as long work proceeds.
+PME_ADD_NAMED_PARAMETER(progress_callback)
+
+#undef PME_ADD_NAMED_PARAMETER
+
+} // namespace parameters
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INTERNAL_NAMED_PARAMETERS_H

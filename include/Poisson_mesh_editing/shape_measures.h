@@ -1,0 +1,122 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_SHAPE_MEASURES_H
+#define PME_SHAPE_MEASURES_H
+
+// Measures of shapes given as index arrays (read a mesh with
+// `read_indexed_mesh()`), used by the tests, tools and benchmarks.
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Signed volume enclosed by the triangles (divergence theorem); meaningful
+/// for a closed, consistently oriented mesh (positive for outward normals).
+inline double enclosed_volume(const Point_matrix& X, const std::vector<Triangle>& faces)
+{
+  double v = 0.0;
+  for(const Triangle& t : faces)
+    v += X.row(t[0]).dot(X.row(t[1]).cross(X.row(t[2])));
+  return v / 6.0;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Total area of the triangles.
+inline double surface_area(const Point_matrix& X, const std::vector<Triangle>& faces)
+{
+  double a = 0.0;
+  for(const Triangle& t : faces)
+    a += 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm();
+  return a;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Unit normals of the triangles (zero for a degenerate one).
+inline std::vector<Eigen::Vector3d> face_normals(const Point_matrix& X, const std::vector<Triangle>& faces)
+{
+  std::vector<Eigen::Vector3d> n(faces.size());
+  for(std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const Triangle& t = faces[f];
+    const Eigen::Vector3d c = (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).transpose();
+    const double l = c.norm();
+    n[f] = l > 0.0 ? Eigen::Vector3d(c / l) : Eigen::Vector3d::Zero();
+  }
+  return n;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Number of faces whose normal in `X` points more than 90 degrees away
+/// from `expected[f]` (or that collapsed to zero area).
+inline std::size_t count_flipped_faces(const Point_matrix& X, const std::vector<Triangle>& faces,
+                                       const std::vector<Eigen::Vector3d>& expected)
+{
+  if(expected.size() != faces.size())
+    throw Invalid_input("count_flipped_faces: " + std::to_string(expected.size()) + " normals for " +
+                        std::to_string(faces.size()) + " faces");
+  const std::vector<Eigen::Vector3d> n = face_normals(X, faces);
+  std::size_t k = 0;
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    if(!(n[f].dot(expected[f]) > 0.0)) ++k;
+  return k;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Length of the diagonal of the axis-aligned bounding box.
+inline double bounding_box_diagonal(const Point_matrix& X)
+{
+  if(X.rows() == 0) return 0.0;
+  return (X.colwise().maxCoeff() - X.colwise().minCoeff()).norm();
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Largest distance between corresponding vertices of two shapes.
+inline double max_vertex_distance(const Point_matrix& A, const Point_matrix& B)
+{
+  if(A.rows() != B.rows()) throw Invalid_input("max_vertex_distance: different vertex counts");
+  return A.rows() == 0 ? 0.0 : (A - B).rowwise().norm().maxCoeff();
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Linear vertex interpolation `(1 - t) A + t B`: the baseline.
+inline Point_matrix linear_interpolation(const Point_matrix& A, const Point_matrix& B, double t)
+{
+  if(A.rows() != B.rows()) throw Invalid_input("linear_interpolation: different vertex counts");
+  return (1.0 - t) * A + t * B;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// A mesh read as index arrays: positions and triangles.
+struct Indexed_shape
+{
+  Point_matrix points;             ///< one row per vertex index
+  std::vector<Triangle> triangles; ///< by face index
+};
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Reads any triangle `FaceGraph` into index arrays through the named
+/// parameters `vertex_point_map`, `vertex_index_map`, `face_index_map`.
+/// Throws `Invalid_input` on a non-triangle face or a non-finite coordinate.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Indexed_shape read_indexed_mesh(const TriangleMesh& tm,
+                                const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  internal::Indexed_mesh<TriangleMesh> im(tm, np);
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              CGAL::get_const_property_map(CGAL::vertex_point, tm));
+  return Indexed_shape{im.read_points(vpm), im.triangles()};
+}
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_SHAPE_MEASURES_H
