@@ -9,6 +9,7 @@ option(PME_BUILD_TESTS "Build the Catch2 tests" ${PROJECT_IS_TOP_LEVEL})
 option(PME_BUILD_EXAMPLES "Build the examples and command-line tools" ${PROJECT_IS_TOP_LEVEL})
 option(PME_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(PME_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
+option(PME_WITH_TBB "Use oneTBB for per-face loops when found" ON)
 
 # CTest must be included before CGAL: CGAL's scripts otherwise declare
 # BUILD_TESTING OFF and ctest finds no test.

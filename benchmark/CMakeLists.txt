@@ -4,3 +4,4 @@ function(pme_add_benchmark name)
 endfunction()
 
 pme_add_benchmark(engine_benchmark)
+pme_add_benchmark(morph_benchmark)

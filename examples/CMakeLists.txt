@@ -1,6 +1,15 @@
+find_package(Boost REQUIRED COMPONENTS program_options)
+
 function(pme_add_example name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
 endfunction()
 
+# Complete programs of the user manual.
 pme_add_example(engine_reconstruct)
+pme_add_example(interpolate_two_shapes)
+pme_add_example(local_morph)
+
+# Command-line tools.
+pme_add_example(pme_morph)
+target_link_libraries(pme_morph PRIVATE Boost::program_options)

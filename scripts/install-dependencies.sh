@@ -9,7 +9,8 @@ packages=(
   libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev
   catch2
   libsuitesparse-dev   # optional: CHOLMOD, the faster factorization
-  libtbb-dev           # optional
+  libtbb-dev           # optional: parallel per-face loops
+  libopenblas0-pthread # optional: a fast BLAS for CHOLMOD (2-3 times faster factor and solve)
   libopenmesh-dev      # optional: OpenMesh in the tests
 )
 

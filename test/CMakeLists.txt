@@ -24,3 +24,8 @@ pme_add_test(test_rotation_tools)
 pme_add_test(test_engine)
 pme_add_test(test_engine_errors)
 pme_add_test(test_interpolation)
+
+# The command-line tools through their command lines.
+if(PME_BUILD_EXAMPLES)
+  add_test(NAME tool_pme_morph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_morph.sh $<TARGET_FILE:pme_morph>)
+endif()

@@ -165,11 +165,21 @@ public:
   /// \throws Invalid_input if `t` is out of range
   Point_matrix interpolate(double t) const
   {
-    check_time(t);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(n()), 3), x(Eigen::Index(n()), 3);
-    add_frame(t, rhs, x, 0);
+    Eigen::MatrixXd rhs, x;
+    frame_system(t, rhs, x);
     solver_->solve(rhs, x);
     return x;
+  }
+
+  /// The Poisson system of the frame at time `t`: the divergence
+  /// right-hand side `rhs` and the Dirichlet and barycentre values `x`
+  /// (`n x 3` each), as `solver().solve(rhs, x)` takes them.
+  void frame_system(double t, Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) const
+  {
+    check_time(t);
+    rhs = Eigen::MatrixXd::Zero(Eigen::Index(n()), 3);
+    x.resize(Eigen::Index(n()), 3);
+    add_frame(t, rhs, x, 0);
   }
 
   /// Writes the in-between at time `t` into `output`, a mesh compatible with
@@ -221,17 +231,21 @@ public:
   {
     for(double t : times) check_time(t);
     batch = std::max<std::size_t>(1, batch);
+    // Buffers live across batches: fresh large allocations page-fault on
+    // every frame, which costs as much as the solve on a 1M-vertex mesh.
+    Eigen::MatrixXd rhs, x;
+    Point_matrix X;
     for(std::size_t start = 0; start < times.size(); start += batch)
     {
       const std::size_t m = std::min(batch, times.size() - start);
-      Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(n()), Eigen::Index(3 * m));
-      Eigen::MatrixXd x(Eigen::Index(n()), Eigen::Index(3 * m));
+      rhs.setZero(Eigen::Index(n()), Eigen::Index(3 * m));
+      x.resize(Eigen::Index(n()), Eigen::Index(3 * m));
       for(std::size_t j = 0; j < m; ++j) add_frame(times[start + j], rhs, x, Eigen::Index(3 * j));
       solver_->solve(rhs, x);
       for(std::size_t j = 0; j < m; ++j)
       {
-        const Point_matrix X = x.middleCols(Eigen::Index(3 * j), 3);
-        frame(start + j, X);
+        X = x.middleCols(Eigen::Index(3 * j), 3);
+        frame(start + j, static_cast<const Point_matrix&>(X));
       }
       if(progress) progress(start + m, times.size());
     }
@@ -310,6 +324,7 @@ private:
       domain_points = d.read_points(point_map(dm, np));
     }
     ops_ = std::make_unique<Discrete_operators>(domain_points, tris);
+    guidance_ = std::make_unique<Face_map_guidance>(*ops_, keys_[0]);
     report_.degenerate_domain_faces = ops_->degenerate_faces().size();
     report_.components = ops_->number_of_components();
 
@@ -399,12 +414,11 @@ private:
       for(std::size_t i = 0; i < keys_.size(); ++i) p += wv(v, i) * keys_[i].row(Eigen::Index(v));
       x.block<1, 3>(Eigen::Index(v), col) = p;
     }
-    add_guidance_divergence(*ops_, keys_[0],
-                            [&](std::size_t f) {
-                              return map_of_face(f, [&](std::size_t i) { return wf(f, i); },
-                                                 [&](std::size_t i) { return wf(f, i); });
-                            },
-                            rhs, col);
+    guidance_->add_divergence(
+      [&](std::size_t f) {
+        return map_of_face(f, [&](std::size_t i) { return wf(f, i); }, [&](std::size_t i) { return wf(f, i); });
+      },
+      rhs, col);
   }
 
   void add_frame(double t, Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, Eigen::Index col) const
@@ -426,6 +440,7 @@ private:
   Transition_function transition_;
   int anchor_ = -1;
   std::unique_ptr<Discrete_operators> ops_;
+  std::unique_ptr<Face_map_guidance> guidance_;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   Interpolation_report report_;
 };

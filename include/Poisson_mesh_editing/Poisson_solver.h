@@ -136,41 +136,35 @@ public:
                           "x" + std::to_string(x.cols()) + " (x) do not match " +
                           std::to_string(n_) + " vertices");
     const Eigen::Index k = rhs.cols();
-    Eigen::MatrixXd target_mean = Eigen::MatrixXd::Zero(Eigen::Index(gauge_vertices_.size()), k);
-    for(std::size_t i = 0; i < n_; ++i)
-    {
-      const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
-      if(g >= 0) target_mean.row(g) += x.row(Eigen::Index(i));
-    }
-    Eigen::MatrixXd xc(Eigen::Index(fixed_list_.size()), k);
-    for(std::size_t j = 0; j < fixed_list_.size(); ++j) xc.row(Eigen::Index(j)) = x.row(fixed_list_[j]);
-    Eigen::MatrixXd b(Eigen::Index(free_list_.size()), k);
-    for(std::size_t j = 0; j < free_list_.size(); ++j) b.row(Eigen::Index(j)) = rhs.row(free_list_[j]);
-    if(B_.nonZeros() > 0) b.noalias() -= B_ * xc;
+    const Eigen::MatrixXd target_mean = gauge_component_sums(x);
+    const Eigen::MatrixXd b = reduced_rhs(rhs, x);
     Eigen::MatrixXd xf;
     if(!free_list_.empty() && (!traits_.solve(b, xf) || !xf.allFinite()))
       throw Solver_failure(std::string("Poisson_solver::solve: the ") + SolverTraits::name() +
                            " back-substitution failed");
-    Eigen::MatrixXd out = x;
-    for(std::size_t j = 0; j < free_list_.size(); ++j) out.row(free_list_[j]) = xf.row(Eigen::Index(j));
-    if(!gauge_vertices_.empty())
-    {
-      Eigen::MatrixXd got_mean = Eigen::MatrixXd::Zero(Eigen::Index(gauge_vertices_.size()), k);
+    // Nothing can fail from here on: x is written in place.
+    x(free_list_, Eigen::all) = xf;
+    if(gauge_vertices_.empty()) return;
+    Eigen::MatrixXd shift = target_mean - gauge_component_sums(x);
+    for(std::size_t g = 0; g < gauge_vertices_.size(); ++g)
+      shift.row(Eigen::Index(g)) /= double(gauge_component_sizes_[g]);
+    for(Eigen::Index c = 0; c < k; ++c)
       for(std::size_t i = 0; i < n_; ++i)
       {
         const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
-        if(g >= 0) got_mean.row(g) += out.row(Eigen::Index(i));
+        if(g >= 0) x(Eigen::Index(i), c) += shift(g, c);
       }
-      Eigen::MatrixXd shift = target_mean - got_mean;
-      for(std::size_t g = 0; g < gauge_vertices_.size(); ++g)
-        shift.row(Eigen::Index(g)) /= double(gauge_component_sizes_[g]);
-      for(std::size_t i = 0; i < n_; ++i)
-      {
-        const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
-        if(g >= 0) out.row(Eigen::Index(i)) += shift.row(g);
-      }
-    }
-    x.swap(out);
+  }
+
+  /// The right-hand side `b_F - L_FC x_C` of the factored system for
+  /// `rhs` and the Dirichlet values in `x` (sizes as for `solve()`), one
+  /// row per unknown: for callers that solve the reduced system another
+  /// way (the benchmarks' conjugate-gradient baseline).
+  Eigen::MatrixXd reduced_rhs(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& x) const
+  {
+    Eigen::MatrixXd b = rhs(free_list_, Eigen::all);
+    if(B_.nonZeros() > 0) b.noalias() -= B_ * x(fixed_list_, Eigen::all);
+    return b;
   }
 
   /// Number of vertices of the domain.
@@ -185,6 +179,20 @@ public:
   const SolverTraits& factorization() const { return traits_; }
 
 private:
+  // Column sums of x over each gauged component (column by column: x is column-major).
+  Eigen::MatrixXd gauge_component_sums(const Eigen::MatrixXd& x) const
+  {
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(Eigen::Index(gauge_vertices_.size()), x.cols());
+    if(gauge_vertices_.empty()) return sums;
+    for(Eigen::Index c = 0; c < x.cols(); ++c)
+      for(std::size_t i = 0; i < n_; ++i)
+      {
+        const int g = gauge_component_index_[std::size_t(component_of_vertex_[i])];
+        if(g >= 0) sums(g, c) += x(Eigen::Index(i), c);
+      }
+    return sums;
+  }
+
   std::size_t n_;
   std::vector<bool> fixed_;
   std::vector<int> component_of_vertex_;

@@ -13,6 +13,11 @@
 
 #include <Eigen/Core>
 
+#ifdef PME_HAS_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
 #include <string>
 #include <vector>
 
@@ -59,6 +64,88 @@ void add_guidance_divergence(const Discrete_operators& ops, const Point_matrix& 
       rhs.block<1, 3>(t[c], first_column) += contrib.row(c);
   }
 }
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// `add_guidance_divergence()` for many maps over one domain and source:
+/// the constant part of each face's contribution, `A_f G_f^T G_f P_f`
+/// (`G_f` its hat gradients, `P_f` its source corners), is computed once,
+/// so each new set of maps costs one 3x3 product per face. Use it when the
+/// same source is guided again and again (frames, edits, iterations).
+class Face_map_guidance
+{
+public:
+  /// Precomputes the faces' constant parts. Throws `Invalid_input` if
+  /// `source` does not have one row per domain vertex.
+  Face_map_guidance(const Discrete_operators& ops, const Point_matrix& source) : ops_(&ops)
+  {
+    if(std::size_t(source.rows()) != ops.number_of_vertices())
+      throw Invalid_input("guidance: the source has " + std::to_string(source.rows()) +
+                          " vertices, the domain " + std::to_string(ops.number_of_vertices()));
+    K_.resize(ops.number_of_faces());
+    for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
+    {
+      const Triangle& t = ops.faces()[f];
+      Eigen::Matrix3d P;
+      for(int c = 0; c < 3; ++c) P.row(c) = source.row(t[c]);
+      const Eigen::Matrix3d& G = ops.hat_gradients(f);
+      K_[f] = ops.area(f) * G.transpose() * G * P;
+    }
+  }
+
+  /// Adds the divergence of the guidance of the maps `map_of_face(f)` into
+  /// columns `first_column .. first_column + 2` of `rhs` (`n x k`); as
+  /// `add_guidance_divergence()`, for this object's domain and source.
+  template <class FaceMapFunction>
+  void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column = 0) const
+  {
+    if(std::size_t(rhs.rows()) != ops_->number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
+      throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
+    // Accumulate row-major (one cache line per corner), then add once.
+    buffer_.setZero(rhs.rows(), 3);
+    const std::size_t nf = K_.size();
+#ifdef PME_HAS_TBB
+    if(nf >= parallel_threshold)
+    {
+      // The maps (the costly part: a rotation per face) in parallel, the
+      // scatter serially, in face order: the result does not depend on the
+      // number of threads.
+      contrib_.resize(nf);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t f = r.begin(); f != r.end(); ++f)
+          contrib_[f] = ops_->area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval()
+                                             : Eigen::Matrix3d(K_[f] * map_of_face(f).transpose());
+      });
+      for(std::size_t f = 0; f < nf; ++f)
+      {
+        const Triangle& t = ops_->faces()[f];
+        for(int c = 0; c < 3; ++c) buffer_.row(t[c]) += contrib_[f].row(c);
+      }
+      rhs.middleCols<3>(first_column) += buffer_;
+      return;
+    }
+#endif
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      if(ops_->area(f) == 0.0) continue;
+      const Eigen::Matrix3d contrib = K_[f] * map_of_face(f).transpose(); // row c: corner c
+      const Triangle& t = ops_->faces()[f];
+      for(int c = 0; c < 3; ++c) buffer_.row(t[c]) += contrib.row(c);
+    }
+    rhs.middleCols<3>(first_column) += buffer_;
+  }
+
+  /// With TBB (macro `PME_HAS_TBB`), meshes with at least this many faces
+  /// evaluate their maps in parallel; `map_of_face` must then be safe to
+  /// call concurrently (a pure function of the face).
+  static constexpr std::size_t parallel_threshold = 8192;
+
+private:
+  const Discrete_operators* ops_;
+  std::vector<Eigen::Matrix3d> K_;
+  // Scratch space: one object must not be used by two threads at once.
+  mutable Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> buffer_;
+  mutable std::vector<Eigen::Matrix3d> contrib_;
+};
 
 /// \ingroup PkgPoissonMeshEditingEngine
 /// The divergence right-hand side (`n x 3`) of the guidance field of the

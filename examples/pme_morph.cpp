@@ -1,0 +1,215 @@
+// pme_morph: Poisson shape interpolation between two meshes with the same
+// connectivity, from the command line.
+//
+//   pme_morph SOURCE TARGET -t T -o OUT            one in-between
+//   pme_morph SOURCE TARGET --frames N --out-dir DIR
+//                                                  frame_000.off ... at t = i/(N-1)
+//   pme_morph                                      a built-in pair (a tube bending
+//                                                  by 180 degrees and twisting by 270)
+// Options: --linear (linear vertex blending, for comparison), --anchor V
+// (vertex V moves linearly; default: the barycentre does). Reads and writes
+// OFF, OBJ and PLY. Bad input: one line on stderr, exit code 1, nothing written.
+#include "tool_support.h"
+
+#include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+
+#include <boost/program_options.hpp>
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace PME = Poisson_mesh_editing;
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+using pme_tool::Mesh;
+using pme_tool::Tool_error;
+
+namespace {
+
+void set_points(Mesh& m, const PME::Point_matrix& X)
+{
+  for(auto v : vertices(m))
+    m.point(v) = pme_tool::Point(X(Eigen::Index(v.idx()), 0), X(Eigen::Index(v.idx()), 1), X(Eigen::Index(v.idx()), 2));
+}
+
+std::string frame_name(std::size_t i, std::size_t n)
+{
+  std::ostringstream s;
+  s << "frame_" << std::setw(std::max<int>(3, int(std::to_string(n - 1).size()))) << std::setfill('0') << i << ".off";
+  return s.str();
+}
+
+int run(int argc, char** argv)
+{
+  po::options_description opts("pme_morph: Poisson shape interpolation (Xu et al. 2005)\n\n"
+                               "  pme_morph SOURCE TARGET -t T -o OUT\n"
+                               "  pme_morph SOURCE TARGET --frames N --out-dir DIR\n"
+                               "  pme_morph            (built-in tube pair, frames in pme_morph_frames/)\n\n"
+                               "Options");
+  double t = -1.0;
+  int frames = 0;
+  long anchor = -1;
+  std::string out, out_dir;
+  opts.add_options()("help,h", "show this help")("time,t", po::value<double>(&t), "one in-between at T in [0, 1]")(
+    "output,o", po::value<std::string>(&out), "output file for -t (.off, .obj, .ply)")(
+    "frames", po::value<int>(&frames), "write N >= 2 frames at t = i/(N-1)")(
+    "out-dir", po::value<std::string>(&out_dir), "folder for --frames (created if missing)")(
+    "linear", "linear vertex interpolation instead (for comparison)")(
+    "anchor", po::value<long>(&anchor), "vertex index that moves linearly (default: the barycentre does)");
+  po::options_description hidden;
+  std::vector<std::string> inputs;
+  hidden.add_options()("input", po::value<std::vector<std::string>>(&inputs));
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("input", -1);
+  po::variables_map vm;
+  try
+  {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  }
+  catch(const po::error& e)
+  {
+    throw Tool_error(std::string(e.what()) + " (see --help)");
+  }
+  if(vm.count("help"))
+  {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  const bool linear = vm.count("linear") > 0;
+
+  Mesh source, target;
+  bool builtin = false;
+  bool want_time = vm.count("time") > 0, want_frames = vm.count("frames") > 0;
+  if(inputs.empty())
+  {
+    builtin = true;
+    const PME::Triangle_soup tube = PME::make_capped_tube(32, 80, 0.25, 4.0);
+    PME::soup_to_mesh(tube, source);
+    PME::soup_to_mesh(PME::bent_copy(PME::twisted_copy(tube, 1.5 * M_PI, 4.0), M_PI, 4.0), target);
+    if(!want_time && !want_frames)
+    {
+      frames = 11;
+      want_frames = true;
+    }
+    if(out_dir.empty() && out.empty()) out_dir = "pme_morph_frames";
+  }
+  else if(inputs.size() == 2)
+  {
+    source = pme_tool::read_triangle_mesh(inputs[0]);
+    target = pme_tool::read_triangle_mesh(inputs[1]);
+  }
+  else
+    throw Tool_error("expected SOURCE and TARGET, got " + std::to_string(inputs.size()) + " file(s) (see --help)");
+
+  // Check every option before any work, so that nothing is written on error.
+  if(want_time == want_frames) throw Tool_error("give exactly one of -t T and --frames N");
+  if(want_time)
+  {
+    if(!(t >= 0.0 && t <= 1.0)) throw Tool_error("-t must be in [0, 1], got " + std::to_string(t));
+    if(out.empty()) throw Tool_error("-t needs -o OUT");
+    if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
+  }
+  else
+  {
+    if(frames < 2) throw Tool_error("--frames must be at least 2, got " + std::to_string(frames));
+    if(out_dir.empty()) throw Tool_error("--frames needs --out-dir DIR");
+  }
+  if(anchor >= 0 && std::size_t(anchor) >= num_vertices(source))
+    throw Tool_error("--anchor " + std::to_string(anchor) + ": the source has " + std::to_string(num_vertices(source)) +
+                     " vertices");
+  if(vm.count("anchor") && anchor < 0) throw Tool_error("--anchor must be a vertex index >= 0");
+
+  std::unique_ptr<PME::Poisson_shape_interpolator<Mesh>> psi;
+  PME::Point_matrix A, B;
+  try
+  {
+    if(anchor >= 0)
+      psi = std::make_unique<PME::Poisson_shape_interpolator<Mesh>>(
+        source, target, PME::parameters::anchor_vertex(Mesh::Vertex_index(Mesh::size_type(anchor))));
+    else
+      psi = std::make_unique<PME::Poisson_shape_interpolator<Mesh>>(source, target);
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(builtin ? e.what() : inputs[0] + ", " + inputs[1] + ": " + e.what());
+  }
+  A = psi->key_shapes()[0];
+  B = psi->key_shapes()[1];
+  auto shape_at = [&](double s) { return linear ? PME::linear_interpolation(A, B, s) : psi->interpolate(s); };
+
+  if(want_time)
+  {
+    Mesh result = source;
+    set_points(result, shape_at(t));
+    pme_tool::write_mesh(out, result);
+    std::cerr << "pme_morph: wrote " << out << " (t = " << t << (linear ? ", linear" : "") << ")\n";
+    return 0;
+  }
+
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if(ec || !fs::is_directory(out_dir)) throw Tool_error(out_dir + ": cannot create the folder");
+  std::vector<double> times;
+  for(int i = 0; i < frames; ++i) times.push_back(double(i) / double(frames - 1));
+  std::vector<std::string> written;
+  pme_tool::Progress_bar bar("pme_morph");
+  const double v0 = PME::enclosed_volume(A, psi->triangles());
+  try
+  {
+    Mesh result = source;
+    auto write_frame = [&](std::size_t i, const PME::Point_matrix& X) {
+      set_points(result, X);
+      const std::string path = (fs::path(out_dir) / frame_name(i, times.size())).string();
+      pme_tool::write_mesh(path, result);
+      written.push_back(path);
+    };
+    if(linear)
+      for(std::size_t i = 0; i < times.size(); ++i)
+      {
+        write_frame(i, shape_at(times[i]));
+        bar(i + 1, times.size());
+      }
+    else
+      psi->interpolate_sequence(times, write_frame, std::ref(bar));
+  }
+  catch(...)
+  {
+    for(const std::string& p : written) std::remove(p.c_str());
+    throw;
+  }
+  const double vmid = PME::enclosed_volume(shape_at(0.5), psi->triangles());
+  std::cerr << "pme_morph: wrote " << frames << " frames to " << out_dir << "/ (" << (linear ? "linear" : "Poisson")
+            << (builtin ? ", built-in tube pair" : "") << "); mid-frame volume " << vmid / v0
+            << " of the source's; " << psi->report().faces_beyond_half_turn << " faces turn by more than 180 degrees\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch(const Tool_error& e)
+  {
+    std::cerr << "pme_morph: " << e.what() << "\n";
+  }
+  catch(const PME::Error& e)
+  {
+    std::cerr << "pme_morph: " << e.what() << "\n";
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "pme_morph: " << e.what() << "\n";
+  }
+  return 1;
+}
