@@ -289,11 +289,6 @@ TEMPLATE_TEST_CASE("interpolation: bad input is rejected and nothing is written"
   const TestType a = make_mesh<TestType>(straight_tube());
   const TestType fewer = make_mesh<TestType>(PME::make_capped_tube(kAround, kAlong - 1, kRadius, kLength));
   CHECK_THROWS_WITH((PME::Poisson_shape_interpolator<TestType>(a, fewer)), Contains("not compatible"));
-  PME::Triangle_soup s = straight_tube();
-  std::swap(s.triangles[10][1], s.triangles[10][2]); // one face reversed ...
-  std::swap(s.triangles[11][1], s.triangles[11][2]); // ... and its neighbour, to stay a valid mesh
-  PME::Triangle_soup s2 = straight_tube();
-  s2.triangles[10] = {{s2.triangles[10][0], s2.triangles[11][2], s2.triangles[10][2]}};
   TestType diag_flipped;
   {
     PME::Triangle_soup q = straight_tube();
@@ -304,6 +299,16 @@ TEMPLATE_TEST_CASE("interpolation: bad input is rejected and nothing is written"
     diag_flipped = make_mesh<TestType>(q);
   }
   CHECK_THROWS_WITH((PME::Poisson_shape_interpolator<TestType>(a, diag_flipped)), Contains("face 10"));
+
+  {
+    // A quad: the mesh is not a triangle mesh.
+    std::vector<Point> pts{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+    std::vector<std::vector<std::size_t>> polys{{0, 1, 2, 3}};
+    TestType q1, q2;
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, q1);
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(pts, polys, q2);
+    CHECK_THROWS_WITH((PME::Poisson_shape_interpolator<TestType>(q1, q2)), Contains("face 0 has 4 vertices"));
+  }
 
   PME::Triangle_soup nan_soup = straight_tube();
   nan_soup.points[17].y() = std::numeric_limits<double>::quiet_NaN();

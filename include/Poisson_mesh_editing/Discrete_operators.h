@@ -5,6 +5,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/shape_measures.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -234,12 +235,8 @@ template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_
 Discrete_operators make_discrete_operators(const TriangleMesh& tm,
                                            const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  internal::Indexed_mesh<TriangleMesh> im(tm, np);
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              CGAL::get_const_property_map(CGAL::vertex_point, tm));
-  return Discrete_operators(im.read_points(vpm), im.triangles());
+  Indexed_shape shape = read_indexed_mesh(tm, np);
+  return Discrete_operators(shape.points, std::move(shape.triangles));
 }
 
 } // namespace Poisson_mesh_editing

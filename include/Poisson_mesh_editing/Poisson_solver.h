@@ -143,7 +143,7 @@ public:
       throw Solver_failure(std::string("Poisson_solver::solve: the ") + SolverTraits::name() +
                            " back-substitution failed");
     // Nothing can fail from here on: x is written in place.
-    x(free_list_, Eigen::all) = xf;
+    if(!free_list_.empty()) x(free_list_, Eigen::all) = xf;
     if(gauge_vertices_.empty()) return;
     Eigen::MatrixXd shift = target_mean - gauge_component_sums(x);
     for(std::size_t g = 0; g < gauge_vertices_.size(); ++g)

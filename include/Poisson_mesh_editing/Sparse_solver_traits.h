@@ -21,69 +21,74 @@
 #include <memory>
 
 namespace Poisson_mesh_editing {
+namespace internal {
+
+// A direct Eigen sparse solver as a PoissonFactorizationTraits model;
+// `Configure` prepares a fresh solver object before it factors.
+template <class Solver, class Configure, class Name>
+class Eigen_direct_traits
+{
+public:
+  bool factor(const Eigen::SparseMatrix<double>& A)
+  {
+    solver_ = std::make_shared<Solver>(); // a fresh one: copies made before stay valid
+    Configure()(*solver_);
+    solver_->compute(A);
+    return solver_->info() == Eigen::Success;
+  }
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
+  {
+    if(!solver_) return false;
+    X = solver_->solve(B);
+    return solver_->info() == Eigen::Success;
+  }
+  static const char* name() { return Name::value(); }
+
+private:
+  std::shared_ptr<Solver> solver_;
+};
+
+struct No_configuration
+{
+  template <class S> void operator()(S&) const {}
+};
+struct Simplicial_ldlt_name
+{
+  static const char* value() { return "Eigen SimplicialLDLT"; }
+};
+
+} // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingSolvers
 /// Eigen's `SimplicialLDLT` with its default AMD ordering. Always available.
-/// Model of `PoissonFactorizationTraits`.
-class Eigen_simplicial_ldlt_traits
-{
-public:
-  /// Factors the SPD matrix `A`; returns false on numerical failure.
-  bool factor(const Eigen::SparseMatrix<double>& A)
-  {
-    ldlt_ = std::make_shared<Solver>();
-    ldlt_->compute(A);
-    return ldlt_->info() == Eigen::Success;
-  }
-  /// Solves `A X = B` for every column of `B`; returns false on failure.
-  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
-  {
-    if(!ldlt_) return false;
-    X = ldlt_->solve(B);
-    return ldlt_->info() == Eigen::Success;
-  }
-  /// Short name used by benchmarks and reports.
-  static const char* name() { return "Eigen SimplicialLDLT"; }
-
-private:
-  using Solver = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>;
-  std::shared_ptr<Solver> ldlt_; // a copy before factor() shares nothing; factor() makes a new one
-};
+/// Model of `PoissonFactorizationTraits`: `factor(A)`, `solve(B, X)`, `name()`.
+using Eigen_simplicial_ldlt_traits =
+  internal::Eigen_direct_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>,
+                                internal::No_configuration, internal::Simplicial_ldlt_name>;
 
 #ifdef PME_HAS_CHOLMOD
+namespace internal {
+struct Supernodal_mode
+{
+  template <class S> void operator()(S& s) const { s.setMode(Eigen::CholmodSupernodalLLt); }
+};
+struct Cholmod_supernodal_name
+{
+  static const char* value() { return "CHOLMOD supernodal"; }
+};
+} // namespace internal
+
 /// \ingroup PkgPoissonMeshEditingSolvers
 /// CHOLMOD's supernodal Cholesky factorization (SuiteSparse), through
 /// Eigen's `CholmodSupport`. Defined when the library is configured with
 /// CHOLMOD found (macro `PME_HAS_CHOLMOD`). Model of `PoissonFactorizationTraits`.
-class Cholmod_supernodal_traits
-{
-public:
-  /// Factors the SPD matrix `A`; returns false on numerical failure.
-  bool factor(const Eigen::SparseMatrix<double>& A)
-  {
-    llt_ = std::make_shared<Solver>();
-    llt_->setMode(Eigen::CholmodSupernodalLLt);
-    llt_->compute(A);
-    return llt_->info() == Eigen::Success;
-  }
-  /// Solves `A X = B` for every column of `B`; returns false on failure.
-  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
-  {
-    if(!llt_) return false;
-    X = llt_->solve(B);
-    return llt_->info() == Eigen::Success;
-  }
-  /// Short name used by benchmarks and reports.
-  static const char* name() { return "CHOLMOD supernodal"; }
-
-private:
-  using Solver = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
-  std::shared_ptr<Solver> llt_;
-};
+using Cholmod_supernodal_traits =
+  internal::Eigen_direct_traits<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>,
+                                internal::Supernodal_mode, internal::Cholmod_supernodal_name>;
 
 /// \ingroup PkgPoissonMeshEditingSolvers
 /// The factorization used when none is given: CHOLMOD when available
-/// (measured faster from 10K vertices on, see the performance page),
+/// (faster from about 20K vertices on, see the performance page),
 /// `Eigen_simplicial_ldlt_traits` otherwise.
 using Default_solver_traits = Cholmod_supernodal_traits;
 #else
