@@ -265,3 +265,42 @@ TEMPLATE_TEST_CASE("engine: real meshes reconstruct exactly", "[engine][data]", 
     CHECK(max_row_distance(points_of(r), expected) < exact_tolerance<TestType>() * diag);
   }
 }
+
+TEMPLATE_TEST_CASE("solver: a screened solve is the least-squares fit with a pull toward given values", "[engine]",
+                   PME_TEST_MESH_TYPES)
+{
+  TestType m = make_mesh<TestType>(PME::make_uv_sphere(8, 12));
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  const PME::Point_matrix X0 = points_of(m);
+  const std::size_t n = ops.number_of_vertices();
+  std::vector<double> s(n);
+  for(std::size_t i = 0; i < n; ++i) s[i] = 0.1 + 0.05 * double(i % 7);
+  std::vector<bool> fixed(n, false);
+  fixed[3] = true;
+  PME::Poisson_solver<> solver(ops, fixed, s);
+  CHECK(solver.gauge_vertices().empty()); // screening holds the component
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::MatrixXd rhs = PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), R));
+  Eigen::MatrixXd x = X0;
+  solver.solve(rhs, x);
+  // The same system solved densely: (L + S)_FF x_F = b_F - L_FC x_C + S_F x0_F.
+  Eigen::MatrixXd L = Eigen::MatrixXd(ops.cotangent_laplacian());
+  for(std::size_t i = 0; i < n; ++i) L(Eigen::Index(i), Eigen::Index(i)) += s[i];
+  Eigen::MatrixXd b = rhs;
+  for(std::size_t i = 0; i < n; ++i) b.row(Eigen::Index(i)) += s[i] * X0.row(Eigen::Index(i));
+  b -= L.col(3) * X0.row(3);
+  std::vector<int> free_rows;
+  for(int i = 0; i < int(n); ++i) if(i != 3) free_rows.push_back(i);
+  const Eigen::MatrixXd Aff = L(free_rows, free_rows);
+  const Eigen::MatrixXd dense = Aff.ldlt().solve(Eigen::MatrixXd(b(free_rows, Eigen::all)));
+  CHECK((Eigen::MatrixXd(x(free_rows, Eigen::all)) - dense).norm() < 1e-10 * dense.norm());
+  CHECK(x.row(3) == X0.row(3));
+  // Identity guidance and the pull toward the mesh itself: the mesh comes back.
+  Eigen::MatrixXd y = X0;
+  solver.solve(PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), Matrix3d::Identity())), y);
+  CHECK(max_row_distance(y, X0) < 1e-12 * bbox_diagonal(X0));
+  // Bad weights are named.
+  s[5] = -1.0;
+  CHECK_THROWS_WITH(PME::Poisson_solver<>(ops, fixed, s), Catch::Matchers::Contains("vertex 5"));
+  CHECK_THROWS_AS(PME::Poisson_solver<>(ops, fixed, std::vector<double>(2, 1.0)), PME::Invalid_input);
+}

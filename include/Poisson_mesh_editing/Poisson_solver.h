@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -43,16 +44,33 @@ public:
   /// `Solver_failure` if the factorization fails.
   Poisson_solver(const Discrete_operators& ops, const std::vector<bool>& is_constrained,
                  SolverTraits traits = SolverTraits())
+    : Poisson_solver(ops, is_constrained, std::vector<double>(), std::move(traits))
+  {}
+
+  /// A screened system `(L + S) x = b + S x_0`: as above, plus a weight
+  /// `screening[i] >= 0` per vertex pulling it toward the value passed in
+  /// `x` to `solve()` (empty: no screening). A component with a positive
+  /// weight somewhere needs no gauge. Throws `Invalid_input` on a wrong
+  /// count or a negative or non-finite weight (naming the vertex).
+  Poisson_solver(const Discrete_operators& ops, const std::vector<bool>& is_constrained,
+                 const std::vector<double>& screening, SolverTraits traits = SolverTraits())
     : n_(ops.number_of_vertices()), traits_(std::move(traits))
   {
     if(is_constrained.size() != n_)
       throw Invalid_input("Poisson_solver: " + std::to_string(is_constrained.size()) +
                           " constraint flags for " + std::to_string(n_) + " vertices");
+    if(!screening.empty() && screening.size() != n_)
+      throw Invalid_input("Poisson_solver: " + std::to_string(screening.size()) + " screening weights for " +
+                          std::to_string(n_) + " vertices");
+    for(std::size_t i = 0; i < screening.size(); ++i)
+      if(!(screening[i] >= 0.0 && std::isfinite(screening[i])))
+        throw Invalid_input("Poisson_solver: the screening weight of vertex " + std::to_string(i) +
+                            " is negative or not finite");
     const std::vector<int>& comp = ops.vertex_components();
     const std::size_t nc = ops.number_of_components();
     std::vector<char> has_constraint(nc, 0);
     for(std::size_t i = 0; i < n_; ++i)
-      if(is_constrained[i]) has_constraint[std::size_t(comp[i])] = 1;
+      if(is_constrained[i] || (!screening.empty() && screening[i] > 0.0)) has_constraint[std::size_t(comp[i])] = 1;
 
     // Gauge: the lowest-index vertex of each component without a constraint.
     std::vector<int> gauge_of_component(nc, -1);
@@ -103,6 +121,15 @@ public:
         if(fc >= 0) tff.emplace_back(fr, fc, it.value());
         else tfc.emplace_back(fr, fixed_index_[std::size_t(col)], it.value());
       }
+    if(!screening.empty())
+    {
+      screening_.resize(Eigen::Index(free_list_.size()));
+      for(std::size_t j = 0; j < free_list_.size(); ++j)
+      {
+        screening_[Eigen::Index(j)] = screening[std::size_t(free_list_[j])];
+        if(screening_[Eigen::Index(j)] > 0.0) tff.emplace_back(int(j), int(j), screening_[Eigen::Index(j)]);
+      }
+    }
     A_.resize(Eigen::Index(free_list_.size()), Eigen::Index(free_list_.size()));
     A_.setFromTriplets(tff.begin(), tff.end());
     A_.makeCompressed();
@@ -123,8 +150,9 @@ public:
   /// a guidance field, three columns per shape).
   ///
   /// `x` (`n x k`) is read and written: on input, its rows at constrained
-  /// vertices hold their Dirichlet values, and over each component without
-  /// a constraint its column means give the requested barycentre; on
+  /// vertices hold their Dirichlet values, its rows at screened vertices the
+  /// values they are pulled toward, and over each component without a
+  /// constraint or screening its column means give the requested barycentre; on
   /// output it holds the solution. Throws `Invalid_input` on a size
   /// mismatch and `Solver_failure` if the back-substitution fails; `x` is
   /// then left as it was.
@@ -164,6 +192,7 @@ public:
   {
     Eigen::MatrixXd b = rhs(free_list_, Eigen::all);
     if(B_.nonZeros() > 0) b.noalias() -= B_ * x(fixed_list_, Eigen::all);
+    if(screening_.size() > 0) b += screening_.asDiagonal() * x(free_list_, Eigen::all);
     return b;
   }
 
@@ -202,6 +231,7 @@ private:
   std::vector<int> free_index_, fixed_index_, free_list_, fixed_list_;
   Eigen::SparseMatrix<double> A_; // owned: SolverTraits may refer to it
   Eigen::SparseMatrix<double> B_; // L_FC
+  Eigen::VectorXd screening_;     // per unknown; empty without screening
   SolverTraits traits_;           // declared last: destroyed before A_
 };
 
