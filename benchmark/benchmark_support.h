@@ -4,7 +4,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -47,6 +51,17 @@ inline double run_isolated(const std::function<void()>& body)
   struct rusage ru;
   if(wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
   return double(ru.ru_maxrss) / 1024.0;
+}
+
+// "10000,100000" -> {10000, 100000}
+inline std::vector<long> parse_sizes(const std::string& list)
+{
+  std::vector<long> sizes;
+  std::stringstream ss(list);
+  std::string tok;
+  while(std::getline(ss, tok, ','))
+    if(!tok.empty()) sizes.push_back(std::atol(tok.c_str()));
+  return sizes;
 }
 
 } // namespace pme_bench

@@ -61,13 +61,7 @@ int main(int argc, char** argv)
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    if(a == "--sizes" && i + 1 < argc)
-    {
-      sizes.clear();
-      std::stringstream ss(argv[++i]);
-      std::string tok;
-      while(std::getline(ss, tok, ',')) sizes.push_back(std::atol(tok.c_str()));
-    }
+    if(a == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
     else if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else
     {

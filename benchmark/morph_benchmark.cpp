@@ -98,13 +98,7 @@ int main(int argc, char** argv)
   for(int i = 1; i < argc; ++i)
   {
     const std::string s = argv[i];
-    if(s == "--sizes" && i + 1 < argc)
-    {
-      sizes.clear();
-      std::stringstream ss(argv[++i]);
-      std::string tok;
-      while(std::getline(ss, tok, ',')) sizes.push_back(std::atol(tok.c_str()));
-    }
+    if(s == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
     else if(s == "--data" && i + 1 < argc) data = argv[++i];
     else if(s == "--no-cg") run_cg = false;
     else

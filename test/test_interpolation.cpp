@@ -31,6 +31,17 @@ double ring_roundness(const PME::Point_matrix& X, int r)
   return (d.maxCoeff() - d.minCoeff()) / d.mean();
 }
 
+// The end-point property: t = 0 and t = 1 give the key shapes to 1e-8 of the diagonal.
+template <class Interpolator>
+void check_end_points(const Interpolator& psi)
+{
+  const PME::Point_matrix& A = psi.key_shapes()[0];
+  const PME::Point_matrix& B = psi.key_shapes()[1];
+  const double diag = PME::bounding_box_diagonal(A);
+  CHECK(PME::max_vertex_distance(psi.interpolate(0.0), A) < 1e-8 * diag);
+  CHECK(PME::max_vertex_distance(psi.interpolate(1.0), B) < 1e-8 * diag);
+}
+
 double ring_radius(const PME::Point_matrix& X, int r)
 {
   const auto ring = X.middleRows(r * kAround, kAround);
@@ -46,11 +57,9 @@ TEMPLATE_TEST_CASE("interpolation: end points reproduce source and target", "[in
   const TestType a = make_mesh<TestType>(straight_tube());
   const TestType b = make_mesh<TestType>(PME::bent_copy(straight_tube(), 0.75 * M_PI, kLength));
   const PME::Poisson_shape_interpolator<TestType> psi(a, b);
-  const PME::Point_matrix& A = psi.key_shapes()[0];
+  check_end_points(psi);
   const PME::Point_matrix& B = psi.key_shapes()[1];
-  const double diag = PME::bounding_box_diagonal(A);
-  CHECK(PME::max_vertex_distance(psi.interpolate(0.0), A) < 1e-8 * diag);
-  CHECK(PME::max_vertex_distance(psi.interpolate(1.0), B) < 1e-8 * diag);
+  const double diag = PME::bounding_box_diagonal(B);
   // Through an output mesh as well.
   TestType out = a;
   psi.interpolate(1.0, out);
@@ -253,11 +262,9 @@ TEMPLATE_TEST_CASE("interpolation: real compatible pairs", "[interpolation][data
     REQUIRE(read_mesh(dir + p.first, a));
     REQUIRE(read_mesh(dir + p.second, b));
     const PME::Poisson_shape_interpolator<TestType> psi(a, b);
+    check_end_points(psi);
     const PME::Point_matrix& A = psi.key_shapes()[0];
     const PME::Point_matrix& B = psi.key_shapes()[1];
-    const double diag = PME::bounding_box_diagonal(A);
-    CHECK(PME::max_vertex_distance(psi.interpolate(0.0), A) < 1e-8 * diag);
-    CHECK(PME::max_vertex_distance(psi.interpolate(1.0), B) < 1e-8 * diag);
     const double v0 = std::abs(PME::enclosed_volume(A, psi.triangles()));
     const double v1 = std::abs(PME::enclosed_volume(B, psi.triangles()));
     std::size_t flips = 0, linear_flips = 0;

@@ -88,7 +88,7 @@ using Cholmod_supernodal_traits =
 
 /// \ingroup PkgPoissonMeshEditingSolvers
 /// The factorization used when none is given: CHOLMOD when available
-/// (faster from about 20K vertices on, see the performance page),
+/// (measured 2 to 7 times faster from 100K vertices on, see the performance page),
 /// `Eigen_simplicial_ldlt_traits` otherwise.
 using Default_solver_traits = Cholmod_supernodal_traits;
 #else
