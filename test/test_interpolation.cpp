@@ -144,10 +144,10 @@ TEMPLATE_TEST_CASE("interpolation: A to B at t matches B to A at 1 - t", "[inter
   for(double t : {0.25, 0.5, 0.75})
     worst = std::max(worst, PME::max_vertex_distance(ab.interpolate(t), ba.interpolate(1.0 - t)) / diag);
   INFO("asymmetry " << worst << " of the diagonal");
-  // Measured 1.9e-3 of the diagonal for this 90-degree bend: the two
+  // Measured 1.7e-6 of the diagonal for this 90-degree bend: the two
   // directions solve on different domains (source A or B), so they agree
   // to discretization error, not to rounding.
-  CHECK(worst < 5e-3);
+  CHECK(worst < 1e-5);
   CHECK(worst > 0.0);
 }
 
