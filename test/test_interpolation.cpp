@@ -113,6 +113,7 @@ TEMPLATE_TEST_CASE("interpolation: a bar twisted by 270 degrees morphs without f
   const double r0 = ring_radius(previous, kAlong / 2);
   std::size_t flips = 0, flips_between_frames = 0;
   double worst_roundness = 0.0, worst_radius_change = 0.0;
+  std::vector<std::pair<std::size_t, std::size_t>> progress_calls;
   psi.interpolate_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
     flips += psi.count_flipped_faces(X, times[i]);
     flips_between_frames += PME::count_flipped_faces(X, F, PME::face_normals(previous, F));
@@ -122,7 +123,9 @@ TEMPLATE_TEST_CASE("interpolation: a bar twisted by 270 degrees morphs without f
       worst_radius_change = std::max(worst_radius_change, std::abs(ring_radius(X, r) / r0 - 1.0));
     }
     previous = X;
-  }, {}, 4);
+  }, [&](std::size_t done, std::size_t total) { progress_calls.emplace_back(done, total); }, 4);
+  // Batches of 4 frames: progress after frames 4, 8, 12, 16, 20 of 20.
+  CHECK(progress_calls == std::vector<std::pair<std::size_t, std::size_t>>{{4, 20}, {8, 20}, {12, 20}, {16, 20}, {20, 20}});
   INFO("worst roundness " << worst_roundness << ", worst radius change " << worst_radius_change);
   CHECK(flips == 0);
   CHECK(flips_between_frames == 0);

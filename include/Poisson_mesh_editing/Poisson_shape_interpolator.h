@@ -306,7 +306,7 @@ private:
     for(std::size_t i = 1; i < keys_.size(); ++i)
     {
       Face_polar_factors pf = face_polar_factors(keys_[0], keys_[i], tris, adjacency_);
-      report_.degenerate_source_faces = pf.degenerate_source.size();
+      report_.degenerate_source_faces = std::max(report_.degenerate_source_faces, pf.degenerate_source.size());
       report_.collapsed_or_flipped_faces = std::max(report_.collapsed_or_flipped_faces, pf.collapsed_or_flipped.size());
       report_.faces_beyond_half_turn = std::max(report_.faces_beyond_half_turn, pf.beyond_half_turn);
       report_.max_rotation_angle = std::max(report_.max_rotation_angle, pf.max_angle);

@@ -20,7 +20,6 @@ namespace internal_np {
 
 enum anchor_vertex_t { anchor_vertex };
 enum domain_mesh_t { domain_mesh };
-enum progress_callback_t { progress_callback };
 
 } // namespace internal_np
 
@@ -50,9 +49,6 @@ PME_ADD_NAMED_PARAMETER(anchor_vertex)
 /// `domain_mesh(&m)`: a pointer to the mesh on which the Poisson operators
 /// are built (same connectivity as the inputs; default: the source).
 PME_ADD_NAMED_PARAMETER(domain_mesh)
-/// \ingroup PkgPoissonMeshEditingNamedParameters
-/// `progress_callback(f)`: `f(done, total)` is called as long work proceeds.
-PME_ADD_NAMED_PARAMETER(progress_callback)
 
 #undef PME_ADD_NAMED_PARAMETER
 
