@@ -215,8 +215,8 @@ public:
   {
     check_weights(w);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(n()), 3), x(Eigen::Index(n()), 3);
-    add_weighted_frame([&](std::size_t, std::size_t i) { return w[i]; },
-                       [&](std::size_t, std::size_t i) { return w[i]; }, rhs, x, 0);
+    const auto global = [&](std::size_t i) { return w[i]; };
+    add_weighted_frame([&](std::size_t) { return global; }, [&](std::size_t) { return global; }, rhs, x, 0);
     solver_->solve(rhs, x);
     return x;
   }
@@ -261,9 +261,7 @@ public:
     const std::vector<double> hv = vertex_states(t);
     for(std::size_t f = 0; f < n0.size(); ++f)
     {
-      const double h = face_state(hv, f, t);
-      expected[f] = (map_of_face(f, [&](std::size_t i) { return i == 0 ? 1.0 - h : h; },
-                                 [&](std::size_t i) { return i == 0 ? 1.0 - h : h; }) * n0[f]).normalized();
+      expected[f] = (map_of_face(f, two_key_weights(face_state(hv, f, t))) * n0[f]).normalized();
     }
     return Poisson_mesh_editing::count_flipped_faces(X, source_.triangles(), expected);
   }
@@ -336,8 +334,7 @@ private:
       const auto& vs = source_.vertex_list();
       const auto it = std::find(vs.begin(), vs.end(), a);
       if(it == vs.end()) throw Invalid_input("anchor_vertex: not a vertex of the source mesh");
-      anchor_ = int(it - vs.begin());
-      constrained[std::size_t(anchor_)] = true;
+      constrained[std::size_t(it - vs.begin())] = true;
     }
     solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, constrained);
   }
@@ -379,23 +376,30 @@ private:
     return h;
   }
 
-  double face_state(const std::vector<double>& hv, std::size_t f, double t = 0.0) const
+  double face_state(const std::vector<double>& hv, std::size_t f, double t) const
   {
     if(hv.empty()) return t;
     const Triangle& tri = source_.triangles()[f];
     return (hv[std::size_t(tri[0])] + hv[std::size_t(tri[1])] + hv[std::size_t(tri[2])]) / 3.0;
   }
 
-  // M_f for per-key weights: rotation weights wr(i), stretch weights ws(i).
-  template <class RW, class SW>
-  Eigen::Matrix3d map_of_face(std::size_t f, const RW& wr, const SW& ws) const
+  // The key weights (1 - h, h) of two key shapes at state h.
+  static auto two_key_weights(double h)
+  {
+    return [h](std::size_t i) { return i == 0 ? 1.0 - h : h; };
+  }
+
+  // M_f at key weights w(i): exp(sum_i w_i r_i) (w_0 I + sum_i w_i S_i) [D_f].
+  template <class Weights>
+  Eigen::Matrix3d map_of_face(std::size_t f, const Weights& w) const
   {
     Eigen::Vector3d r = Eigen::Vector3d::Zero();
-    Eigen::Matrix3d S = ws(0) * Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d S = w(0) * Eigen::Matrix3d::Identity();
     for(std::size_t i = 1; i < keys_.size(); ++i)
     {
-      r += wr(i) * rotations_[i - 1][f];
-      S += ws(i) * stretches_[i - 1][f];
+      const double wi = w(i);
+      r += wi * rotations_[i - 1][f];
+      S += wi * stretches_[i - 1][f];
     }
     Eigen::Matrix3d M = rotation_from_vector(r) * S;
     if(!deformation_.empty()) M = M * deformation_[f];
@@ -403,32 +407,29 @@ private:
   }
 
   // Adds one frame's right-hand side and Dirichlet/barycentre values in
-  // columns col .. col + 2, with weights of key i at face f and vertex v.
-  template <class FaceWeight, class VertexWeight>
-  void add_weighted_frame(const FaceWeight& wf, const VertexWeight& wv, Eigen::MatrixXd& rhs, Eigen::MatrixXd& x,
-                          Eigen::Index col) const
+  // columns col .. col + 2. face_weights(f) and vertex_weights(v) return the
+  // key weights (a callable of the key index) at face f and vertex v.
+  template <class FaceWeights, class VertexWeights>
+  void add_weighted_frame(const FaceWeights& face_weights, const VertexWeights& vertex_weights,
+                          Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, Eigen::Index col) const
   {
     for(std::size_t v = 0; v < n(); ++v)
     {
+      const auto w = vertex_weights(v);
       Eigen::RowVector3d p = Eigen::RowVector3d::Zero();
-      for(std::size_t i = 0; i < keys_.size(); ++i) p += wv(v, i) * keys_[i].row(Eigen::Index(v));
+      for(std::size_t i = 0; i < keys_.size(); ++i) p += w(i) * keys_[i].row(Eigen::Index(v));
       x.block<1, 3>(Eigen::Index(v), col) = p;
     }
-    guidance_->add_divergence(
-      [&](std::size_t f) {
-        return map_of_face(f, [&](std::size_t i) { return wf(f, i); }, [&](std::size_t i) { return wf(f, i); });
-      },
-      rhs, col);
+    guidance_->add_divergence([&](std::size_t f) { return map_of_face(f, face_weights(f)); }, rhs, col);
   }
 
   void add_frame(double t, Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, Eigen::Index col) const
   {
-    const std::vector<double> hv = vertex_states(t);
     if(keys_.size() != 2)
       throw Invalid_input("interpolation by time needs two key shapes; use interpolate_weights()");
-    auto wf = [&](std::size_t f, std::size_t i) { const double h = face_state(hv, f, t); return i == 0 ? 1.0 - h : h; };
-    auto wv = [&](std::size_t v, std::size_t i) { const double h = hv.empty() ? t : hv[v]; return i == 0 ? 1.0 - h : h; };
-    add_weighted_frame(wf, wv, rhs, x, col);
+    const std::vector<double> hv = vertex_states(t);
+    add_weighted_frame([&](std::size_t f) { return two_key_weights(face_state(hv, f, t)); },
+                       [&](std::size_t v) { return two_key_weights(hv.empty() ? t : hv[v]); }, rhs, x, col);
   }
 
   internal::Indexed_mesh<TriangleMesh> source_;
@@ -438,7 +439,6 @@ private:
   std::vector<std::vector<Eigen::Matrix3d>> stretches_;
   std::vector<Eigen::Matrix3d> deformation_;            // D_f(l), empty when none
   Transition_function transition_;
-  int anchor_ = -1;
   std::unique_ptr<Discrete_operators> ops_;
   std::unique_ptr<Face_map_guidance> guidance_;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;

@@ -74,15 +74,15 @@ public:
 
     // Gauge: the lowest-index vertex of each component without a constraint.
     std::vector<int> gauge_of_component(nc, -1);
-    fixed_.assign(n_, false);
+    std::vector<bool> fixed(n_, false);
     for(std::size_t i = 0; i < n_; ++i)
     {
       const std::size_t c = std::size_t(comp[i]);
-      if(is_constrained[i]) { fixed_[i] = true; continue; }
+      if(is_constrained[i]) { fixed[i] = true; continue; }
       if(!has_constraint[c] && gauge_of_component[c] < 0)
       {
         gauge_of_component[c] = int(i);
-        fixed_[i] = true;
+        fixed[i] = true;
       }
     }
     component_of_vertex_ = comp;
@@ -104,7 +104,7 @@ public:
     fixed_index_.assign(n_, -1);
     for(std::size_t i = 0; i < n_; ++i)
     {
-      if(fixed_[i]) { fixed_index_[i] = int(fixed_list_.size()); fixed_list_.push_back(int(i)); }
+      if(fixed[i]) { fixed_index_[i] = int(fixed_list_.size()); fixed_list_.push_back(int(i)); }
       else { free_index_[i] = int(free_list_.size()); free_list_.push_back(int(i)); }
     }
 
@@ -223,7 +223,6 @@ private:
   }
 
   std::size_t n_;
-  std::vector<bool> fixed_;
   std::vector<int> component_of_vertex_;
   std::vector<int> gauge_component_index_;
   std::vector<int> gauge_vertices_;

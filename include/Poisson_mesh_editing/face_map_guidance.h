@@ -37,35 +37,6 @@ inline Eigen::Matrix3d mapped_face_gradient(const Discrete_operators& ops, const
 }
 
 /// \ingroup PkgPoissonMeshEditingEngine
-/// Adds the divergence of the guidance field given by per-face maps into
-/// columns `first_column .. first_column + 2` of `rhs` (`n x k`).
-/// `map_of_face(f)` returns the 3x3 map of face `f` (by face index); it is
-/// called once per non-degenerate face. `source` has one row per domain
-/// vertex. Throws `Invalid_input` on a size mismatch.
-template <class FaceMapFunction>
-void add_guidance_divergence(const Discrete_operators& ops, const Point_matrix& source,
-                             const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs,
-                             Eigen::Index first_column = 0)
-{
-  if(std::size_t(source.rows()) != ops.number_of_vertices())
-    throw Invalid_input("guidance: the source has " + std::to_string(source.rows()) +
-                        " vertices, the domain " + std::to_string(ops.number_of_vertices()));
-  if(std::size_t(rhs.rows()) != ops.number_of_vertices() || first_column < 0 ||
-     first_column + 3 > rhs.cols())
-    throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
-  for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
-  {
-    const double A = ops.area(f);
-    if(A == 0.0) continue;
-    const Eigen::Matrix3d W = mapped_face_gradient(ops, source, f, map_of_face(f));
-    const Eigen::Matrix3d contrib = A * ops.hat_gradients(f).transpose() * W; // row c: corner c
-    const Triangle& t = ops.faces()[f];
-    for(int c = 0; c < 3; ++c)
-      rhs.block<1, 3>(t[c], first_column) += contrib.row(c);
-  }
-}
-
-/// \ingroup PkgPoissonMeshEditingEngine
 /// `add_guidance_divergence()` for many maps over one domain and source:
 /// the constant part of each face's contribution, `A_f G_f^T G_f P_f`
 /// (`G_f` its hat gradients, `P_f` its source corners), is computed once,
@@ -146,6 +117,21 @@ private:
   mutable Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> buffer_;
   mutable std::vector<Eigen::Matrix3d> contrib_;
 };
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// Adds the divergence of the guidance field given by per-face maps into
+/// columns `first_column .. first_column + 2` of `rhs` (`n x k`).
+/// `map_of_face(f)` returns the 3x3 map of face `f` (by face index); it is
+/// called once per non-degenerate face. `source` has one row per domain
+/// vertex. Throws `Invalid_input` on a size mismatch. For repeated calls
+/// with the same source, keep a `Face_map_guidance`.
+template <class FaceMapFunction>
+void add_guidance_divergence(const Discrete_operators& ops, const Point_matrix& source,
+                             const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs,
+                             Eigen::Index first_column = 0)
+{
+  Face_map_guidance(ops, source).add_divergence(map_of_face, rhs, first_column);
+}
 
 /// \ingroup PkgPoissonMeshEditingEngine
 /// The divergence right-hand side (`n x 3`) of the guidance field of the
