@@ -20,6 +20,10 @@ namespace internal_np {
 
 enum anchor_vertex_t { anchor_vertex };
 enum domain_mesh_t { domain_mesh };
+enum sigma_f_t { sigma_f };
+enum sigma_g_t { sigma_g };
+enum neighborhood_rings_t { neighborhood_rings };
+enum filter_settings_t { filter_settings };
 
 } // namespace internal_np
 
@@ -49,6 +53,22 @@ PME_ADD_NAMED_PARAMETER(anchor_vertex)
 /// `domain_mesh(&m)`: a pointer to the mesh on which the Poisson operators
 /// are built (same connectivity as the inputs; default: the source).
 PME_ADD_NAMED_PARAMETER(domain_mesh)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `sigma_f(x)`: the spatial sigma of the normal filter, in units of the
+/// mean edge length (`denoise_by_normals`, `smooth_by_normals`).
+PME_ADD_NAMED_PARAMETER(sigma_f)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `sigma_g(x)`: the normal-angle sigma of the bilateral normal filter, in
+/// radians (`denoise_by_normals`).
+PME_ADD_NAMED_PARAMETER(sigma_g)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `neighborhood_rings(k)`: filter over the faces within `k` edge-rings
+/// instead of within a distance (`denoise_by_normals`, `smooth_by_normals`).
+PME_ADD_NAMED_PARAMETER(neighborhood_rings)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `filter_settings(s)`: a whole `Normal_filter_settings` (anchoring,
+/// guidance, passes ...); the other filter parameters override its fields.
+PME_ADD_NAMED_PARAMETER(filter_settings)
 
 #undef PME_ADD_NAMED_PARAMETER
 

@@ -1,0 +1,309 @@
+// Denoising against the peers, on every noisy / ground-truth pair of the
+// data folder (denoise/<name>/clean.obj + noisy_<level>.obj) and on a
+// generated noisy cube:
+//   ours      denoise_by_normals, default settings (screened anchoring)
+//   ours-C    the same with constrained anchoring (nothing constrained: the
+//             barycentre is kept), for the anchoring comparison
+//   SDF-it    MeshSDFilter, MeshNormalDenoising, its default parameters,
+//             iterative vertex update (as its own denoising program: the
+//             mesh normalized to a unit bounding-box diagonal, then restored)
+//   SDF-P     the same with its Poisson vertex update
+//   SDFo-it, SDFo-P  the same with its denoising program's options as
+//             AliceVision ships them (lambda 2, eta 1.5, mu 1.5, nu 0.3)
+//   smooth    CGAL smooth_shape with a direct solver (SimplicialLDLT), the
+//             best of a few time steps (in mean edge length squared)
+// For each: mean normal error (degrees), mean vertex distance (mean edge
+// lengths), flipped faces, time; then ratios to ours.
+//
+//   denoise_benchmark [--data DIR] [--repeats K]
+
+#include "benchmark_support.h"
+
+#include <Poisson_mesh_editing/compare_meshes.h>
+#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+#include <CGAL/Surface_mesh.h>
+
+#ifdef PME_HAVE_MESHSDFILTER
+#include <MeshSDFilter/MeshNormalDenoising.h>
+#endif
+
+#include <Eigen/SparseCholesky>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace PME = Poisson_mesh_editing;
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+namespace {
+
+struct Result
+{
+  PME::Mesh_comparison c;
+  double seconds = 0.0;
+  bool ok = false;
+};
+
+PME::Triangle_soup read_soup(const std::string& path)
+{
+  std::vector<Kernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  PME::Triangle_soup s;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons)) return s;
+  for(const auto& p : points) s.points.emplace_back(p.x(), p.y(), p.z());
+  for(const auto& poly : polygons)
+    if(poly.size() == 3) s.triangles.push_back({{int(poly[0]), int(poly[1]), int(poly[2])}});
+  return s;
+}
+
+PME::Point_matrix points_of(const PME::Triangle_soup& s)
+{
+  PME::Point_matrix X(Eigen::Index(s.points.size()), 3);
+  for(std::size_t i = 0; i < s.points.size(); ++i) X.row(Eigen::Index(i)) = s.points[i].transpose();
+  return X;
+}
+
+// A cube of 6 n^2 quads split in two, side 1.
+PME::Triangle_soup make_cube(int n)
+{
+  PME::Triangle_soup s;
+  std::map<std::array<long, 3>, int> id;
+  auto vertex = [&](const Eigen::Vector3d& p) {
+    const std::array<long, 3> key{{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)}};
+    const auto it = id.find(key);
+    if(it != id.end()) return it->second;
+    const int i = int(s.points.size());
+    s.points.push_back(p);
+    id.emplace(key, i);
+    return i;
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int sign = -1; sign <= 1; sign += 2)
+    {
+      Eigen::Vector3d nrm = Eigen::Vector3d::Zero(), u = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
+      nrm[axis] = sign;
+      u[(axis + 1) % 3] = 1;
+      v[(axis + 2) % 3] = 1;
+      if(sign < 0) std::swap(u, v);
+      auto P = [&](int a, int b) { return Eigen::Vector3d(0.5 * nrm + (a / double(n) - 0.5) * u + (b / double(n) - 0.5) * v); };
+      for(int i = 0; i < n; ++i)
+        for(int j = 0; j < n; ++j)
+        {
+          const int a = vertex(P(i, j)), b = vertex(P(i + 1, j)), c = vertex(P(i + 1, j + 1)), d = vertex(P(i, j + 1));
+          s.triangles.push_back({{a, b, c}});
+          s.triangles.push_back({{a, c, d}});
+        }
+    }
+  return s;
+}
+
+Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, PME::Anchoring anchoring, int repeats)
+{
+  Mesh m;
+  PME::soup_to_mesh(noisy, m);
+  PME::Normal_filter_settings st;
+  st.anchoring = anchoring;
+  PME::Point_matrix X;
+  Result r;
+  r.seconds = pme_bench::best_time(repeats, [&] {
+    Mesh work = m;
+    PME::denoise_by_normals(work, PME::parameters::filter_settings(st));
+    X = PME::read_indexed_mesh(work).points;
+  });
+  r.c = PME::compare_shapes(X, clean, noisy.triangles);
+  r.ok = true;
+  return r;
+}
+
+Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, double mean_edge, int repeats,
+                        double& best_step, int& best_iterations)
+{
+  using LDLT = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+  Result best;
+  for(double step : {0.25, 1.0, 4.0})
+    for(int iterations : {1, 3})
+    {
+      Mesh m;
+      PME::soup_to_mesh(noisy, m);
+      PME::Point_matrix X;
+      Result r;
+      r.seconds = pme_bench::best_time(repeats, [&] {
+        Mesh work = m;
+        PMP::smooth_shape(work, step * mean_edge * mean_edge,
+                          CGAL::parameters::number_of_iterations(unsigned(iterations)).sparse_linear_solver(LDLT()));
+        X = PME::read_indexed_mesh(work).points;
+      });
+      r.c = PME::compare_shapes(X, clean, noisy.triangles);
+      r.ok = X.allFinite();
+      if(r.ok && (!best.ok || r.c.mean_normal_angle < best.c.mean_normal_angle))
+      {
+        best = r;
+        best_step = step;
+        best_iterations = iterations;
+      }
+    }
+  return best;
+}
+
+#ifdef PME_HAVE_MESHSDFILTER
+Result run_sdfilter(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, bool poisson, bool program_options,
+                    int repeats)
+{
+  using ::TriMesh; // MeshSDFilter declares its mesh type globally
+  TriMesh input;
+  std::vector<TriMesh::VertexHandle> vh;
+  for(const Eigen::Vector3d& p : noisy.points) vh.push_back(input.add_vertex(TriMesh::Point(p.x(), p.y(), p.z())));
+  for(const PME::Triangle& t : noisy.triangles) input.add_face(vh[t[0]], vh[t[1]], vh[t[2]]);
+
+  SDFilter::MeshDenoisingParameters param; // the class's defaults: lambda 10, eta 1, mu 1, nu 1
+  if(program_options)
+  {
+    // The denoising program's options as AliceVision ships MeshSDFilter
+    // (its meshDenoising node): lambda 2, eta 1.5, mu 1.5, nu 0.3.
+    param.lambda = 2.0;
+    param.eta = 1.5;
+    param.mu = 1.5;
+    param.nu = 0.3;
+  }
+  if(poisson) param.mesh_update_method = SDFilter::MeshFilterParameters::POISSON_UPDATE;
+  PME::Point_matrix X(Eigen::Index(noisy.points.size()), 3);
+  Result r;
+  std::ostringstream sink; // MeshSDFilter reports on std::cout
+  std::streambuf* saved = std::cout.rdbuf(sink.rdbuf());
+  r.ok = true;
+  r.seconds = pme_bench::best_time(repeats, [&] {
+    TriMesh mesh = input, output;
+    Eigen::Vector3d centre;
+    double scale = 1.0;
+    SDFilter::normalize_mesh(mesh, centre, scale);
+    SDFilter::MeshNormalDenoising denoiser(mesh);
+    if(!denoiser.denoise(param, output)) r.ok = false;
+    SDFilter::restore_mesh(output, centre, scale);
+    for(std::size_t i = 0; i < noisy.points.size(); ++i)
+    {
+      const TriMesh::Point p = output.point(TriMesh::VertexHandle(int(i)));
+      X.row(Eigen::Index(i)) << p[0], p[1], p[2];
+    }
+  });
+  std::cout.rdbuf(saved);
+  r.c = PME::compare_shapes(X, clean, noisy.triangles);
+  return r;
+}
+#endif
+
+void print_row(const char* who, const Result& r, const Result& ours, double edge)
+{
+  if(!r.ok) { std::printf("  %-8s failed\n", who); return; }
+  std::printf("  %-8s %8.2f %9.3f %7zu %8.3f   %6.2f %6.2f %6.2f\n", who, r.c.mean_normal_angle,
+              r.c.mean_vertex_distance / edge, r.c.flipped_faces, r.seconds, r.c.mean_normal_angle / ours.c.mean_normal_angle,
+              r.c.mean_vertex_distance / ours.c.mean_vertex_distance, r.seconds / ours.seconds);
+}
+
+void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats)
+{
+  const PME::Point_matrix N = points_of(noisy);
+  const PME::Mesh_comparison start = PME::compare_shapes(N, clean, noisy.triangles);
+  const double edge = start.mean_edge_length;
+  std::printf("%s: %zu vertices, %zu faces; noisy: normal error %.2f deg, distance %.3f edges\n", name.c_str(),
+              noisy.points.size(), noisy.triangles.size(), start.mean_normal_angle, start.mean_vertex_distance / edge);
+  std::printf("  %-8s %8s %9s %7s %8s   %6s %6s %6s\n", "method", "err deg", "dist edge", "flipped", "time s", "err/us",
+              "dst/us", "t/us");
+  const Result ours = run_ours(noisy, clean, PME::Anchoring::Screened, repeats);
+  print_row("ours", ours, ours, edge);
+  print_row("ours-C", run_ours(noisy, clean, PME::Anchoring::Constrained, repeats), ours, edge);
+#ifdef PME_HAVE_MESHSDFILTER
+  print_row("SDF-it", run_sdfilter(noisy, clean, false, false, repeats), ours, edge);
+  print_row("SDF-P", run_sdfilter(noisy, clean, true, false, repeats), ours, edge);
+  print_row("SDFo-it", run_sdfilter(noisy, clean, false, true, repeats), ours, edge);
+  print_row("SDFo-P", run_sdfilter(noisy, clean, true, true, repeats), ours, edge);
+#endif
+  double step = 0.0;
+  int iterations = 0;
+  const Result smooth = run_smooth_shape(noisy, clean, edge, repeats, step, iterations);
+  print_row("smooth", smooth, ours, edge);
+  if(smooth.ok) std::printf("           (smooth_shape: time step %.2f edge^2, %d iterations)\n", step, iterations);
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string data = "../shared/data";
+  int repeats = 1;
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    if(a == "--data" && i + 1 < argc) data = argv[++i];
+    else if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else
+    {
+      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K]\n");
+      return 2;
+    }
+  }
+  PME::Normal_filter_settings st;
+  std::printf("ours: sigma_f %.2f edges, sigma_g %.3f pi, %d iterations x %d normal pass(es), %s guidance, "
+              "screening weight %.2f\n",
+              st.sigma_f, st.sigma_g / 3.14159265358979323846, st.iterations, st.normal_iterations,
+              st.guidance == PME::Range_guidance::Patch_normals ? "patch" : "own-normal", st.screening_weight);
+#ifndef PME_HAVE_MESHSDFILTER
+  std::printf("(MeshSDFilter not found at configure time: its rows are left out)\n");
+#endif
+
+  {
+    const PME::Triangle_soup clean = make_cube(20);
+    PME::Triangle_soup noisy = clean;
+    std::mt19937 rng(42);
+    std::normal_distribution<double> g(0.0, 0.3 / 20.0);
+    for(Eigen::Vector3d& p : noisy.points) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
+    run_case("cube (generated, sigma 0.3 edge)", noisy, points_of(clean), repeats);
+  }
+
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(data) / "denoise";
+  if(!fs::is_directory(root))
+  {
+    std::printf("no %s: only the generated case was run\n", root.string().c_str());
+    return 0;
+  }
+  std::vector<fs::path> dirs;
+  for(const auto& e : fs::directory_iterator(root))
+    if(e.is_directory()) dirs.push_back(e.path());
+  std::sort(dirs.begin(), dirs.end());
+  for(const fs::path& dir : dirs)
+  {
+    const PME::Triangle_soup clean = read_soup((dir / "clean.obj").string());
+    if(clean.triangles.empty()) continue;
+    std::vector<fs::path> noisy_files;
+    for(const auto& e : fs::directory_iterator(dir))
+      if(e.path().filename().string().rfind("noisy_", 0) == 0) noisy_files.push_back(e.path());
+    std::sort(noisy_files.begin(), noisy_files.end());
+    for(const fs::path& nf : noisy_files)
+    {
+      const PME::Triangle_soup noisy = read_soup(nf.string());
+      if(noisy.points.size() != clean.points.size() || noisy.triangles != clean.triangles)
+      {
+        std::printf("%s: not compatible with clean.obj, skipped\n", nf.string().c_str());
+        continue;
+      }
+      run_case(dir.filename().string() + "/" + nf.filename().string(), noisy, points_of(clean), repeats);
+    }
+  }
+  return 0;
+}
