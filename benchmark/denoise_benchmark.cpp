@@ -39,7 +39,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -76,40 +75,6 @@ PME::Point_matrix points_of(const PME::Triangle_soup& s)
   PME::Point_matrix X(Eigen::Index(s.points.size()), 3);
   for(std::size_t i = 0; i < s.points.size(); ++i) X.row(Eigen::Index(i)) = s.points[i].transpose();
   return X;
-}
-
-// A cube of 6 n^2 quads split in two, side 1.
-PME::Triangle_soup make_cube(int n)
-{
-  PME::Triangle_soup s;
-  std::map<std::array<long, 3>, int> id;
-  auto vertex = [&](const Eigen::Vector3d& p) {
-    const std::array<long, 3> key{{std::lround(p.x() * 1e6), std::lround(p.y() * 1e6), std::lround(p.z() * 1e6)}};
-    const auto it = id.find(key);
-    if(it != id.end()) return it->second;
-    const int i = int(s.points.size());
-    s.points.push_back(p);
-    id.emplace(key, i);
-    return i;
-  };
-  for(int axis = 0; axis < 3; ++axis)
-    for(int sign = -1; sign <= 1; sign += 2)
-    {
-      Eigen::Vector3d nrm = Eigen::Vector3d::Zero(), u = Eigen::Vector3d::Zero(), v = Eigen::Vector3d::Zero();
-      nrm[axis] = sign;
-      u[(axis + 1) % 3] = 1;
-      v[(axis + 2) % 3] = 1;
-      if(sign < 0) std::swap(u, v);
-      auto P = [&](int a, int b) { return Eigen::Vector3d(0.5 * nrm + (a / double(n) - 0.5) * u + (b / double(n) - 0.5) * v); };
-      for(int i = 0; i < n; ++i)
-        for(int j = 0; j < n; ++j)
-        {
-          const int a = vertex(P(i, j)), b = vertex(P(i + 1, j)), c = vertex(P(i + 1, j + 1)), d = vertex(P(i, j + 1));
-          s.triangles.push_back({{a, b, c}});
-          s.triangles.push_back({{a, c, d}});
-        }
-    }
-  return s;
 }
 
 Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, PME::Anchoring anchoring, int repeats)
@@ -267,7 +232,7 @@ int main(int argc, char** argv)
 #endif
 
   {
-    const PME::Triangle_soup clean = make_cube(20);
+    const PME::Triangle_soup clean = PME::make_cube(20);
     PME::Triangle_soup noisy = clean;
     std::mt19937 rng(42);
     std::normal_distribution<double> g(0.0, 0.3 / 20.0);

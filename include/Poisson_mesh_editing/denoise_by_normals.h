@@ -18,6 +18,7 @@
 #include <Poisson_mesh_editing/face_rotations.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 
@@ -414,33 +415,48 @@ private:
 
   // Guidance normal of each face: the area-weighted mean normal of the
   // most consistent patch (smallest largest normal difference) among the
-  // patches containing the face (those of the faces it shares a vertex with).
+  // patches containing the face. Candidates: the vertex-ring patches of the
+  // faces it shares a vertex with, and the edge-ring patches (a face and its
+  // edge neighbours) of the face and its edge neighbours. The second kind
+  // matters where all three corners of a face lie on a sharp edge (a cube's
+  // corner triangles): every vertex-ring patch through it then straddles the
+  // edge, but an edge-ring patch on its own side does not. Being smaller, an
+  // edge-ring patch is used only when it is far more consistent.
   std::vector<Eigen::Vector3d> patch_guidance(const std::vector<Eigen::Vector3d>& normals,
                                               const std::vector<double>& area) const
   {
     const std::size_t nf = normals.size();
-    std::vector<double> spread(nf);
-    std::vector<Eigen::Vector3d> mean(nf), guide(nf);
-    for_each_face(nf, [&](std::size_t k) {
-      const std::vector<int>& P = patches_[k];
-      double worst = 0.0;
-      Eigen::Vector3d m = Eigen::Vector3d::Zero();
+    std::vector<double> spread(nf), small_spread(nf);
+    std::vector<Eigen::Vector3d> mean(nf), small_mean(nf), guide(nf);
+    auto measure = [&](std::size_t k, const std::vector<int>& P, double& worst, Eigen::Vector3d& m) {
+      worst = 0.0;
+      m = area[k] * normals[k];
       for(std::size_t a = 0; a < P.size(); ++a)
       {
         const Eigen::Vector3d& na = normals[std::size_t(P[a])];
-        m += area[std::size_t(P[a])] * na;
+        if(std::size_t(P[a]) != k) m += area[std::size_t(P[a])] * na;
+        worst = std::max(worst, (na - normals[k]).squaredNorm());
         for(std::size_t b = a + 1; b < P.size(); ++b)
           worst = std::max(worst, (na - normals[std::size_t(P[b])]).squaredNorm());
       }
-      spread[k] = worst;
       const double l = m.norm();
-      mean[k] = l > 0.0 ? Eigen::Vector3d(m / l) : normals[k];
+      m = l > 0.0 ? Eigen::Vector3d(m / l) : normals[k];
+    };
+    for_each_face(nf, [&](std::size_t k) {
+      measure(k, patches_[k], spread[k], mean[k]);
+      measure(k, adjacency_[k], small_spread[k], small_mean[k]);
     });
     for_each_face(nf, [&](std::size_t i) {
       std::size_t best = i;
       for(int k : patches_[i])
         if(spread[std::size_t(k)] < spread[best]) best = std::size_t(k);
       guide[i] = mean[best];
+      // A smaller patch has a smaller spread by its size alone; it is taken
+      // only if it is much more consistent (a quarter of the squared spread).
+      std::size_t small = i;
+      for(int k : adjacency_[i])
+        if(small_spread[std::size_t(k)] < small_spread[small]) small = std::size_t(k);
+      if(small_spread[small] < 0.25 * spread[best]) guide[i] = small_mean[small];
     });
     return guide;
   }

@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -28,6 +29,48 @@ struct Triangle_soup
   std::vector<Eigen::Vector3d> points;  ///< vertex positions
   std::vector<Triangle> triangles;      ///< vertex indices, counter-clockwise seen from outside
 };
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// The cube `[-side/2, side/2]^3`, each face an `n` by `n` grid of squares
+/// split in two triangles; closed, outward normals, 6 n^2 + 2 vertices.
+inline Triangle_soup make_cube(int n, double side = 1.0)
+{
+  if(n < 1) throw Invalid_input("make_cube: n must be at least 1");
+  Triangle_soup s;
+  // Grid coordinates (i, j, k) in [0, n]^3 of the surface points, numbered once.
+  std::vector<int> id(std::size_t(n + 1) * std::size_t(n + 1) * std::size_t(n + 1), -1);
+  auto vertex = [&](const std::array<int, 3>& g) {
+    int& slot = id[(std::size_t(g[0]) * std::size_t(n + 1) + std::size_t(g[1])) * std::size_t(n + 1) + std::size_t(g[2])];
+    if(slot < 0)
+    {
+      slot = int(s.points.size());
+      s.points.emplace_back(side * (g[0] / double(n) - 0.5), side * (g[1] / double(n) - 0.5), side * (g[2] / double(n) - 0.5));
+    }
+    return slot;
+  };
+  for(int axis = 0; axis < 3; ++axis)
+    for(int high = 0; high < 2; ++high)
+    {
+      // (u, v, axis) right-handed; on the low side swap u and v to face outward.
+      int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      if(!high) std::swap(u, v);
+      auto corner = [&](int a, int b) {
+        std::array<int, 3> g{};
+        g[axis] = high ? n : 0;
+        g[u] = a;
+        g[v] = b;
+        return vertex(g);
+      };
+      for(int a = 0; a < n; ++a)
+        for(int b = 0; b < n; ++b)
+        {
+          const int p = corner(a, b), q = corner(a + 1, b), r = corner(a + 1, b + 1), t = corner(a, b + 1);
+          s.triangles.push_back({{p, q, r}});
+          s.triangles.push_back({{p, r, t}});
+        }
+    }
+  return s;
+}
 
 /// \ingroup PkgPoissonMeshEditingGenerators
 /// A planar `nx` by `ny` grid of squares (each split in two triangles)
