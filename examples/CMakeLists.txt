@@ -13,3 +13,6 @@ pme_add_example(local_morph)
 # Command-line tools.
 pme_add_example(pme_morph)
 target_link_libraries(pme_morph PRIVATE Boost::program_options)
+pme_add_example(pme_denoise)
+target_link_libraries(pme_denoise PRIVATE Boost::program_options)
+pme_add_example(pme_compare)

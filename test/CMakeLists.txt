@@ -24,8 +24,11 @@ pme_add_test(test_rotation_tools)
 pme_add_test(test_engine)
 pme_add_test(test_engine_errors)
 pme_add_test(test_interpolation)
+pme_add_test(test_denoising)
 
 # The command-line tools through their command lines.
 if(PME_BUILD_EXAMPLES)
   add_test(NAME tool_pme_morph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_morph.sh $<TARGET_FILE:pme_morph>)
+  add_test(NAME tool_pme_denoise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_denoise.sh
+           $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_compare>)
 endif()

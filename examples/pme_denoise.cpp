@@ -1,0 +1,121 @@
+// pme_denoise: feature-preserving denoising (or smoothing) of a triangle
+// mesh by normal filtering and Poisson reconstruction (Yu et al. 2004, 4.3).
+//
+//   pme_denoise IN -o OUT [--sigma-f X] [--sigma-g Y] [--iterations K] [--smooth]
+//
+// Reads and writes OFF, OBJ and PLY. Bad input: one line on stderr, exit
+// code 1, no output file.
+#include "tool_support.h"
+
+#include <Poisson_mesh_editing/denoise_by_normals.h>
+
+#include <boost/program_options.hpp>
+
+#include <iostream>
+
+namespace PME = Poisson_mesh_editing;
+namespace po = boost::program_options;
+using pme_tool::Mesh;
+using pme_tool::Tool_error;
+
+namespace {
+
+int run(int argc, char** argv)
+{
+  PME::Normal_filter_settings st;
+  double sigma_g_pi = st.sigma_g / M_PI;
+  std::string out, anchoring = "screened", guidance = "patch";
+  po::options_description opts("pme_denoise: normal-driven denoising and smoothing (Yu et al. 2004)\n\n"
+                               "  pme_denoise IN -o OUT [options]\n\n"
+                               "Options");
+  opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&out), "output file (.off, .obj, .ply)")(
+    "sigma-f", po::value<double>(&st.sigma_f)->default_value(st.sigma_f), "spatial sigma, in mean edge lengths")(
+    "sigma-g", po::value<double>(&sigma_g_pi)->default_value(sigma_g_pi), "normal-angle sigma, in units of pi")(
+    "iterations", po::value<int>(&st.iterations)->default_value(st.iterations), "Poisson solves")(
+    "normal-passes", po::value<int>(&st.normal_iterations)->default_value(st.normal_iterations),
+    "normal-filter passes per solve")(
+    "rings", po::value<int>(&st.rings)->default_value(st.rings), "neighbourhood of K edge-rings (0: by distance, 2 sigma-f)")(
+    "guidance", po::value<std::string>(&guidance)->default_value(guidance),
+    "range weight on 'patch' guidance normals or the faces' 'own' normals (the paper)")(
+    "anchoring", po::value<std::string>(&anchoring)->default_value(anchoring), "'screened' or 'constrained'")(
+    "screening-weight", po::value<double>(&st.screening_weight)->default_value(st.screening_weight),
+    "pull toward the previous positions (screened anchoring)")(
+    "smooth", "Gaussian on distance only (rounds sharp features off)");
+  po::options_description hidden;
+  std::vector<std::string> inputs;
+  hidden.add_options()("input", po::value<std::vector<std::string>>(&inputs));
+  po::options_description all;
+  all.add(opts).add(hidden);
+  po::positional_options_description pos;
+  pos.add("input", -1);
+  po::variables_map vm;
+  try
+  {
+    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
+    po::notify(vm);
+  }
+  catch(const po::error& e)
+  {
+    throw Tool_error(std::string(e.what()) + " (see --help)");
+  }
+  if(vm.count("help"))
+  {
+    std::cout << opts << "\n";
+    return 0;
+  }
+  if(inputs.size() != 1) throw Tool_error("expected one input mesh, got " + std::to_string(inputs.size()) + " (see --help)");
+  if(out.empty()) throw Tool_error("give the output file with -o OUT");
+  if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
+  st.bilateral = vm.count("smooth") == 0;
+  if(!(sigma_g_pi > 0.0 && std::isfinite(sigma_g_pi)))
+    throw Tool_error("--sigma-g must be positive (in units of pi), got " + std::to_string(sigma_g_pi));
+  st.sigma_g = sigma_g_pi * M_PI;
+  if(anchoring == "screened") st.anchoring = PME::Anchoring::Screened;
+  else if(anchoring == "constrained") st.anchoring = PME::Anchoring::Constrained;
+  else throw Tool_error("--anchoring must be 'screened' or 'constrained', got '" + anchoring + "'");
+  if(guidance == "patch") st.guidance = PME::Range_guidance::Patch_normals;
+  else if(guidance == "own") st.guidance = PME::Range_guidance::Own_normals;
+  else throw Tool_error("--guidance must be 'patch' or 'own', got '" + guidance + "'");
+  try
+  {
+    PME::Normal_driven_filter<Mesh>::check_settings(st);
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(e.what());
+  }
+
+  Mesh mesh = pme_tool::read_triangle_mesh(inputs[0]);
+  PME::Filter_report report;
+  try
+  {
+    const PME::Normal_driven_filter<Mesh> filter(mesh, st);
+    pme_tool::Progress_bar bar("pme_denoise");
+    report = filter.apply(mesh, CGAL::parameters::default_values(), std::ref(bar));
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(inputs[0] + ": " + e.what());
+  }
+  pme_tool::write_mesh(out, mesh);
+  std::cerr << "pme_denoise: wrote " << out << " (" << (st.bilateral ? "denoised" : "smoothed") << ", "
+            << report.iterations << " iterations, " << num_vertices(mesh) << " vertices";
+  if(report.degenerate_faces) std::cerr << ", " << report.degenerate_faces << " degenerate faces left as they were";
+  std::cerr << ")\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "pme_denoise: " << e.what() << "\n";
+  }
+  return 1;
+}

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# pme_denoise and pme_compare through their command lines: a noisy grid made
+# flatter, the machine-readable comparison line, and every bad input giving
+# one line on stderr, a non-zero exit and no output file.
+#   test_pme_denoise.sh PATH_TO_PME_DENOISE PATH_TO_PME_COMPARE
+denoise=$1
+compare=$2
+source "$(dirname "$0")/tool_test_lib.sh"
+write_fixtures
+
+# A 20 x 20 grid of squares (two triangles each), flat, and a copy with a
+# deterministic bumpy height (about 0.3 edge lengths).
+grid() { # grid NOISE FILE
+  awk -v noise="$1" 'BEGIN {
+    n = 20; print "OFF"; print (n + 1) * (n + 1), 2 * n * n, 0
+    for (j = 0; j <= n; j++) for (i = 0; i <= n; i++) {
+      z = noise * 0.3 / n * sin(12.9898 * i + 78.233 * j) * 1.7
+      printf "%.9f %.9f %.9f\n", i / n, j / n, z }
+    for (j = 0; j < n; j++) for (i = 0; i < n; i++) {
+      a = j * (n + 1) + i; b = a + 1; c = a + n + 2; d = a + n + 1
+      print 3, a, b, c; print 3, a, c, d } }' >"$work/$2"
+}
+grid 0 flat.off
+grid 1 bumpy.off
+field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
+
+expect_ok "help" "$denoise" --help
+expect_ok "compare help" "$compare" --help
+expect_ok "compare the bumpy grid with the flat one" "$compare" bumpy.off flat.off
+noisy_error=$(field mean_normal_angle_deg)
+expect_true "one line of name value pairs" test "$(wc -l <"$work/out.txt")" -eq 1 -a "$(awk '{print NF % 2}' "$work/out.txt")" -eq 0
+expect_true "the bumpy grid is 10+ degrees off" awk -v e="$noisy_error" 'BEGIN { exit !(e > 10) }'
+expect_ok "denoise" "$denoise" bumpy.off -o denoised.off
+expect_true "denoised file written" test -s "$work/denoised.off"
+expect_ok "compare the result" "$compare" denoised.off flat.off
+expect_true "normal error 4 times lower" awk -v a="$(field mean_normal_angle_deg)" -v b="$noisy_error" 'BEGIN { exit !(4 * a < b) }'
+expect_ok "smooth, OBJ out" "$denoise" bumpy.off -o smoothed.obj --smooth --iterations 3
+expect_true "smoothed file written" test -s "$work/smoothed.obj"
+expect_ok "every option" "$denoise" bumpy.off -o opts.ply --sigma-f 1.5 --sigma-g 0.1 --iterations 2 --normal-passes 2 --rings 2 --guidance own --anchoring constrained
+expect_ok "compare a mesh with itself" "$compare" flat.off flat.off
+expect_true "itself: zero" test "$(field mean_normal_angle_deg)" = 0 -a "$(field max_vertex_distance)" = 0
+
+expect_error "unreadable file" out.off "$denoise" missing.off -o out.off
+expect_error "garbage file" out.off "$denoise" garbage.off -o out.off
+expect_error "non-triangle face" out.off "$denoise" quad.off -o out.off
+expect_error "NaN coordinate" out.off "$denoise" nan.obj -o out.off
+expect_error "no output" "" "$denoise" bumpy.off
+expect_error "unknown output type" out.xyz "$denoise" bumpy.off -o out.xyz
+expect_error "sigma-f zero" out.off "$denoise" bumpy.off -o out.off --sigma-f 0
+expect_error "sigma-g negative" out.off "$denoise" bumpy.off -o out.off --sigma-g -0.2
+expect_error "zero iterations" out.off "$denoise" bumpy.off -o out.off --iterations 0
+expect_error "not a number" out.off "$denoise" bumpy.off -o out.off --sigma-f abc
+expect_error "bad anchoring" out.off "$denoise" bumpy.off -o out.off --anchoring pinned
+expect_error "bad guidance" out.off "$denoise" bumpy.off -o out.off --guidance none
+expect_error "two inputs" out.off "$denoise" bumpy.off flat.off -o out.off
+expect_error "unknown option" out.off "$denoise" bumpy.off -o out.off --bogus
+expect_error "compare: different connectivity" "" "$compare" tet.off tet_other.off
+expect_error "compare: different sizes" "" "$compare" tet.off flat.off
+expect_error "compare: unreadable" "" "$compare" missing.off flat.off
+expect_error "compare: one file" "" "$compare" flat.off
+finish
