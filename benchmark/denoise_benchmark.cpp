@@ -4,6 +4,8 @@
 //   ours      denoise_by_normals, default settings (screened anchoring)
 //   ours-C    the same with constrained anchoring (nothing constrained: the
 //             barycentre is kept), for the anchoring comparison
+//   ours-O    the paper's range weight (own normals) at its best setting:
+//             sigma_g 0.1 pi, sigma_f 1.5, 10 iterations
 //   SDF-it    MeshSDFilter, MeshNormalDenoising, its default parameters,
 //             iterative vertex update (as its own denoising program: the
 //             mesh normalized to a unit bounding-box diagonal, then restored)
@@ -15,7 +17,12 @@
 // For each: mean normal error (degrees), mean vertex distance (mean edge
 // lengths), flipped faces, time; then ratios to ours.
 //
-//   denoise_benchmark [--data DIR] [--repeats K]
+// Then noisy UV spheres of the sizes given (vertices; default 100000) for
+// the scaling (one run each; smooth_shape at 0.25 edge^2, 1 iteration).
+//
+// Beyond --peers-up-to vertices (default 200000) only ours and smooth_shape run.
+//
+//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N]
 
 #include "benchmark_support.h"
 
@@ -77,12 +84,11 @@ PME::Point_matrix points_of(const PME::Triangle_soup& s)
   return X;
 }
 
-Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, PME::Anchoring anchoring, int repeats)
+Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, const PME::Normal_filter_settings& st,
+                int repeats)
 {
   Mesh m;
   PME::soup_to_mesh(noisy, m);
-  PME::Normal_filter_settings st;
-  st.anchoring = anchoring;
   PME::Point_matrix X;
   Result r;
   r.seconds = pme_bench::best_time(repeats, [&] {
@@ -96,12 +102,14 @@ Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean,
 }
 
 Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, double mean_edge, int repeats,
-                        double& best_step, int& best_iterations)
+                        double& best_step, int& best_iterations, bool sweep)
 {
   using LDLT = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
   Result best;
-  for(double step : {0.25, 1.0, 4.0})
-    for(int iterations : {1, 3})
+  const std::vector<double> steps = sweep ? std::vector<double>{0.25, 1.0, 4.0} : std::vector<double>{0.25};
+  const std::vector<int> counts = sweep ? std::vector<int>{1, 3} : std::vector<int>{1};
+  for(double step : steps)
+    for(int iterations : counts)
     {
       Mesh m;
       PME::soup_to_mesh(noisy, m);
@@ -179,7 +187,8 @@ void print_row(const char* who, const Result& r, const Result& ours, double edge
               r.c.mean_vertex_distance / ours.c.mean_vertex_distance, r.seconds / ours.seconds);
 }
 
-void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats)
+void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats,
+              bool sweep = true, bool variants = true)
 {
   const PME::Point_matrix N = points_of(noisy);
   const PME::Mesh_comparison start = PME::compare_shapes(N, clean, noisy.triangles);
@@ -188,9 +197,26 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
               noisy.points.size(), noisy.triangles.size(), start.mean_normal_angle, start.mean_vertex_distance / edge);
   std::printf("  %-8s %8s %9s %7s %8s   %6s %6s %6s\n", "method", "err deg", "dist edge", "flipped", "time s", "err/us",
               "dst/us", "t/us");
-  const Result ours = run_ours(noisy, clean, PME::Anchoring::Screened, repeats);
+  const Result ours = run_ours(noisy, clean, PME::Normal_filter_settings(), repeats);
   print_row("ours", ours, ours, edge);
-  print_row("ours-C", run_ours(noisy, clean, PME::Anchoring::Constrained, repeats), ours, edge);
+  if(!variants)
+  {
+    double step = 0.0;
+    int iterations = 0;
+    print_row("smooth", run_smooth_shape(noisy, clean, edge, repeats, step, iterations, false), ours, edge);
+    std::printf("           (beyond --peers-up-to vertices: our variants and MeshSDFilter left out)\n");
+    std::fflush(stdout);
+    return;
+  }
+  PME::Normal_filter_settings constrained;
+  constrained.anchoring = PME::Anchoring::Constrained;
+  print_row("ours-C", run_ours(noisy, clean, constrained, repeats), ours, edge);
+  PME::Normal_filter_settings own; // the paper's range weight, at its best setting
+  own.guidance = PME::Range_guidance::Own_normals;
+  own.sigma_g = 0.1 * 3.14159265358979323846;
+  own.sigma_f = 1.5;
+  own.iterations = 10;
+  print_row("ours-O", run_ours(noisy, clean, own, repeats), ours, edge);
 #ifdef PME_HAVE_MESHSDFILTER
   print_row("SDF-it", run_sdfilter(noisy, clean, false, false, repeats), ours, edge);
   print_row("SDF-P", run_sdfilter(noisy, clean, true, false, repeats), ours, edge);
@@ -199,7 +225,7 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
 #endif
   double step = 0.0;
   int iterations = 0;
-  const Result smooth = run_smooth_shape(noisy, clean, edge, repeats, step, iterations);
+  const Result smooth = run_smooth_shape(noisy, clean, edge, repeats, step, iterations, sweep);
   print_row("smooth", smooth, ours, edge);
   if(smooth.ok) std::printf("           (smooth_shape: time step %.2f edge^2, %d iterations)\n", step, iterations);
   std::fflush(stdout);
@@ -211,14 +237,18 @@ int main(int argc, char** argv)
 {
   std::string data = "../shared/data";
   int repeats = 1;
+  std::vector<long> sizes{100000};
+  long peers_up_to = 200000;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if(a == "--data" && i + 1 < argc) data = argv[++i];
     else if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if(a == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
+    else if(a == "--peers-up-to" && i + 1 < argc) peers_up_to = std::atol(argv[++i]);
     else
     {
-      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K]\n");
+      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N]\n");
       return 2;
     }
   }
@@ -242,14 +272,11 @@ int main(int argc, char** argv)
 
   namespace fs = std::filesystem;
   const fs::path root = fs::path(data) / "denoise";
-  if(!fs::is_directory(root))
-  {
-    std::printf("no %s: only the generated case was run\n", root.string().c_str());
-    return 0;
-  }
+  if(!fs::is_directory(root)) std::printf("no %s: the real pairs are skipped\n", root.string().c_str());
   std::vector<fs::path> dirs;
-  for(const auto& e : fs::directory_iterator(root))
-    if(e.is_directory()) dirs.push_back(e.path());
+  if(fs::is_directory(root))
+    for(const auto& e : fs::directory_iterator(root))
+      if(e.is_directory()) dirs.push_back(e.path());
   std::sort(dirs.begin(), dirs.end());
   for(const fs::path& dir : dirs)
   {
@@ -269,6 +296,20 @@ int main(int argc, char** argv)
       }
       run_case(dir.filename().string() + "/" + nf.filename().string(), noisy, points_of(clean), repeats);
     }
+  }
+
+  for(long n : sizes)
+  {
+    const int lat = std::max(3, int(std::lround(std::sqrt(double(n) / 2.0))));
+    const PME::Triangle_soup clean = PME::make_uv_sphere(lat, 2 * lat);
+    const double edge = PME::compare_shapes(points_of(clean), points_of(clean), clean.triangles).mean_edge_length;
+    PME::Triangle_soup noisy = clean;
+    std::mt19937 rng(7);
+    std::normal_distribution<double> g(0.0, 0.3 * edge);
+    for(Eigen::Vector3d& p : noisy.points) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
+    // Large: one run each, and smooth_shape at the time step that won on the pairs.
+    run_case("sphere (generated, sigma 0.3 edge)", noisy, points_of(clean), 1, false,
+             long(noisy.points.size()) <= peers_up_to);
   }
   return 0;
 }

@@ -11,7 +11,8 @@ packages=(
   libsuitesparse-dev   # optional: CHOLMOD, the faster factorization
   libtbb-dev           # optional: parallel per-face loops
   libopenblas0-pthread # optional: a fast BLAS for CHOLMOD (2-3 times faster factor and solve)
-  libopenmesh-dev      # optional: OpenMesh in the tests
+  libopenmesh-dev      # optional: OpenMesh in the tests and for MeshSDFilter
+  libmeshsdfilter-dev  # optional: the denoising peer in denoise_benchmark (headers)
 )
 
 missing=()

@@ -36,6 +36,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -84,8 +85,8 @@ struct Normal_filter_settings
   bool bilateral = true;
   /// Spatial Gaussian sigma, in units of the mean edge length of the input.
   double sigma_f = 1.0;
-  /// Normal-angle Gaussian sigma, radians (bilateral only); the weight is
-  /// zero beyond `2 sigma_g`.
+  /// Normal-angle Gaussian sigma, radians (bilateral only); with patch
+  /// guidance the weight is zero beyond `2 sigma_g`.
   double sigma_g = 0.2 * 3.14159265358979323846;
   /// `0`: the neighbourhood of a face is every face whose centroid lies within
   /// `2 sigma_f` of its centroid (the spatial weight is cut off there), reached over shared edges; `k > 0`: the faces
@@ -255,11 +256,14 @@ public:
     const std::vector<std::vector<int>> nbhd = neighbourhoods(centroid, 2.0 * sf);
     const double inv2f = 1.0 / (2.0 * sf * sf);
     const double inv2g = 1.0 / (2.0 * settings_.sigma_g * settings_.sigma_g);
-    // Both Gaussians are cut off at two sigmas: a face then ignores the faces
-    // across a feature sharper than 2 sigma_g (72 degrees by default), and a
-    // clean mesh with such features is a fixed point of the filter.
-    const double range_cutoff = 2.0 * settings_.sigma_g;
     const bool patch = settings_.bilateral && settings_.guidance == Range_guidance::Patch_normals;
+    // With patch guidance both Gaussians are cut off at two sigmas: a face
+    // then ignores the faces across a feature sharper than 2 sigma_g (72
+    // degrees by default), and a clean mesh with such features is a fixed
+    // point of the filter. With the faces' own normals the range Gaussian
+    // is the paper's, not cut: on strong noise nearly every neighbour is
+    // beyond 2 sigma_g, and a cut would leave the noise in place.
+    const double range_cutoff = patch ? 2.0 * settings_.sigma_g : std::numeric_limits<double>::infinity();
 
     std::vector<Eigen::Vector3d> next(nf), guide;
     for(int pass = 0; pass < settings_.normal_iterations; ++pass)
@@ -414,7 +418,7 @@ private:
   }
 
   // Guidance normal of each face: the area-weighted mean normal of the
-  // most consistent patch (smallest largest normal difference) among the
+  // most consistent patch (smallest spread of normals) among the
   // patches containing the face. Candidates: the vertex-ring patches of the
   // faces it shares a vertex with, and the edge-ring patches (a face and its
   // edge neighbours) of the face and its edge neighbours. The second kind
@@ -428,19 +432,17 @@ private:
     const std::size_t nf = normals.size();
     std::vector<double> spread(nf), small_spread(nf);
     std::vector<Eigen::Vector3d> mean(nf), small_mean(nf), guide(nf);
+    // Spread of a patch: the largest squared distance of a member's normal
+    // from the patch's mean normal (linear in the patch size, so a vertex of
+    // high valence costs no more than its faces).
     auto measure = [&](std::size_t k, const std::vector<int>& P, double& worst, Eigen::Vector3d& m) {
-      worst = 0.0;
       m = area[k] * normals[k];
-      for(std::size_t a = 0; a < P.size(); ++a)
-      {
-        const Eigen::Vector3d& na = normals[std::size_t(P[a])];
-        if(std::size_t(P[a]) != k) m += area[std::size_t(P[a])] * na;
-        worst = std::max(worst, (na - normals[k]).squaredNorm());
-        for(std::size_t b = a + 1; b < P.size(); ++b)
-          worst = std::max(worst, (na - normals[std::size_t(P[b])]).squaredNorm());
-      }
+      for(int q : P)
+        if(std::size_t(q) != k) m += area[std::size_t(q)] * normals[std::size_t(q)];
       const double l = m.norm();
       m = l > 0.0 ? Eigen::Vector3d(m / l) : normals[k];
+      worst = (normals[k] - m).squaredNorm();
+      for(int q : P) worst = std::max(worst, (normals[std::size_t(q)] - m).squaredNorm());
     };
     for_each_face(nf, [&](std::size_t k) {
       measure(k, patches_[k], spread[k], mean[k]);
@@ -468,9 +470,11 @@ private:
   {
     const std::size_t nf = centroid.size();
     std::vector<std::vector<int>> out(nf);
-    for_each_face(nf, [&](std::size_t i) {
+    // mark[g] == i + 1: face g is already in face i's neighbourhood.
+    auto gather = [&](std::size_t i, std::vector<std::size_t>& mark) {
       std::vector<int>& N = out[i];
       N.push_back(int(i));
+      mark[i] = i + 1;
       std::size_t ring_begin = 0;
       for(int ring = 1; ring_begin < N.size(); ++ring)
       {
@@ -479,13 +483,26 @@ private:
         for(std::size_t q = ring_begin; q < ring_end; ++q)
           for(int g : adjacency_[std::size_t(N[q])])
           {
-            if(std::find(N.begin(), N.end(), g) != N.end()) continue;
+            if(mark[std::size_t(g)] == i + 1) continue;
+            mark[std::size_t(g)] = i + 1;
             if(settings_.rings == 0 && (centroid[std::size_t(g)] - centroid[i]).norm() > radius) continue;
             N.push_back(g);
           }
         ring_begin = ring_end;
       }
-    });
+    };
+#ifdef PME_HAS_TBB
+    if(nf >= Face_map_guidance::parallel_threshold)
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1 + nf / 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        std::vector<std::size_t> mark(nf, 0);
+        for(std::size_t i = r.begin(); i != r.end(); ++i) gather(i, mark);
+      });
+      return out;
+    }
+#endif
+    std::vector<std::size_t> mark(nf, 0);
+    for(std::size_t i = 0; i < nf; ++i) gather(i, mark);
     return out;
   }
 
@@ -590,10 +607,12 @@ Filter_report denoise_by_normals(const FaceRange& faces, TriangleMesh& tm,
 
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// `denoise_by_normals()` on every face of `tm`.
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Filter_report denoise_by_normals(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+template <class TriangleMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Filter_report denoise_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
+  // (The pack's type is spelled out so that a call with a face range and a
+  // mesh picks the region overload.)
+  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, CGAL_NP_CLASS>> filter(
     tm, internal::settings_from(np, true), np);
   return filter.apply(tm, np);
 }
@@ -613,10 +632,12 @@ Filter_report smooth_by_normals(const FaceRange& faces, TriangleMesh& tm,
 
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// `smooth_by_normals()` on every face of `tm`.
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Filter_report smooth_by_normals(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+template <class TriangleMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
+Filter_report smooth_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
+  // (The pack's type is spelled out so that a call with a face range and a
+  // mesh picks the region overload.)
+  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, CGAL_NP_CLASS>> filter(
     tm, internal::settings_from(np, false), np);
   return filter.apply(tm, np);
 }

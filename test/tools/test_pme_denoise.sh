@@ -22,6 +22,19 @@ grid() { # grid NOISE FILE
 }
 grid 0 flat.off
 grid 1 bumpy.off
+# Three triangles on one edge: not a manifold mesh.
+cat >"$work/fin.off" <<'MESH'
+OFF
+5 3 0
+0 0 0
+1 0 0
+0.5 1 0
+0.5 -1 0
+0.5 0 1
+3 0 1 2
+3 1 0 3
+3 0 1 4
+MESH
 field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
 
 expect_ok "help" "$denoise" --help
@@ -44,6 +57,7 @@ expect_error "unreadable file" out.off "$denoise" missing.off -o out.off
 expect_error "garbage file" out.off "$denoise" garbage.off -o out.off
 expect_error "non-triangle face" out.off "$denoise" quad.off -o out.off
 expect_error "NaN coordinate" out.off "$denoise" nan.obj -o out.off
+expect_error "non-manifold edge" out.off "$denoise" fin.off -o out.off
 expect_error "no output" "" "$denoise" bumpy.off
 expect_error "unknown output type" out.xyz "$denoise" bumpy.off -o out.xyz
 expect_error "sigma-f zero" out.off "$denoise" bumpy.off -o out.off --sigma-f 0
