@@ -84,8 +84,10 @@ PME::Point_matrix points_of(const PME::Triangle_soup& s)
   return X;
 }
 
-Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, const PME::Normal_filter_settings& st,
-                int repeats)
+// Best time of `filter(mesh)` on fresh copies of the noisy mesh, and the
+// result's figures against the clean shape.
+template <class Filter>
+Result time_on_copies(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats, const Filter& filter)
 {
   Mesh m;
   PME::soup_to_mesh(noisy, m);
@@ -93,12 +95,19 @@ Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean,
   Result r;
   r.seconds = pme_bench::best_time(repeats, [&] {
     Mesh work = m;
-    PME::denoise_by_normals(work, PME::parameters::filter_settings(st));
+    filter(work);
     X = PME::read_indexed_mesh(work).points;
   });
   r.c = PME::compare_shapes(X, clean, noisy.triangles);
-  r.ok = true;
+  r.ok = X.allFinite();
   return r;
+}
+
+Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, const PME::Normal_filter_settings& st,
+                int repeats)
+{
+  return time_on_copies(noisy, clean, repeats,
+                        [&](Mesh& m) { PME::denoise_by_normals(m, PME::parameters::filter_settings(st)); });
 }
 
 Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, double mean_edge, int repeats,
@@ -111,18 +120,10 @@ Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix
   for(double step : steps)
     for(int iterations : counts)
     {
-      Mesh m;
-      PME::soup_to_mesh(noisy, m);
-      PME::Point_matrix X;
-      Result r;
-      r.seconds = pme_bench::best_time(repeats, [&] {
-        Mesh work = m;
-        PMP::smooth_shape(work, step * mean_edge * mean_edge,
+      const Result r = time_on_copies(noisy, clean, repeats, [&](Mesh& m) {
+        PMP::smooth_shape(m, step * mean_edge * mean_edge,
                           CGAL::parameters::number_of_iterations(unsigned(iterations)).sparse_linear_solver(LDLT()));
-        X = PME::read_indexed_mesh(work).points;
       });
-      r.c = PME::compare_shapes(X, clean, noisy.triangles);
-      r.ok = X.allFinite();
       if(r.ok && (!best.ok || r.c.mean_normal_angle < best.c.mean_normal_angle))
       {
         best = r;

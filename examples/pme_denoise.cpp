@@ -5,7 +5,7 @@
 //
 // Reads and writes OFF, OBJ and PLY. Bad input: one line on stderr, exit
 // code 1, no output file.
-#include "tool_support.h"
+#include "tool_options.h"
 
 #include <Poisson_mesh_editing/denoise_by_normals.h>
 
@@ -41,28 +41,9 @@ int run(int argc, char** argv)
     "screening-weight", po::value<double>(&st.screening_weight)->default_value(st.screening_weight),
     "pull toward the previous positions (screened anchoring)")(
     "smooth", "Gaussian on distance only (rounds sharp features off)");
-  po::options_description hidden;
   std::vector<std::string> inputs;
-  hidden.add_options()("input", po::value<std::vector<std::string>>(&inputs));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("input", -1);
   po::variables_map vm;
-  try
-  {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  }
-  catch(const po::error& e)
-  {
-    throw Tool_error(std::string(e.what()) + " (see --help)");
-  }
-  if(vm.count("help"))
-  {
-    std::cout << opts << "\n";
-    return 0;
-  }
+  if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
   if(inputs.size() != 1) throw Tool_error("expected one input mesh, got " + std::to_string(inputs.size()) + " (see --help)");
   if(out.empty()) throw Tool_error("give the output file with -o OUT");
   if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");

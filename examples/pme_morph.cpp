@@ -9,7 +9,7 @@
 // Options: --linear (linear vertex blending, for comparison), --anchor V
 // (vertex V moves linearly; default: the barycentre does). Reads and writes
 // OFF, OBJ and PLY. Bad input: one line on stderr, exit code 1, nothing written.
-#include "tool_support.h"
+#include "tool_options.h"
 
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
 #include <Poisson_mesh_editing/shape_generators.h>
@@ -60,28 +60,9 @@ int run(int argc, char** argv)
     "out-dir", po::value<std::string>(&out_dir), "folder for --frames (created if missing)")(
     "linear", "linear vertex interpolation instead (for comparison)")(
     "anchor", po::value<long>(&anchor), "vertex index that moves linearly (default: the barycentre does)");
-  po::options_description hidden;
   std::vector<std::string> inputs;
-  hidden.add_options()("input", po::value<std::vector<std::string>>(&inputs));
-  po::options_description all;
-  all.add(opts).add(hidden);
-  po::positional_options_description pos;
-  pos.add("input", -1);
   po::variables_map vm;
-  try
-  {
-    po::store(po::command_line_parser(argc, argv).options(all).positional(pos).run(), vm);
-    po::notify(vm);
-  }
-  catch(const po::error& e)
-  {
-    throw Tool_error(std::string(e.what()) + " (see --help)");
-  }
-  if(vm.count("help"))
-  {
-    std::cout << opts << "\n";
-    return 0;
-  }
+  if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
   const bool linear = vm.count("linear") > 0;
 
   Mesh source, target;

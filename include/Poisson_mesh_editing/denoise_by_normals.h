@@ -572,6 +572,16 @@ template <class TriangleMesh, class NamedParameters>
 using Filter_solver_traits = typename CGAL::internal_np::Lookup_named_param_def<
   CGAL::internal_np::sparse_linear_solver_t, NamedParameters, Default_solver_traits>::type;
 
+// The one-call functions: build the filter (on a region when `region` is
+// given), run it and write the result into `tm`.
+template <class TriangleMesh, class NamedParameters, class... Region>
+Filter_report filter_in_place(TriangleMesh& tm, const NamedParameters& np, bool bilateral, const Region&... region)
+{
+  const Normal_driven_filter<TriangleMesh, Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
+    region..., tm, settings_from(np, bilateral), np);
+  return filter.apply(tm, np);
+}
+
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -600,9 +610,7 @@ template <class FaceRange, class TriangleMesh, class NamedParameters = CGAL::par
 Filter_report denoise_by_normals(const FaceRange& faces, TriangleMesh& tm,
                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
-    faces, tm, internal::settings_from(np, true), np);
-  return filter.apply(tm, np);
+  return internal::filter_in_place(tm, np, true, faces);
 }
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -612,9 +620,7 @@ Filter_report denoise_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGA
 {
   // (The pack's type is spelled out so that a call with a face range and a
   // mesh picks the region overload.)
-  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, CGAL_NP_CLASS>> filter(
-    tm, internal::settings_from(np, true), np);
-  return filter.apply(tm, np);
+  return internal::filter_in_place(tm, np, true);
 }
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -625,9 +631,7 @@ template <class FaceRange, class TriangleMesh, class NamedParameters = CGAL::par
 Filter_report smooth_by_normals(const FaceRange& faces, TriangleMesh& tm,
                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
-    faces, tm, internal::settings_from(np, false), np);
-  return filter.apply(tm, np);
+  return internal::filter_in_place(tm, np, false, faces);
 }
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -635,11 +639,7 @@ Filter_report smooth_by_normals(const FaceRange& faces, TriangleMesh& tm,
 template <class TriangleMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Filter_report smooth_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  // (The pack's type is spelled out so that a call with a face range and a
-  // mesh picks the region overload.)
-  const Normal_driven_filter<TriangleMesh, internal::Filter_solver_traits<TriangleMesh, CGAL_NP_CLASS>> filter(
-    tm, internal::settings_from(np, false), np);
-  return filter.apply(tm, np);
+  return internal::filter_in_place(tm, np, false);
 }
 
 } // namespace Poisson_mesh_editing
