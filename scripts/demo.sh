@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # The README's demo command: installs what is missing, builds the release
 # preset and runs the demo: pme_morph on its built-in pair (a tube that
-# bends by 180 degrees while twisting by 270), or on the two meshes given.
+# bends by 180 degrees while twisting by 270), or on the two meshes given;
+# then (without arguments) the denoising example on a generated noisy cube.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-dependencies.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j"$(nproc)" --target pme_morph
+cmake --build --preset release -j"$(nproc)" --target pme_morph denoise_mesh
 mkdir -p out/demo
 cd out/demo
 if [ $# -eq 0 ]; then
   ../../build/release/examples/pme_morph
   ../../build/release/examples/pme_morph --linear --out-dir linear_frames --frames 11
   echo "demo: Poisson frames in out/demo/pme_morph_frames, linear blending for comparison in out/demo/linear_frames"
+  ../../build/release/examples/denoise_mesh 2>/dev/null
+  echo "demo: the denoised cube in out/demo/denoised.off (and denoised_more.off, smoothed_region.off)"
 else
   ../../build/release/examples/pme_morph "$@"
 fi
