@@ -284,6 +284,87 @@ TEMPLATE_TEST_CASE("the filter object reuses its factorization and leaves its in
   CHECK_THROWS_AS(filter.set_settings(st), PME::Invalid_input);
 }
 
+TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surface", "[denoising]")
+{
+  // A flat grid with one face tilted (its vertex 5 lifted): which filtered
+  // normals does the tilted face reach?
+  PME::Triangle_soup g = PME::make_grid(20, 20, 1.0, 1.0);
+  const PME::Triangle_soup flat = g;
+  const int lifted = 10 * 21 + 10; // the centre vertex
+  g.points[std::size_t(lifted)].z() += 0.02;
+  const Surface_mesh m = make_mesh<Surface_mesh>(g);
+  const auto adj = PME::face_adjacency(g.triangles);
+  // Edge-ring distance of every face from the faces around the lifted vertex.
+  std::vector<int> ring(g.triangles.size(), -1);
+  std::vector<std::size_t> frontier;
+  for(std::size_t f = 0; f < g.triangles.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+      if(g.triangles[f][c] == lifted) { ring[f] = 0; frontier.push_back(f); }
+  for(int r = 1; !frontier.empty(); ++r)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t f : frontier)
+      for(int h : adj[f])
+        if(ring[std::size_t(h)] < 0) { ring[std::size_t(h)] = r; next.push_back(std::size_t(h)); }
+    frontier.swap(next);
+  }
+  const auto n0 = PME::face_normals(soup_points(g), g.triangles);
+  auto changed = [&](const PME::Normal_filter_settings& st) {
+    const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+    const auto n = filter.filter_normals(soup_points(g));
+    std::vector<int> out;
+    for(std::size_t f = 0; f < n.size(); ++f)
+      if((n[f] - n0[f]).norm() > 1e-12) out.push_back(ring[f]);
+    return out;
+  };
+  PME::Normal_filter_settings st;
+  st.bilateral = false; // no range weight: the reach is the neighbourhood alone
+  for(int k : {1, 2})
+  {
+    st.rings = k;
+    const std::vector<int> reached = changed(st);
+    INFO(k << " rings");
+    REQUIRE(!reached.empty());
+    CHECK(*std::max_element(reached.begin(), reached.end()) == k); // the tilted faces are ring 0
+  }
+  // By distance: faces whose centroid is beyond 2 sigma_f of every tilted
+  // face's centroid keep their normal; nearer ones change.
+  st.rings = 0;
+  st.sigma_f = 1.0;
+  const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+  const double radius = 2.0 * filter.report().mean_edge_length;
+  const auto n = filter.filter_normals(soup_points(g));
+  std::size_t near_changed = 0, far_changed = 0;
+  for(std::size_t f = 0; f < n.size(); ++f)
+  {
+    const PME::Triangle& t = flat.triangles[f];
+    const Eigen::Vector3d c = (flat.points[t[0]] + flat.points[t[1]] + flat.points[t[2]]) / 3.0;
+    double nearest = 1e9;
+    for(std::size_t h = 0; h < n.size(); ++h)
+      if(ring[h] == 0)
+      {
+        const PME::Triangle& u = flat.triangles[h];
+        nearest = std::min(nearest, (c - (flat.points[u[0]] + flat.points[u[1]] + flat.points[u[2]]) / 3.0).norm());
+      }
+    const bool moved = (n[f] - n0[f]).norm() > 1e-12;
+    if(nearest > radius * 1.01 && moved) ++far_changed;
+    if(nearest < radius * 0.9 && ring[f] > 0 && moved) ++near_changed;
+  }
+  CHECK(far_changed == 0);
+  CHECK(near_changed > 6);
+}
+
+TEST_CASE("a solver chosen by named parameter gives the same result", "[denoising]")
+{
+  const PME::Triangle_soup noisy = with_noise(PME::make_cube(8), 0.3 / 8.0, 13);
+  Surface_mesh a = make_mesh<Surface_mesh>(noisy), b = make_mesh<Surface_mesh>(noisy);
+  PME::denoise_by_normals(a);
+  PME::denoise_by_normals(b, CGAL::parameters::sparse_linear_solver(PME::Eigen_simplicial_ldlt_traits()));
+  const PME::Point_matrix A = points_of(a), B = points_of(b);
+  CHECK(max_row_distance(A, B) <= 1e-9 * bbox_diagonal(A));
+  CHECK(max_row_distance(A, soup_points(noisy)) > 1e-3);
+}
+
 TEST_CASE("anchoring and guidance options behave as documented", "[denoising]")
 {
   const PME::Triangle_soup clean = PME::make_cube(16);

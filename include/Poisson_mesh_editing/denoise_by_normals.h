@@ -278,14 +278,14 @@ public:
         {
           const std::size_t j = std::size_t(jj);
           if(normals[j].squaredNorm() == 0.0) continue;
-          double w = area[j] * std::exp(-(centroid[i] - centroid[j]).squaredNorm() * inv2f);
+          double exponent = (centroid[i] - centroid[j]).squaredNorm() * inv2f;
           if(settings_.bilateral)
           {
             const double a = std::acos(std::max(-1.0, std::min(1.0, ref[i].dot(ref[j]))));
             if(a > range_cutoff) continue;
-            w *= std::exp(-a * a * inv2g);
+            exponent += a * a * inv2g;
           }
-          acc += w * normals[j];
+          acc += area[j] * std::exp(-exponent) * normals[j];
         }
         const double l = acc.norm();
         if(l > 0.0) next[i] = acc / l;
