@@ -46,7 +46,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -75,13 +74,6 @@ PME::Triangle_soup read_soup(const std::string& path)
   for(const auto& poly : polygons)
     if(poly.size() == 3) s.triangles.push_back({{int(poly[0]), int(poly[1]), int(poly[2])}});
   return s;
-}
-
-PME::Point_matrix points_of(const PME::Triangle_soup& s)
-{
-  PME::Point_matrix X(Eigen::Index(s.points.size()), 3);
-  for(std::size_t i = 0; i < s.points.size(); ++i) X.row(Eigen::Index(i)) = s.points[i].transpose();
-  return X;
 }
 
 // Best time of `filter(mesh)` on fresh copies of the noisy mesh, and the
@@ -191,7 +183,7 @@ void print_row(const char* who, const Result& r, const Result& ours, double edge
 void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats,
               bool sweep = true, bool variants = true)
 {
-  const PME::Point_matrix N = points_of(noisy);
+  const PME::Point_matrix N = PME::soup_points(noisy);
   const PME::Mesh_comparison start = PME::compare_shapes(N, clean, noisy.triangles);
   const double edge = start.mean_edge_length;
   std::printf("%s: %zu vertices, %zu faces; noisy: normal error %.2f deg, distance %.3f edges\n", name.c_str(),
@@ -264,11 +256,8 @@ int main(int argc, char** argv)
 
   {
     const PME::Triangle_soup clean = PME::make_cube(20);
-    PME::Triangle_soup noisy = clean;
-    std::mt19937 rng(42);
-    std::normal_distribution<double> g(0.0, 0.3 / 20.0);
-    for(Eigen::Vector3d& p : noisy.points) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
-    run_case("cube (generated, sigma 0.3 edge)", noisy, points_of(clean), repeats);
+    const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 / 20.0, 42);
+    run_case("cube (generated, sigma 0.3 edge)", noisy, PME::soup_points(clean), repeats);
   }
 
   namespace fs = std::filesystem;
@@ -295,7 +284,7 @@ int main(int argc, char** argv)
         std::printf("%s: not compatible with clean.obj, skipped\n", nf.string().c_str());
         continue;
       }
-      run_case(dir.filename().string() + "/" + nf.filename().string(), noisy, points_of(clean), repeats);
+      run_case(dir.filename().string() + "/" + nf.filename().string(), noisy, PME::soup_points(clean), repeats);
     }
   }
 
@@ -303,13 +292,10 @@ int main(int argc, char** argv)
   {
     const int lat = std::max(3, int(std::lround(std::sqrt(double(n) / 2.0))));
     const PME::Triangle_soup clean = PME::make_uv_sphere(lat, 2 * lat);
-    const double edge = PME::compare_shapes(points_of(clean), points_of(clean), clean.triangles).mean_edge_length;
-    PME::Triangle_soup noisy = clean;
-    std::mt19937 rng(7);
-    std::normal_distribution<double> g(0.0, 0.3 * edge);
-    for(Eigen::Vector3d& p : noisy.points) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
+    const double edge = PME::mean_edge_length(PME::soup_points(clean), clean.triangles);
+    const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 * edge, 7);
     // Large: one run each, and smooth_shape at the time step that won on the pairs.
-    run_case("sphere (generated, sigma 0.3 edge)", noisy, points_of(clean), 1, false,
+    run_case("sphere (generated, sigma 0.3 edge)", noisy, PME::soup_points(clean), 1, false,
              long(noisy.points.size()) <= peers_up_to);
   }
   return 0;

@@ -25,8 +25,7 @@ template <class Traits>
 void measure(int n_lat, int repeats)
 {
   const PME::Triangle_soup soup = PME::make_uv_sphere(n_lat, 2 * n_lat);
-  PME::Point_matrix X(Eigen::Index(soup.points.size()), 3);
-  for(std::size_t i = 0; i < soup.points.size(); ++i) X.row(Eigen::Index(i)) = soup.points[i].transpose();
+  const PME::Point_matrix X = PME::soup_points(soup);
   const PME::Discrete_operators ops(X, soup.triangles);
 
   const double t0 = pme_bench::now_seconds();

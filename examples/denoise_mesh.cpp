@@ -15,7 +15,6 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <iostream>
-#include <random>
 #include <vector>
 
 namespace PME = Poisson_mesh_editing;
@@ -38,11 +37,7 @@ int main(int argc, char** argv)
   {
     const PME::Triangle_soup cube = PME::make_cube(20);
     PME::soup_to_mesh(cube, clean);
-    PME::Triangle_soup shaken = cube;
-    std::mt19937 rng(42);
-    std::normal_distribution<double> g(0.0, 0.3 / 20.0);
-    for(Eigen::Vector3d& p : shaken.points) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
-    PME::soup_to_mesh(shaken, noisy);
+    PME::soup_to_mesh(PME::with_gaussian_noise(cube, 0.3 / 20.0, 42), noisy);
   }
 
   try

@@ -20,21 +20,6 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-PME::Triangle_soup with_noise(PME::Triangle_soup s, double sigma, unsigned seed)
-{
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> g(0.0, sigma);
-  for(Eigen::Vector3d& p : s.points) p += Eigen::Vector3d(g(rng), g(rng), g(rng));
-  return s;
-}
-
-PME::Point_matrix soup_points(const PME::Triangle_soup& s)
-{
-  PME::Point_matrix X(Eigen::Index(s.points.size()), 3);
-  for(std::size_t i = 0; i < s.points.size(); ++i) X.row(Eigen::Index(i)) = s.points[i].transpose();
-  return X;
-}
-
 // Dihedral angles (degrees, 180 = flat) of X across the edges where the
 // reference shape R has a crease sharper than 45 degrees.
 std::vector<double> crease_angles(const PME::Point_matrix& X, const PME::Point_matrix& R,
@@ -71,7 +56,7 @@ TEMPLATE_TEST_CASE("a noisy plane becomes flat", "[denoising]", PME_TEST_MESH_TY
   std::mt19937 rng(7);
   std::normal_distribution<double> g(0.0, 0.3 / 24.0);
   for(Eigen::Vector3d& p : noisy.points) p.z() += g(rng);
-  const double noisy_error = PME::compare_shapes(soup_points(noisy), soup_points(clean), clean.triangles).mean_normal_angle;
+  const double noisy_error = PME::compare_shapes(PME::soup_points(noisy), PME::soup_points(clean), clean.triangles).mean_normal_angle;
 
   for(bool bilateral : {true, false})
   {
@@ -97,20 +82,20 @@ TEMPLATE_TEST_CASE("a noisy plane becomes flat", "[denoising]", PME_TEST_MESH_TY
 TEMPLATE_TEST_CASE("a noisy cube: normal error below 3 degrees, edges stay sharp", "[denoising]", PME_TEST_MESH_TYPES)
 {
   const PME::Triangle_soup clean = PME::make_cube(20);
-  const PME::Triangle_soup noisy = with_noise(clean, 0.3 / 20.0, 42); // sigma 0.3 edge lengths
-  const PME::Point_matrix C = soup_points(clean);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 / 20.0, 42); // sigma 0.3 edge lengths
+  const PME::Point_matrix C = PME::soup_points(clean);
   TestType m = make_mesh<TestType>(noisy);
   // The defaults with 10 iterations (5 leave 2.5 degrees here).
   const PME::Filter_report r = PME::denoise_by_normals(m, CGAL::parameters::number_of_iterations(10));
   CHECK(r.iterations == 10);
   const PME::Point_matrix X = points_of(m);
-  const PME::Mesh_comparison before = PME::compare_shapes(soup_points(noisy), C, clean.triangles);
+  const PME::Mesh_comparison before = PME::compare_shapes(PME::soup_points(noisy), C, clean.triangles);
   const PME::Mesh_comparison after = PME::compare_shapes(X, C, clean.triangles);
   INFO("normal error " << before.mean_normal_angle << " -> " << after.mean_normal_angle << " degrees");
   CHECK(before.mean_normal_angle > 30.0);
   CHECK(after.mean_normal_angle < 3.0);
 
-  const std::vector<double> noisy_creases = crease_angles(soup_points(noisy), C, clean.triangles);
+  const std::vector<double> noisy_creases = crease_angles(PME::soup_points(noisy), C, clean.triangles);
   const std::vector<double> creases = crease_angles(X, C, clean.triangles);
   REQUIRE(creases.size() == 12 * 20); // two faces meet across each of the 12 x 20 edge segments
   auto median = [](std::vector<double> v) {
@@ -134,7 +119,7 @@ TEMPLATE_TEST_CASE("a noisy cube: normal error below 3 degrees, edges stay sharp
 
 TEMPLATE_TEST_CASE("constrained vertices do not move; face normals are written", "[denoising]", PME_TEST_MESH_TYPES)
 {
-  const PME::Triangle_soup noisy = with_noise(PME::make_uv_sphere(16, 24), 0.01, 3);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_uv_sphere(16, 24), 0.01, 3);
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
   using vd = typename boost::graph_traits<TestType>::vertex_descriptor;
@@ -171,7 +156,7 @@ TEMPLATE_TEST_CASE("local smoothing leaves the outside untouched and the seam co
                    PME_TEST_MESH_TYPES)
 {
   const PME::Triangle_soup clean = PME::make_grid(30, 20, 1.5, 1.0);
-  const PME::Triangle_soup noisy = with_noise(clean, 0.3 / 20.0, 11);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 / 20.0, 11);
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
   PME::internal::Indexed_mesh<TestType> im(m, CGAL::parameters::default_values());
@@ -229,7 +214,7 @@ TEMPLATE_TEST_CASE("local smoothing leaves the outside untouched and the seam co
 TEMPLATE_TEST_CASE("constrained anchoring keeps each component's barycentre; several components",
                    "[denoising]", PME_TEST_MESH_TYPES)
 {
-  const PME::Triangle_soup noisy = with_noise(two_component_soup(), 0.02, 5);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(two_component_soup(), 0.02, 5);
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
   PME::Normal_filter_settings st;
@@ -257,7 +242,7 @@ TEMPLATE_TEST_CASE("constrained anchoring keeps each component's barycentre; sev
 TEMPLATE_TEST_CASE("the filter object reuses its factorization and leaves its input alone", "[denoising]",
                    PME_TEST_MESH_TYPES)
 {
-  const PME::Triangle_soup noisy = with_noise(PME::make_cube(10), 0.3 / 10.0, 9);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_cube(10), 0.3 / 10.0, 9);
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
   PME::Normal_driven_filter<TestType> filter(m);
@@ -308,10 +293,10 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
         if(ring[std::size_t(h)] < 0) { ring[std::size_t(h)] = r; next.push_back(std::size_t(h)); }
     frontier.swap(next);
   }
-  const auto n0 = PME::face_normals(soup_points(g), g.triangles);
+  const auto n0 = PME::face_normals(PME::soup_points(g), g.triangles);
   auto changed = [&](const PME::Normal_filter_settings& st) {
     const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
-    const auto n = filter.filter_normals(soup_points(g));
+    const auto n = filter.filter_normals(PME::soup_points(g));
     std::vector<int> out;
     for(std::size_t f = 0; f < n.size(); ++f)
       if((n[f] - n0[f]).norm() > 1e-12) out.push_back(ring[f]);
@@ -333,7 +318,7 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
   st.sigma_f = 1.0;
   const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
   const double radius = 2.0 * filter.report().mean_edge_length;
-  const auto n = filter.filter_normals(soup_points(g));
+  const auto n = filter.filter_normals(PME::soup_points(g));
   std::size_t near_changed = 0, far_changed = 0;
   for(std::size_t f = 0; f < n.size(); ++f)
   {
@@ -356,20 +341,20 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
 
 TEST_CASE("a solver chosen by named parameter gives the same result", "[denoising]")
 {
-  const PME::Triangle_soup noisy = with_noise(PME::make_cube(8), 0.3 / 8.0, 13);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_cube(8), 0.3 / 8.0, 13);
   Surface_mesh a = make_mesh<Surface_mesh>(noisy), b = make_mesh<Surface_mesh>(noisy);
   PME::denoise_by_normals(a);
   PME::denoise_by_normals(b, CGAL::parameters::sparse_linear_solver(PME::Eigen_simplicial_ldlt_traits()));
   const PME::Point_matrix A = points_of(a), B = points_of(b);
   CHECK(max_row_distance(A, B) <= 1e-9 * bbox_diagonal(A));
-  CHECK(max_row_distance(A, soup_points(noisy)) > 1e-3);
+  CHECK(max_row_distance(A, PME::soup_points(noisy)) > 1e-3);
 }
 
 TEST_CASE("anchoring and guidance options behave as documented", "[denoising]")
 {
   const PME::Triangle_soup clean = PME::make_cube(16);
-  const PME::Triangle_soup noisy = with_noise(clean, 0.3 / 16.0, 21);
-  const PME::Point_matrix C = soup_points(clean);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 / 16.0, 21);
+  const PME::Point_matrix C = PME::soup_points(clean);
   auto error_with = [&](PME::Normal_filter_settings st) {
     Surface_mesh m = make_mesh<Surface_mesh>(noisy);
     PME::denoise_by_normals(m, PME::parameters::filter_settings(st));
@@ -458,7 +443,7 @@ TEST_CASE("compare_meshes: known figures, and incompatible meshes rejected", "[d
 TEMPLATE_TEST_CASE("denoising: bad input throws a clear error and changes nothing", "[denoising][errors]",
                    PME_TEST_MESH_TYPES)
 {
-  const PME::Triangle_soup noisy = with_noise(PME::make_cube(6), 0.02, 1);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_cube(6), 0.02, 1);
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
   CHECK_THROWS_WITH(PME::denoise_by_normals(m, PME::parameters::sigma_f(0.0)), Catch::Contains("sigma_f"));
@@ -495,7 +480,7 @@ TEST_CASE("denoising: quad faces are rejected; degenerate faces are kept and rep
   // A grid with one vertex moved onto its neighbour's position: two faces
   // lose their area. They get the identity map and no weight; the rest is
   // filtered and the result is finite.
-  PME::Triangle_soup g = with_noise(PME::make_grid(10, 10), 0.005, 4);
+  PME::Triangle_soup g = PME::with_gaussian_noise(PME::make_grid(10, 10), 0.005, 4);
   g.points[12] = g.points[13];
   Surface_mesh m = make_mesh<Surface_mesh>(g);
   const PME::Filter_report r = PME::denoise_by_normals(m);

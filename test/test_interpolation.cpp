@@ -233,8 +233,7 @@ TEMPLATE_TEST_CASE("interpolation: a deformation blended into the morph", "[inte
   psi.set_deformation(edited, 1.0);
   const PME::Point_matrix X0 = psi.interpolate(0.0);
   // At t = 0 and full weight: the edited shape, placed at the source's barycentre.
-  PME::Point_matrix E(Eigen::Index(fat.points.size()), 3);
-  for(std::size_t i = 0; i < fat.points.size(); ++i) E.row(Eigen::Index(i)) = fat.points[i].transpose();
+  const PME::Point_matrix E = PME::soup_points(fat);
   const Eigen::RowVector3d shift = psi.key_shapes()[0].colwise().mean() - E.colwise().mean();
   CHECK(PME::max_vertex_distance(X0, E.rowwise() + shift) < 1e-8 * PME::bounding_box_diagonal(E));
   // Mid-morph, the sections are 1.5 times as wide as without the deformation.

@@ -21,6 +21,17 @@
 
 namespace Poisson_mesh_editing {
 
+namespace internal {
+
+// Angle between two unit normals in degrees, NaN if either is zero.
+inline double angle_in_degrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+  if(a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return std::nan("");
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / 3.14159265358979323846;
+}
+
+} // namespace internal
+
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Figures comparing a mesh `A` with a reference `B` of the same connectivity.
 struct Mesh_comparison
@@ -44,9 +55,7 @@ inline std::vector<double> normal_angles(const Point_matrix& A, const Point_matr
   const std::vector<Eigen::Vector3d> na = face_normals(A, faces), nb = face_normals(B, faces);
   std::vector<double> angle(faces.size());
   for(std::size_t f = 0; f < faces.size(); ++f)
-    angle[f] = (na[f].squaredNorm() == 0.0 || nb[f].squaredNorm() == 0.0)
-                 ? std::nan("")
-                 : std::atan2(na[f].cross(nb[f]).norm(), na[f].dot(nb[f])) * 180.0 / 3.14159265358979323846;
+    angle[f] = internal::angle_in_degrees(na[f], nb[f]);
   return angle;
 }
 
@@ -56,17 +65,17 @@ inline Mesh_comparison compare_shapes(const Point_matrix& A, const Point_matrix&
 {
   if(A.rows() != B.rows()) throw Invalid_input("compare_shapes: the shapes have different vertex counts");
   Mesh_comparison c;
-  const std::vector<double> angle = normal_angles(A, B, faces);
-  const std::vector<Eigen::Vector3d> nb = face_normals(B, faces);
+  const std::vector<Eigen::Vector3d> na = face_normals(A, faces), nb = face_normals(B, faces);
   double sum = 0.0;
   for(std::size_t f = 0; f < faces.size(); ++f)
   {
     if(nb[f].squaredNorm() == 0.0) continue;
     ++c.compared_faces;
-    if(std::isnan(angle[f])) { ++c.flipped_faces; continue; } // collapsed in A
-    sum += angle[f];
-    c.max_normal_angle = std::max(c.max_normal_angle, angle[f]);
-    if(angle[f] > 90.0) ++c.flipped_faces;
+    const double angle = internal::angle_in_degrees(na[f], nb[f]);
+    if(std::isnan(angle)) { ++c.flipped_faces; continue; } // collapsed in A
+    sum += angle;
+    c.max_normal_angle = std::max(c.max_normal_angle, angle);
+    if(angle > 90.0) ++c.flipped_faces;
   }
   c.mean_normal_angle = c.compared_faces ? sum / double(c.compared_faces) : 0.0;
   if(A.rows() > 0)
@@ -76,10 +85,7 @@ inline Mesh_comparison compare_shapes(const Point_matrix& A, const Point_matrix&
     c.max_vertex_distance = d.maxCoeff();
   }
   c.bounding_box_diagonal = bounding_box_diagonal(B);
-  double total = 0.0;
-  for(const Triangle& t : faces)
-    for(int k = 0; k < 3; ++k) total += (B.row(t[k]) - B.row(t[(k + 1) % 3])).norm();
-  c.mean_edge_length = faces.empty() ? 0.0 : total / double(3 * faces.size());
+  c.mean_edge_length = mean_edge_length(B, faces);
   return c;
 }
 

@@ -200,7 +200,7 @@ public:
     for(std::size_t it = 0; it < total; ++it)
     {
       const std::vector<Eigen::Vector3d> n0 = face_normals(X, F);
-      const std::vector<Eigen::Vector3d> target = filter_normals(X);
+      const std::vector<Eigen::Vector3d> target = filter_from(X, n0);
       rhs.setZero(Eigen::Index(n()), 3);
       add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
         if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
@@ -241,9 +241,61 @@ public:
   /// per face (zero for a degenerate face; unchanged outside the region).
   std::vector<Eigen::Vector3d> filter_normals(const Point_matrix& X) const
   {
+    return filter_from(X, face_normals(X, mesh_.triangles()));
+  }
+
+  /// The settings in force.
+  const Normal_filter_settings& settings() const { return settings_; }
+
+  /// Changes the settings that do not enter the factored matrix (`bilateral`,
+  /// `sigma_f`, `sigma_g`, `rings`, `guidance`, the iteration counts).
+  /// \throws Invalid_input if a setting is out of range, or if `anchoring`
+  ///         or `screening_weight` differ from the object's (they need a new object)
+  void set_settings(const Normal_filter_settings& s)
+  {
+    check_settings(s);
+    if(s.anchoring != settings_.anchoring ||
+       (s.anchoring == Anchoring::Screened && s.screening_weight != settings_.screening_weight))
+      throw Invalid_input("normal filter: the anchoring and the screening weight are factored into the matrix; "
+                          "build a new filter to change them");
+    settings_ = s;
+  }
+
+  /// What the filter found, and the number of iterations of the last run.
+  Filter_report report() const
+  {
+    Filter_report r = report_;
+    r.iterations = last_iterations_;
+    return r;
+  }
+
+  /// The triangles, by face index.
+  const std::vector<Triangle>& triangles() const { return mesh_.triangles(); }
+  /// The input positions, one row per vertex index.
+  const Point_matrix& input_points() const { return X0_; }
+
+  /// Throws `Invalid_input` naming the first setting out of range.
+  static void check_settings(const Normal_filter_settings& s)
+  {
+    auto bad = [](const std::string& what) { throw Invalid_input("normal filter: " + what); };
+    if(!(s.sigma_f > 0.0 && std::isfinite(s.sigma_f))) bad("sigma_f must be positive and finite, got " + std::to_string(s.sigma_f));
+    if(s.bilateral && !(s.sigma_g > 0.0 && std::isfinite(s.sigma_g)))
+      bad("sigma_g must be positive and finite, got " + std::to_string(s.sigma_g));
+    if(s.rings < 0) bad("rings must be 0 (neighbourhood by distance) or positive, got " + std::to_string(s.rings));
+    if(s.normal_iterations < 1) bad("normal_iterations must be at least 1, got " + std::to_string(s.normal_iterations));
+    if(s.iterations < 1) bad("number_of_iterations must be at least 1, got " + std::to_string(s.iterations));
+    if(s.anchoring == Anchoring::Screened && !(s.screening_weight > 0.0 && std::isfinite(s.screening_weight)))
+      bad("screening_weight must be positive and finite, got " + std::to_string(s.screening_weight));
+  }
+
+private:
+  std::size_t n() const { return mesh_.number_of_vertices(); }
+
+  // filter_normals(X) from the unit normals of X, already computed.
+  std::vector<Eigen::Vector3d> filter_from(const Point_matrix& X, std::vector<Eigen::Vector3d> normals) const
+  {
     const std::vector<Triangle>& F = mesh_.triangles();
     const std::size_t nf = F.size();
-    std::vector<Eigen::Vector3d> normals = face_normals(X, F);
     std::vector<Eigen::Vector3d> centroid(nf);
     std::vector<double> area(nf);
     for(std::size_t f = 0; f < nf; ++f)
@@ -295,52 +347,6 @@ public:
     return normals;
   }
 
-  /// The settings in force.
-  const Normal_filter_settings& settings() const { return settings_; }
-
-  /// Changes the settings that do not enter the factored matrix (`bilateral`,
-  /// `sigma_f`, `sigma_g`, `rings`, `guidance`, the iteration counts).
-  /// \throws Invalid_input if a setting is out of range, or if `anchoring`
-  ///         or `screening_weight` differ from the object's (they need a new object)
-  void set_settings(const Normal_filter_settings& s)
-  {
-    check_settings(s);
-    if(s.anchoring != settings_.anchoring ||
-       (s.anchoring == Anchoring::Screened && s.screening_weight != settings_.screening_weight))
-      throw Invalid_input("normal filter: the anchoring and the screening weight are factored into the matrix; "
-                          "build a new filter to change them");
-    settings_ = s;
-  }
-
-  /// What the filter found, and the number of iterations of the last run.
-  Filter_report report() const
-  {
-    Filter_report r = report_;
-    r.iterations = last_iterations_;
-    return r;
-  }
-
-  /// The triangles, by face index.
-  const std::vector<Triangle>& triangles() const { return mesh_.triangles(); }
-  /// The input positions, one row per vertex index.
-  const Point_matrix& input_points() const { return X0_; }
-
-  /// Throws `Invalid_input` naming the first setting out of range.
-  static void check_settings(const Normal_filter_settings& s)
-  {
-    auto bad = [](const std::string& what) { throw Invalid_input("normal filter: " + what); };
-    if(!(s.sigma_f > 0.0 && std::isfinite(s.sigma_f))) bad("sigma_f must be positive and finite, got " + std::to_string(s.sigma_f));
-    if(s.bilateral && !(s.sigma_g > 0.0 && std::isfinite(s.sigma_g)))
-      bad("sigma_g must be positive and finite, got " + std::to_string(s.sigma_g));
-    if(s.rings < 0) bad("rings must be 0 (neighbourhood by distance) or positive, got " + std::to_string(s.rings));
-    if(s.normal_iterations < 1) bad("normal_iterations must be at least 1, got " + std::to_string(s.normal_iterations));
-    if(s.iterations < 1) bad("number_of_iterations must be at least 1, got " + std::to_string(s.iterations));
-    if(s.anchoring == Anchoring::Screened && !(s.screening_weight > 0.0 && std::isfinite(s.screening_weight)))
-      bad("screening_weight must be positive and finite, got " + std::to_string(s.screening_weight));
-  }
-
-private:
-  std::size_t n() const { return mesh_.number_of_vertices(); }
 
   template <class NamedParameters>
   void initialize(const TriangleMesh& tm, std::vector<char> in_region, const Normal_filter_settings& settings,
@@ -359,11 +365,7 @@ private:
     const std::vector<Triangle>& F = mesh_.triangles();
     if(F.empty()) throw Invalid_input("mesh: no face to filter");
 
-    double total = 0.0;
-    std::size_t edges = 0;
-    for(const Triangle& t : F)
-      for(int c = 0; c < 3; ++c, ++edges) total += (X0_.row(t[c]) - X0_.row(t[(c + 1) % 3])).norm();
-    mean_edge_ = total / double(edges);
+    mean_edge_ = mean_edge_length(X0_, F);
     if(!(mean_edge_ > 0.0)) throw Invalid_input("mesh: no edge of positive length");
 
     ops_ = std::make_unique<Discrete_operators>(X0_, F);

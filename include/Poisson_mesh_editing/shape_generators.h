@@ -17,6 +17,7 @@
 
 #include <array>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -158,6 +159,30 @@ inline Triangle_soup make_uv_sphere(int n_lat, int n_lon, double radius = 1.0)
       s.triangles.push_back({{id(i, k), id(i + 1, k + 1), id(i + 1, k)}});
     }
   for(int k = 0; k < n_lon; ++k) s.triangles.push_back({{north, id(n_lat - 1, k), id(n_lat - 1, k + 1)}});
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// The positions of `s` as a `Point_matrix` (one row per vertex).
+inline Point_matrix soup_points(const Triangle_soup& s)
+{
+  Point_matrix X(Eigen::Index(s.points.size()), 3);
+  for(std::size_t i = 0; i < s.points.size(); ++i) X.row(Eigen::Index(i)) = s.points[i].transpose();
+  return X;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A copy of `s` with independent Gaussian noise of standard deviation
+/// `sigma` on every coordinate, from `std::mt19937(seed)`: z, y, x of each
+/// vertex in turn, in a fixed order so the result is the same with every
+/// compiler (this order reproduces the noisy inputs of the measurements in
+/// the manual).
+inline Triangle_soup with_gaussian_noise(Triangle_soup s, double sigma, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, sigma);
+  for(Eigen::Vector3d& p : s.points)
+    for(int k = 2; k >= 0; --k) p[k] += g(rng);
   return s;
 }
 

@@ -70,6 +70,17 @@ inline std::size_t count_flipped_faces(const Point_matrix& X, const std::vector<
 }
 
 /// \ingroup PkgPoissonMeshEditingMeasures
+/// Mean length of the triangles' edges (an inner edge counts once per face;
+/// 0 without faces).
+inline double mean_edge_length(const Point_matrix& X, const std::vector<Triangle>& faces)
+{
+  double total = 0.0;
+  for(const Triangle& t : faces)
+    for(int c = 0; c < 3; ++c) total += (X.row(t[c]) - X.row(t[(c + 1) % 3])).norm();
+  return faces.empty() ? 0.0 : total / double(3 * faces.size());
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
 /// Length of the diagonal of the axis-aligned bounding box.
 inline double bounding_box_diagonal(const Point_matrix& X)
 {
