@@ -25,6 +25,7 @@ pme_add_test(test_engine)
 pme_add_test(test_engine_errors)
 pme_add_test(test_interpolation)
 pme_add_test(test_denoising)
+pme_add_test(test_deformation)
 
 # The command-line tools through their command lines.
 if(PME_BUILD_EXAMPLES)

@@ -18,6 +18,7 @@
 #include <Poisson_mesh_editing/face_rotations.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
@@ -494,7 +495,7 @@ private:
       }
     };
 #ifdef PME_HAS_TBB
-    if(nf >= Face_map_guidance::parallel_threshold)
+    if(nf >= internal::parallel_threshold)
     {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1 + nf / 16), [&](const tbb::blocked_range<std::size_t>& r) {
         std::vector<std::size_t> mark(nf, 0);
@@ -508,23 +509,10 @@ private:
     return out;
   }
 
-  // body(i) for every face; in parallel with TBB on large meshes (each
-  // body writes only its own face's entries, so the result does not depend
-  // on the number of threads).
+  // body(i) for every face, in parallel on large meshes; each body writes
+  // only its own face's entries, so results do not depend on the threads.
   template <class Body>
-  static void for_each_face(std::size_t nf, const Body& body)
-  {
-#ifdef PME_HAS_TBB
-    if(nf >= Face_map_guidance::parallel_threshold)
-    {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t f = r.begin(); f != r.end(); ++f) body(f);
-      });
-      return;
-    }
-#endif
-    for(std::size_t f = 0; f < nf; ++f) body(f);
-  }
+  static void for_each_face(std::size_t nf, const Body& body) { internal::for_each_index(nf, body); }
 
   template <class FaceNormalMap>
   void write_face_normals(const internal::Indexed_mesh<TriangleMesh>& out, const Point_matrix& X,

@@ -10,6 +10,7 @@
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
 
@@ -108,7 +109,7 @@ public:
   /// With TBB (macro `PME_HAS_TBB`), meshes with at least this many faces
   /// evaluate their maps in parallel; `map_of_face` must then be safe to
   /// call concurrently (a pure function of the face).
-  static constexpr std::size_t parallel_threshold = 8192;
+  static constexpr std::size_t parallel_threshold = internal::parallel_threshold;
 
 private:
   const Discrete_operators* ops_;

@@ -152,10 +152,45 @@ inline Eigen::Quaterniond slerp(const Eigen::Quaterniond& q0, const Eigen::Quate
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations
+/// The unit quaternion maximizing `q^T M q` for a symmetric positive
+/// semidefinite moment matrix `M = sum_i w_i q_i q_i^T` (coefficients in
+/// Eigen's `x, y, z, w` order): the order- and sign-independent average of
+/// the `q_i` (Markley et al. 2007). Power iteration from `seed` (which also
+/// fixes the sign of the result: same hemisphere), with a full eigensolver
+/// when it does not converge (a nearly repeated top eigenvalue). Returns
+/// `seed` normalized when `M` is zero.
+inline Eigen::Quaterniond quaternion_average_from_moment(const Eigen::Matrix4d& M,
+                                                         const Eigen::Quaterniond& seed)
+{
+  Eigen::Vector4d v = seed.coeffs().normalized();
+  bool converged = false;
+  for(int it = 0; it < 64; ++it)
+  {
+    Eigen::Vector4d next = M * v;
+    const double l = next.norm();
+    if(!(l > 0.0)) break;
+    next /= l;
+    const double change = (next - v).squaredNorm();
+    v = next;
+    if(change < 1e-26) { converged = true; break; }
+  }
+  if(!converged && M.squaredNorm() > 0.0)
+  {
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(M);
+    v = es.eigenvectors().col(3);
+  }
+  if(v.dot(seed.coeffs()) < 0.0) v = -v;
+  Eigen::Quaterniond out;
+  out.coeffs() = v.normalized();
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
 /// Weighted average of unit quaternions, independent of their order and of
 /// their signs: the dominant eigenvector of `sum_i w_i q_i q_i^T` (Markley
-/// et al. 2007). Throws `Invalid_input` on a size mismatch, a negative
-/// weight or weights that sum to zero.
+/// et al. 2007), in the hemisphere of the largest-weight input. Throws
+/// `Invalid_input` on a size mismatch, a negative weight or weights that
+/// sum to zero.
 inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Quaterniond>& q,
                                                       const std::vector<double>& w)
 {
@@ -174,15 +209,36 @@ inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Q
     total += w[i];
   }
   if(!(total > 0.0)) throw Invalid_input("weighted_quaternion_average: the weights sum to zero");
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(M);
-  Eigen::Vector4d v = es.eigenvectors().col(3);
-  // A deterministic sign: the hemisphere of the largest-weight input.
   std::size_t best = 0;
   for(std::size_t i = 1; i < w.size(); ++i) if(w[i] > w[best]) best = i;
-  if(v.dot(q[best].coeffs()) < 0.0) v = -v;
-  Eigen::Quaterniond out;
-  out.coeffs() = v.normalized();
-  return out;
+  return quaternion_average_from_moment(M, q[best].normalized());
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The weighted average of unit quaternions the way Yu et al. (2004,
+/// footnote 3) define it: a sequence of spherical linear interpolations in
+/// the given order, `a_1 = q_1`, `a_k = slerp(a_{k-1}, q_k, w_k / (w_1 + .. + w_k))`.
+/// The result depends on the order of the inputs; zero weights are skipped.
+/// Throws `Invalid_input` on a size mismatch, a negative weight or weights
+/// that sum to zero.
+inline Eigen::Quaterniond sequential_slerp_average(const std::vector<Eigen::Quaterniond>& q,
+                                                   const std::vector<double>& w)
+{
+  if(q.size() != w.size() || q.empty())
+    throw Invalid_input("sequential_slerp_average: " + std::to_string(q.size()) +
+                        " quaternions and " + std::to_string(w.size()) + " weights");
+  Eigen::Quaterniond acc = Eigen::Quaterniond::Identity();
+  double total = 0.0;
+  for(std::size_t i = 0; i < q.size(); ++i)
+  {
+    if(!(w[i] >= 0.0))
+      throw Invalid_input("sequential_slerp_average: weight " + std::to_string(i) + " is negative or NaN");
+    if(w[i] == 0.0) continue;
+    total += w[i];
+    acc = total == w[i] ? q[i].normalized() : slerp(acc, q[i].normalized(), w[i] / total);
+  }
+  if(!(total > 0.0)) throw Invalid_input("sequential_slerp_average: the weights sum to zero");
+  return acc;
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations

@@ -93,24 +93,18 @@ inline Triangle_soup make_grid(int nx, int ny, double width = 1.0, double height
   return s;
 }
 
-/// \ingroup PkgPoissonMeshEditingGenerators
-/// A closed tube along +z: `n_around` vertices per ring, `n_along`
-/// segments over `length`, radius `radius`, both ends closed by a fan
-/// around a centre vertex. Ring `r` (0 .. n_along) has vertices
-/// `r * n_around .. r * n_around + n_around - 1` at height `r * length / n_along`;
-/// the two centres come last.
-inline Triangle_soup make_capped_tube(int n_around, int n_along, double radius = 1.0,
-                                      double length = 1.0)
+namespace internal {
+
+// A closed tube along +z through the rings of `profile` (points of the
+// cross-section in the xy-plane, counter-clockwise), `n_along` segments over
+// `length`, both ends closed by a fan around a centre vertex (the two
+// centres last).
+inline Triangle_soup make_capped_prism(const std::vector<Eigen::Vector2d>& profile, int n_along, double length)
 {
-  if(n_around < 3 || n_along < 1)
-    throw Invalid_input("make_capped_tube: n_around must be at least 3 and n_along at least 1");
+  const int n_around = int(profile.size());
   Triangle_soup s;
   for(int r = 0; r <= n_along; ++r)
-    for(int k = 0; k < n_around; ++k)
-    {
-      const double a = 2.0 * M_PI * k / n_around;
-      s.points.emplace_back(radius * std::cos(a), radius * std::sin(a), length * r / n_along);
-    }
+    for(const Eigen::Vector2d& q : profile) s.points.emplace_back(q.x(), q.y(), length * r / n_along);
   auto id = [n_around](int r, int k) { return r * n_around + ((k % n_around) + n_around) % n_around; };
   for(int r = 0; r < n_along; ++r)
     for(int k = 0; k < n_around; ++k)
@@ -128,6 +122,46 @@ inline Triangle_soup make_capped_tube(int n_around, int n_along, double radius =
     s.triangles.push_back({{top, id(n_along, k), id(n_along, k + 1)}});
   }
   return s;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A closed tube along +z: `n_around` vertices per ring, `n_along`
+/// segments over `length`, radius `radius`, both ends closed by a fan
+/// around a centre vertex. Ring `r` (0 .. n_along) has vertices
+/// `r * n_around .. r * n_around + n_around - 1` at height `r * length / n_along`;
+/// the two centres come last.
+inline Triangle_soup make_capped_tube(int n_around, int n_along, double radius = 1.0,
+                                      double length = 1.0)
+{
+  if(n_around < 3 || n_along < 1)
+    throw Invalid_input("make_capped_tube: n_around must be at least 3 and n_along at least 1");
+  std::vector<Eigen::Vector2d> profile;
+  for(int k = 0; k < n_around; ++k)
+  {
+    const double a = 2.0 * M_PI * k / n_around;
+    profile.emplace_back(radius * std::cos(a), radius * std::sin(a));
+  }
+  return internal::make_capped_prism(profile, n_along, length);
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A closed bar of square cross-section (side `width`, centred on the z
+/// axis) along +z: `n_side` segments per side of a ring (rings of
+/// `4 n_side` vertices), `n_along` segments over `length`, ends closed by
+/// fans. Vertex layout as `make_capped_tube` with `n_around = 4 n_side`.
+inline Triangle_soup make_square_bar(int n_side, int n_along, double width = 1.0, double length = 1.0)
+{
+  if(n_side < 1 || n_along < 1)
+    throw Invalid_input("make_square_bar: n_side and n_along must be at least 1");
+  const double h = 0.5 * width;
+  const Eigen::Vector2d corner[4] = {{h, -h}, {h, h}, {-h, h}, {-h, -h}};
+  std::vector<Eigen::Vector2d> profile;
+  for(int side = 0; side < 4; ++side)
+    for(int k = 0; k < n_side; ++k)
+      profile.push_back(corner[side] + (corner[(side + 1) % 4] - corner[side]) * (double(k) / n_side));
+  return internal::make_capped_prism(profile, n_along, length);
 }
 
 /// \ingroup PkgPoissonMeshEditingGenerators

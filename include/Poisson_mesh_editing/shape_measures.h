@@ -8,14 +8,54 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/rotation_tools.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
 namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// How far a deformation is from rigid, face by face.
+struct Distortion
+{
+  double mean = 0.0;        ///< area-weighted mean over the faces
+  double max = 0.0;         ///< largest face value
+  std::size_t faces = 0;    ///< non-degenerate faces measured
+};
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// The distortion of the deformation `X0 -> X`: for each face, the
+/// Frobenius distance `|H - R|` of its deformation gradient `H` (the linear
+/// map taking the face's edges and unit normal in `X0` to those in `X`) from
+/// the nearest rotation `R` (polar decomposition). Zero for a rigid motion;
+/// `|s - 1| sqrt(2)` for a uniform scale `s` of a face. Degenerate faces of
+/// `X0` are skipped.
+inline Distortion deformation_distortion(const Point_matrix& X0, const Point_matrix& X,
+                                         const std::vector<Triangle>& faces)
+{
+  Distortion d;
+  double area_sum = 0.0, acc = 0.0;
+  for(const Triangle& t : faces)
+  {
+    const Eigen::Vector3d p0 = X0.row(t[0]).transpose(), p1 = X0.row(t[1]).transpose(), p2 = X0.row(t[2]).transpose();
+    Eigen::Matrix3d H;
+    if(!deformation_gradient(p0, p1, p2, X.row(t[0]).transpose(), X.row(t[1]).transpose(), X.row(t[2]).transpose(), H))
+      continue;
+    const double a = 0.5 * (p1 - p0).cross(p2 - p0).norm();
+    const double e = (H - polar_decomposition(H).R).norm();
+    acc += a * e;
+    area_sum += a;
+    d.max = std::max(d.max, e);
+    ++d.faces;
+  }
+  if(area_sum > 0.0) d.mean = acc / area_sum;
+  return d;
+}
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Signed volume enclosed by the triangles (divergence theorem); meaningful

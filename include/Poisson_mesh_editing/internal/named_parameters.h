@@ -24,6 +24,8 @@ enum sigma_f_t { sigma_f };
 enum sigma_g_t { sigma_g };
 enum neighborhood_rings_t { neighborhood_rings };
 enum filter_settings_t { filter_settings };
+enum deformation_settings_t { deformation_settings };
+enum propagation_settings_t { propagation_settings };
 
 } // namespace internal_np
 
@@ -69,6 +71,15 @@ PME_ADD_NAMED_PARAMETER(neighborhood_rings)
 /// `filter_settings(s)`: a whole `Normal_filter_settings` (anchoring,
 /// guidance, passes ...); the other filter parameters override its fields.
 PME_ADD_NAMED_PARAMETER(filter_settings)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `deformation_settings(s)`: a `Deformation_settings` (editing mode,
+/// quaternion averaging, distance method) for `deform_by_boundary_conditions`.
+PME_ADD_NAMED_PARAMETER(deformation_settings)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `propagation_settings(p)`: the `Propagation_settings` (weighting scheme,
+/// strength field, influence radius) of every boundary condition of
+/// `deform_by_boundary_conditions`.
+PME_ADD_NAMED_PARAMETER(propagation_settings)
 
 #undef PME_ADD_NAMED_PARAMETER
 

@@ -1,0 +1,562 @@
+// Deformation by generalized boundary conditions (Yu et al. 2004, 3.3 and
+// 4.1): constraints met, rigid edits reproduced, the bar twist and bend
+// against naive Poisson editing, the defining property of every weighting
+// scheme and strength field, caching, and bad input.
+#include "test_support.h"
+
+#include <Poisson_mesh_editing/Poisson_deformation.h>
+#include <Poisson_mesh_editing/mesh_checks.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace PME = Poisson_mesh_editing;
+using PME::Point_matrix;
+using Eigen::Matrix3d;
+using Eigen::Quaterniond;
+using Eigen::Vector3d;
+
+namespace {
+
+template <class Mesh>
+using Deformation = PME::Poisson_deformation<Mesh>;
+
+template <class Mesh>
+std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> descriptors(const Deformation<Mesh>& d,
+                                                                             const std::vector<int>& ids)
+{
+  std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> out;
+  for(int i : ids) out.push_back(d.vertex(std::size_t(i)));
+  return out;
+}
+
+// A square bar along z, n_side segments per side, n_along rings.
+struct Bar
+{
+  int n_side, n_along, ring;
+  double width, length;
+  PME::Triangle_soup soup;
+  Bar(int ns, int na, double w, double l)
+    : n_side(ns), n_along(na), ring(4 * ns), width(w), length(l), soup(PME::make_square_bar(ns, na, w, l)) {}
+  int bottom_centre() const { return (n_along + 1) * ring; }
+  int top_centre() const { return bottom_centre() + 1; }
+  std::vector<int> ring_vertices(int r) const
+  {
+    std::vector<int> v;
+    for(int k = 0; k < ring; ++k) v.push_back(r * ring + k);
+    return v;
+  }
+  std::vector<int> bottom() const { auto v = ring_vertices(0); v.push_back(bottom_centre()); return v; }
+  std::vector<int> top() const { auto v = ring_vertices(n_along); v.push_back(top_centre()); return v; }
+};
+
+// The area of the polygon through one ring of X (vector area).
+double ring_area(const Point_matrix& X, const Bar& bar, int r)
+{
+  Vector3d a = Vector3d::Zero();
+  for(int k = 0; k < bar.ring; ++k)
+    a += Vector3d(X.row(r * bar.ring + k)).cross(Vector3d(X.row(r * bar.ring + (k + 1) % bar.ring)));
+  return 0.5 * a.norm();
+}
+
+Eigen::Matrix4d similarity(const Matrix3d& R, double s, const Vector3d& t)
+{
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = s * R;
+  T.topRightCorner<3, 1>() = t;
+  return T;
+}
+
+double angle_between(const Quaterniond& a, const Quaterniond& b) { return a.angularDistance(b); }
+
+} // namespace
+
+TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their targets; fixed ones stay",
+                   "[deformation]", pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  const Bar bar(4, 12, 1.0, 3.0);
+  TestType mesh = pme_test::make_mesh<TestType>(bar.soup);
+  Deformation<TestType> d(mesh);
+  const Point_matrix X0 = d.original_points();
+  const double diag = PME::bounding_box_diagonal(X0);
+  const auto fixed = d.add_fixed(descriptors(d, bar.bottom()));
+  const auto handle = d.add_editable(descriptors(d, bar.top()));
+  CHECK(PME::max_vertex_distance(d.compute(), X0) < 1e-9 * diag);
+
+  d.translate(handle, Vector3d(0.3, -0.2, 0.5));
+  d.rotate(handle, Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0).normalized()).toRotationMatrix(), Vector3d(0, 0, 3));
+  REQUIRE(d.deform());
+  const Point_matrix X = pme_test::points_of(mesh);
+  for(std::size_t k = 0; k < d.size(handle); ++k)
+    CHECK((Vector3d(X.row(Eigen::Index(d.vertex_index(handle, k)))) - d.position(handle, k)).norm() <= 1e-9 * diag);
+  for(std::size_t k = 0; k < d.size(fixed); ++k)
+  {
+    const Eigen::Index i = Eigen::Index(d.vertex_index(fixed, k));
+    CHECK((X.row(i) - X0.row(i)).norm() <= 1e-12 * diag);
+  }
+  CHECK(PME::max_vertex_distance(X, X0) > 0.1);
+  d.restore_original();
+  CHECK(PME::max_vertex_distance(pme_test::points_of(mesh), X0) == 0.0);
+}
+
+TEMPLATE_TEST_CASE("a rigid or similarity edit of a lone condition moves the whole mesh rigidly", "[deformation]",
+                   pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  const PME::Triangle_soup s = PME::make_uv_sphere(12, 16, 1.0);
+  TestType mesh = pme_test::make_mesh<TestType>(s);
+  Deformation<TestType> d(mesh);
+  const Point_matrix X0 = d.original_points();
+  // One ring of the sphere (vertices 1 .. 16 are the first latitude ring).
+  std::vector<int> ring;
+  for(int k = 1; k <= 16; ++k) ring.push_back(k);
+  const auto c = d.add_editable(descriptors(d, ring), PME::Condition_shape::Closed_curve);
+  const Matrix3d R = Eigen::AngleAxisd(1.1, Vector3d(0.2, -1, 0.4).normalized()).toRotationMatrix();
+  const Vector3d t(0.5, 1.5, -2.0);
+  for(double scale : {1.0, 1.7})
+  {
+    d.reset(c);
+    d.transform(c, similarity(R, scale, t));
+    const Point_matrix X = d.compute();
+    Point_matrix expected = X0;
+    for(Eigen::Index i = 0; i < X0.rows(); ++i) expected.row(i) = (scale * R * Vector3d(X0.row(i)) + t).transpose();
+    INFO("scale " << scale);
+    CHECK(PME::max_vertex_distance(X, expected) < 1e-9);
+  }
+}
+
+TEMPLATE_TEST_CASE("bar twist and bend: cross-sections keep their area, less distortion than naive Poisson",
+                   "[deformation]", pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  // A bar eight times as long as it is wide. Rotations alone cannot express
+  // the shear of a twist (a side edge becomes a helix, longer than the
+  // rotated edge), so the solve trades a little cross-section for it: 3.6%
+  // here, 7.6% on a bar five times as long as wide (doc/deformation.md).
+  const Bar bar(6, 48, 1.0, 8.0);
+  TestType mesh = pme_test::make_mesh<TestType>(bar.soup);
+  const std::vector<PME::Triangle>& F = bar.soup.triangles;
+
+  for(int bend = 0; bend < 2; ++bend)
+  {
+    Point_matrix result[2];
+    for(int naive = 0; naive < 2; ++naive)
+    {
+      PME::Deformation_settings settings;
+      settings.mode = naive ? PME::Editing_mode::Naive : PME::Editing_mode::Propagated;
+      Deformation<TestType> d(mesh, settings);
+      d.add_fixed(descriptors(d, bar.bottom()));
+      const auto top = d.add_editable(descriptors(d, bar.top()));
+      const Vector3d centre(0, 0, bar.length);
+      if(!bend)
+        d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), centre);
+      else
+      {
+        // A quarter bend of a bar of this length: the top centre moves to (rho, 0, rho).
+        const double rho = bar.length / (M_PI / 2);
+        d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix(), centre);
+        d.translate(top, Vector3d(rho, 0, rho) - centre);
+      }
+      result[naive] = d.compute();
+      CHECK(d.report().factorizations == 1);
+      CHECK(d.report().unconstrained_components.empty());
+    }
+    const Point_matrix X0 = PME::soup_points(bar.soup);
+    const PME::Distortion ours = PME::deformation_distortion(X0, result[0], F);
+    const PME::Distortion naive = PME::deformation_distortion(X0, result[1], F);
+    double worst = 0.0;
+    for(int r = 1; r < bar.n_along; ++r)
+      worst = std::max(worst, std::abs(ring_area(result[0], bar, r) / ring_area(X0, bar, r) - 1.0));
+    INFO((bend ? "bend" : "twist") << ": distortion ours " << ours.mean << " naive " << naive.mean
+                                   << "; worst cross-section area change " << worst);
+    CHECK(worst < 0.05);
+    CHECK(ours.mean < naive.mean);
+    // No face turned against the analytic twist or bend of the bar.
+    const Point_matrix exact = PME::soup_points(bend ? PME::bent_copy(bar.soup, M_PI / 2, bar.length)
+                                                     : PME::twisted_copy(bar.soup, M_PI / 2, bar.length));
+    CHECK(PME::count_flipped_faces(result[0], F, PME::face_normals(exact, F)) == 0);
+  }
+}
+
+TEST_CASE("Nearest copies the nearest constrained vertex's change; Uniform gives every vertex the mean",
+          "[deformation][weighting]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const PME::Triangle_soup grid = PME::make_grid(20, 20, 1.0, 1.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(grid);
+  // The curve: the bottom row of the grid (vertices 0 .. 20), open.
+  std::vector<int> row;
+  for(int k = 0; k <= 20; ++k) row.push_back(k);
+  for(PME::Weighting_scheme w : {PME::Weighting_scheme::Nearest, PME::Weighting_scheme::Uniform})
+  {
+    Deformation<Mesh> d(mesh);
+    PME::Propagation_settings p;
+    p.weighting = w;
+    const auto c = d.add_editable(descriptors(d, row), PME::Condition_shape::Open_curve, p);
+    d.rotate_normals_about_tangents(c, 1.0, [](double u) { return u; });  // 0 .. 1 radian along the curve
+    d.compute();
+    const std::vector<Quaterniond>& q = d.vertex_rotations();
+    if(w == PME::Weighting_scheme::Nearest)
+    {
+      // Independent check: distances from each curve vertex.
+      PME::Vertex_distances dist(d.original_points(), d.triangles());
+      std::vector<std::vector<double>> to(row.size());
+      for(std::size_t k = 0; k < row.size(); ++k) to[k] = dist.from({row[k]});
+      std::size_t checked = 0;
+      for(std::size_t v = 21; v < q.size(); ++v)
+      {
+        std::size_t best = 0, second = 1;
+        for(std::size_t k = 1; k < row.size(); ++k)
+          if(to[k][v] < to[best][v]) { second = best; best = k; }
+          else if(k != best && to[k][v] < to[second][v]) second = k;
+        if(to[second][v] - to[best][v] < 1e-9) continue;  // a tie: either is right
+        ++checked;
+        CHECK(angle_between(q[v], q[std::size_t(row[best])]) < 1e-12);
+      }
+      CHECK(checked > 200);
+    }
+    else
+    {
+      std::vector<Quaterniond> own;
+      for(int k : row) own.push_back(q[std::size_t(k)]);
+      const Quaterniond mean = PME::weighted_quaternion_average(own, std::vector<double>(own.size(), 1.0));
+      for(std::size_t v = 21; v < q.size(); ++v) CHECK(angle_between(q[v], mean) < 1e-9);
+    }
+  }
+}
+
+TEST_CASE("Linear and Gaussian weights follow their formulas; a narrow Gaussian tends to Nearest",
+          "[deformation][weighting]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  Mesh mesh = pme_test::make_mesh<Mesh>(PME::make_grid(16, 16, 1.0, 1.0));
+  std::vector<int> row;
+  for(int k = 0; k <= 16; ++k) row.push_back(k);
+  for(double sigma : {0.0, 0.15, 1e-4})
+  {
+    Deformation<Mesh> d(mesh);
+    PME::Propagation_settings p;
+    p.weighting = sigma == 0.0 ? PME::Weighting_scheme::Linear : PME::Weighting_scheme::Gaussian;
+    p.sigma_d = sigma;
+    const auto c = d.add_editable(descriptors(d, row), PME::Condition_shape::Open_curve, p);
+    d.rotate_normals_about_tangents(c, 1.2, [](double u) { return std::cos(M_PI * u); });
+    d.compute();
+    const std::vector<Quaterniond>& q = d.vertex_rotations();
+    PME::Vertex_distances dist(d.original_points(), d.triangles());
+    std::vector<std::vector<double>> to(row.size());
+    for(std::size_t k = 0; k < row.size(); ++k) to[k] = dist.from({row[k]});
+    const std::vector<double>& dmin = d.distance(c);
+    double worst = 0.0;
+    for(std::size_t v = 17; v < q.size(); v += 7)
+    {
+      std::vector<Quaterniond> qs;
+      std::vector<double> w;
+      for(std::size_t k = 0; k < row.size(); ++k)
+      {
+        qs.push_back(q[std::size_t(row[k])]);
+        const double x = to[k][v];
+        w.push_back(sigma == 0.0 ? 1.0 / x : std::exp(-(x - dmin[v]) * (x - dmin[v]) / (2 * sigma * sigma)));
+      }
+      worst = std::max(worst, angle_between(q[v], PME::weighted_quaternion_average(qs, w)));
+    }
+    INFO("sigma " << sigma);
+    CHECK(worst < 1e-5);  // weights are stored in single precision
+  }
+}
+
+TEST_CASE("strength fields: their profiles, zero beyond the radius, and the blend of two conditions",
+          "[deformation][strength]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(3, 30, 1.0, 6.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  const double r = 3.0;
+  for(PME::Strength_field f : {PME::Strength_field::Constant, PME::Strength_field::Linear, PME::Strength_field::Cosine})
+  {
+    Deformation<Mesh> d(mesh);
+    PME::Propagation_settings p;
+    p.strength = f;
+    p.influence_radius = r;
+    const auto c = d.add_editable(descriptors(d, bar.bottom()), PME::Condition_shape::Region, p);
+    const std::vector<double>& s = d.strength(c);
+    const std::vector<double>& x = d.distance(c);
+    std::size_t beyond = 0;
+    for(std::size_t v = 0; v < s.size(); ++v)
+    {
+      const double expected = x[v] > r ? 0.0
+                              : f == PME::Strength_field::Constant ? 1.0
+                              : f == PME::Strength_field::Linear   ? 1.0 - x[v] / r
+                                                                   : 0.5 * (1.0 + std::cos(M_PI * x[v] / r));
+      CHECK(s[v] == Approx(expected).margin(1e-12));
+      if(x[v] > r) ++beyond;
+    }
+    CHECK(beyond > 100);
+    // Beyond the radius a lone condition has no influence: identity maps.
+    d.rotate(c, Eigen::AngleAxisd(0.5, Vector3d::UnitX()).toRotationMatrix(), Vector3d::Zero());
+    d.compute();
+    for(std::size_t v = 0; v < s.size(); ++v)
+      if(x[v] > r) CHECK(angle_between(d.vertex_rotations()[v], Quaterniond::Identity()) == 0.0);
+      else if(s[v] > 0.0) CHECK(angle_between(d.vertex_rotations()[v], d.vertex_rotations()[0]) < 1e-12);
+  }
+
+  // Two conditions: a fixed bottom and a top turned by 1 radian and scaled by
+  // 2, linear strengths over the whole bar: where both strengths are equal a
+  // vertex gets half the turn and the geometric mean scale sqrt(2).
+  for(PME::Quaternion_averaging avg : {PME::Quaternion_averaging::Order_independent,
+                                       PME::Quaternion_averaging::Sequential_slerp})
+  {
+    PME::Deformation_settings settings;
+    settings.averaging = avg;
+    Deformation<Mesh> d(mesh, settings);
+    const auto bottom = d.add_fixed(descriptors(d, bar.bottom()));
+    const auto top = d.add_editable(descriptors(d, bar.top()));
+    d.rotate(top, Eigen::AngleAxisd(1.0, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, bar.length));
+    d.scale(top, 2.0, Vector3d(0, 0, bar.length));
+    d.compute();
+    const std::vector<double>& sb = d.strength(bottom);
+    const std::vector<double>& st = d.strength(top);
+    std::size_t checked = 0;
+    for(std::size_t v = 0; v < sb.size(); ++v)
+    {
+      if(std::abs(sb[v] - st[v]) > 1e-9 || sb[v] == 0.0) continue;
+      ++checked;
+      CHECK(angle_between(d.vertex_rotations()[v], Quaterniond::Identity()) == Approx(0.5).margin(1e-9));
+      CHECK(d.vertex_scales()[v] == Approx(std::sqrt(2.0)).margin(1e-9));
+    }
+    CHECK(checked >= std::size_t(bar.ring));  // the middle ring
+  }
+}
+
+TEST_CASE("naive Poisson editing keeps the original gradients", "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(4, 20, 1.0, 4.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  PME::Deformation_settings settings;
+  settings.mode = PME::Editing_mode::Naive;
+  Deformation<Mesh> d(mesh, settings);
+  d.add_fixed(descriptors(d, bar.bottom()));
+  const auto top = d.add_editable(descriptors(d, bar.top()));
+  d.translate(top, Vector3d(0, 0, 1.0));
+  const Point_matrix X = d.compute();
+  for(const Quaterniond& q : d.vertex_rotations()) CHECK(q.coeffs() == Quaterniond::Identity().coeffs());
+  // A pure translation of the handle: naive editing is the harmonic
+  // stretch, z of every ring moves by a fraction of the pull, monotonic.
+  double last = -1.0;
+  for(int r = 0; r <= bar.n_along; ++r)
+  {
+    const double dz = X(r * bar.ring, 2) - d.original_points()(r * bar.ring, 2);
+    CHECK(dz >= last - 1e-12);
+    last = dz;
+  }
+  CHECK(last == Approx(1.0).margin(1e-12));
+}
+
+TEST_CASE("the factorization and distances are kept across edits; adding a condition refactors",
+          "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(4, 20, 1.0, 4.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  Deformation<Mesh> d(mesh);
+  d.add_fixed(descriptors(d, bar.bottom()));
+  const auto top = d.add_editable(descriptors(d, bar.top()));
+  const std::vector<double> dist_before = d.distance(top);
+  Point_matrix last;
+  for(int k = 1; k <= 4; ++k)
+  {
+    d.reset(top);
+    d.rotate(top, Eigen::AngleAxisd(0.3 * k, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
+    const Point_matrix X = d.compute();
+    CHECK(d.report().factorizations == 1);
+    CHECK(d.report().solves == 1);
+    if(k > 1) CHECK(PME::max_vertex_distance(X, last) > 1e-3);
+    last = X;
+  }
+  CHECK(d.distance(top) == dist_before);
+  const auto mid = d.add_fixed(descriptors(d, bar.ring_vertices(10)), PME::Condition_shape::Closed_curve);
+  d.compute();
+  CHECK(d.report().factorizations == 2);
+  d.remove(mid);
+  const Point_matrix again = d.compute();
+  CHECK(d.report().factorizations == 3);
+  CHECK(PME::max_vertex_distance(again, last) < 1e-9);
+}
+
+TEST_CASE("a vertex moved on its own reaches its target; its rotation comes from an intermediate solve",
+          "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  Mesh mesh = pme_test::make_mesh<Mesh>(PME::make_grid(20, 20, 1.0, 1.0));
+  Deformation<Mesh> d(mesh);
+  std::vector<int> boundary;
+  for(int k = 0; k <= 20; ++k) boundary.push_back(k);
+  d.add_fixed(descriptors(d, boundary), PME::Condition_shape::Open_curve);
+  const int centre = 10 * 21 + 10;
+  const auto handle = d.add_editable(descriptors(d, {centre}), PME::Condition_shape::Vertex);
+  const Vector3d target = Vector3d(d.original_points().row(centre)) + Vector3d(0.1, 0, 0.2);
+  d.move_vertex(handle, d.vertex(centre), target);
+  const Point_matrix X = d.compute();
+  CHECK((Vector3d(X.row(centre)) - target).norm() < 1e-12);
+  CHECK(d.report().solves == 2);
+  CHECK(angle_between(d.vertex_rotations()[std::size_t(centre)], Quaterniond::Identity()) > 0.05);
+}
+
+TEST_CASE("heat-method distances approximate the graph distances and deform alike", "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(4, 24, 1.0, 4.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  Point_matrix X[2];
+  std::vector<double> dist[2];
+  for(int heat = 0; heat < 2; ++heat)
+  {
+    PME::Deformation_settings s;
+    s.distances = heat ? PME::Distance_method::Heat_method : PME::Distance_method::Dijkstra;
+    Deformation<Mesh> d(mesh, s);
+    d.add_fixed(descriptors(d, bar.bottom()));
+    const auto top = d.add_editable(descriptors(d, bar.top()));
+    d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
+    X[heat] = d.compute();
+    dist[heat] = d.distance(top);
+  }
+  // Along the bar both measure the height below the top (within 10%, plus a
+  // fraction of the ring spacing next to the top, where heat diffusion blurs).
+  for(int r = 0; r < bar.n_along; ++r)
+  {
+    const std::size_t v = std::size_t(r * bar.ring);
+    CHECK(std::abs(dist[1][v] - dist[0][v]) <= 0.1 * dist[0][v] + 0.05);
+  }
+  CHECK(PME::max_vertex_distance(X[0], X[1]) < 0.1);
+}
+
+TEST_CASE("a component without a condition stays and is reported", "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  Mesh mesh = pme_test::make_mesh<Mesh>(pme_test::two_component_soup());
+  Deformation<Mesh> d(mesh);
+  const Point_matrix X0 = d.original_points();
+  const std::vector<int> comp = PME::vertex_components(mesh);
+  int first = -1;
+  std::vector<int> other;
+  for(std::size_t i = 0; i < comp.size(); ++i)
+    if(comp[i] == comp[0]) { if(first < 0) first = int(i); }
+    else other.push_back(int(i));
+  REQUIRE(!other.empty());
+  const auto c = d.add_editable(descriptors(d, {first}), PME::Condition_shape::Vertex);
+  d.translate(c, Vector3d(1, 2, 3));
+  const Point_matrix X = d.compute();
+  REQUIRE(d.report().unconstrained_components.size() == 1);
+  CHECK(comp[d.report().unconstrained_components[0]] != comp[0]);
+  for(int v : other) CHECK((X.row(v) - X0.row(v)).norm() < 1e-12);
+  CHECK((Vector3d(X.row(first)) - Vector3d(X0.row(first)) - Vector3d(1, 2, 3)).norm() < 1e-12);
+}
+
+TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", pme_test::Surface_mesh,
+                   pme_test::Polyhedron)
+{
+  const Bar bar(4, 20, 1.0, 4.0);
+  TestType a = pme_test::make_mesh<TestType>(bar.soup), b = a;
+  const Eigen::Matrix4d T = similarity(Eigen::AngleAxisd(0.8, Vector3d::UnitZ()).toRotationMatrix(), 1.2,
+                                       Vector3d(0.1, 0.2, 0.3));
+  Deformation<TestType> d(a);
+  d.add_fixed(descriptors(d, bar.bottom()));
+  const auto top = d.add_editable(descriptors(d, bar.top()));
+  d.transform(top, T);
+  d.deform();
+  const Point_matrix Xa = pme_test::points_of(a);
+  const Point_matrix X0 = PME::soup_points(bar.soup);
+  std::vector<typename boost::graph_traits<TestType>::vertex_descriptor> fixed, handle;
+  for(int v : bar.bottom()) fixed.push_back(d.vertex(std::size_t(v)));
+  std::vector<typename boost::graph_traits<TestType>::vertex_descriptor> all(vertices(b).begin(), vertices(b).end());
+  fixed.clear();
+  for(int v : bar.bottom()) fixed.push_back(all[std::size_t(v)]);
+  for(int v : bar.top()) handle.push_back(all[std::size_t(v)]);
+  const PME::Deformation_report r = PME::deform_by_boundary_conditions(b, fixed, handle, T);
+  CHECK(r.conditions == 2);
+  CHECK(PME::max_vertex_distance(pme_test::points_of(b), Xa) < 1e-12);
+  CHECK(PME::max_vertex_distance(Xa, X0) > 0.1);
+}
+
+TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the culprit; nothing is written",
+                   "[deformation][errors]", pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  const Bar bar(4, 10, 1.0, 2.0);
+  TestType mesh = pme_test::make_mesh<TestType>(bar.soup);
+  const Point_matrix X0 = pme_test::points_of(mesh);
+  Deformation<TestType> d(mesh);
+  auto msg = [](const auto& f) {
+    try { f(); } catch(const PME::Invalid_input& e) { return std::string(e.what()); }
+    return std::string("no error");
+  };
+  auto has = [](const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; };
+
+  CHECK(has(msg([&] { d.deform(); }), "no boundary condition"));
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {})); }), "no vertex"));
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {3, 5, 3})); }), "vertex 3 is given twice"));
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0, 1, 3}), PME::Condition_shape::Open_curve); }),
+            "vertices 1 and 3 do not share an edge"));
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0, 1, 2}), PME::Condition_shape::Closed_curve); }),
+            "last vertex 2 and first vertex 0"));
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0, 1, 40}), PME::Condition_shape::Region); }),
+            "region vertex 40 is not connected"));
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0, 1}), PME::Condition_shape::Vertex); }), "one vertex"));
+  PME::Propagation_settings bad;
+  bad.sigma_d = -1.0;
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0}), PME::Condition_shape::Vertex, bad); }), "sigma_d"));
+  bad = PME::Propagation_settings();
+  bad.influence_radius = std::numeric_limits<double>::infinity();
+  CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0}), PME::Condition_shape::Vertex, bad); }), "radius"));
+
+  const auto fixed = d.add_fixed(descriptors(d, bar.bottom()));
+  CHECK(has(msg([&] { d.add_editable(descriptors(d, {2})); }), "vertex 2 is already in condition 0"));
+  const auto top = d.add_editable(descriptors(d, bar.top()));
+  CHECK(has(msg([&] { d.translate(fixed, Vector3d(1, 0, 0)); }), "condition 0 is fixed"));
+  CHECK(has(msg([&] { d.translate(top, Vector3d(NAN, 0, 0)); }), "not finite"));
+  Matrix3d shear = Matrix3d::Identity();
+  shear(0, 1) = 0.5;
+  CHECK(has(msg([&] { d.rotate(top, shear, Vector3d::Zero()); }), "not a rotation"));
+  CHECK(has(msg([&] { d.rotate(top, -Matrix3d::Identity(), Vector3d::Zero()); }), "not a rotation"));
+  CHECK(has(msg([&] { d.scale(top, 0.0, Vector3d::Zero()); }), "positive"));
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T(0, 0) = 0.0;
+  CHECK(has(msg([&] { d.transform(top, T); }), "singular"));
+  T = Eigen::Matrix4d::Identity();
+  T(0, 0) = 2.0;
+  CHECK(has(msg([&] { d.transform(top, T); }), "not a rotation times a uniform scale"));
+  T = Eigen::Matrix4d::Identity();
+  T(3, 0) = 1.0;
+  CHECK(has(msg([&] { d.transform(top, T); }), "last row"));
+  CHECK(has(msg([&] { d.rotate_normals_about_tangents(top, 0.5); }), "is not a curve"));
+  CHECK(has(msg([&] { d.move_vertex(top, d.vertex(5), Vector3d::Zero()); }), "vertex 5 is not in condition 1"));
+  CHECK(has(msg([&] { d.translate(7, Vector3d::Zero()); }), "condition 7 does not exist"));
+  d.remove(fixed);
+  CHECK(has(msg([&] { d.translate(fixed, Vector3d::Zero()); }), "condition 0 does not exist"));
+  CHECK(PME::max_vertex_distance(pme_test::points_of(mesh), X0) == 0.0);
+
+  // A quad face is refused at construction.
+  pme_test::Surface_mesh quad;
+  auto v0 = quad.add_vertex(pme_test::Point(0, 0, 0)), v1 = quad.add_vertex(pme_test::Point(1, 0, 0));
+  auto v2 = quad.add_vertex(pme_test::Point(1, 1, 0)), v3 = quad.add_vertex(pme_test::Point(0, 1, 0));
+  quad.add_face(v0, v1, v2, v3);
+  CHECK_THROWS_WITH(PME::Poisson_deformation<pme_test::Surface_mesh>(quad), Catch::Contains("face 0 has 4 vertices"));
+}
+
+TEST_CASE("sequential slerp depends on the order, the eigenvector average does not", "[deformation][rotations]")
+{
+  const Quaterniond a(Eigen::AngleAxisd(1.2, Vector3d::UnitX()));
+  const Quaterniond b(Eigen::AngleAxisd(1.0, Vector3d::UnitY()));
+  const Quaterniond c(Eigen::AngleAxisd(0.9, Vector3d::UnitZ()));
+  const std::vector<double> w = {1.0, 2.0, 3.0};
+  const Quaterniond s1 = PME::sequential_slerp_average({a, b, c}, w);
+  const Quaterniond s2 = PME::sequential_slerp_average({c, b, a}, {3.0, 2.0, 1.0});
+  const Quaterniond e1 = PME::weighted_quaternion_average({a, b, c}, w);
+  const Quaterniond e2 = PME::weighted_quaternion_average({c, b, a}, {3.0, 2.0, 1.0});
+  CHECK(s1.angularDistance(s2) > 1e-3);
+  CHECK(e1.angularDistance(e2) < 1e-12);
+  // With two inputs the paper's rule is one slerp.
+  CHECK(PME::sequential_slerp_average({a, b}, {1.0, 3.0}).angularDistance(PME::slerp(a, b, 0.75)) < 1e-12);
+  CHECK_THROWS_AS(PME::sequential_slerp_average({a, b}, {0.0, 0.0}), PME::Invalid_input);
+}
