@@ -5,6 +5,7 @@ endfunction()
 
 pme_add_benchmark(engine_benchmark)
 pme_add_benchmark(morph_benchmark)
+pme_add_benchmark(deform_benchmark)
 
 # The denoising race: MeshSDFilter (headers, on OpenMesh) when both are installed.
 pme_add_benchmark(denoise_benchmark)

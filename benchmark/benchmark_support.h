@@ -2,6 +2,11 @@
 #ifndef PME_BENCHMARK_SUPPORT_H
 #define PME_BENCHMARK_SUPPORT_H
 
+#include <Poisson_mesh_editing/shape_generators.h>
+
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Simple_cartesian.h>
+
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -62,6 +67,20 @@ inline std::vector<long> parse_sizes(const std::string& list)
   while(std::getline(ss, tok, ','))
     if(!tok.empty()) sizes.push_back(std::atol(tok.c_str()));
   return sizes;
+}
+
+// A triangle file as a soup in file order (empty if unreadable; polygons
+// that are not triangles are dropped).
+inline Poisson_mesh_editing::Triangle_soup read_soup(const std::string& path)
+{
+  std::vector<CGAL::Simple_cartesian<double>::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  Poisson_mesh_editing::Triangle_soup s;
+  if(!CGAL::IO::read_polygon_soup(path, points, polygons)) return s;
+  for(const auto& p : points) s.points.emplace_back(p.x(), p.y(), p.z());
+  for(const auto& poly : polygons)
+    if(poly.size() == 3) s.triangles.push_back({{int(poly[0]), int(poly[1]), int(poly[2])}});
+  return s;
 }
 
 } // namespace pme_bench

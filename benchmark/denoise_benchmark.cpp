@@ -64,18 +64,6 @@ struct Result
   bool ok = false;
 };
 
-PME::Triangle_soup read_soup(const std::string& path)
-{
-  std::vector<Kernel::Point_3> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  PME::Triangle_soup s;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons)) return s;
-  for(const auto& p : points) s.points.emplace_back(p.x(), p.y(), p.z());
-  for(const auto& poly : polygons)
-    if(poly.size() == 3) s.triangles.push_back({{int(poly[0]), int(poly[1]), int(poly[2])}});
-  return s;
-}
-
 // Best time of `filter(mesh)` on fresh copies of the noisy mesh, and the
 // result's figures against the clean shape.
 template <class Filter>
@@ -270,7 +258,7 @@ int main(int argc, char** argv)
   std::sort(dirs.begin(), dirs.end());
   for(const fs::path& dir : dirs)
   {
-    const PME::Triangle_soup clean = read_soup((dir / "clean.obj").string());
+    const PME::Triangle_soup clean = pme_bench::read_soup((dir / "clean.obj").string());
     if(clean.triangles.empty()) continue;
     std::vector<fs::path> noisy_files;
     for(const auto& e : fs::directory_iterator(dir))
@@ -278,7 +266,7 @@ int main(int argc, char** argv)
     std::sort(noisy_files.begin(), noisy_files.end());
     for(const fs::path& nf : noisy_files)
     {
-      const PME::Triangle_soup noisy = read_soup(nf.string());
+      const PME::Triangle_soup noisy = pme_bench::read_soup(nf.string());
       if(noisy.points.size() != clean.points.size() || noisy.triangles != clean.triangles)
       {
         std::printf("%s: not compatible with clean.obj, skipped\n", nf.string().c_str());

@@ -133,6 +133,13 @@ struct Deformation_settings
   /// along it; each carries the average change of the constrained vertices
   /// nearest to it). A condition with at most this many vertices is exact.
   std::size_t max_distance_sources = 64;
+  /// Our addition, not in the paper (0: the paper's method): after the
+  /// propagated solve, this many passes that replace each face's rotation by
+  /// the rotation of its deformation gradient in the last solution (keeping
+  /// the propagated scale) and solve again, one back-substitution each. It
+  /// lets the rotations adapt where the propagated field disagrees with the
+  /// handle positions (see the manual).
+  int rotation_refinements = 0;
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation
@@ -426,6 +433,16 @@ public:
     return solve_with(qc, sc, x, naive);
   }
 
+  /// Makes the factorization for the current constrained set now, so that
+  /// the next edit costs only propagation and back-substitution (otherwise
+  /// the first `compute()` or `deform()` after a change of the set does it).
+  void prepare() const
+  {
+    std::vector<bool> constrained;
+    constrained_values(constrained);
+    ensure_solver(constrained);
+  }
+
   /// Computes the deformation and writes it into the mesh given at
   /// construction. Returns true; on any failure it throws (`Invalid_input`,
   /// `Solver_failure`) with the reason and the mesh is left as it was.
@@ -485,6 +502,9 @@ private:
 
   static void check_settings(const Deformation_settings& s)
   {
+    if(s.rotation_refinements < 0)
+      throw Invalid_input("deformation settings: rotation_refinements must be 0 or more, got " +
+                          std::to_string(s.rotation_refinements));
     if(s.max_distance_sources < 1)
       throw Invalid_input("deformation settings: max_distance_sources must be at least 1");
   }
@@ -527,8 +547,11 @@ private:
       throw Invalid_input("transform: the matrix is singular or a reflection (determinant " + std::to_string(det) + ")");
     s = std::cbrt(det);
     R = A / s;
-    if((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-6)
+    // Files print matrices to about six digits: accept that much rounding,
+    // and use the nearest rotation for the frames.
+    if((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-4)
       throw Invalid_input("transform: the matrix is not a rotation times a uniform scale");
+    R = polar_decomposition(R).R;
   }
 
   const Data& at(Condition c) const
@@ -1023,6 +1046,24 @@ private:
     Eigen::MatrixXd x = x_in;
     solver_->solve(rhs, x);
     ++report_.solves;
+    for(int pass = 0; !naive && pass < settings_.rotation_refinements; ++pass)
+    {
+      const Point_matrix X = x;
+      rhs.setZero();
+      add_guidance_divergence(*ops_, X0_, [&](std::size_t f) -> Eigen::Matrix3d {
+        const Triangle& t = F[f];
+        Eigen::Matrix3d H;
+        if(!deformation_gradient(X0_.row(t[0]).transpose(), X0_.row(t[1]).transpose(), X0_.row(t[2]).transpose(),
+                                 X.row(t[0]).transpose(), X.row(t[1]).transpose(), X.row(t[2]).transpose(), H))
+          return Eigen::Matrix3d::Identity();
+        const double sf = std::cbrt(vertex_s_[std::size_t(t[0])] * vertex_s_[std::size_t(t[1])] *
+                                    vertex_s_[std::size_t(t[2])]);
+        return sf * polar_decomposition(H).R;
+      }, rhs);
+      x = x_in;
+      solver_->solve(rhs, x);
+      ++report_.solves;
+    }
     return x;
   }
 

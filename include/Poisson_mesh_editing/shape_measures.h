@@ -24,6 +24,7 @@ namespace Poisson_mesh_editing {
 struct Distortion
 {
   double mean = 0.0;        ///< area-weighted mean over the faces
+  double rms = 0.0;         ///< area-weighted root mean square (the square root of an ARAP-type energy per area)
   double max = 0.0;         ///< largest face value
   std::size_t faces = 0;    ///< non-degenerate faces measured
 };
@@ -39,7 +40,7 @@ inline Distortion deformation_distortion(const Point_matrix& X0, const Point_mat
                                          const std::vector<Triangle>& faces)
 {
   Distortion d;
-  double area_sum = 0.0, acc = 0.0;
+  double area_sum = 0.0, acc = 0.0, acc2 = 0.0;
   for(const Triangle& t : faces)
   {
     const Eigen::Vector3d p0 = X0.row(t[0]).transpose(), p1 = X0.row(t[1]).transpose(), p2 = X0.row(t[2]).transpose();
@@ -49,11 +50,16 @@ inline Distortion deformation_distortion(const Point_matrix& X0, const Point_mat
     const double a = 0.5 * (p1 - p0).cross(p2 - p0).norm();
     const double e = (H - polar_decomposition(H).R).norm();
     acc += a * e;
+    acc2 += a * e * e;
     area_sum += a;
     d.max = std::max(d.max, e);
     ++d.faces;
   }
-  if(area_sum > 0.0) d.mean = acc / area_sum;
+  if(area_sum > 0.0)
+  {
+    d.mean = acc / area_sum;
+    d.rms = std::sqrt(acc2 / area_sum);
+  }
   return d;
 }
 

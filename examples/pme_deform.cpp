@@ -1,0 +1,166 @@
+// pme_deform: deformation by generalized boundary conditions (Yu et al.
+// 2004) driven by the Botsch-Sorkine benchmark files CGAL's own
+// deformation example reads.
+//
+//   pme_deform MESH --sel FILE.sel --def FILE.def -o OUT [options]
+//
+// Status 0 vertices become fixed conditions, status 2 vertices editable
+// conditions that receive the .def transformation (rotation and uniform
+// scale included); each connected group of either is one condition.
+// Bad input: one line on stderr, exit code 1, no output file.
+#include "tool_options.h"
+
+#include <Poisson_mesh_editing/IO/deformation_files.h>
+#include <Poisson_mesh_editing/Poisson_deformation.h>
+
+#include <boost/program_options.hpp>
+
+#include <chrono>
+#include <iostream>
+
+namespace PME = Poisson_mesh_editing;
+namespace po = boost::program_options;
+using pme_tool::Mesh;
+using pme_tool::Tool_error;
+
+namespace {
+
+template <class Enum>
+Enum choose(const std::string& option, const std::string& value, const std::vector<std::pair<std::string, Enum>>& names)
+{
+  std::string list;
+  for(const auto& n : names)
+  {
+    if(n.first == value) return n.second;
+    list += (list.empty() ? "'" : ", '") + n.first + "'";
+  }
+  throw Tool_error("--" + option + " must be one of " + list + ", got '" + value + "'");
+}
+
+int run(int argc, char** argv)
+{
+  std::string out, sel, def, weighting = "linear", strength = "linear", averaging = "eigen", distances = "dijkstra";
+  PME::Propagation_settings prop;
+  po::options_description opts("pme_deform: deformation by generalized boundary conditions (Yu et al. 2004)\n\n"
+                               "  pme_deform MESH --sel FILE.sel --def FILE.def -o OUT [options]\n\n"
+                               "Options");
+  opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&out), "output file (.off, .obj, .ply)")(
+    "sel", po::value<std::string>(&sel), "vertex statuses: 0 fixed, 1 deformable, 2 handle")(
+    "def", po::value<std::string>(&def), "4x4 handle transformation (rotation, uniform scale, translation)")(
+    "weighting", po::value<std::string>(&weighting)->default_value(weighting), "nearest, uniform, linear or gaussian")(
+    "sigma-d", po::value<double>(&prop.sigma_d)->default_value(prop.sigma_d),
+    "Gaussian width in mesh units (0: five mean edge lengths)")(
+    "strength", po::value<std::string>(&strength)->default_value(strength), "constant, linear or cosine")(
+    "radius", po::value<double>(&prop.influence_radius)->default_value(prop.influence_radius),
+    "influence radius in mesh units (0: just beyond the farthest vertex)")(
+    "averaging", po::value<std::string>(&averaging)->default_value(averaging),
+    "quaternion average: 'eigen' (order-independent) or 'slerp' (the paper's sequence)")(
+    "distances", po::value<std::string>(&distances)->default_value(distances), "'dijkstra' (edge graph) or 'heat' (heat method)")(
+    "naive", "naive Poisson editing: move the handles, keep the original gradients")(
+    "rigid", "require a rigid transformation (refuse a scale)");
+  std::vector<std::string> inputs;
+  po::variables_map vm;
+  if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
+  if(inputs.size() != 1) throw Tool_error("expected one input mesh, got " + std::to_string(inputs.size()) + " (see --help)");
+  if(sel.empty() || def.empty()) throw Tool_error("give the vertex statuses with --sel and the transformation with --def");
+  if(out.empty()) throw Tool_error("give the output file with -o OUT");
+  if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
+  using W = PME::Weighting_scheme;
+  using S = PME::Strength_field;
+  prop.weighting = choose<W>("weighting", weighting,
+                             {{"nearest", W::Nearest}, {"uniform", W::Uniform}, {"linear", W::Linear}, {"gaussian", W::Gaussian}});
+  prop.strength = choose<S>("strength", strength, {{"constant", S::Constant}, {"linear", S::Linear}, {"cosine", S::Cosine}});
+  PME::Deformation_settings settings;
+  settings.averaging = choose<PME::Quaternion_averaging>(
+    "averaging", averaging,
+    {{"eigen", PME::Quaternion_averaging::Order_independent}, {"slerp", PME::Quaternion_averaging::Sequential_slerp}});
+  settings.distances = choose<PME::Distance_method>(
+    "distances", distances, {{"dijkstra", PME::Distance_method::Dijkstra}, {"heat", PME::Distance_method::Heat_method}});
+  if(vm.count("naive")) settings.mode = PME::Editing_mode::Naive;
+
+  Mesh mesh = pme_tool::read_triangle_mesh(inputs[0]);
+  std::vector<PME::Selection_status> status;
+  Eigen::Matrix4d T;
+  try
+  {
+    status = PME::read_selection_file(sel, num_vertices(mesh));
+    T = PME::read_transformation_file(def);
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(e.what());
+  }
+  if(vm.count("rigid"))
+  {
+    const double det = T.topLeftCorner<3, 3>().determinant();
+    if(!(std::abs(det - 1.0) <= 1e-4))
+      throw Tool_error(def + ": --rigid: the matrix scales volumes by " + std::to_string(det) + ", it is not rigid");
+  }
+  std::size_t conditions[2] = {0, 0};
+  try
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    PME::Poisson_deformation<Mesh> deformation(mesh, settings);
+    std::vector<bool> is_fixed(status.size()), is_handle(status.size());
+    for(std::size_t i = 0; i < status.size(); ++i)
+    {
+      is_fixed[i] = status[i] == PME::Selection_status::Fixed;
+      is_handle[i] = status[i] == PME::Selection_status::Handle;
+    }
+    const auto handles = PME::connected_vertex_groups(deformation.triangles(), is_handle);
+    if(handles.empty()) throw Tool_error(sel + ": no handle vertex (status 2)");
+    auto as_vertices = [&](const std::vector<int>& group) {
+      std::vector<Mesh::Vertex_index> v;
+      for(int i : group) v.push_back(deformation.vertex(std::size_t(i)));
+      return v;
+    };
+    for(const auto& group : PME::connected_vertex_groups(deformation.triangles(), is_fixed))
+    {
+      deformation.add_fixed(as_vertices(group), PME::Condition_shape::Region, prop);
+      ++conditions[0];
+    }
+    for(const auto& group : handles)
+    {
+      const auto c = deformation.add_editable(as_vertices(group), PME::Condition_shape::Region, prop);
+      try
+      {
+        deformation.transform(c, T);
+      }
+      catch(const PME::Invalid_input& e)
+      {
+        throw Tool_error(def + ": " + e.what());
+      }
+      ++conditions[1];
+    }
+    deformation.deform();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    pme_tool::write_mesh(out, mesh);
+    std::cerr << "pme_deform: wrote " << out << " (" << num_vertices(mesh) << " vertices, " << conditions[0]
+              << " fixed and " << conditions[1] << " handle conditions, "
+              << (settings.mode == PME::Editing_mode::Naive ? "naive" : "propagated") << ", " << seconds << " s";
+    if(!deformation.report().unconstrained_components.empty())
+      std::cerr << ", " << deformation.report().unconstrained_components.size()
+                << " components without a condition left in place";
+    std::cerr << ")\n";
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(inputs[0] + ": " + e.what());
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(argc, argv);
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "pme_deform: " << e.what() << "\n";
+  }
+  return 1;
+}

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# pme_deform through its command line: a generated square bar twisted by a
+# .def rotation of its top (close to the analytic twist; naive Poisson
+# editing is not), every option, CGAL's cactus files when libcgal-demo is
+# installed, and every bad input giving one line on stderr, a non-zero exit
+# and no output file.
+#   test_pme_deform.sh PATH_TO_PME_DEFORM PATH_TO_PME_COMPARE
+deform=$1
+compare=$2
+source "$(dirname "$0")/tool_test_lib.sh"
+write_fixtures
+
+# A 1 x 1 x 8 square bar: rings of 4 * 3 vertices at 25 heights, fan caps
+# around a bottom and a top centre (the last two vertices). TWIST turns the
+# ring at height z by TWIST * z / 8 radians (the analytic twist).
+bar() { # bar TWIST FILE
+  awk -v twist="$1" 'BEGIN {
+    ns = 3; na = 24; ring = 4 * ns; L = 8; h = 0.5
+    cx[0] = h; cy[0] = -h; cx[1] = h; cy[1] = h; cx[2] = -h; cy[2] = h; cx[3] = -h; cy[3] = -h
+    print "OFF"; print ring * (na + 1) + 2, 2 * ring * na + 2 * ring, 0
+    for (r = 0; r <= na; r++) {
+      z = L * r / na; a = twist * z / L
+      for (s = 0; s < 4; s++) for (k = 0; k < ns; k++) {
+        t = k / ns; x = cx[s] + (cx[(s + 1) % 4] - cx[s]) * t; y = cy[s] + (cy[(s + 1) % 4] - cy[s]) * t
+        printf "%.12f %.12f %.12f\n", cos(a) * x - sin(a) * y, sin(a) * x + cos(a) * y, z } }
+    print 0, 0, 0; print 0, 0, L
+    for (r = 0; r < na; r++) for (k = 0; k < ring; k++) {
+      a = r * ring + k; b = r * ring + (k + 1) % ring; c = b + ring; d = a + ring
+      print 3, a, b, c; print 3, a, c, d }
+    bot = ring * (na + 1); top = bot + 1
+    for (k = 0; k < ring; k++) {
+      print 3, bot, (k + 1) % ring, k; print 3, top, na * ring + k, na * ring + (k + 1) % ring } }' >"$work/$2"
+}
+bar 0 bar.off
+bar 1.5707963267948966 twisted.off
+# Statuses: the bottom ring and centre fixed, the top ring and centre handle.
+awk 'BEGIN { ring = 12; na = 24; n = ring * (na + 1) + 2
+  print "# per vertex status: 0=fixed, 1=deformable-region, 2=handle"
+  for (i = 0; i < n; i++) {
+    s = 1; if (i < ring || i == n - 2) s = 0; if ((i >= na * ring && i < n - 2) || i == n - 1) s = 2; print s } }' >"$work/bar.sel"
+printf '# 4x4 handle transformation matrix\n0 -1 0 0\n1 0 0 0\n0 0 1 0\n0 0 0 1\n' >"$work/twist.def"
+head -n -1 "$work/bar.sel" >"$work/short.sel"
+sed 's/^2$/3/' "$work/bar.sel" >"$work/status3.sel"
+sed 's/^2$/1/' "$work/bar.sel" >"$work/nohandle.sel"
+printf '0 -1 0 0\n1 0 0 0\n0 0 1 0\n0 0 0\n' >"$work/fifteen.def"
+printf '2 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n' >"$work/stretch.def"
+printf '0 0 0 0\n0 0 0 0\n0 0 0 0\n0 0 0 1\n' >"$work/singular.def"
+printf -- '-1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0 1\n' >"$work/mirror.def"
+printf '1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 1 1\n' >"$work/lastrow.def"
+printf '1 0 0 0\n0 1 x 0\n0 0 1 0\n0 0 0 1\n' >"$work/word.def"
+printf '2 0 0 0\n0 2 0 0\n0 0 2 0\n0 0 0 1\n' >"$work/scale.def"
+printf '0\n0\n0\n2\n2\n' >"$work/quad.sel"
+field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
+
+expect_ok "help" "$deform" --help
+expect_ok "twist the bar" "$deform" bar.off --sel bar.sel --def twist.def -o ours.off
+expect_true "output written" test -s "$work/ours.off"
+expect_ok "compare with the analytic twist" "$compare" ours.off twisted.off
+expect_true "within 0.05 of the analytic twist" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 0.05) }'
+expect_ok "naive Poisson editing" "$deform" bar.off --sel bar.sel --def twist.def -o naive.off --naive
+expect_ok "compare naive with the analytic twist" "$compare" naive.off twisted.off
+expect_true "naive is 0.3 away (the twist stays at the top)" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d > 0.3) }'
+expect_ok "a uniform scale is a similarity" "$deform" bar.off --sel bar.sel --def scale.def -o scaled.obj
+expect_ok "every option" "$deform" bar.off --sel bar.sel --def twist.def -o opts.ply --weighting gaussian --sigma-d 0.5 \
+  --strength cosine --radius 12 --averaging slerp --distances heat
+for w in nearest uniform linear; do
+  expect_ok "weighting $w" "$deform" bar.off --sel bar.sel --def twist.def -o w_$w.off --weighting $w --strength constant
+done
+
+# CGAL's own example files (libcgal-demo), when installed.
+doc=/usr/share/doc/libcgal-dev
+if [ -f "$doc/data.tar.gz" ] && [ -f "$doc/examples.tar.gz" ]; then
+  tar -xzf "$doc/data.tar.gz" -C "$work" --strip-components=2 data/meshes/cactus.off
+  tar -xzf "$doc/examples.tar.gz" -C "$work" --strip-components=3 examples/Surface_mesh_deformation/data/cactus.sel \
+    examples/Surface_mesh_deformation/data/cactus.def
+  expect_ok "the cactus" "$deform" cactus.off --sel cactus.sel --def cactus.def -o cactus_out.off
+  expect_true "cactus written" test -s "$work/cactus_out.off"
+else
+  echo "skipped: the cactus (apt-get install libcgal-demo)"
+fi
+
+expect_error "unreadable mesh" out.off "$deform" missing.off --sel bar.sel --def twist.def -o out.off
+expect_error "non-triangle face" out.off "$deform" quad.off --sel quad.sel --def twist.def -o out.off
+expect_error "unreadable sel" out.off "$deform" bar.off --sel missing.sel --def twist.def -o out.off
+expect_error "unreadable def" out.off "$deform" bar.off --sel bar.sel --def missing.def -o out.off
+expect_error "sel one status short" out.off "$deform" bar.off --sel short.sel --def twist.def -o out.off
+expect_error "status 3" out.off "$deform" bar.off --sel status3.sel --def twist.def -o out.off
+expect_error "no handle" out.off "$deform" bar.off --sel nohandle.sel --def twist.def -o out.off
+expect_error "def with 15 numbers" out.off "$deform" bar.off --sel bar.sel --def fifteen.def -o out.off
+expect_error "def not a number" out.off "$deform" bar.off --sel bar.sel --def word.def -o out.off
+expect_error "non-uniform stretch" out.off "$deform" bar.off --sel bar.sel --def stretch.def -o out.off
+expect_error "singular matrix" out.off "$deform" bar.off --sel bar.sel --def singular.def -o out.off
+expect_error "reflection" out.off "$deform" bar.off --sel bar.sel --def mirror.def -o out.off
+expect_error "a scale where a rigid motion is required" out.off "$deform" bar.off --sel bar.sel --def scale.def -o out.off --rigid
+expect_ok "a rotation is rigid" "$deform" bar.off --sel bar.sel --def twist.def -o rigid.off --rigid
+expect_error "projective last row" out.off "$deform" bar.off --sel bar.sel --def lastrow.def -o out.off
+expect_error "no sel" out.off "$deform" bar.off --def twist.def -o out.off
+expect_error "no output" "" "$deform" bar.off --sel bar.sel --def twist.def
+expect_error "bad weighting" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --weighting closest
+expect_error "bad strength" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --strength square
+expect_error "negative radius" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --radius -1
+expect_error "negative sigma-d" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --sigma-d -1
+expect_error "bad distances" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --distances euclid
+expect_error "two inputs" out.off "$deform" bar.off bar.off --sel bar.sel --def twist.def -o out.off
+finish
