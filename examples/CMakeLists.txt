@@ -10,6 +10,7 @@ pme_add_example(engine_reconstruct)
 pme_add_example(interpolate_two_shapes)
 pme_add_example(local_morph)
 pme_add_example(denoise_mesh)
+pme_add_example(deform_bar)
 
 # Command-line tools.
 pme_add_example(pme_morph)

@@ -4,6 +4,7 @@
 // scheme and strength field, caching, and bad input.
 #include "test_support.h"
 
+#include <Poisson_mesh_editing/IO/deformation_files.h>
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/shape_generators.h>
@@ -559,4 +560,51 @@ TEST_CASE("sequential slerp depends on the order, the eigenvector average does n
   // With two inputs the paper's rule is one slerp.
   CHECK(PME::sequential_slerp_average({a, b}, {1.0, 3.0}).angularDistance(PME::slerp(a, b, 0.75)) < 1e-12);
   CHECK_THROWS_AS(PME::sequential_slerp_average({a, b}, {0.0, 0.0}), PME::Invalid_input);
+}
+
+TEST_CASE("rotation refinements adapt rotations that disagree with the handle's motion", "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(4, 32, 1.0, 8.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  // The top turns 45 degrees toward +x but is moved toward -x: no monotone
+  // rotation field fits (the cactus benchmark has this kind of edit).
+  double mean[2] = {0, 0};
+  for(int refine = 0; refine < 2; ++refine)
+  {
+    PME::Deformation_settings s;
+    s.rotation_refinements = refine ? 3 : 0;
+    Deformation<Mesh> d(mesh, s);
+    d.add_fixed(descriptors(d, bar.bottom()));
+    const auto top = d.add_editable(descriptors(d, bar.top()));
+    d.prepare();
+    CHECK(d.report().factorizations == 1);
+    d.rotate(top, Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitY()).toRotationMatrix(), Vector3d(0, 0, 8));
+    d.translate(top, Vector3d(-2.0, 0, -1.0));
+    const Point_matrix X = d.compute();
+    CHECK(d.report().factorizations == 1);
+    CHECK(d.report().solves == std::size_t(1 + s.rotation_refinements));
+    for(std::size_t k = 0; k < d.size(top); ++k)
+      CHECK((Vector3d(X.row(Eigen::Index(d.vertex_index(top, k)))) - d.position(top, k)).norm() < 1e-9);
+    mean[refine] = PME::deformation_distortion(d.original_points(), X, d.triangles()).mean;
+  }
+  INFO("mean distortion without refinement " << mean[0] << ", with 3 " << mean[1]);
+  CHECK(mean[1] < 0.8 * mean[0]);
+  PME::Deformation_settings bad;
+  bad.rotation_refinements = -1;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("rotation_refinements"));
+}
+
+TEST_CASE("selection groups: one condition per connected group of flagged vertices", "[deformation][io]")
+{
+  const PME::Triangle_soup grid = PME::make_grid(6, 6, 1.0, 1.0);  // 7 x 7 vertices
+  std::vector<bool> flag(49, false);
+  for(int i : {0, 1, 7, 8}) flag[std::size_t(i)] = true;     // a corner block
+  for(int i : {47, 48, 40}) flag[std::size_t(i)] = true;     // the opposite corner
+  flag[24] = true;                                           // alone in the middle
+  const auto groups = PME::connected_vertex_groups(grid.triangles, flag);
+  REQUIRE(groups.size() == 3);
+  CHECK(groups[0] == std::vector<int>{0, 1, 7, 8});
+  CHECK(groups[1] == std::vector<int>{24});
+  CHECK(groups[2] == std::vector<int>{40, 47, 48});
 }

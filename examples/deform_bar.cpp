@@ -1,0 +1,125 @@
+// Deformation by generalized boundary conditions: first the one-call
+// function (twist a bar by turning its top), then an interactive session
+// with the class, which factors once and answers every edit with one
+// back-substitution: a bend, a scale, a rotation of the normals of a curve
+// about their tangents, a vertex moved on its own, and naive Poisson
+// editing for comparison.
+//
+//   deform_bar
+// Uses a generated square bar 1 x 1 x 8 (2,082 vertices) and writes
+// twisted.off, bent.off, bent_scaled.off, normals_turned.off, vertex_moved.off
+// and bent_naive.off.
+#include <Poisson_mesh_editing/Poisson_deformation.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <iostream>
+#include <vector>
+
+namespace PME = Poisson_mesh_editing;
+using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+using Vertex = Mesh::Vertex_index;
+
+int main()
+{
+  const int n_side = 8, n_along = 64, ring = 4 * n_side;
+  const double length = 8.0;
+  Mesh bar;
+  PME::soup_to_mesh(PME::make_square_bar(n_side, n_along, 1.0, length), bar);
+  // make_square_bar's layout: ring r holds vertices r * ring .. r * ring + ring - 1,
+  // then the bottom and the top centre.
+  std::vector<Vertex> bottom, top, middle_ring;
+  for(int k = 0; k < ring; ++k)
+  {
+    bottom.push_back(Vertex(k));
+    top.push_back(Vertex(n_along * ring + k));
+    middle_ring.push_back(Vertex(n_along / 2 * ring + k));
+  }
+  bottom.push_back(Vertex((n_along + 1) * ring));
+  top.push_back(Vertex((n_along + 1) * ring + 1));
+  auto write = [](const char* name, const Mesh& m) {
+    CGAL::IO::write_polygon_mesh(name, m, CGAL::parameters::stream_precision(17));
+  };
+
+  try
+  {
+    // One call: the bottom fixed, the top turned 90 degrees about the bar's axis.
+    Mesh twisted = bar;
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+    T.topLeftCorner<3, 3>() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    PME::deform_by_boundary_conditions(twisted, bottom, top, T);
+    write("twisted.off", twisted);
+
+    // The class: conditions once, then edits.
+    Mesh work = bar;
+    PME::Poisson_deformation<Mesh> deformation(work);
+    deformation.add_fixed(bottom);
+    const auto handle = deformation.add_editable(top);
+    deformation.prepare();  // the factorization, before the first edit
+
+    // Bend: turn the top a quarter about the y axis and move it onto the quarter circle.
+    const Eigen::Vector3d centre(0, 0, length);
+    const double rho = length / (M_PI / 2);
+    deformation.rotate(handle, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), centre);
+    deformation.translate(handle, Eigen::Vector3d(rho, 0, rho) - centre);
+    deformation.deform();
+    write("bent.off", work);
+    const PME::Point_matrix X0 = deformation.original_points();
+    std::cout << "bend: mean distortion " << PME::deformation_distortion(X0, deformation.compute(), deformation.triangles()).mean
+              << ", volume ratio "
+              << PME::enclosed_volume(deformation.compute(), deformation.triangles()) /
+                   PME::enclosed_volume(X0, deformation.triangles())
+              << ", factorizations " << deformation.report().factorizations << "\n";
+
+    // Scale the bent top by 1.5 about its new centre: the bar thickens toward it.
+    deformation.scale(handle, 1.5, Eigen::Vector3d(rho, 0, rho));
+    deformation.deform();
+    write("bent_scaled.off", work);
+
+    // A closed curve in the middle: turn its normals about their tangents by
+    // 0.4 radians (a cosine profile along the curve) while the ends stay.
+    deformation.reset(handle);
+    PME::Propagation_settings gaussian;
+    gaussian.weighting = PME::Weighting_scheme::Gaussian;
+    gaussian.strength = PME::Strength_field::Cosine;
+    gaussian.influence_radius = 2.0;
+    const auto belt = deformation.add_editable(middle_ring, PME::Condition_shape::Closed_curve, gaussian);
+    deformation.rotate_normals_about_tangents(belt, 0.4, [](double u) { return std::cos(2 * M_PI * u); });
+    deformation.deform();  // the constrained set changed: this one refactors
+    write("normals_turned.off", work);
+
+    // One vertex of the belt pulled outward on its own; its frame change is
+    // read from an intermediate solve.
+    deformation.reset(belt);
+    const Vertex v = middle_ring.front();
+    deformation.move_vertex(belt, v, Eigen::Vector3d(X0.row(Eigen::Index(v))) + Eigen::Vector3d(0.4, 0, 0));
+    deformation.deform();
+    write("vertex_moved.off", work);
+    std::cout << "moved vertex: " << deformation.report().solves << " solves, factorizations "
+              << deformation.report().factorizations << "\n";
+
+    // Naive Poisson editing of the same bend: original gradients.
+    Mesh naive_mesh = bar;
+    PME::Deformation_settings naive;
+    naive.mode = PME::Editing_mode::Naive;
+    PME::Poisson_deformation<Mesh> baseline(naive_mesh, naive);
+    baseline.add_fixed(bottom);
+    const auto h = baseline.add_editable(top);
+    baseline.rotate(h, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), centre);
+    baseline.translate(h, Eigen::Vector3d(rho, 0, rho) - centre);
+    baseline.deform();
+    write("bent_naive.off", naive_mesh);
+    std::cout << "naive bend: mean distortion "
+              << PME::deformation_distortion(X0, baseline.compute(), baseline.triangles()).mean << "\n";
+  }
+  catch(const PME::Error& e)
+  {
+    std::cerr << "deform_bar: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
