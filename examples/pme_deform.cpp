@@ -154,13 +154,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    return run(argc, argv);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "pme_deform: " << e.what() << "\n";
-  }
-  return 1;
+  return pme_tool::run_tool("pme_deform", [&] { return run(argc, argv); });
 }

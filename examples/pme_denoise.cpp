@@ -90,13 +90,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    return run(argc, argv);
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "pme_denoise: " << e.what() << "\n";
-  }
-  return 1;
+  return pme_tool::run_tool("pme_denoise", [&] { return run(argc, argv); });
 }

@@ -176,21 +176,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-  try
-  {
-    return run(argc, argv);
-  }
-  catch(const Tool_error& e)
-  {
-    std::cerr << "pme_morph: " << e.what() << "\n";
-  }
-  catch(const PME::Error& e)
-  {
-    std::cerr << "pme_morph: " << e.what() << "\n";
-  }
-  catch(const std::exception& e)
-  {
-    std::cerr << "pme_morph: " << e.what() << "\n";
-  }
-  return 1;
+  return pme_tool::run_tool("pme_morph", [&] { return run(argc, argv); });
 }

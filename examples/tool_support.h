@@ -73,6 +73,22 @@ inline Mesh read_triangle_mesh(const std::string& path)
   return m;
 }
 
+// A tool's main: runs `body` and turns any exception into one line on
+// stderr, "NAME: message", and exit code 1.
+template <class Body>
+int run_tool(const char* name, Body&& body)
+{
+  try
+  {
+    return body();
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << name << ": " << e.what() << "\n";
+  }
+  return 1;
+}
+
 // Writes `m` to `path` (format by extension); on failure removes what was
 // written and throws.
 inline void write_mesh(const std::string& path, const Mesh& m)

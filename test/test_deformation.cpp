@@ -74,6 +74,15 @@ Eigen::Matrix4d similarity(const Matrix3d& R, double s, const Vector3d& t)
 
 double angle_between(const Quaterniond& a, const Quaterniond& b) { return a.angularDistance(b); }
 
+// The usual set-up: the bar's bottom (ring and centre) fixed, its top
+// editable; returns the top's handle.
+template <class Mesh>
+std::size_t fix_bottom_grab_top(Deformation<Mesh>& d, const Bar& bar)
+{
+  d.add_fixed(descriptors(d, bar.bottom()));
+  return d.add_editable(descriptors(d, bar.top()));
+}
+
 } // namespace
 
 TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their targets; fixed ones stay",
@@ -148,8 +157,7 @@ TEMPLATE_TEST_CASE("bar twist and bend: cross-sections keep their area, less dis
       PME::Deformation_settings settings;
       settings.mode = naive ? PME::Editing_mode::Naive : PME::Editing_mode::Propagated;
       Deformation<TestType> d(mesh, settings);
-      d.add_fixed(descriptors(d, bar.bottom()));
-      const auto top = d.add_editable(descriptors(d, bar.top()));
+      const auto top = fix_bottom_grab_top(d, bar);
       const Vector3d centre(0, 0, bar.length);
       if(!bend)
         d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), centre);
@@ -338,8 +346,7 @@ TEST_CASE("naive Poisson editing keeps the original gradients", "[deformation]")
   PME::Deformation_settings settings;
   settings.mode = PME::Editing_mode::Naive;
   Deformation<Mesh> d(mesh, settings);
-  d.add_fixed(descriptors(d, bar.bottom()));
-  const auto top = d.add_editable(descriptors(d, bar.top()));
+  const auto top = fix_bottom_grab_top(d, bar);
   d.translate(top, Vector3d(0, 0, 1.0));
   const Point_matrix X = d.compute();
   for(const Quaterniond& q : d.vertex_rotations()) CHECK(q.coeffs() == Quaterniond::Identity().coeffs());
@@ -362,8 +369,7 @@ TEST_CASE("the factorization and distances are kept across edits; adding a condi
   const Bar bar(4, 20, 1.0, 4.0);
   Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
   Deformation<Mesh> d(mesh);
-  d.add_fixed(descriptors(d, bar.bottom()));
-  const auto top = d.add_editable(descriptors(d, bar.top()));
+  const auto top = fix_bottom_grab_top(d, bar);
   const std::vector<double> dist_before = d.distance(top);
   Point_matrix last;
   for(int k = 1; k <= 4; ++k)
@@ -417,8 +423,7 @@ TEST_CASE("heat-method distances approximate the graph distances and deform alik
     PME::Deformation_settings s;
     s.distances = heat ? PME::Distance_method::Heat_method : PME::Distance_method::Dijkstra;
     Deformation<Mesh> d(mesh, s);
-    d.add_fixed(descriptors(d, bar.bottom()));
-    const auto top = d.add_editable(descriptors(d, bar.top()));
+    const auto top = fix_bottom_grab_top(d, bar);
     d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
     X[heat] = d.compute();
     dist[heat] = d.distance(top);
@@ -463,8 +468,7 @@ TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", pm
   const Eigen::Matrix4d T = similarity(Eigen::AngleAxisd(0.8, Vector3d::UnitZ()).toRotationMatrix(), 1.2,
                                        Vector3d(0.1, 0.2, 0.3));
   Deformation<TestType> d(a);
-  d.add_fixed(descriptors(d, bar.bottom()));
-  const auto top = d.add_editable(descriptors(d, bar.top()));
+  const auto top = fix_bottom_grab_top(d, bar);
   d.transform(top, T);
   d.deform();
   const Point_matrix Xa = pme_test::points_of(a);
@@ -575,8 +579,7 @@ TEST_CASE("rotation refinements adapt rotations that disagree with the handle's 
     PME::Deformation_settings s;
     s.rotation_refinements = refine ? 3 : 0;
     Deformation<Mesh> d(mesh, s);
-    d.add_fixed(descriptors(d, bar.bottom()));
-    const auto top = d.add_editable(descriptors(d, bar.top()));
+    const auto top = fix_bottom_grab_top(d, bar);
     d.prepare();
     CHECK(d.report().factorizations == 1);
     d.rotate(top, Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitY()).toRotationMatrix(), Vector3d(0, 0, 8));

@@ -18,9 +18,11 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -169,7 +171,20 @@ private:
         if(heat_mesh_->add_face(Heat_mesh::Vertex_index(t[0]), Heat_mesh::Vertex_index(t[1]),
                                 Heat_mesh::Vertex_index(t[2])) == Heat_mesh::null_face())
           throw Invalid_input("distances: the heat method needs a manifold mesh");
-      heat_ = std::make_unique<Heat_solver>(*heat_mesh_);
+      // CGAL 5.5's solver swaps members it has not initialized (UBSan: "load
+      // of value 190 ... for type 'bool'" in its build()); construct it in
+      // zero-filled storage so those members start defined.
+      void* storage = ::operator new(sizeof(Heat_solver));
+      std::memset(storage, 0, sizeof(Heat_solver));
+      try
+      {
+        heat_.reset(new(storage) Heat_solver(*heat_mesh_));
+      }
+      catch(...)
+      {
+        ::operator delete(storage);
+        throw;
+      }
     }
     heat_->clear_sources();
     std::vector<char> reached(std::size_t(X_.rows()), 0);
