@@ -501,6 +501,11 @@ TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the cu
   CHECK(has(msg([&] { d.deform(); }), "no boundary condition"));
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {})); }), "no vertex"));
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {3, 5, 3})); }), "vertex 3 is given twice"));
+  if constexpr(std::is_same<TestType, pme_test::Surface_mesh>::value)
+  {
+    const std::vector<typename TestType::Vertex_index> outside = {typename TestType::Vertex_index(99999)};
+    CHECK(has(msg([&] { d.add_fixed(outside); }), "vertex index 99999 is out of range"));
+  }
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0, 1, 3}), PME::Condition_shape::Open_curve); }),
             "vertices 1 and 3 do not share an edge"));
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0, 1, 2}), PME::Condition_shape::Closed_curve); }),
