@@ -370,7 +370,7 @@ public:
   {
     Data& d = editable(c, "move_vertex");
     check_finite(p, "move_vertex: the position");
-    const std::size_t k = slot_in(d, c, v);
+    const std::size_t k = slot_in(c, v);
     d.P[k] = p;
     d.moved[k] = 1;
   }
@@ -391,7 +391,7 @@ public:
     Data& d = editable(c, "set_frame");
     check_rotation(frame, "set_frame");
     check_scale(scale);
-    const std::size_t k = slot_in(d, c, vertex);
+    const std::size_t k = slot_in(c, vertex);
     d.R[k] = frame * d.F0[k].transpose();
     d.s[k] = scale;
     d.moved[k] = 0;
@@ -570,12 +570,12 @@ private:
     return d;
   }
 
-  std::size_t slot_in(const Data& d, Condition c, vertex_descriptor v) const
+  // The position of vertex v in condition c (Invalid_input if it is not there).
+  std::size_t slot_in(Condition c, vertex_descriptor v) const
   {
     const std::size_t i = index_of_(v);
     if(i >= n() || owner_[i] != int(c))
       throw Invalid_input("vertex " + std::to_string(i) + " is not in condition " + std::to_string(c));
-    (void)d;
     return std::size_t(slot_[i]);
   }
 
