@@ -26,6 +26,7 @@ pme_add_test(test_engine_errors)
 pme_add_test(test_interpolation)
 pme_add_test(test_denoising)
 pme_add_test(test_deformation)
+pme_add_test(test_merging)
 
 # The command-line tools through their command lines.
 if(PME_BUILD_EXAMPLES)

@@ -304,3 +304,44 @@ TEMPLATE_TEST_CASE("solver: a screened solve is the least-squares fit with a pul
   CHECK_THROWS_WITH(PME::Poisson_solver<>(ops, fixed, s), Catch::Matchers::Contains("vertex 5"));
   CHECK_THROWS_AS(PME::Poisson_solver<>(ops, fixed, std::vector<double>(2, 1.0)), PME::Invalid_input);
 }
+
+TEST_CASE("engine: a metric given face by face equals the shared one, and joins pieces placed apart", "[engine]")
+{
+  const PME::Triangle_soup s = PME::make_uv_sphere(8, 12);
+  const PME::Point_matrix X = PME::soup_points(s);
+  std::vector<Eigen::Matrix3d> corners;
+  for(const PME::Triangle& t : s.triangles)
+  {
+    Eigen::Matrix3d P;
+    for(int c = 0; c < 3; ++c) P.row(c) = X.row(t[c]);
+    corners.push_back(P);
+  }
+  const PME::Discrete_operators shared(X, s.triangles), per_face(std::size_t(X.rows()), s.triangles, corners);
+  CHECK((Eigen::MatrixXd(shared.cotangent_laplacian()) - Eigen::MatrixXd(per_face.cotangent_laplacian())).norm() <
+        1e-12);
+  const std::vector<Eigen::Matrix3d> maps(s.triangles.size(), Eigen::Matrix3d::Identity());
+  Eigen::MatrixXd r1 = Eigen::MatrixXd::Zero(X.rows(), 3), r2 = r1;
+  PME::Face_map_guidance(shared, X).add_divergence([&](std::size_t f) { return maps[f]; }, r1);
+  PME::Face_map_guidance(per_face, corners).add_divergence([&](std::size_t f) { return maps[f]; }, r2);
+  CHECK((r1 - r2).norm() < 1e-12);
+  // The upper half's faces moved 5 units away: solving with the equator
+  // held on the sphere still gives the sphere (each face's own rest shape).
+  std::vector<Eigen::Matrix3d> apart = corners;
+  std::vector<bool> constrained(std::size_t(X.rows()), false);
+  for(std::size_t f = 0; f < s.triangles.size(); ++f)
+    if(corners[f].col(2).sum() > 0.0) apart[f].rowwise() += Eigen::RowVector3d(5.0, 0.0, 0.0);
+  for(Eigen::Index v = 0; v < X.rows(); ++v)
+    if(std::abs(X(v, 2)) < 0.2) constrained[std::size_t(v)] = true;
+  const PME::Discrete_operators joined(std::size_t(X.rows()), s.triangles, apart);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(X.rows(), 3), x = X;
+  PME::Face_map_guidance(joined, apart).add_divergence([&](std::size_t f) { return maps[f]; }, rhs);
+  PME::Poisson_solver<> solver(joined, constrained);
+  solver.solve(rhs, x);
+  CHECK((x - X).cwiseAbs().maxCoeff() < 1e-9);
+  // wrong sizes and non-finite corners are refused
+  CHECK_THROWS_WITH(PME::Discrete_operators(std::size_t(X.rows()), s.triangles, std::vector<Eigen::Matrix3d>(3)),
+                    Catch::Contains("face corner sets for"));
+  apart[4](1, 1) = std::nan("");
+  CHECK_THROWS_WITH(PME::Discrete_operators(std::size_t(X.rows()), s.triangles, apart),
+                    Catch::Contains("face 4 has a non-finite corner"));
+}

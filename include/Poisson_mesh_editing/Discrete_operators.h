@@ -43,49 +43,32 @@ public:
                      double degenerate_tolerance = default_degenerate_tolerance)
     : n_(std::size_t(points.rows())), faces_(std::move(faces))
   {
-    if(!(degenerate_tolerance >= 0.0 && degenerate_tolerance < 1.0))
-      throw Invalid_input("degenerate_tolerance must be in [0, 1), got " +
-                          std::to_string(degenerate_tolerance));
     if(!points.allFinite())
       throw Invalid_input("domain mesh: a vertex has a non-finite coordinate");
-    const std::size_t nf = faces_.size();
-    areas_.assign(nf, 0.0);
-    normals_.assign(nf, Eigen::Vector3d::Zero());
-    grads_.assign(nf, Eigen::Matrix3d::Zero());
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      const Triangle& t = faces_[f];
-      for(int c = 0; c < 3; ++c)
-        if(t[c] < 0 || std::size_t(t[c]) >= n_)
-          throw Invalid_input("face " + std::to_string(f) + " refers to vertex " +
-                              std::to_string(t[c]) + ", out of range");
-      if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-      {
-        degenerate_.push_back(int(f));
-        continue;
-      }
-      const Eigen::Vector3d p0 = points.row(t[0]).transpose();
-      const Eigen::Vector3d p1 = points.row(t[1]).transpose();
-      const Eigen::Vector3d p2 = points.row(t[2]).transpose();
-      const Eigen::Vector3d cr = (p1 - p0).cross(p2 - p0);
-      const double twice_area = cr.norm();
-      const double longest2 =
-        std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm()});
-      if(!(twice_area > degenerate_tolerance * longest2) || twice_area == 0.0)
-      {
-        degenerate_.push_back(int(f));
-        continue;
-      }
-      const Eigen::Vector3d n = cr / twice_area;
-      areas_[f] = 0.5 * twice_area;
-      normals_[f] = n;
-      // g_i = n x (x_k - x_j) / (2A): the edge opposite i rotated into the face.
-      grads_[f].col(0) = n.cross(p2 - p1) / twice_area;
-      grads_[f].col(1) = n.cross(p0 - p2) / twice_area;
-      grads_[f].col(2) = n.cross(p1 - p0) / twice_area;
-    }
-    build_laplacian();
-    build_components();
+    build([&](std::size_t f, int c) -> Eigen::Vector3d { return points.row(faces_[f][c]).transpose(); },
+          degenerate_tolerance);
+  }
+
+  /// Builds the operators of the triangles `faces` over `n_vertices`
+  /// vertices from a metric given face by face: row `c` of `corners[f]` is
+  /// the position of corner `c` of face `f` in that face's own rest shape.
+  /// Faces sharing a vertex need not agree on its position, so a domain can
+  /// be assembled from pieces placed apart (merging joins two meshes this
+  /// way). With corners taken from one vertex array it equals the other
+  /// constructor. Throws `Invalid_input` on a size mismatch, a face naming a
+  /// vertex out of range or a non-finite corner.
+  Discrete_operators(std::size_t n_vertices, std::vector<Triangle> faces, const std::vector<Eigen::Matrix3d>& corners,
+                     double degenerate_tolerance = default_degenerate_tolerance)
+    : n_(n_vertices), faces_(std::move(faces))
+  {
+    if(corners.size() != faces_.size())
+      throw Invalid_input("domain mesh: " + std::to_string(corners.size()) + " face corner sets for " +
+                          std::to_string(faces_.size()) + " faces");
+    for(std::size_t f = 0; f < corners.size(); ++f)
+      if(!corners[f].allFinite())
+        throw Invalid_input("domain mesh: face " + std::to_string(f) + " has a non-finite corner");
+    build([&](std::size_t f, int c) -> Eigen::Vector3d { return corners[f].row(c).transpose(); },
+          degenerate_tolerance);
   }
 
   /// Number of vertices of the domain.
@@ -158,6 +141,52 @@ public:
   std::size_t number_of_components() const { return n_components_; }
 
 private:
+  template <class CornerFunction>
+  void build(const CornerFunction& corner, double degenerate_tolerance)
+  {
+    if(!(degenerate_tolerance >= 0.0 && degenerate_tolerance < 1.0))
+      throw Invalid_input("degenerate_tolerance must be in [0, 1), got " +
+                          std::to_string(degenerate_tolerance));
+    const std::size_t nf = faces_.size();
+    areas_.assign(nf, 0.0);
+    normals_.assign(nf, Eigen::Vector3d::Zero());
+    grads_.assign(nf, Eigen::Matrix3d::Zero());
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const Triangle& t = faces_[f];
+      for(int c = 0; c < 3; ++c)
+        if(t[c] < 0 || std::size_t(t[c]) >= n_)
+          throw Invalid_input("face " + std::to_string(f) + " refers to vertex " +
+                              std::to_string(t[c]) + ", out of range");
+      if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+      {
+        degenerate_.push_back(int(f));
+        continue;
+      }
+      const Eigen::Vector3d p0 = corner(f, 0);
+      const Eigen::Vector3d p1 = corner(f, 1);
+      const Eigen::Vector3d p2 = corner(f, 2);
+      const Eigen::Vector3d cr = (p1 - p0).cross(p2 - p0);
+      const double twice_area = cr.norm();
+      const double longest2 =
+        std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm()});
+      if(!(twice_area > degenerate_tolerance * longest2) || twice_area == 0.0)
+      {
+        degenerate_.push_back(int(f));
+        continue;
+      }
+      const Eigen::Vector3d n = cr / twice_area;
+      areas_[f] = 0.5 * twice_area;
+      normals_[f] = n;
+      // g_i = n x (x_k - x_j) / (2A): the edge opposite i rotated into the face.
+      grads_[f].col(0) = n.cross(p2 - p1) / twice_area;
+      grads_[f].col(1) = n.cross(p0 - p2) / twice_area;
+      grads_[f].col(2) = n.cross(p1 - p0) / twice_area;
+    }
+    build_laplacian();
+    build_components();
+  }
+
   static void check_rows(Eigen::Index got, std::size_t want, const char* what)
   {
     if(std::size_t(got) != want)

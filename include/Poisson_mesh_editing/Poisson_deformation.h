@@ -433,6 +433,24 @@ public:
     return solve_with(qc, sc, x, naive);
   }
 
+  /// The propagation alone (Yu et al. 2004, 3.3): the rotation and scale the
+  /// current edit gives every vertex, left in `vertex_rotations()` and
+  /// `vertex_scales()`, without factoring or solving. An individually moved
+  /// vertex contributes its frame as set (no intermediate solve). Merging
+  /// uses it to carry the seam's frame changes into each part. Throws
+  /// `Invalid_input` if there is no condition.
+  void propagate_changes() const
+  {
+    std::vector<bool> constrained;
+    constrained_values(constrained);
+    std::vector<Eigen::Quaterniond> qc;
+    std::vector<double> sc;
+    constrained_changes(qc, sc);
+    vertex_q_.assign(n(), Eigen::Quaterniond::Identity());
+    vertex_s_.assign(n(), 1.0);
+    propagate(qc, sc);
+  }
+
   /// Makes the factorization for the current constrained set now, so that
   /// the next edit costs only propagation and back-substitution (otherwise
   /// the first `compute()` or `deform()` after a change of the set does it).

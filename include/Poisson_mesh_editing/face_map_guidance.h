@@ -53,15 +53,19 @@ public:
     if(std::size_t(source.rows()) != ops.number_of_vertices())
       throw Invalid_input("guidance: the source has " + std::to_string(source.rows()) +
                           " vertices, the domain " + std::to_string(ops.number_of_vertices()));
-    K_.resize(ops.number_of_faces());
-    for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
-    {
-      const Triangle& t = ops.faces()[f];
-      Eigen::Matrix3d P;
-      for(int c = 0; c < 3; ++c) P.row(c) = source.row(t[c]);
-      const Eigen::Matrix3d& G = ops.hat_gradients(f);
-      K_[f] = ops.area(f) * G.transpose() * G * P;
-    }
+    precompute([&](std::size_t f, int c) -> Eigen::RowVector3d { return source.row(ops.faces()[f][c]); });
+  }
+
+  /// The same with a source given face by face: row `c` of
+  /// `face_corners[f]` is corner `c` of face `f` (see the per-face
+  /// constructor of `Discrete_operators`). Throws `Invalid_input` on a size
+  /// mismatch.
+  Face_map_guidance(const Discrete_operators& ops, const std::vector<Eigen::Matrix3d>& face_corners) : ops_(&ops)
+  {
+    if(face_corners.size() != ops.number_of_faces())
+      throw Invalid_input("guidance: the source has " + std::to_string(face_corners.size()) +
+                          " faces, the domain " + std::to_string(ops.number_of_faces()));
+    precompute([&](std::size_t f, int c) -> Eigen::RowVector3d { return face_corners[f].row(c); });
   }
 
   /// Adds the divergence of the guidance of the maps `map_of_face(f)` into
@@ -112,6 +116,19 @@ public:
   static constexpr std::size_t parallel_threshold = internal::parallel_threshold;
 
 private:
+  template <class CornerFunction>
+  void precompute(const CornerFunction& corner)
+  {
+    K_.resize(ops_->number_of_faces());
+    for(std::size_t f = 0; f < ops_->number_of_faces(); ++f)
+    {
+      Eigen::Matrix3d P; // rows: source corners
+      for(int c = 0; c < 3; ++c) P.row(c) = corner(f, c);
+      const Eigen::Matrix3d& G = ops_->hat_gradients(f);
+      K_[f] = ops_->area(f) * G.transpose() * G * P;
+    }
+  }
+
   const Discrete_operators* ops_;
   std::vector<Eigen::Matrix3d> K_;
   // Scratch space: one object must not be used by two threads at once.

@@ -26,6 +26,7 @@ enum neighborhood_rings_t { neighborhood_rings };
 enum filter_settings_t { filter_settings };
 enum deformation_settings_t { deformation_settings };
 enum propagation_settings_t { propagation_settings };
+enum merge_settings_t { merge_settings };
 
 } // namespace internal_np
 
@@ -80,6 +81,10 @@ PME_ADD_NAMED_PARAMETER(deformation_settings)
 /// strength field, influence radius) of every boundary condition of
 /// `deform_by_boundary_conditions`.
 PME_ADD_NAMED_PARAMETER(propagation_settings)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `merge_settings(s)`: the `Merge_settings` (correspondence, weight,
+/// propagation, seam smoothing) of `merge_at_boundaries`.
+PME_ADD_NAMED_PARAMETER(merge_settings)
 
 #undef PME_ADD_NAMED_PARAMETER
 

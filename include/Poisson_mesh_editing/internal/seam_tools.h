@@ -1,0 +1,461 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INTERNAL_SEAM_TOOLS_H
+#define PME_INTERNAL_SEAM_TOOLS_H
+
+// Index-level tools of merging (Yu et al. 2004, 4.2): border cycles, seam
+// parameters from key pairs, line casting, and cutting a mesh along a
+// closed vertex path. Meshes are index arrays (Point_matrix + triangles).
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+namespace internal {
+
+// One mesh to merge, as index arrays.
+struct Merge_part
+{
+  std::string name;
+  Point_matrix X;
+  std::vector<Triangle> F;
+};
+
+inline std::uint64_t edge_key(int u, int v) { return (std::uint64_t(std::uint32_t(u)) << 32) | std::uint32_t(v); }
+
+// border_out[v] = the vertex the border halfedge leaving v points to (-1 if
+// v is not on a border). A border halfedge runs against its face's edge.
+// Throws, naming the element, on an edge used twice in one direction or a
+// vertex on the border twice (non-manifold).
+inline std::vector<int> border_successors(const Merge_part& p)
+{
+  std::unordered_map<std::uint64_t, int> directed;
+  directed.reserve(3 * p.F.size());
+  for(std::size_t f = 0; f < p.F.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+    {
+      const int u = p.F[f][c], v = p.F[f][(c + 1) % 3];
+      if(!directed.emplace(edge_key(u, v), int(f)).second)
+        throw Invalid_input(p.name + ": the edge from vertex " + std::to_string(u) + " to vertex " +
+                            std::to_string(v) + " is used twice in the same direction (faces " +
+                            std::to_string(directed[edge_key(u, v)]) + " and " + std::to_string(f) +
+                            "): a non-manifold edge or inconsistent orientation");
+    }
+  std::vector<int> out(std::size_t(p.X.rows()), -1);
+  for(const Triangle& t : p.F)
+    for(int c = 0; c < 3; ++c)
+    {
+      const int u = t[c], v = t[(c + 1) % 3];
+      if(directed.count(edge_key(v, u))) continue;
+      if(out[std::size_t(v)] >= 0)
+        throw Invalid_input(p.name + ": vertex " + std::to_string(v) +
+                            " is on the border twice (a non-manifold border vertex)");
+      out[std::size_t(v)] = u;
+    }
+  return out;
+}
+
+// Every border cycle, each in border-halfedge order.
+inline std::vector<std::vector<int>> border_cycles(const std::vector<int>& out)
+{
+  std::vector<std::vector<int>> cycles;
+  std::vector<char> seen(out.size(), 0);
+  for(std::size_t s = 0; s < out.size(); ++s)
+  {
+    if(out[s] < 0 || seen[s]) continue;
+    std::vector<int> c;
+    int v = int(s);
+    while(!seen[std::size_t(v)])
+    {
+      seen[std::size_t(v)] = 1;
+      c.push_back(v);
+      v = out[std::size_t(v)];
+    }
+    cycles.push_back(std::move(c));
+  }
+  return cycles;
+}
+
+// The border cycle through the edge (u, v) (either direction), or the only
+// cycle when u < 0. Throws naming the problem.
+inline std::vector<int> choose_border(const Merge_part& p, int u, int v)
+{
+  const std::vector<int> out = border_successors(p);
+  const std::vector<std::vector<int>> cycles = border_cycles(out);
+  if(cycles.empty()) throw Invalid_input(p.name + ": the mesh has no border (it is closed)");
+  if(u < 0)
+  {
+    if(cycles.size() > 1)
+      throw Invalid_input(p.name + ": the mesh has " + std::to_string(cycles.size()) +
+                          " borders; choose one (a halfedge on it)");
+    return cycles.front();
+  }
+  int start = -1;
+  if(out[std::size_t(u)] == v) start = u;
+  else if(out[std::size_t(v)] == u) start = v;
+  if(start < 0)
+    throw Invalid_input(p.name + ": the halfedge from vertex " + std::to_string(u) + " to vertex " +
+                        std::to_string(v) + " is not on a border");
+  for(const std::vector<int>& c : cycles)
+    if(std::find(c.begin(), c.end(), start) != c.end()) return c;
+  return cycles.front(); // unreachable
+}
+
+// The vertex of p from which a vertex outside the component of `seed` is
+// reached first (-1 if p is connected).
+inline int vertex_outside_component(const Merge_part& p, int seed)
+{
+  const std::size_t n = std::size_t(p.X.rows());
+  std::vector<std::vector<int>> vf(n);
+  for(std::size_t f = 0; f < p.F.size(); ++f)
+    for(int c = 0; c < 3; ++c) vf[std::size_t(p.F[f][c])].push_back(int(f));
+  std::vector<char> seen(n, 0);
+  std::vector<int> stack(1, seed);
+  seen[std::size_t(seed)] = 1;
+  while(!stack.empty())
+  {
+    const int v = stack.back();
+    stack.pop_back();
+    for(int f : vf[std::size_t(v)])
+      for(int c = 0; c < 3; ++c)
+      {
+        const int w = p.F[std::size_t(f)][c];
+        if(!seen[std::size_t(w)]) { seen[std::size_t(w)] = 1; stack.push_back(w); }
+      }
+  }
+  for(std::size_t v = 0; v < n; ++v)
+    if(!seen[v]) return int(v);
+  return -1;
+}
+
+// The loop's vertices (in loop order) after `iterations` passes of
+// neighbour averaging (weight 1/2): the arc length of this smoothed copy
+// follows the loop's large-scale shape, not its jaggedness.
+inline Point_matrix smoothed_loop(const Point_matrix& X, const std::vector<int>& loop, int iterations)
+{
+  const std::size_t n = loop.size();
+  Point_matrix P(Eigen::Index(n), 3), Q(Eigen::Index(n), 3);
+  for(std::size_t i = 0; i < n; ++i) P.row(Eigen::Index(i)) = X.row(loop[i]);
+  for(int it = 0; it < iterations; ++it)
+  {
+    for(std::size_t i = 0; i < n; ++i)
+      Q.row(Eigen::Index(i)) = 0.5 * P.row(Eigen::Index(i)) +
+                               0.25 * (P.row(Eigen::Index((i + n - 1) % n)) + P.row(Eigen::Index((i + 1) % n)));
+    P.swap(Q);
+  }
+  return P;
+}
+
+// A monotone position along the loop for each of its vertices (from 0 at
+// loop[0]; `total` the loop's length): the arc length, on the smoothed loop
+// P, of the vertex's closest point on P within a window of its own index.
+// A staircase boundary's steps then share the position of the large-scale
+// curve they lie on, instead of spreading along it.
+inline std::vector<double> projected_positions(const Point_matrix& X, const std::vector<int>& loop,
+                                               const Point_matrix& P, double& total)
+{
+  const std::size_t n = loop.size();
+  std::vector<double> cum(n + 1, 0.0);
+  for(std::size_t i = 0; i < n; ++i)
+    cum[i + 1] = cum[i] + (P.row(Eigen::Index((i + 1) % n)) - P.row(Eigen::Index(i))).norm();
+  total = cum[n];
+  const long window = long(std::max<std::size_t>(2, n / 8));
+  std::vector<double> s(n, 0.0);
+  double last = 0.0;
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const Eigen::RowVector3d x = X.row(loop[i]);
+    double best = std::numeric_limits<double>::infinity(), at = cum[i];
+    for(long d = -window; d < window; ++d)
+    {
+      const long j = long(i) + d;
+      const std::size_t k = std::size_t(((j % long(n)) + long(n)) % long(n));
+      const Eigen::RowVector3d a = P.row(Eigen::Index(k)), b = P.row(Eigen::Index((k + 1) % n));
+      const double len2 = (b - a).squaredNorm();
+      const double u = len2 > 0.0 ? std::clamp((x - a).dot(b - a) / len2, 0.0, 1.0) : 0.0;
+      const double dist = (x - (a + u * (b - a))).squaredNorm();
+      if(dist < best)
+      {
+        best = dist;
+        // unwrap around loop[0] so that positions stay near cum[i]
+        at = cum[k] + u * (cum[k + 1] - cum[k]) + double(j < 0 ? -1 : (j >= long(n) ? 1 : 0)) * total;
+      }
+    }
+    at = i == 0 ? 0.0 : std::clamp(at, last, total);
+    s[i] = at;
+    last = at;
+  }
+  return s;
+}
+
+// Parameters in [0, 1) of the vertices of a closed loop from monotone
+// positions s along it (s[0] = 0, loop length total) and keys at loop
+// positions key_pos (strictly increasing cyclically from key_pos[0]): key k
+// gets k / K, the vertices between two keys their fraction of the way.
+inline std::vector<double> key_parameters(const std::vector<double>& s, double total, const std::vector<int>& key_pos)
+{
+  const std::size_t n = s.size(), K = key_pos.size();
+  std::vector<double> t(n, 0.0);
+  auto ahead = [&](std::size_t a, std::size_t b) { // position of b seen from a, going forward
+    double d = s[b] - s[a];
+    return b < a || (b == a) ? d + total : d;
+  };
+  for(std::size_t k = 0; k < K; ++k)
+  {
+    const std::size_t a = std::size_t(key_pos[k]);
+    const std::size_t b = std::size_t(key_pos[(k + 1) % K]);
+    std::size_t steps = (b + n - a) % n;
+    if(steps == 0) steps = n;
+    const double length = ahead(a, b);
+    for(std::size_t i = 0; i < steps; ++i)
+    {
+      const std::size_t v = (a + i) % n;
+      const double done = i == 0 ? 0.0 : ahead(a, v);
+      const double frac = length > 0.0 ? std::clamp(done / length, 0.0, 1.0) : double(i) / double(steps);
+      t[v] = (double(k) + frac) / double(K);
+    }
+  }
+  // strictly increasing: ties (a step's vertices) get spread by a hair
+  for(std::size_t i = 1; i < n; ++i)
+    if(t[i] <= t[i - 1]) t[i] = std::nextafter(t[i - 1], 1.0);
+  return t;
+}
+
+// Seam parameters of a loop: its vertices' positions along its smoothed
+// copy (see projected_positions), cut at the keys.
+inline std::vector<double> loop_parameters(const Point_matrix& X, const std::vector<int>& loop,
+                                           const std::vector<int>& key_pos, int smoothing)
+{
+  double total = 0.0;
+  const std::vector<double> s = projected_positions(X, loop, smoothed_loop(X, loop, smoothing), total);
+  return key_parameters(s, total, key_pos);
+}
+
+// The point at parameter u of the closed polyline through the loop
+// vertices with increasing parameters t (t[0] = 0, the loop closes at 1).
+inline Eigen::Vector3d loop_point(const Point_matrix& X, const std::vector<int>& loop, const std::vector<double>& t,
+                                  double u, std::size_t* edge = nullptr)
+{
+  const std::size_t n = loop.size();
+  std::size_t k = std::size_t(std::upper_bound(t.begin(), t.end(), u) - t.begin());
+  k = k == 0 ? 0 : k - 1;
+  const double t0 = t[k], t1 = k + 1 < n ? t[k + 1] : 1.0;
+  const double a = t1 > t0 ? std::clamp((u - t0) / (t1 - t0), 0.0, 1.0) : 0.0;
+  if(edge) *edge = k;
+  return (1.0 - a) * X.row(loop[k]).transpose() + a * X.row(loop[(k + 1) % n]).transpose();
+}
+
+// Sum of squared distances between the loops A and B (parameters tA, tB),
+// both taken about their centroids, at up to 128 samples of A.
+inline double alignment_cost(const Point_matrix& XA, const std::vector<int>& LA, const std::vector<double>& tA,
+                             const Point_matrix& XB, const std::vector<int>& LB, const std::vector<double>& tB)
+{
+  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
+  for(int v : LA) ca += XA.row(v).transpose();
+  for(int v : LB) cb += XB.row(v).transpose();
+  ca /= double(LA.size());
+  cb /= double(LB.size());
+  const std::size_t step = std::max<std::size_t>(1, LA.size() / 128);
+  double cost = 0.0;
+  for(std::size_t i = 0; i < LA.size(); i += step)
+    cost += (XA.row(LA[i]).transpose() - ca - (loop_point(XB, LB, tB, tA[i]) - cb)).squaredNorm();
+  return cost;
+}
+
+// Closest intersection of the line o + s d with the triangles of p, by the
+// preferred parameter: the one minimizing |s - prefer| among s >= min_s.
+struct Line_hit
+{
+  int face = -1;
+  double s = 0.0;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+inline Line_hit cast_line(const Merge_part& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double prefer,
+                          double min_s)
+{
+  Line_hit best;
+  double best_score = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < p.F.size(); ++f)
+  {
+    const Eigen::Vector3d a = p.X.row(p.F[f][0]).transpose(), b = p.X.row(p.F[f][1]).transpose(),
+                          c = p.X.row(p.F[f][2]).transpose();
+    const Eigen::Vector3d e1 = b - a, e2 = c - a, h = d.cross(e2);
+    const double det = e1.dot(h);
+    if(std::abs(det) < 1e-300) continue;
+    const Eigen::Vector3d w = o - a;
+    const double u = w.dot(h) / det;
+    if(u < -1e-12 || u > 1.0 + 1e-12) continue;
+    const Eigen::Vector3d q = w.cross(e1);
+    const double v = d.dot(q) / det;
+    if(v < -1e-12 || u + v > 1.0 + 1e-12) continue;
+    const double s = e2.dot(q) / det;
+    if(s < min_s) continue;
+    const double score = std::abs(s - prefer);
+    if(score < best_score)
+    {
+      best_score = score;
+      best.face = int(f);
+      best.s = s;
+      best.point = o + s * d;
+    }
+  }
+  return best;
+}
+
+// Shortest edge path from a to b (Dijkstra, edge lengths), both ends included.
+inline std::vector<int> shortest_edge_path(const Point_matrix& X, const std::vector<std::vector<int>>& ring, int a,
+                                           int b)
+{
+  const std::size_t n = std::size_t(X.rows());
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> prev(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  dist[std::size_t(a)] = 0.0;
+  queue.emplace(0.0, a);
+  while(!queue.empty())
+  {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if(d > dist[std::size_t(v)]) continue;
+    if(v == b) break;
+    for(int w : ring[std::size_t(v)])
+    {
+      const double nd = d + (X.row(w) - X.row(v)).norm();
+      if(nd < dist[std::size_t(w)]) { dist[std::size_t(w)] = nd; prev[std::size_t(w)] = v; queue.emplace(nd, w); }
+    }
+  }
+  std::vector<int> path;
+  if(!std::isfinite(dist[std::size_t(b)])) return path;
+  for(int v = b; v >= 0; v = prev[std::size_t(v)]) path.push_back(v);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+// Vertex adjacency of the triangles, sorted.
+inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& F)
+{
+  std::vector<std::vector<int>> ring(n);
+  for(const Triangle& t : F)
+    for(int c = 0; c < 3; ++c)
+    {
+      ring[std::size_t(t[c])].push_back(t[(c + 1) % 3]);
+      ring[std::size_t(t[c])].push_back(t[(c + 2) % 3]);
+    }
+  for(std::vector<int>& r : ring)
+  {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  return ring;
+}
+
+// A closed vertex path through the snapped vertices (in order), joined by
+// shortest edge paths, with every loop it makes on itself cut out so that
+// it visits each vertex once. keep[k] tells whether snapped vertex k is on it.
+inline std::vector<int> closed_simple_path(const Merge_part& p, const std::vector<int>& snapped)
+{
+  const std::vector<std::vector<int>> ring = vertex_rings(std::size_t(p.X.rows()), p.F);
+  std::vector<int> walk;
+  for(std::size_t k = 0; k < snapped.size(); ++k)
+  {
+    const int a = snapped[k], b = snapped[(k + 1) % snapped.size()];
+    if(a == b) continue;
+    const std::vector<int> seg = shortest_edge_path(p.X, ring, a, b);
+    if(seg.empty())
+      throw Invalid_input(p.name + ": vertices " + std::to_string(a) + " and " + std::to_string(b) +
+                          ", where consecutive boundary vertices of the other mesh land, are not connected");
+    walk.insert(walk.end(), seg.begin(), seg.end() - 1);
+  }
+  std::vector<int> simple;
+  std::unordered_map<int, std::size_t> at;
+  for(int v : walk)
+  {
+    auto it = at.find(v);
+    if(it != at.end())
+    {
+      for(std::size_t i = it->second + 1; i < simple.size(); ++i) at.erase(simple[i]);
+      simple.resize(it->second + 1);
+      continue;
+    }
+    at[v] = simple.size();
+    simple.push_back(v);
+  }
+  return simple;
+}
+
+// Removes the faces of p on the side of the closed simple vertex path
+// `cycle` that contains face `inside`, and the vertices left on no face.
+// new_index[v] is the index of old vertex v afterwards (-1 if removed).
+// Throws if the path does not cut p into two sides.
+inline std::size_t cut_along(Merge_part& p, const std::vector<int>& cycle, int inside, std::vector<int>& new_index)
+{
+  std::unordered_map<std::uint64_t, char> cut;
+  for(std::size_t k = 0; k < cycle.size(); ++k)
+  {
+    const int a = cycle[k], b = cycle[(k + 1) % cycle.size()];
+    cut[edge_key(std::min(a, b), std::max(a, b))] = 1;
+  }
+  std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
+  for(std::size_t f = 0; f < p.F.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+    {
+      const int a = p.F[f][c], b = p.F[f][(c + 1) % 3];
+      edge_faces[edge_key(std::min(a, b), std::max(a, b))].push_back(int(f));
+    }
+  std::vector<char> in(p.F.size(), 0);
+  std::vector<int> stack(1, inside);
+  in[std::size_t(inside)] = 1;
+  while(!stack.empty())
+  {
+    const int f = stack.back();
+    stack.pop_back();
+    for(int c = 0; c < 3; ++c)
+    {
+      const int a = p.F[std::size_t(f)][c], b = p.F[std::size_t(f)][(c + 1) % 3];
+      const std::uint64_t key = edge_key(std::min(a, b), std::max(a, b));
+      if(cut.count(key)) continue;
+      for(int g : edge_faces[key])
+        if(!in[std::size_t(g)]) { in[std::size_t(g)] = 1; stack.push_back(g); }
+    }
+  }
+  const std::size_t removed = std::size_t(std::count(in.begin(), in.end(), 1));
+  if(removed == p.F.size())
+    throw Invalid_input(p.name + ": the boundary landing on it (a closed path of " + std::to_string(cycle.size()) +
+                        " vertices) does not cut it into two parts");
+  std::vector<Triangle> kept;
+  for(std::size_t f = 0; f < p.F.size(); ++f)
+    if(!in[f]) kept.push_back(p.F[f]);
+  new_index.assign(std::size_t(p.X.rows()), -1);
+  int next = 0;
+  for(const Triangle& t : kept)
+    for(int c = 0; c < 3; ++c)
+      if(new_index[std::size_t(t[c])] < 0) new_index[std::size_t(t[c])] = next++;
+  Point_matrix Y(next, 3);
+  for(std::size_t v = 0; v < new_index.size(); ++v)
+    if(new_index[v] >= 0) Y.row(new_index[v]) = p.X.row(Eigen::Index(v));
+  for(Triangle& t : kept)
+    for(int c = 0; c < 3; ++c) t[c] = new_index[std::size_t(t[c])];
+  p.X = Y;
+  p.F = std::move(kept);
+  return removed;
+}
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INTERNAL_SEAM_TOOLS_H

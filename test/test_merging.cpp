@@ -1,0 +1,599 @@
+// Merging at open boundaries (Yu et al. 2004, 4.2): seam quality, shape
+// adaptation, the three correspondence tools, and bad input.
+#include "test_support.h"
+
+#include <Poisson_mesh_editing/merge_at_boundaries.h>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace PME = Poisson_mesh_editing;
+using PME::Point_matrix;
+using PME::Triangle;
+using PME::Triangle_soup;
+
+namespace {
+
+// The faces of s whose centroid satisfies keep, with unused vertices dropped.
+template <class Pred>
+Triangle_soup sub_soup(const Triangle_soup& s, Pred keep)
+{
+  Triangle_soup out;
+  std::vector<int> id(s.points.size(), -1);
+  for(const Triangle& t : s.triangles)
+  {
+    const Eigen::Vector3d c = (s.points[std::size_t(t[0])] + s.points[std::size_t(t[1])] + s.points[std::size_t(t[2])]) / 3.0;
+    if(!keep(c)) continue;
+    Triangle u;
+    for(int k = 0; k < 3; ++k)
+    {
+      int& i = id[std::size_t(t[k])];
+      if(i < 0) { i = int(out.points.size()); out.points.push_back(s.points[std::size_t(t[k])]); }
+      u[k] = i;
+    }
+    out.triangles.push_back(u);
+  }
+  return out;
+}
+
+Triangle_soup scaled(Triangle_soup s, double f)
+{
+  for(Eigen::Vector3d& p : s.points) p *= f;
+  return s;
+}
+
+// A tube of radius r from z0 to z0 + h, open at the bottom, with a fan cap
+// at the top; outward normals.
+Triangle_soup open_capped_tube(int around, int along, double r, double z0, double h)
+{
+  Triangle_soup s;
+  for(int i = 0; i <= along; ++i)
+    for(int k = 0; k < around; ++k)
+    {
+      const double a = 2.0 * M_PI * k / around;
+      s.points.emplace_back(r * std::cos(a), r * std::sin(a), z0 + h * i / along);
+    }
+  auto id = [&](int i, int k) { return i * around + (k % around); };
+  for(int i = 0; i < along; ++i)
+    for(int k = 0; k < around; ++k)
+    {
+      s.triangles.push_back({{id(i, k), id(i, k + 1), id(i + 1, k + 1)}});
+      s.triangles.push_back({{id(i, k), id(i + 1, k + 1), id(i + 1, k)}});
+    }
+  const int top = int(s.points.size());
+  s.points.emplace_back(0.0, 0.0, z0 + h);
+  for(int k = 0; k < around; ++k) s.triangles.push_back({{id(along, k), id(along, k + 1), top}});
+  return s;
+}
+
+// A bumpy square [-w, w]^2, normals up.
+Triangle_soup bumpy_plane(int n, double w, double amplitude)
+{
+  Triangle_soup s;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+    {
+      const double x = -w + 2.0 * w * i / n, y = -w + 2.0 * w * j / n;
+      s.points.emplace_back(x, y, amplitude * std::sin(2.0 * x) * std::cos(1.5 * y));
+    }
+  auto id = [&](int i, int j) { return j * (n + 1) + i; };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return s;
+}
+
+struct Topology
+{
+  std::size_t borders = 0;
+  bool manifold = true;
+};
+
+// Manifold: each directed edge once, each vertex's faces one fan; borders counted.
+Topology topology(std::size_t n, const std::vector<Triangle>& F)
+{
+  Topology t;
+  PME::internal::Merge_part p{"result", Point_matrix::Zero(Eigen::Index(n), 3), F};
+  try
+  {
+    t.borders = PME::internal::border_cycles(PME::internal::border_successors(p)).size();
+  }
+  catch(const PME::Invalid_input&) { t.manifold = false; return t; }
+  std::vector<std::vector<int>> around(n);
+  for(std::size_t f = 0; f < F.size(); ++f)
+    for(int c = 0; c < 3; ++c) around[std::size_t(F[f][c])].push_back(int(f));
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const std::vector<int>& fs = around[v];
+    if(fs.empty()) { t.manifold = false; continue; }
+    // faces around v connected through edges at v
+    std::vector<char> seen(fs.size(), 0);
+    std::vector<std::size_t> stack(1, 0);
+    seen[0] = 1;
+    std::size_t count = 1;
+    while(!stack.empty())
+    {
+      const std::size_t a = stack.back();
+      stack.pop_back();
+      for(std::size_t b = 0; b < fs.size(); ++b)
+      {
+        if(seen[b]) continue;
+        int shared = 0;
+        for(int x : F[std::size_t(fs[a])])
+          for(int y : F[std::size_t(fs[b])])
+            if(x == y) ++shared;
+        if(shared >= 2) { seen[b] = 1; stack.push_back(b); ++count; }
+      }
+    }
+    if(count != fs.size()) t.manifold = false;
+  }
+  return t;
+}
+
+template <class Mesh>
+std::vector<Triangle> triangles_of(const Mesh& m)
+{
+  return PME::internal::Indexed_mesh<Mesh>(m, CGAL::parameters::default_values()).triangles();
+}
+
+double min_angle(const Point_matrix& X, const Triangle& t)
+{
+  double best = M_PI;
+  for(int c = 0; c < 3; ++c)
+  {
+    const Eigen::Vector3d a = X.row(t[c]), b = X.row(t[(c + 1) % 3]), d = X.row(t[(c + 2) % 3]);
+    const double cosv = (b - a).normalized().dot((d - a).normalized());
+    best = std::min(best, std::acos(std::clamp(cosv, -1.0, 1.0)));
+  }
+  return best;
+}
+
+} // namespace
+
+// Mean distance to the origin of each latitude ring of the merged sphere,
+// from A's pole (north) to B's pole (south); rings found from the inputs.
+template <class Merger>
+std::vector<double> radius_profile(const Merger& m, const Point_matrix& X, const Triangle_soup& upper,
+                                   const Triangle_soup& lower, double lower_scale, int n_lat)
+{
+  std::map<long, std::map<int, double>> rings; // ring -> merged vertex -> radius
+  const Triangle_soup* parts[2] = {&upper, &lower};
+  for(int side = 0; side < 2; ++side)
+    for(std::size_t v = 0; v < parts[side]->points.size(); ++v)
+    {
+      const Eigen::Vector3d p = parts[side]->points[v] / (side == 1 ? lower_scale : 1.0);
+      const long ring = std::lround(std::asin(std::clamp(p.z(), -1.0, 1.0)) / (M_PI / n_lat));
+      const int w = m.merged_vertex(side, v);
+      rings[ring][w] = X.row(w).norm();
+    }
+  std::vector<double> profile;
+  for(auto it = rings.rbegin(); it != rings.rend(); ++it)
+  {
+    double sum = 0.0;
+    for(const auto& e : it->second) sum += e.second;
+    profile.push_back(sum / double(it->second.size()));
+  }
+  return profile;
+}
+
+TEMPLATE_TEST_CASE("two sphere halves, one scaled by 1.5: closed, manifold, unflipped, smooth radius profile",
+                   "[merging]", pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  const Triangle_soup sphere = PME::make_uv_sphere(24, 40);
+  const Triangle_soup up = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  const Triangle_soup low = scaled(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }), 1.5);
+  const TestType upper = pme_test::make_mesh<TestType>(up), lower = pme_test::make_mesh<TestType>(low);
+  using H = typename boost::graph_traits<TestType>::halfedge_descriptor;
+  const H none = boost::graph_traits<TestType>::null_halfedge();
+  PME::Poisson_merger<> merger(upper, none, lower, none);
+  TestType out;
+  const PME::Merge_report r = merger.write(out);
+  const Point_matrix X = pme_test::points_of(out);
+  const std::vector<Triangle> F = triangles_of(out);
+  CHECK(r.seam_vertices == 40);
+  CHECK(r.snapped_pairs == 40);
+  CHECK_FALSE(r.reoriented_b);
+  CHECK(std::size_t(X.rows()) == sphere.points.size());
+  const Topology top = topology(std::size_t(X.rows()), F);
+  CHECK(top.manifold);
+  CHECK(top.borders == 0); // closed
+  // no flipped face: the result is star-shaped about the origin
+  std::size_t inward = 0;
+  for(const Triangle& t : F)
+  {
+    const Eigen::Vector3d a = X.row(t[0]), b = X.row(t[1]), c = X.row(t[2]);
+    if((b - a).cross(c - a).dot(a + b + c) <= 0.0) ++inward;
+  }
+  CHECK(inward == 0);
+  CHECK(r.flipped_faces == 0);
+  // The one-call function gives the same mesh.
+  TestType out2;
+  PME::merge_at_boundaries(upper, lower, out2);
+  CHECK(pme_test::max_row_distance(pme_test::points_of(out2), X) < 1e-12);
+
+  const std::vector<double> profile = radius_profile(merger, merger.compute(), up, low, 1.5, 24);
+  REQUIRE(profile.size() == 25);
+  CHECK(profile[12] == Approx(1.25).epsilon(1e-9)); // the seam halfway
+  std::vector<double> steps;
+  for(std::size_t i = 0; i + 1 < profile.size(); ++i)
+  {
+    CHECK(profile[i + 1] >= profile[i] - 1e-9); // monotone from A to B
+    steps.push_back(profile[i + 1] - profile[i]);
+  }
+  // smooth: no step (the seam's included) above 2.5 times the median step
+  std::vector<double> sorted = steps;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  CHECK(*std::max_element(steps.begin(), steps.end()) < 2.5 * median);
+  // both parts adapted: A's pole away from 1, B's from 1.5
+  CHECK(profile.front() > 1.05);
+  CHECK(profile.back() < 1.45);
+
+  // Naive merging (identity maps) piles the whole change up at the seam.
+  PME::Merge_settings naive;
+  naive.mode = PME::Editing_mode::Naive;
+  PME::Poisson_merger<> plain(upper, none, lower, none, naive);
+  const std::vector<double> pn = radius_profile(plain, plain.compute(), up, low, 1.5, 24);
+  double kink = 0.0, kink_naive = 0.0;
+  for(std::size_t i = 0; i + 1 < pn.size(); ++i)
+  {
+    kink = std::max(kink, std::abs(steps[i]));
+    kink_naive = std::max(kink_naive, std::abs(pn[i + 1] - pn[i]));
+  }
+  CHECK(kink < 0.5 * kink_naive);
+}
+
+TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Triangle_soup tube = open_capped_tube(24, 12, 0.5, 0.15, 1.5);
+  const Triangle_soup plane = bumpy_plane(40, 2.0, 0.05);
+  const Mesh a = pme_test::make_mesh<Mesh>(tube), b = pme_test::make_mesh<Mesh>(plane);
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Projection;
+  s.direction = Eigen::Vector3d(0.0, 0.0, -1.0);
+  s.propagation.influence_radius = 1.0; // the top 0.5 of the tube and its cap keep their shape
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  const PME::Merge_report& built = merger.report();
+  CHECK(built.cut_faces > 0);
+  CHECK(built.boundary_a_vertices == 24);
+  const Point_matrix X = merger.compute();
+  const std::vector<Triangle>& F = merger.triangles();
+  const Topology top = topology(std::size_t(X.rows()), F);
+  CHECK(top.manifold);
+  CHECK(top.borders == 1); // the plane's outer border only: the seam is closed
+  CHECK(merger.report().flipped_faces == 0);
+  // weight 1 (automatic for projection): the seam lies on the plane's cut
+  const Point_matrix seam_b = merger.seam_points(1);
+  for(Eigen::Index i = 0; i < seam_b.rows(); ++i) CHECK((X.row(i) - seam_b.row(i)).norm() < 1e-9);
+  // The plane keeps its place (its faces' normals point up) and the
+  // tube's wall points outward.
+  const int cap_centre = merger.merged_vertex(0, tube.points.size() - 1);
+  std::size_t wrong = 0, seam_faces = 0;
+  double worst_seam_angle = M_PI;
+  for(std::size_t f = 0; f < F.size(); ++f)
+  {
+    const Triangle& t = F[f];
+    const Eigen::Vector3d p0 = X.row(t[0]), p1 = X.row(t[1]), p2 = X.row(t[2]);
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0), c = (p0 + p1 + p2) / 3.0;
+    if(merger.face_parts()[f] == 1) wrong += n.z() <= 0.0;
+    else if(t[0] != cap_centre && t[1] != cap_centre && t[2] != cap_centre) wrong += Eigen::Vector2d(c.x(), c.y()).dot(Eigen::Vector2d(n.x(), n.y())) <= 0.0;
+    if(t[0] < int(seam_b.rows()) || t[1] < int(seam_b.rows()) || t[2] < int(seam_b.rows()))
+    {
+      ++seam_faces;
+      worst_seam_angle = std::min(worst_seam_angle, min_angle(X, t));
+    }
+  }
+  CHECK(wrong == 0);
+  CHECK(seam_faces > 0);
+  CHECK(worst_seam_angle > 1.0 * M_PI / 180.0);
+  // The far end (the cap and the top ring) keeps its shape and nearly its place.
+  const int top_ring = 12 * 24;
+  double shape = 0.0, moved = 0.0;
+  const Eigen::Vector3d c0 = tube.points.back();
+  const Eigen::Vector3d c1 = X.row(merger.merged_vertex(0, tube.points.size() - 1));
+  for(int k = 0; k < 24; ++k)
+  {
+    const Eigen::Vector3d p0 = tube.points[std::size_t(top_ring + k)];
+    const Eigen::Vector3d p1 = X.row(merger.merged_vertex(0, std::size_t(top_ring + k)));
+    shape = std::max(shape, ((p1 - c1) - (p0 - c0)).norm());
+    moved = std::max(moved, (p1 - p0).norm());
+  }
+  CHECK(shape < 0.01 * 0.5);               // 1% of the radius (measured 0.74%)
+  CHECK(moved == Approx(0.15).margin(0.06)); // it sat 0.15 above the plane's mean
+  // The tube's bottom ring follows the bumps: every seam vertex is on the
+  // plane's surface z = 0.05 sin(2x) cos(1.5y).
+  for(Eigen::Index i = 0; i < seam_b.rows(); ++i)
+  {
+    const Eigen::Vector3d p = X.row(i);
+    CHECK(std::abs(p.z() - 0.05 * std::sin(2.0 * p.x()) * std::cos(1.5 * p.y())) < 0.02);
+  }
+}
+
+TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")
+{
+  using Mesh = pme_test::Polyhedron;
+  // two spheres of different resolution, cut along two different zigzags
+  const Triangle_soup fine = PME::make_uv_sphere(30, 48), coarse = PME::make_uv_sphere(22, 31);
+  auto zig = [](const Eigen::Vector3d& c, double amp, double freq) {
+    return c.z() - amp * std::sin(freq * std::atan2(c.y(), c.x()));
+  };
+  const Triangle_soup top = sub_soup(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.06, 7.0) > 0.0; });
+  const Triangle_soup bottom = scaled(sub_soup(coarse, [&](const Eigen::Vector3d& c) { return zig(c, 0.04, 5.0) < 0.0; }), 1.2);
+  const Mesh a = pme_test::make_mesh<Mesh>(top), b = pme_test::make_mesh<Mesh>(bottom);
+  for(int variant = 0; variant < 2; ++variant)
+  {
+    PME::Merge_settings s;
+    if(variant == 1)
+    {
+      // keys: the boundary vertices of A and B nearest to four directions
+      s.correspondence = PME::Seam_correspondence::Key_pairs;
+      PME::internal::Merge_part pa{"A", PME::soup_points(top), top.triangles}, pb{"B", PME::soup_points(bottom), bottom.triangles};
+      const std::vector<int> la = PME::internal::choose_border(pa, -1, -1), lb = PME::internal::choose_border(pb, -1, -1);
+      for(int q = 0; q < 4; ++q)
+      {
+        const Eigen::Vector2d d(std::cos(q * M_PI / 2 + 0.3), std::sin(q * M_PI / 2 + 0.3));
+        auto nearest = [&](const Point_matrix& X, const std::vector<int>& L) {
+          int best = L[0];
+          for(int v : L)
+            if(Eigen::Vector2d(X(v, 0), X(v, 1)).normalized().dot(d) >
+               Eigen::Vector2d(X(best, 0), X(best, 1)).normalized().dot(d))
+              best = v;
+          return std::size_t(best);
+        };
+        s.key_pairs.emplace_back(nearest(pa.X, la), nearest(pb.X, lb));
+      }
+      std::swap(s.key_pairs[1], s.key_pairs[3]); // any order is accepted
+    }
+    Mesh out;
+    const PME::Merge_report r = PME::merge_at_boundaries(a, b, out, PME::parameters::merge_settings(s));
+    const Point_matrix X = pme_test::points_of(out);
+    const std::vector<Triangle> F = triangles_of(out);
+    INFO("variant " << variant);
+    CHECK(r.boundary_a_vertices != r.boundary_b_vertices);
+    CHECK(r.seam_vertices >= std::max(r.boundary_a_vertices, r.boundary_b_vertices));
+    CHECK(r.seam_vertices <= r.boundary_a_vertices + r.boundary_b_vertices);
+    const Topology t = topology(std::size_t(X.rows()), F);
+    CHECK(t.manifold);
+    CHECK(t.borders == 0);
+    CHECK(r.flipped_faces == 0);
+    std::size_t inward = 0;
+    double worst = M_PI;
+    for(const Triangle& f : F)
+    {
+      const Eigen::Vector3d p0 = X.row(f[0]), p1 = X.row(f[1]), p2 = X.row(f[2]);
+      if((p1 - p0).cross(p2 - p0).dot(p0 + p1 + p2) <= 0.0) ++inward;
+      worst = std::min(worst, min_angle(X, f));
+    }
+    CHECK(inward == 0);
+    CHECK(worst > 0.5 * M_PI / 180.0);
+    CHECK(X.rows() == Eigen::Index(top.points.size() + bottom.points.size() + r.centre_vertices) -
+                        Eigen::Index(r.boundary_a_vertices + r.boundary_b_vertices - r.seam_vertices));
+  }
+}
+
+TEST_CASE("cylindrical mapping wraps a patch's boundary around a cylinder", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // the cylinder: radius 1, axis z, from z = -2 to 2, open at both ends
+  Triangle_soup cyl;
+  const int around = 64, along = 32;
+  for(int i = 0; i <= along; ++i)
+    for(int k = 0; k < around; ++k)
+    {
+      const double a = 2.0 * M_PI * k / around;
+      cyl.points.emplace_back(std::cos(a), std::sin(a), -2.0 + 4.0 * i / along);
+    }
+  for(int i = 0; i < along; ++i)
+    for(int k = 0; k < around; ++k)
+    {
+      const int p = i * around + k, q = i * around + (k + 1) % around;
+      cyl.triangles.push_back({{p, q, q + around}});
+      cyl.triangles.push_back({{p, q + around, p + around}});
+    }
+  // the patch: a dome over the disc of radius 0.6 in the plane x = 1.4, facing +x
+  Triangle_soup dome = sub_soup(PME::make_uv_sphere(16, 32, 0.6), [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  for(Eigen::Vector3d& p : dome.points) p = Eigen::Vector3d(1.4 + p.z(), p.x(), p.y());
+  const Mesh a = pme_test::make_mesh<Mesh>(dome), b = pme_test::make_mesh<Mesh>(cyl);
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Cylindrical_mapping;
+  s.axis_point = Eigen::Vector3d::Zero();
+  s.axis_direction = Eigen::Vector3d::UnitZ();
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  const Point_matrix X = merger.compute();
+  const Topology t = topology(std::size_t(X.rows()), merger.triangles());
+  CHECK(t.manifold);
+  CHECK(t.borders == 2); // the cylinder's two ends
+  CHECK(merger.report().cut_faces > 0);
+  CHECK(merger.report().flipped_faces == 0);
+  // the seam is on the cylinder, and spans about the dome's width around it:
+  // arc length preserved by the wrapping (1.2 wide: 1.2 rad of a unit cylinder)
+  double lo = 1e9, hi = -1e9;
+  for(std::size_t i = 0; i < merger.report().seam_vertices; ++i)
+  {
+    const Eigen::Vector3d p = X.row(Eigen::Index(i));
+    CHECK(std::hypot(p.x(), p.y()) == Approx(1.0).epsilon(0.01));
+    const double ang = std::atan2(p.y(), p.x());
+    lo = std::min(lo, ang);
+    hi = std::max(hi, ang);
+  }
+  CHECK(hi - lo == Approx(1.2).margin(0.15));
+  // the dome's top stays above the cylinder, facing +x
+  const Eigen::Vector3d apex = X.row(merger.merged_vertex(0, dome.points.size() - 1));
+  CHECK(apex.x() > 1.3);
+}
+
+TEST_CASE("the class: weights 0 and 1 put the seam on A or B with one factorization; reversed B is reoriented",
+          "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Triangle_soup sphere = PME::make_uv_sphere(16, 24);
+  Triangle_soup low = scaled(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }), 1.5);
+  for(Triangle& t : low.triangles) std::swap(t[1], t[2]); // inward normals
+  const Mesh a = pme_test::make_mesh<Mesh>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; }));
+  const Mesh b = pme_test::make_mesh<Mesh>(low);
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge());
+  CHECK(merger.report().reoriented_b);
+  for(double w : {0.0, 1.0, 0.5})
+  {
+    merger.set_weight(w);
+    const Point_matrix X = merger.compute();
+    const double expect = 1.0 + 0.5 * w;
+    for(std::size_t i = 0; i < merger.report().seam_vertices; ++i)
+      CHECK(X.row(Eigen::Index(i)).norm() == Approx(expect).epsilon(1e-9));
+    std::size_t inward = 0;
+    for(const Triangle& f : merger.triangles())
+    {
+      const Eigen::Vector3d p0 = X.row(f[0]), p1 = X.row(f[1]), p2 = X.row(f[2]);
+      if((p1 - p0).cross(p2 - p0).dot(p0 + p1 + p2) <= 0.0) ++inward;
+    }
+    CHECK(inward == 0);
+  }
+  CHECK(merger.report().factorizations == 1);
+  // with reorientation off, the same input is an orientation mismatch
+  PME::Merge_settings s;
+  s.reorient = false;
+  CHECK_THROWS_WITH((PME::Poisson_merger<>(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s)),
+                    Catch::Contains("orientation mismatch"));
+}
+
+TEST_CASE("seam smoothing softens the crease between a tube and a plane", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Mesh a = pme_test::make_mesh<Mesh>(open_capped_tube(24, 12, 0.5, 0.0, 1.5));
+  const Mesh b = pme_test::make_mesh<Mesh>(bumpy_plane(32, 2.0, 0.0));
+  auto crease = [](const PME::Poisson_merger<>& m, const Point_matrix& X) {
+    // mean angle between the normals of the two faces at each seam edge
+    std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> at;
+    const std::size_t S = m.report().seam_vertices;
+    for(const Triangle& t : m.triangles())
+      for(int c = 0; c < 3; ++c)
+      {
+        const int u = t[c], v = t[(c + 1) % 3];
+        if(std::size_t(u) < S && std::size_t(v) < S)
+        {
+          const Eigen::Vector3d p0 = X.row(t[0]), p1 = X.row(t[1]), p2 = X.row(t[2]);
+          at[{std::min(u, v), std::max(u, v)}].push_back((p1 - p0).cross(p2 - p0).normalized());
+        }
+      }
+    double sum = 0.0;
+    int count = 0;
+    for(const auto& e : at)
+      if(e.second.size() == 2) { sum += std::acos(std::clamp(e.second[0].dot(e.second[1]), -1.0, 1.0)); ++count; }
+    return count ? sum / count : 0.0;
+  };
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Projection;
+  PME::Poisson_merger<> sharp(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  s.seam_smoothing_rings = 3;
+  PME::Poisson_merger<> smooth(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  const double before = crease(sharp, sharp.compute()), after = crease(smooth, smooth.compute());
+  CHECK(smooth.report().smoothed_faces > 0);
+  CHECK(before > 1.2);          // about 90 degrees
+  CHECK(after < 0.8 * before);
+}
+
+TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output stays as it was", "[merging]",
+                   pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  const Triangle_soup sphere = PME::make_uv_sphere(12, 16);
+  const TestType closed = pme_test::make_mesh<TestType>(sphere);
+  const TestType upper = pme_test::make_mesh<TestType>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; }));
+  const TestType lower = pme_test::make_mesh<TestType>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }));
+  const TestType band =
+    pme_test::make_mesh<TestType>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return std::abs(c.z()) < 0.5; }));
+  TestType out = pme_test::make_mesh<TestType>(PME::make_cube(1));
+  const Point_matrix out_before = pme_test::points_of(out);
+  auto fails = [&](auto&& call, const std::string& text) {
+    CHECK_THROWS_WITH(call(), Catch::Contains(text));
+    CHECK(pme_test::points_of(out) == out_before);
+  };
+  auto with = [&](const PME::Merge_settings& s) { return PME::parameters::merge_settings(s); };
+  fails([&] { PME::merge_at_boundaries(closed, lower, out); }, "mesh A: the mesh has no border");
+  fails([&] { PME::merge_at_boundaries(upper, closed, out); }, "mesh B: the mesh has no border");
+  fails([&] { PME::merge_at_boundaries(band, lower, out); }, "mesh A: the mesh has 2 borders");
+  {
+    // a halfedge that is not on a border
+    auto h = *halfedges(upper).begin();
+    while(CGAL::is_border_edge(h, upper)) h = next(h, upper);
+    fails([&] { PME::merge_at_boundaries(upper, h, lower, boost::graph_traits<TestType>::null_halfedge(), out); },
+          "is not on a border");
+  }
+  PME::Merge_settings s;
+  s.weight = 1.5;
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "weight must be in [0, 1]");
+  s = PME::Merge_settings();
+  s.weight = std::nan("");
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "weight must be in [0, 1]");
+  s = PME::Merge_settings();
+  s.correspondence = PME::Seam_correspondence::Key_pairs;
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "without key pairs");
+  // key pairs: not on the boundary, out of range, out of order, twice
+  PME::internal::Merge_part pa{"A", pme_test::points_of(upper), triangles_of(upper)};
+  PME::internal::Merge_part pb{"B", pme_test::points_of(lower), triangles_of(lower)};
+  const std::vector<int> la = PME::internal::choose_border(pa, -1, -1), lb = PME::internal::choose_border(pb, -1, -1);
+  std::size_t interior = 0;
+  while(std::find(la.begin(), la.end(), int(interior)) != la.end()) ++interior;
+  s.key_pairs = {{interior, std::size_t(lb[0])}};
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); },
+        "vertex " + std::to_string(interior) + " of mesh A is not on boundary A");
+  s.key_pairs = {{std::size_t(la[0]), 100000}};
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "vertex 100000 is not a vertex of mesh B");
+  s.key_pairs = {{std::size_t(la[0]), std::size_t(lb[0])}, {std::size_t(la[4]), std::size_t(lb[8])},
+                 {std::size_t(la[8]), std::size_t(lb[4])}, {std::size_t(la[12]), std::size_t(lb[12])}};
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "key pairs out of order");
+  s.key_pairs = {{std::size_t(la[0]), std::size_t(lb[0])}, {std::size_t(la[4]), std::size_t(lb[0])}};
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "of mesh B is in two pairs");
+  // projection that misses, zero direction
+  s = PME::Merge_settings();
+  s.correspondence = PME::Seam_correspondence::Projection;
+  s.direction = Eigen::Vector3d::Zero();
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "projection direction must be finite and non-zero");
+  {
+    Triangle_soup far = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+    for(Eigen::Vector3d& p : far.points) p += Eigen::Vector3d(10.0, 0.0, 0.0);
+    const TestType shifted = pme_test::make_mesh<TestType>(far);
+    s.direction = Eigen::Vector3d(0.0, 0.0, -1.0);
+    fails([&] { PME::merge_at_boundaries(shifted, lower, out, with(s)); }, "of mesh A misses mesh B");
+  }
+  // a quad face, a non-finite vertex, a second component
+  {
+    TestType quad;
+    auto v0 = add_vertex(quad), v1 = add_vertex(quad), v2 = add_vertex(quad), v3 = add_vertex(quad);
+    put(get(CGAL::vertex_point, quad), v0, pme_test::Point(0, 0, 0));
+    put(get(CGAL::vertex_point, quad), v1, pme_test::Point(1, 0, 0));
+    put(get(CGAL::vertex_point, quad), v2, pme_test::Point(1, 1, 0));
+    put(get(CGAL::vertex_point, quad), v3, pme_test::Point(0, 1, 0));
+    CGAL::Euler::add_face(std::vector<decltype(v0)>{v0, v1, v2, v3}, quad);
+    fails([&] { PME::merge_at_boundaries(quad, lower, out); }, "mesh A: face 0 has 4");
+  }
+  {
+    Triangle_soup bad = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; });
+    bad.points[3].x() = std::nan("");
+    const TestType nan_mesh = pme_test::make_mesh<TestType>(bad);
+    fails([&] { PME::merge_at_boundaries(upper, nan_mesh, out); }, "mesh B: vertex 3 has a non-finite coordinate");
+  }
+  {
+    Triangle_soup two = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+    const std::size_t base = two.points.size();
+    two.points.emplace_back(5, 0, 0);
+    two.points.emplace_back(6, 0, 0);
+    two.points.emplace_back(5, 1, 0);
+    two.points.emplace_back(5, 0, 1);
+    const int b0 = int(base);
+    two.triangles.push_back({{b0, b0 + 2, b0 + 1}});
+    two.triangles.push_back({{b0, b0 + 1, b0 + 3}});
+    two.triangles.push_back({{b0, b0 + 3, b0 + 2}});
+    two.triangles.push_back({{b0 + 1, b0 + 2, b0 + 3}});
+    const TestType with_extra = pme_test::make_mesh<TestType>(two);
+    fails([&] { PME::merge_at_boundaries(with_extra, lower, out); },
+          "mesh A: vertex " + std::to_string(base) + " is not connected to the chosen border");
+  }
+}
