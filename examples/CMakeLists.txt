@@ -11,6 +11,7 @@ pme_add_example(interpolate_two_shapes)
 pme_add_example(local_morph)
 pme_add_example(denoise_mesh)
 pme_add_example(deform_bar)
+pme_add_example(merge_parts)
 
 # Command-line tools.
 pme_add_example(pme_morph)
@@ -20,3 +21,5 @@ target_link_libraries(pme_denoise PRIVATE Boost::program_options)
 pme_add_example(pme_compare)
 pme_add_example(pme_deform)
 target_link_libraries(pme_deform PRIVATE Boost::program_options)
+pme_add_example(pme_merge)
+target_link_libraries(pme_merge PRIVATE Boost::program_options)

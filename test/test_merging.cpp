@@ -18,76 +18,21 @@ using PME::Triangle_soup;
 
 namespace {
 
-// The faces of s whose centroid satisfies keep, with unused vertices dropped.
-template <class Pred>
-Triangle_soup sub_soup(const Triangle_soup& s, Pred keep)
-{
-  Triangle_soup out;
-  std::vector<int> id(s.points.size(), -1);
-  for(const Triangle& t : s.triangles)
-  {
-    const Eigen::Vector3d c = (s.points[std::size_t(t[0])] + s.points[std::size_t(t[1])] + s.points[std::size_t(t[2])]) / 3.0;
-    if(!keep(c)) continue;
-    Triangle u;
-    for(int k = 0; k < 3; ++k)
-    {
-      int& i = id[std::size_t(t[k])];
-      if(i < 0) { i = int(out.points.size()); out.points.push_back(s.points[std::size_t(t[k])]); }
-      u[k] = i;
-    }
-    out.triangles.push_back(u);
-  }
-  return out;
-}
-
 Triangle_soup scaled(Triangle_soup s, double f)
 {
   for(Eigen::Vector3d& p : s.points) p *= f;
   return s;
 }
 
-// A tube of radius r from z0 to z0 + h, open at the bottom, with a fan cap
-// at the top; outward normals.
 Triangle_soup open_capped_tube(int around, int along, double r, double z0, double h)
 {
-  Triangle_soup s;
-  for(int i = 0; i <= along; ++i)
-    for(int k = 0; k < around; ++k)
-    {
-      const double a = 2.0 * M_PI * k / around;
-      s.points.emplace_back(r * std::cos(a), r * std::sin(a), z0 + h * i / along);
-    }
-  auto id = [&](int i, int k) { return i * around + (k % around); };
-  for(int i = 0; i < along; ++i)
-    for(int k = 0; k < around; ++k)
-    {
-      s.triangles.push_back({{id(i, k), id(i, k + 1), id(i + 1, k + 1)}});
-      s.triangles.push_back({{id(i, k), id(i + 1, k + 1), id(i + 1, k)}});
-    }
-  const int top = int(s.points.size());
-  s.points.emplace_back(0.0, 0.0, z0 + h);
-  for(int k = 0; k < around; ++k) s.triangles.push_back({{id(along, k), id(along, k + 1), top}});
-  return s;
+  return PME::make_open_tube(around, along, r, z0, h, true);
 }
 
 // A bumpy square [-w, w]^2, normals up.
 Triangle_soup bumpy_plane(int n, double w, double amplitude)
 {
-  Triangle_soup s;
-  for(int j = 0; j <= n; ++j)
-    for(int i = 0; i <= n; ++i)
-    {
-      const double x = -w + 2.0 * w * i / n, y = -w + 2.0 * w * j / n;
-      s.points.emplace_back(x, y, amplitude * std::sin(2.0 * x) * std::cos(1.5 * y));
-    }
-  auto id = [&](int i, int j) { return j * (n + 1) + i; };
-  for(int j = 0; j < n; ++j)
-    for(int i = 0; i < n; ++i)
-    {
-      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
-      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
-    }
-  return s;
+  return PME::make_height_field(n, w, [&](double x, double y) { return amplitude * std::sin(2.0 * x) * std::cos(1.5 * y); });
 }
 
 struct Topology
@@ -187,8 +132,8 @@ TEMPLATE_TEST_CASE("two sphere halves, one scaled by 1.5: closed, manifold, unfl
                    "[merging]", pme_test::Surface_mesh, pme_test::Polyhedron)
 {
   const Triangle_soup sphere = PME::make_uv_sphere(24, 40);
-  const Triangle_soup up = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
-  const Triangle_soup low = scaled(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }), 1.5);
+  const Triangle_soup up = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  const Triangle_soup low = scaled(PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }), 1.5);
   const TestType upper = pme_test::make_mesh<TestType>(up), lower = pme_test::make_mesh<TestType>(low);
   using H = typename boost::graph_traits<TestType>::halfedge_descriptor;
   const H none = boost::graph_traits<TestType>::null_halfedge();
@@ -325,8 +270,8 @@ TEST_CASE("jagged boundaries with different vertex counts merge by arc length an
   auto zig = [](const Eigen::Vector3d& c, double amp, double freq) {
     return c.z() - amp * std::sin(freq * std::atan2(c.y(), c.x()));
   };
-  const Triangle_soup top = sub_soup(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.06, 7.0) > 0.0; });
-  const Triangle_soup bottom = scaled(sub_soup(coarse, [&](const Eigen::Vector3d& c) { return zig(c, 0.04, 5.0) < 0.0; }), 1.2);
+  const Triangle_soup top = PME::select_faces(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.06, 7.0) > 0.0; });
+  const Triangle_soup bottom = scaled(PME::select_faces(coarse, [&](const Eigen::Vector3d& c) { return zig(c, 0.04, 5.0) < 0.0; }), 1.2);
   const Mesh a = pme_test::make_mesh<Mesh>(top), b = pme_test::make_mesh<Mesh>(bottom);
   for(int variant = 0; variant < 2; ++variant)
   {
@@ -399,7 +344,7 @@ TEST_CASE("cylindrical mapping wraps a patch's boundary around a cylinder", "[me
       cyl.triangles.push_back({{p, q + around, p + around}});
     }
   // the patch: a dome over the disc of radius 0.6 in the plane x = 1.4, facing +x
-  Triangle_soup dome = sub_soup(PME::make_uv_sphere(16, 32, 0.6), [](const Eigen::Vector3d& c) { return c.z() > 0; });
+  Triangle_soup dome = PME::select_faces(PME::make_uv_sphere(16, 32, 0.6), [](const Eigen::Vector3d& c) { return c.z() > 0; });
   for(Eigen::Vector3d& p : dome.points) p = Eigen::Vector3d(1.4 + p.z(), p.x(), p.y());
   const Mesh a = pme_test::make_mesh<Mesh>(dome), b = pme_test::make_mesh<Mesh>(cyl);
   PME::Merge_settings s;
@@ -435,9 +380,9 @@ TEST_CASE("the class: weights 0 and 1 put the seam on A or B with one factorizat
 {
   using Mesh = pme_test::Surface_mesh;
   const Triangle_soup sphere = PME::make_uv_sphere(16, 24);
-  Triangle_soup low = scaled(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }), 1.5);
+  Triangle_soup low = scaled(PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }), 1.5);
   for(Triangle& t : low.triangles) std::swap(t[1], t[2]); // inward normals
-  const Mesh a = pme_test::make_mesh<Mesh>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; }));
+  const Mesh a = pme_test::make_mesh<Mesh>(PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; }));
   const Mesh b = pme_test::make_mesh<Mesh>(low);
   PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge());
   CHECK(merger.report().reoriented_b);
@@ -505,10 +450,10 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
 {
   const Triangle_soup sphere = PME::make_uv_sphere(12, 16);
   const TestType closed = pme_test::make_mesh<TestType>(sphere);
-  const TestType upper = pme_test::make_mesh<TestType>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; }));
-  const TestType lower = pme_test::make_mesh<TestType>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }));
+  const TestType upper = pme_test::make_mesh<TestType>(PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; }));
+  const TestType lower = pme_test::make_mesh<TestType>(PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; }));
   const TestType band =
-    pme_test::make_mesh<TestType>(sub_soup(sphere, [](const Eigen::Vector3d& c) { return std::abs(c.z()) < 0.5; }));
+    pme_test::make_mesh<TestType>(PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return std::abs(c.z()) < 0.5; }));
   TestType out = pme_test::make_mesh<TestType>(PME::make_cube(1));
   const Point_matrix out_before = pme_test::points_of(out);
   auto fails = [&](auto&& call, const std::string& text) {
@@ -557,7 +502,7 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
   s.direction = Eigen::Vector3d::Zero();
   fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "projection direction must be finite and non-zero");
   {
-    Triangle_soup far = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+    Triangle_soup far = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
     for(Eigen::Vector3d& p : far.points) p += Eigen::Vector3d(10.0, 0.0, 0.0);
     const TestType shifted = pme_test::make_mesh<TestType>(far);
     s.direction = Eigen::Vector3d(0.0, 0.0, -1.0);
@@ -575,13 +520,13 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
     fails([&] { PME::merge_at_boundaries(quad, lower, out); }, "mesh A: face 0 has 4");
   }
   {
-    Triangle_soup bad = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; });
+    Triangle_soup bad = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0; });
     bad.points[3].x() = std::nan("");
     const TestType nan_mesh = pme_test::make_mesh<TestType>(bad);
     fails([&] { PME::merge_at_boundaries(upper, nan_mesh, out); }, "mesh B: vertex 3 has a non-finite coordinate");
   }
   {
-    Triangle_soup two = sub_soup(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
+    Triangle_soup two = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
     const std::size_t base = two.points.size();
     two.points.emplace_back(5, 0, 0);
     two.points.emplace_back(6, 0, 0);

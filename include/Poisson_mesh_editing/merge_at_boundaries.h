@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -121,6 +122,7 @@ struct Merge_report
   std::size_t seam_vertices = 0;         ///< vertices of the seam in the result
   std::size_t snapped_pairs = 0;         ///< boundary vertex pairs made one seam vertex
   std::size_t centre_vertices = 0;       ///< vertices added inside faces with several split edges
+  std::size_t pockets_removed = 0;       ///< face pairs of A and B on the same three seam vertices, removed
   std::size_t cut_faces = 0;             ///< faces of B removed by the cut
   bool reoriented_b = false;             ///< mesh B's faces were reversed
   double weight = 0.5;                   ///< the seam weight used
@@ -234,14 +236,23 @@ public:
     const Point_matrix X = compute();
     using Point = typename boost::property_traits<
       typename boost::property_map<OutputMesh, CGAL::vertex_point_t>::type>::value_type;
+    // vertices on no face (the middle of a removed pocket) are dropped
+    std::vector<long> id(n_, -1);
+    for(const Triangle& t : faces_)
+      for(int c = 0; c < 3; ++c) id[std::size_t(t[c])] = 0;
     std::vector<Point> points;
     points.reserve(n_);
     for(std::size_t v = 0; v < n_; ++v)
-      points.emplace_back(X(Eigen::Index(v), 0), X(Eigen::Index(v), 1), X(Eigen::Index(v), 2));
+      if(id[v] == 0)
+      {
+        id[v] = long(points.size());
+        points.emplace_back(X(Eigen::Index(v), 0), X(Eigen::Index(v), 1), X(Eigen::Index(v), 2));
+      }
     std::vector<std::vector<std::size_t>> polygons;
     polygons.reserve(faces_.size());
     for(const Triangle& t : faces_)
-      polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+      polygons.push_back({std::size_t(id[std::size_t(t[0])]), std::size_t(id[std::size_t(t[1])]),
+                          std::size_t(id[std::size_t(t[2])])});
     if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
       throw Invalid_input("merge: the stitched faces do not form a manifold mesh (please report this)");
     OutputMesh result;
@@ -251,6 +262,8 @@ public:
   }
 
   /// The merged triangles (seam vertices first: `0 .. seam_vertices - 1`).
+  /// A seam vertex may be on no face (see `Merge_report::pockets_removed`);
+  /// `write()` leaves such vertices out, so its vertex numbering can differ.
   const std::vector<Triangle>& triangles() const { return faces_; }
   /// 0 for a face from mesh A, 1 from mesh B.
   const std::vector<int>& face_parts() const { return face_part_; }
@@ -785,6 +798,7 @@ private:
         }
       }
     }
+    remove_pockets(S);
     n_ = next;
     rest_guess_.resize(Eigen::Index(n_), 3);
     for(std::size_t v = 0; v < n_; ++v) rest_guess_.row(Eigen::Index(v)) = rest[v].transpose();
@@ -792,8 +806,49 @@ private:
     origin_vertex_ = origin_vertex;
     ops_ = std::make_unique<Discrete_operators>(n_, faces_, corners_);
     guidance_ = std::make_unique<Face_map_guidance>(*ops_, corners_);
-    report_.vertices = n_;
+    std::vector<char> used(n_, 0);
+    for(const Triangle& t : faces_)
+      for(int c = 0; c < 3; ++c) used[std::size_t(t[c])] = 1;
+    report_.vertices = std::size_t(std::count(used.begin(), used.end(), 1));
     report_.faces = faces_.size();
+  }
+
+  // Where both boundaries go around an ear (a face with its three corners
+  // on the border) at the same place, the stitched mesh has a face of A and
+  // a face of B on the same three seam vertices: a flat pocket. Both faces
+  // are removed, so the seam takes the short cut; the middle seam vertex is
+  // then on no face (write() drops it).
+  void remove_pockets(std::size_t S)
+  {
+    std::map<std::array<int, 3>, std::vector<std::size_t>> on_seam;
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      const Triangle& t = faces_[f];
+      if(std::size_t(t[0]) >= S || std::size_t(t[1]) >= S || std::size_t(t[2]) >= S) continue;
+      std::array<int, 3> key = {t[0], t[1], t[2]};
+      std::sort(key.begin(), key.end());
+      on_seam[key].push_back(f);
+    }
+    std::vector<char> drop(faces_.size(), 0);
+    for(const auto& e : on_seam)
+      if(e.second.size() == 2 && face_part_[e.second[0]] != face_part_[e.second[1]])
+      {
+        drop[e.second[0]] = drop[e.second[1]] = 1;
+        ++report_.pockets_removed;
+      }
+    if(report_.pockets_removed == 0) return;
+    std::size_t k = 0;
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      if(!drop[f])
+      {
+        faces_[k] = faces_[f];
+        face_part_[k] = face_part_[f];
+        corners_[k] = corners_[f];
+        ++k;
+      }
+    faces_.resize(k);
+    face_part_.resize(k);
+    corners_.resize(k);
   }
 
   // A deformation of each part with its loop as one editable closed curve:

@@ -256,6 +256,92 @@ inline Triangle_soup twisted_copy(const Triangle_soup& s, double angle, double l
 }
 
 /// \ingroup PkgPoissonMeshEditingGenerators
+/// The faces of `s` whose centroid passes `keep(const Eigen::Vector3d&)`,
+/// with the vertices they use (renumbered in order of first use). Cutting a
+/// mesh this way gives the jagged borders merging must handle.
+template <class Predicate>
+Triangle_soup select_faces(const Triangle_soup& s, const Predicate& keep)
+{
+  Triangle_soup out;
+  std::vector<int> id(s.points.size(), -1);
+  for(const Triangle& t : s.triangles)
+  {
+    const Eigen::Vector3d c =
+      (s.points[std::size_t(t[0])] + s.points[std::size_t(t[1])] + s.points[std::size_t(t[2])]) / 3.0;
+    if(!keep(c)) continue;
+    Triangle u;
+    for(int k = 0; k < 3; ++k)
+    {
+      int& i = id[std::size_t(t[k])];
+      if(i < 0)
+      {
+        i = int(out.points.size());
+        out.points.push_back(s.points[std::size_t(t[k])]);
+      }
+      u[k] = i;
+    }
+    out.triangles.push_back(u);
+  }
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// The height field `z = height(x, y)` over `[-half_width, half_width]^2`,
+/// `n` by `n` squares split in two, normals up (`(n + 1)^2` vertices, row by row).
+template <class HeightFunction>
+Triangle_soup make_height_field(int n, double half_width, const HeightFunction& height)
+{
+  if(n < 1) throw Invalid_input("make_height_field: n must be at least 1");
+  Triangle_soup s;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+    {
+      const double x = -half_width + 2.0 * half_width * i / n, y = -half_width + 2.0 * half_width * j / n;
+      s.points.emplace_back(x, y, height(x, y));
+    }
+  auto id = [n](int i, int j) { return j * (n + 1) + i; };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      s.triangles.push_back({{id(i, j), id(i + 1, j), id(i + 1, j + 1)}});
+      s.triangles.push_back({{id(i, j), id(i + 1, j + 1), id(i, j + 1)}});
+    }
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A tube along +z of radius `radius` from `z0` to `z0 + length`, open at
+/// the bottom, and at the top closed by a fan around a centre vertex (the
+/// last vertex) when `cap_top`; outward normals. Ring `r` (0 .. n_along) has
+/// vertices `r * n_around ..`.
+inline Triangle_soup make_open_tube(int n_around, int n_along, double radius, double z0, double length,
+                                    bool cap_top = true)
+{
+  if(n_around < 3 || n_along < 1) throw Invalid_input("make_open_tube: n_around >= 3 and n_along >= 1 required");
+  Triangle_soup s;
+  for(int i = 0; i <= n_along; ++i)
+    for(int k = 0; k < n_around; ++k)
+    {
+      const double a = 2.0 * M_PI * k / n_around;
+      s.points.emplace_back(radius * std::cos(a), radius * std::sin(a), z0 + length * i / n_along);
+    }
+  auto id = [n_around](int i, int k) { return i * n_around + (k % n_around); };
+  for(int i = 0; i < n_along; ++i)
+    for(int k = 0; k < n_around; ++k)
+    {
+      s.triangles.push_back({{id(i, k), id(i, k + 1), id(i + 1, k + 1)}});
+      s.triangles.push_back({{id(i, k), id(i + 1, k + 1), id(i + 1, k)}});
+    }
+  if(cap_top)
+  {
+    const int top = int(s.points.size());
+    s.points.emplace_back(0.0, 0.0, z0 + length);
+    for(int k = 0; k < n_around; ++k) s.triangles.push_back({{id(n_along, k), id(n_along, k + 1), top}});
+  }
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
 /// Fills the empty `FaceGraph` `tm` with the soup; vertex `i` of the soup
 /// is the `i`-th vertex created. Throws `Invalid_input` if `tm` is not
 /// empty or a triangle cannot be added (non-manifold soup).

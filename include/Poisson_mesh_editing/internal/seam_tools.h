@@ -236,12 +236,21 @@ inline std::vector<double> key_parameters(const std::vector<double>& s, double t
 
 // Seam parameters of a loop: its vertices' positions along its smoothed
 // copy (see projected_positions), cut at the keys.
+// A quarter of each position is the vertex's own arc length, so the
+// vertices of a staircase step stay apart (no sliver faces when they are
+// inserted into the other boundary's edges).
 inline std::vector<double> loop_parameters(const Point_matrix& X, const std::vector<int>& loop,
                                            const std::vector<int>& key_pos, int smoothing)
 {
   double total = 0.0;
-  const std::vector<double> s = projected_positions(X, loop, smoothed_loop(X, loop, smoothing), total);
-  return key_parameters(s, total, key_pos);
+  std::vector<double> s = projected_positions(X, loop, smoothed_loop(X, loop, smoothing), total);
+  const std::size_t n = loop.size();
+  std::vector<double> arc(n, 0.0);
+  for(std::size_t i = 1; i < n; ++i) arc[i] = arc[i - 1] + (X.row(loop[i]) - X.row(loop[i - 1])).norm();
+  const double arc_total = arc[n - 1] + (X.row(loop[0]) - X.row(loop[n - 1])).norm();
+  for(std::size_t i = 0; i < n; ++i)
+    s[i] = 0.75 * (total > 0.0 ? s[i] / total : 0.0) + 0.25 * (arc_total > 0.0 ? arc[i] / arc_total : 0.0);
+  return key_parameters(s, 1.0, key_pos);
 }
 
 // The point at parameter u of the closed polyline through the loop

@@ -1,0 +1,247 @@
+// Merging at open boundaries, propagated against naive (identity maps: each
+// part keeps its gradients, the change stays at the seam), side by side on
+// the same parts, correspondence and seam. No peer library merges meshes at
+// open boundaries; naive Poisson merging is the paper's own baseline.
+// Cases:
+//   spheres  two hemispheres of a UV sphere (about 80K vertices), the lower
+//            one 1.5 times larger, joined at their equators by arc length
+//   tube     a capped tube attached onto a bumpy 300 x 300 height field by
+//            projection (the field is cut where the tube's rim lands)
+//   bunny    the shared data's bunny cut at 45% of its height, the lower
+//            part 1.3 times larger about its own centre (jagged borders of
+//            different lengths), joined by arc length
+//   camel    the shared data's camel head (open at the neck) cast along its
+//            neck's axis onto a bumpy height field
+// Printed per method: construction time (borders, correspondence, cut,
+// stitching, distances), first compute (propagation, factorization, solve),
+// a second compute with another weight (propagation and back-substitution
+// only), flipped faces, the smallest angle of a face at the seam, the mean
+// and largest angle between the normals of the two faces of a seam edge
+// (the crease), and for the spheres the radius profile's largest step over
+// its median step (1 = evenly spread; large = piled up at the seam).
+//
+//   merge_benchmark [--repeats K] [--data DIR]
+#include "benchmark_support.h"
+
+#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace PME = Poisson_mesh_editing;
+using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+using PME::Point_matrix;
+using PME::Triangle;
+using PME::Triangle_soup;
+
+namespace {
+
+struct Seam_quality
+{
+  double min_angle = 180.0, crease_mean = 0.0, crease_max = 0.0;
+};
+
+Seam_quality seam_quality(const PME::Poisson_merger<>& m, const Point_matrix& X)
+{
+  Seam_quality q;
+  const std::size_t S = m.report().seam_vertices;
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> at;
+  for(const Triangle& t : m.triangles())
+  {
+    const Eigen::Vector3d p[3] = {X.row(t[0]), X.row(t[1]), X.row(t[2])};
+    const bool on = std::size_t(t[0]) < S || std::size_t(t[1]) < S || std::size_t(t[2]) < S;
+    for(int c = 0; c < 3 && on; ++c)
+    {
+      const Eigen::Vector3d u = (p[(c + 1) % 3] - p[c]).normalized(), v = (p[(c + 2) % 3] - p[c]).normalized();
+      q.min_angle = std::min(q.min_angle, std::acos(std::clamp(u.dot(v), -1.0, 1.0)) * 180.0 / M_PI);
+    }
+    const Eigen::Vector3d n = (p[1] - p[0]).cross(p[2] - p[0]).normalized();
+    for(int c = 0; c < 3; ++c)
+    {
+      const int a = t[c], b = t[(c + 1) % 3];
+      if(std::size_t(a) < S && std::size_t(b) < S) at[{std::min(a, b), std::max(a, b)}].push_back(n);
+    }
+  }
+  int count = 0;
+  for(const auto& e : at)
+    if(e.second.size() == 2)
+    {
+      const double a = std::acos(std::clamp(e.second[0].dot(e.second[1]), -1.0, 1.0)) * 180.0 / M_PI;
+      q.crease_mean += a;
+      q.crease_max = std::max(q.crease_max, a);
+      ++count;
+    }
+  if(count) q.crease_mean /= count;
+  return q;
+}
+
+// Largest step of the mean radius per latitude ring over the median step.
+double profile_ratio(const PME::Poisson_merger<>& m, const Point_matrix& X, const Triangle_soup& up,
+                     const Triangle_soup& low, double scale, int n_lat)
+{
+  std::map<long, std::map<int, double>> rings;
+  const Triangle_soup* parts[2] = {&up, &low};
+  for(int side = 0; side < 2; ++side)
+    for(std::size_t v = 0; v < parts[side]->points.size(); ++v)
+    {
+      const Eigen::Vector3d p = parts[side]->points[v] / (side ? scale : 1.0);
+      const int w = m.merged_vertex(side, v);
+      rings[std::lround(std::asin(std::clamp(p.z(), -1.0, 1.0)) / (M_PI / n_lat))][w] = X.row(w).norm();
+    }
+  std::vector<double> prof, steps;
+  for(const auto& r : rings)
+  {
+    double s = 0.0;
+    for(const auto& e : r.second) s += e.second;
+    prof.push_back(s / double(r.second.size()));
+  }
+  for(std::size_t i = 0; i + 1 < prof.size(); ++i) steps.push_back(std::abs(prof[i + 1] - prof[i]));
+  std::vector<double> sorted = steps;
+  std::sort(sorted.begin(), sorted.end());
+  return *std::max_element(steps.begin(), steps.end()) / sorted[sorted.size() / 2];
+}
+
+Mesh to_mesh(const Triangle_soup& s)
+{
+  Mesh m;
+  PME::soup_to_mesh(s, m);
+  return m;
+}
+
+void run_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_settings s, int repeats,
+              const std::function<double(const PME::Poisson_merger<>&, const Point_matrix&)>& extra = {})
+{
+  double times[2][3];
+  for(int naive = 0; naive < 2; ++naive)
+  {
+    s.mode = naive ? PME::Editing_mode::Naive : PME::Editing_mode::Propagated;
+    std::unique_ptr<PME::Poisson_merger<>> m;
+    times[naive][0] = pme_bench::best_time(repeats, [&] {
+      m = std::make_unique<PME::Poisson_merger<>>(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+    });
+    const double w = m->weight();
+    Point_matrix X;
+    times[naive][1] = pme_bench::best_time(1, [&] { X = m->compute(); });
+    m->set_weight(w > 0.5 ? w - 0.25 : w + 0.25);
+    times[naive][2] = pme_bench::best_time(repeats, [&] { m->compute(); });
+    m->set_weight(w);
+    X = m->compute();
+    const PME::Merge_report& r = m->report();
+    const Seam_quality q = seam_quality(*m, X);
+    std::printf("%-7s %-10s %8zu %6zu %7zu | %8.3f %8.3f %8.4f | %7zu %9.1f %8.1f %8.1f", name,
+                naive ? "naive" : "propagated", r.vertices, r.boundary_a_vertices, r.boundary_b_vertices,
+                times[naive][0], times[naive][1], times[naive][2], r.flipped_faces, q.min_angle, q.crease_mean,
+                q.crease_max);
+    if(extra) std::printf(" %10.2f", extra(*m, X));
+    std::printf("\n");
+  }
+  std::printf("%-7s ratios propagated / naive: construction %.2f, first compute %.2f, next compute %.2f\n", name,
+              times[0][0] / times[1][0], times[0][1] / times[1][1], times[0][2] / times[1][2]);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int repeats = 3;
+  std::string data = "../shared/data";
+  for(int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if(arg == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if(arg == "--data" && i + 1 < argc) data = argv[++i];
+    else
+    {
+      std::fprintf(stderr, "usage: merge_benchmark [--repeats K] [--data DIR]\n");
+      return 1;
+    }
+  }
+  std::printf("%-7s %-10s %8s %6s %7s | %8s %8s %8s | %7s %9s %8s %8s %10s\n", "case", "method", "vertices", "bd A",
+              "bd B", "build s", "first s", "next s", "flipped", "min ang", "crease", "crease", "profile");
+  std::printf("%-7s %-10s %8s %6s %7s | %8s %8s %8s | %7s %9s %8s %8s %10s\n", "", "", "", "", "", "", "", "", "",
+              "seam deg", "mean deg", "max deg", "max/median");
+  try
+  {
+    {
+      const int n_lat = 200;
+      const Triangle_soup sphere = PME::make_uv_sphere(n_lat, 400);
+      const Triangle_soup up = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0.0; });
+      Triangle_soup low = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() < 0.0; });
+      for(Eigen::Vector3d& p : low.points) p *= 1.5;
+      run_case("spheres", to_mesh(up), to_mesh(low), PME::Merge_settings(), repeats,
+               [&](const PME::Poisson_merger<>& m, const Point_matrix& X) { return profile_ratio(m, X, up, low, 1.5, n_lat); });
+    }
+    {
+      PME::Merge_settings s;
+      s.correspondence = PME::Seam_correspondence::Projection;
+      s.propagation.influence_radius = 1.0;
+      run_case("tube", to_mesh(PME::make_open_tube(96, 96, 0.5, 0.2, 1.5)),
+               to_mesh(PME::make_height_field(300, 2.0, [](double x, double y) { return 0.06 * std::sin(2 * x) * std::cos(1.5 * y); })),
+               s, repeats);
+    }
+    const Triangle_soup bunny = pme_bench::read_soup(data + "/standard/bunny.off");
+    if(bunny.points.empty()) std::printf("bunny: %s/standard/bunny.off not found, skipped\n", data.c_str());
+    else
+    {
+      double lo = 1e9, hi = -1e9;
+      for(const Eigen::Vector3d& p : bunny.points) { lo = std::min(lo, p.y()); hi = std::max(hi, p.y()); }
+      const double cut = lo + 0.45 * (hi - lo);
+      const Triangle_soup up = PME::select_faces(bunny, [&](const Eigen::Vector3d& c) { return c.y() > cut; });
+      Triangle_soup low = PME::select_faces(bunny, [&](const Eigen::Vector3d& c) { return c.y() <= cut; });
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for(const Eigen::Vector3d& p : low.points) centre += p;
+      centre /= double(low.points.size());
+      for(Eigen::Vector3d& p : low.points) p = centre + 1.3 * (p - centre);
+      run_case("bunny", to_mesh(up), to_mesh(low), PME::Merge_settings(), repeats);
+    }
+    const Triangle_soup camel = pme_bench::read_soup(data + "/standard/camelhead.off");
+    if(camel.points.empty()) std::printf("camel: %s/standard/camelhead.off not found, skipped\n", data.c_str());
+    else
+    {
+      // the neck's border: its centre and mean-plane normal (away from the head)
+      Mesh head = to_mesh(camel);
+      PME::internal::Merge_part part{"camel", PME::soup_points(camel), camel.triangles};
+      const std::vector<int> neck = PME::internal::choose_border(part, -1, -1);
+      Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero(), g = Eigen::Vector3d::Zero();
+      for(int v : neck) c += part.X.row(v).transpose();
+      c /= double(neck.size());
+      for(std::size_t i = 0; i < neck.size(); ++i)
+        n += (part.X.row(neck[i]).transpose() - c).cross(part.X.row(neck[(i + 1) % neck.size()]).transpose() - c);
+      for(Eigen::Index v = 0; v < part.X.rows(); ++v) g += part.X.row(v).transpose();
+      g /= double(part.X.rows());
+      n.normalize();
+      if(n.dot(c - g) < 0.0) n = -n;
+      double size = 0.0;
+      for(Eigen::Index v = 0; v < part.X.rows(); ++v) size = std::max(size, (part.X.row(v).transpose() - c).norm());
+      // a bumpy field 0.15 * size beyond the neck, perpendicular to n
+      const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
+      Triangle_soup ground = PME::make_height_field(200, 1.5 * size, [&](double x, double y) {
+        return 0.03 * size * std::sin(4.0 * x / size) * std::cos(3.0 * y / size);
+      });
+      for(Eigen::Vector3d& p : ground.points)
+      {
+        const Eigen::Vector3d q = p;
+        p = c + 0.15 * size * n + q.x() * e1 + q.y() * e2 + q.z() * n;
+      }
+      // the field's normals must face the head (against n): flip it
+      for(Triangle& t : ground.triangles) std::swap(t[1], t[2]);
+      PME::Merge_settings s;
+      s.correspondence = PME::Seam_correspondence::Projection;
+      s.direction = n;
+      s.propagation.influence_radius = 0.5 * size;
+      run_case("camel", head, to_mesh(ground), s, repeats);
+    }
+  }
+  catch(const PME::Error& e)
+  {
+    std::fprintf(stderr, "merge_benchmark: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
