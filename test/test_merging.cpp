@@ -442,7 +442,7 @@ TEST_CASE("seam smoothing softens the crease between a tube and a plane", "[merg
   const double before = crease(sharp, sharp.compute()), after = crease(smooth, smooth.compute());
   CHECK(smooth.report().smoothed_faces > 0);
   CHECK(before > 1.2);          // about 90 degrees
-  CHECK(after < 0.8 * before);
+  CHECK(after < 0.4 * before); // measured 91 -> 22 degrees
 }
 
 TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output stays as it was", "[merging]",
