@@ -215,9 +215,19 @@ TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
   CHECK(top.manifold);
   CHECK(top.borders == 1); // the plane's outer border only: the seam is closed
   CHECK(merger.report().flipped_faces == 0);
-  // weight 1 (automatic for projection): the seam lies on the plane's cut
+  // weight 1 (automatic for projection): the seam lies on the curve where the
+  // rim landed (straight down: radius 0.5, or a chord of the 24-gon), not on
+  // the staircase of the cut
   const Point_matrix seam_b = merger.seam_points(1);
-  for(Eigen::Index i = 0; i < seam_b.rows(); ++i) CHECK((X.row(i) - seam_b.row(i)).norm() < 1e-9);
+  double worst_radius = 0.0;
+  for(Eigen::Index i = 0; i < seam_b.rows(); ++i)
+  {
+    const double r = std::hypot(X(i, 0), X(i, 1));
+    CHECK(r <= 0.5 + 1e-9);
+    CHECK(r >= 0.5 * std::cos(M_PI / 24) - 1e-9);
+    worst_radius = std::max(worst_radius, std::abs(std::hypot(seam_b(i, 0), seam_b(i, 1)) - 0.5));
+  }
+  CHECK(worst_radius > 0.01); // the cut itself is a staircase off the circle
   // The plane keeps its place (its faces' normals point up) and the
   // tube's wall points outward.
   const int cap_centre = merger.merged_vertex(0, tube.points.size() - 1);
@@ -251,7 +261,7 @@ TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
     shape = std::max(shape, ((p1 - c1) - (p0 - c0)).norm());
     moved = std::max(moved, (p1 - p0).norm());
   }
-  CHECK(shape < 0.01 * 0.5);               // 1% of the radius (measured 0.74%)
+  CHECK(shape < 0.01 * 0.5); // 1% of the radius
   CHECK(moved == Approx(0.15).margin(0.06)); // it sat 0.15 above the plane's mean
   // The tube's bottom ring follows the bumps: every seam vertex is on the
   // plane's surface z = 0.05 sin(2x) cos(1.5y).

@@ -144,7 +144,8 @@ struct Merge_report
 /// The result is one manifold mesh: A's faces, B's faces, and along the
 /// seam the faces of the two boundaries split at the other boundary's
 /// vertices (no duplicate seam vertices). The seam vertices are held at
-/// `(1 - w) a(t) + w b(t)`; every other vertex is solved for.
+/// `(1 - w) a(t) + w b(t)` (after a cut, `b` is the curve where A's border
+/// landed on B); every other vertex is solved for.
 ///
 /// \tparam SolverTraits a model of `PoissonFactorizationTraits`
 template <class SolverTraits = Default_solver_traits>
@@ -200,7 +201,7 @@ public:
     Eigen::MatrixXd x = Eigen::MatrixXd::Zero(Eigen::Index(n_), 3);
     const std::size_t S = seam_.size();
     for(std::size_t s = 0; s < S; ++s)
-      x.row(Eigen::Index(s)) = ((1.0 - weight_) * seam_[s].rest[0] + weight_ * seam_[s].rest[1]).transpose();
+      x.row(Eigen::Index(s)) = ((1.0 - weight_) * seam_[s].rest[0] + weight_ * seam_[s].on_b).transpose();
     for(std::size_t v = S; v < n_; ++v) x.row(Eigen::Index(v)) = rest_guess_.row(Eigen::Index(v));
     const std::vector<Eigen::Matrix3d> maps = face_maps(x);
     if(!solver_)
@@ -294,6 +295,7 @@ private:
     int pos[2] = {-1, -1};      // position in loop A / aligned loop B, -1 if inserted
     double t = 0.0;             // seam parameter
     Eigen::Vector3d rest[2];    // on boundary A / B
+    Eigen::Vector3d on_b;       // where weight 1 puts it: rest[1], or on the landing curve of a cut
   };
 
   struct Part_field
@@ -452,12 +454,14 @@ private:
     }
     std::vector<int> snapped;
     std::vector<int> source;
+    landing_ = Point_matrix::Zero(A_.X.rows(), 3);
     for(std::size_t i = 0; i < m; ++i)
     {
       const internal::Line_hit h = internal::cast_line(B_, origin[i], dir[i], prefer[i], min_s);
       if(h.face < 0)
         throw Invalid_input("merge: the line from boundary vertex " + std::to_string(LA_[i]) +
                             " of mesh A misses mesh B");
+      landing_.row(LA_[i]) = h.point.transpose();
       int best = B_.F[std::size_t(h.face)][0];
       for(int k = 1; k < 3; ++k)
       {
@@ -683,6 +687,9 @@ private:
                                 : internal::loop_point(A_.X, LA_, tA_, s.t);
       s.rest[1] = s.pos[1] >= 0 ? Eigen::Vector3d(B_.X.row(LB_[std::size_t(s.pos[1])]).transpose())
                                 : internal::loop_point(B_.X, LB_, tB_, s.t);
+      // A cut's border follows B's edges (a staircase under a smooth rim);
+      // weight 1 puts the seam on the curve where A's border landed instead.
+      s.on_b = landing_.rows() > 0 ? internal::loop_point(landing_, LA_, tA_, s.t) : s.rest[1];
       gap = std::max(gap, (s.rest[0] - s.rest[1]).norm());
     }
     report_.max_seam_gap = gap;
@@ -1037,6 +1044,7 @@ private:
   std::vector<int> LA_, LB_;
   std::vector<double> tA_, tB_, key_param_;
   std::vector<int> b_cut_index_;
+  Point_matrix landing_; // Projection / mapping: where each border vertex of A landed on B (empty otherwise)
   std::vector<Seam_vertex> seam_;
   std::vector<int> map_[2];
   std::vector<Triangle> faces_;
