@@ -8,6 +8,7 @@ packages=(
   g++ cmake make
   libcgal-dev libeigen3-dev libboost-dev libboost-program-options-dev
   catch2
+  doxygen              # the API reference; the test command fails on its warnings
   libsuitesparse-dev   # optional: CHOLMOD, the faster factorization
   libtbb-dev           # optional: parallel per-face loops
   libopenblas0-pthread # optional: a fast BLAS for CHOLMOD (2-3 times faster factor and solve)

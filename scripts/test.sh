@@ -2,7 +2,8 @@
 # The README's test command: installs what is missing, then builds and runs
 # the whole test suite in the release preset and in the debug
 # AddressSanitizer/UBSan preset, then installs the library to a temporary
-# prefix and builds an outside project against it with find_package.
+# prefix and builds an outside project against it with find_package, and
+# builds the Doxygen reference, failing on any warning.
 #   scripts/test.sh            everything
 #   scripts/test.sh release    one preset only (release or sanitize)
 set -euo pipefail
@@ -27,3 +28,6 @@ cmake --install build/"${presets[0]}" --prefix "$prefix" >/dev/null
 cmake -S test/consumer -B "$consumer_build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$consumer_build" -j"$jobs" >/dev/null
 "$consumer_build"/pme_consumer
+
+echo "=== the Doxygen reference (fails on any warning)" >&2
+bash scripts/build-reference.sh
