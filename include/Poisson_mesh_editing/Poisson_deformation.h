@@ -597,21 +597,7 @@ private:
     return std::size_t(slot_[i]);
   }
 
-  void build_rings()
-  {
-    rings_.assign(n(), {});
-    for(const Triangle& t : mesh_.triangles())
-      for(int c = 0; c < 3; ++c)
-      {
-        rings_[std::size_t(t[c])].push_back(t[(c + 1) % 3]);
-        rings_[std::size_t(t[c])].push_back(t[(c + 2) % 3]);
-      }
-    for(std::vector<int>& r : rings_)
-    {
-      std::sort(r.begin(), r.end());
-      r.erase(std::unique(r.begin(), r.end()), r.end());
-    }
-  }
+  void build_rings() { rings_ = internal::vertex_rings(n(), mesh_.triangles()); }
 
   bool adjacent(int a, int b) const
   {

@@ -21,7 +21,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -733,13 +732,12 @@ private:
         if(map_[side][v] < 0) map_[side][v] = int(next++);
     }
     std::vector<Eigen::Vector3d> rest(next);
-    std::vector<int> origin_part(next, -1), origin_vertex(next, -1);
     for(std::size_t s = 0; s < S; ++s) rest[s] = seam_[s].rest[0];
     for(int side = 0; side < 2; ++side)
       for(std::size_t v = 0; v < map_[side].size(); ++v)
       {
         const std::size_t m = std::size_t(map_[side][v]);
-        if(m >= S) { rest[m] = parts[side]->X.row(Eigen::Index(v)).transpose(); origin_part[m] = side; origin_vertex[m] = int(v); }
+        if(m >= S) rest[m] = parts[side]->X.row(Eigen::Index(v)).transpose();
       }
     faces_.clear();
     face_part_.clear();
@@ -794,8 +792,6 @@ private:
         const int centre = int(next++);
         const Eigen::Vector3d rc = (rest_of(m[0]) + rest_of(m[1]) + rest_of(m[2])) / 3.0;
         rest.push_back(rc);
-        origin_part.push_back(side);
-        origin_vertex.push_back(-1);
         centres_.push_back({centre, side, m});
         ++report_.centre_vertices;
         for(std::size_t i = 0; i < poly.size(); ++i)
@@ -809,8 +805,6 @@ private:
     n_ = next;
     rest_guess_.resize(Eigen::Index(n_), 3);
     for(std::size_t v = 0; v < n_; ++v) rest_guess_.row(Eigen::Index(v)) = rest[v].transpose();
-    origin_part_ = origin_part;
-    origin_vertex_ = origin_vertex;
     ops_ = std::make_unique<Discrete_operators>(n_, faces_, corners_);
     guidance_ = std::make_unique<Face_map_guidance>(*ops_, corners_);
     std::vector<char> used(n_, 0);
@@ -1051,7 +1045,6 @@ private:
   std::vector<int> face_part_;
   std::vector<Eigen::Matrix3d> corners_;
   std::vector<Centre> centres_;
-  std::vector<int> origin_part_, origin_vertex_;
   std::size_t n_ = 0;
   Point_matrix rest_guess_;
   double weight_ = 0.5;

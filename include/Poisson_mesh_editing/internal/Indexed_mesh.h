@@ -46,6 +46,24 @@ inline Triangle canonical_triangle(Triangle t)
   return t;
 }
 
+// The neighbours of every vertex through the triangles, sorted.
+inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& F)
+{
+  std::vector<std::vector<int>> ring(n);
+  for(const Triangle& t : F)
+    for(int c = 0; c < 3; ++c)
+    {
+      ring[std::size_t(t[c])].push_back(t[(c + 1) % 3]);
+      ring[std::size_t(t[c])].push_back(t[(c + 2) % 3]);
+    }
+  for(std::vector<int>& r : ring)
+  {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  return ring;
+}
+
 template <class TriangleMesh>
 class Indexed_mesh
 {

@@ -355,24 +355,6 @@ inline std::vector<int> shortest_edge_path(const Point_matrix& X, const std::vec
   return path;
 }
 
-// Vertex adjacency of the triangles, sorted.
-inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& F)
-{
-  std::vector<std::vector<int>> ring(n);
-  for(const Triangle& t : F)
-    for(int c = 0; c < 3; ++c)
-    {
-      ring[std::size_t(t[c])].push_back(t[(c + 1) % 3]);
-      ring[std::size_t(t[c])].push_back(t[(c + 2) % 3]);
-    }
-  for(std::vector<int>& r : ring)
-  {
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
-  }
-  return ring;
-}
-
 // A closed vertex path through the snapped vertices (in order), joined by
 // shortest edge paths, with every loop it makes on itself cut out so that
 // it visits each vertex once. keep[k] tells whether snapped vertex k is on it.
