@@ -3,6 +3,9 @@
 #ifndef PME_DISCRETE_OPERATORS_H
 #define PME_DISCRETE_OPERATORS_H
 
+/// \file Discrete_operators.h
+/// Per-face gradients, divergence and the cotangent Laplacian of a triangle mesh.
+
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>
 #include <Poisson_mesh_editing/shape_measures.h>

@@ -3,6 +3,9 @@
 #ifndef PME_POISSON_DEFORMATION_H
 #define PME_POISSON_DEFORMATION_H
 
+/// \file Poisson_deformation.h
+/// Deformation by editing generalized boundary conditions (Yu et al. 2004, 3.2, 3.3, 4.1).
+
 // Deformation by editing generalized boundary conditions (Yu et al. 2004,
 // sections 3.2, 3.3 and 4.1) on the shared engine. How this algorithm
 // chooses its per-face maps: each constrained vertex carries the rotation

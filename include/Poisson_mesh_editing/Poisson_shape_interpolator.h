@@ -3,6 +3,9 @@
 #ifndef PME_POISSON_SHAPE_INTERPOLATOR_H
 #define PME_POISSON_SHAPE_INTERPOLATOR_H
 
+/// \file Poisson_shape_interpolator.h
+/// Poisson shape interpolation between compatible meshes (Xu et al. 2005).
+
 // Poisson shape interpolation (Xu et al. 2005) on the shared engine. How
 // this algorithm chooses its per-face maps: each face's map from the source
 // onto key shape i is split into a rotation R_i (a rotation vector r_i on a

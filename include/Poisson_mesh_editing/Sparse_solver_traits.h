@@ -3,6 +3,9 @@
 #ifndef PME_SPARSE_SOLVER_TRAITS_H
 #define PME_SPARSE_SOLVER_TRAITS_H
 
+/// \file Sparse_solver_traits.h
+/// Sparse factorizations the Poisson solver can use (CHOLMOD, Eigen's LDLT, any model of `PoissonFactorizationTraits`).
+
 // The sparse symmetric positive definite factorizations the Poisson solver
 // can use. A model of the concept `PoissonFactorizationTraits` is a
 // default-constructible, movable class with

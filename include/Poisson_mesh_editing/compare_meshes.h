@@ -3,6 +3,9 @@
 #ifndef PME_COMPARE_MESHES_H
 #define PME_COMPARE_MESHES_H
 
+/// \file compare_meshes.h
+/// Measures between two compatible meshes: normal angles, vertex distances, flipped faces.
+
 // Measures between two compatible meshes (same connectivity): the quality
 // figures of denoising against a ground truth, usable on any FaceGraph.
 

@@ -3,6 +3,9 @@
 #ifndef PME_DENOISE_BY_NORMALS_H
 #define PME_DENOISE_BY_NORMALS_H
 
+/// \file denoise_by_normals.h
+/// Normal-driven smoothing and denoising (Yu et al. 2004, 4.3).
+
 // Normal-driven smoothing and denoising (Yu et al. 2004, section 4.3) on
 // the shared engine. How this algorithm chooses its per-face maps: filter
 // the face normals (bilateral: distance and normal angle; or Gaussian on

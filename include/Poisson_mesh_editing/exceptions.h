@@ -3,6 +3,9 @@
 #ifndef PME_EXCEPTIONS_H
 #define PME_EXCEPTIONS_H
 
+/// \file exceptions.h
+/// The exception classes every check of the library throws.
+
 #include <stdexcept>
 #include <string>
 

@@ -3,6 +3,9 @@
 #ifndef PME_FACE_MAP_GUIDANCE_H
 #define PME_FACE_MAP_GUIDANCE_H
 
+/// \file face_map_guidance.h
+/// Guidance from per-face linear maps: divergence right-hand sides of the Poisson equation.
+
 // Step 2 of the engine: per-face 3x3 maps in, divergence right-hand sides
 // out. The source triangles (possibly another mesh with the domain's
 // connectivity) are transformed by their face's map, and the gradient of

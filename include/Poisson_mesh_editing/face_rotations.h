@@ -3,6 +3,9 @@
 #ifndef PME_FACE_ROTATIONS_H
 #define PME_FACE_ROTATIONS_H
 
+/// \file face_rotations.h
+/// Per-face rotations and stretches between two compatible shapes, on consistent angle branches.
+
 // Per-face rotations and stretches between two shapes with the same
 // triangles, with rotation angles on consistent branches across the mesh:
 // the rotation tools applied to a whole mesh.

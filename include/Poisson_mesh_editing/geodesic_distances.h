@@ -3,6 +3,9 @@
 #ifndef PME_GEODESIC_DISTANCES_H
 #define PME_GEODESIC_DISTANCES_H
 
+/// \file geodesic_distances.h
+/// Multi-source distances along a mesh (Dijkstra on the edges or the heat method).
+
 // Distances along a mesh from a set of source vertices, for propagating
 // boundary-condition edits (Yu et al. 2004, section 3.3): shortest paths
 // over the edges (Boost Graph's Dijkstra) or CGAL's heat method.

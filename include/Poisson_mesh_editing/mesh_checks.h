@@ -3,6 +3,9 @@
 #ifndef PME_MESH_CHECKS_H
 #define PME_MESH_CHECKS_H
 
+/// \file mesh_checks.h
+/// Input checks that throw `Invalid_input` naming the offending element.
+
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>

@@ -3,6 +3,9 @@
 #ifndef PME_RECONSTRUCT_FROM_FACE_MAPS_H
 #define PME_RECONSTRUCT_FROM_FACE_MAPS_H
 
+/// \file reconstruct_from_face_maps.h
+/// The engine in one call: positions from per-face linear maps and constraints.
+
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>

@@ -3,6 +3,9 @@
 #ifndef PME_ROTATION_TOOLS_H
 #define PME_ROTATION_TOOLS_H
 
+/// \file rotation_tools.h
+/// Tools on 3x3 linear maps and rotations: polar decomposition, rotation vectors, quaternion averages.
+
 // Small, independent tools on 3x3 linear maps and rotations. Every
 // algorithm builds its per-face maps from these.
 

@@ -3,6 +3,9 @@
 #ifndef PME_SHAPE_GENERATORS_H
 #define PME_SHAPE_GENERATORS_H
 
+/// \file shape_generators.h
+/// Meshes with known geometry, of any size, for examples, tests and benchmarks.
+
 // Meshes with known geometry, of any size: for examples, tests and
 // benchmarks. Each generator returns a triangle soup; `soup_to_mesh()`
 // builds any CGAL FaceGraph from it.

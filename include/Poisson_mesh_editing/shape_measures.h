@@ -3,6 +3,9 @@
 #ifndef PME_SHAPE_MEASURES_H
 #define PME_SHAPE_MEASURES_H
 
+/// \file shape_measures.h
+/// Measures of shapes given as index arrays: volume, area, normals, distortion.
+
 // Measures of shapes given as index arrays (read a mesh with
 // `read_indexed_mesh()`), used by the tests, tools and benchmarks.
 

@@ -3,6 +3,9 @@
 #ifndef PME_IO_DEFORMATION_FILES_H
 #define PME_IO_DEFORMATION_FILES_H
 
+/// \file deformation_files.h
+/// Readers of the Botsch-Sorkine `.sel` / `.def` deformation files.
+
 // The deformation benchmark format of Botsch and Sorkine (2008), which
 // CGAL's Surface_mesh_deformation example reads: a `.sel` file with one
 // status per vertex (0 fixed, 1 deformable, 2 handle; lines starting with

@@ -3,6 +3,9 @@
 #ifndef PME_IO_KEY_PAIRS_FILE_H
 #define PME_IO_KEY_PAIRS_FILE_H
 
+/// \file key_pairs_file.h
+/// Reader of key vertex pair files for merging.
+
 // Key vertex pairs for merging: one pair per line, "a b", the indices (from
 // 0, in file order) of a vertex on boundary A and one on boundary B; `#`
 // starts a comment.
