@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <sstream>
 #include <string>
@@ -80,6 +81,30 @@ inline Poisson_mesh_editing::Triangle_soup read_soup(const std::string& path)
   for(const auto& p : points) s.points.emplace_back(p.x(), p.y(), p.z());
   for(const auto& poly : polygons)
     if(poly.size() == 3) s.triangles.push_back({{int(poly[0]), int(poly[1]), int(poly[2])}});
+  return s;
+}
+
+// Writes positions X on `triangles` as an OFF file (for the figure script's
+// --write options); false if the file cannot be written.
+inline bool write_off(const std::string& path, const Eigen::MatrixXd& X,
+                      const std::vector<std::array<int, 3>>& triangles)
+{
+  std::ofstream out(path);
+  if(!out) return false;
+  out.precision(17);
+  out << "OFF\n" << X.rows() << " " << triangles.size() << " 0\n";
+  for(Eigen::Index i = 0; i < X.rows(); ++i) out << X(i, 0) << " " << X(i, 1) << " " << X(i, 2) << "\n";
+  for(const auto& t : triangles) out << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+  return bool(out);
+}
+
+// "cube (generated, ...)" -> "cube", "fandisk/noisy_0.3.obj" -> "fandisk_noisy_0.3"
+inline std::string file_slug(const std::string& name)
+{
+  std::string s = name.substr(0, name.find_first_of(" ("));
+  if(s.size() > 4 && s.compare(s.size() - 4, 4, ".obj") == 0) s.resize(s.size() - 4);
+  for(char& ch : s)
+    if(ch == '/') ch = '_';
   return s;
 }
 

@@ -5,8 +5,8 @@
 //   ours-R3   the same with 3 rotation refinements (our addition: each face's
 //             rotation re-read from the last solution, solved again)
 //   naive     the same with naive Poisson editing (original gradients)
-//   SR-ARAP   Surface_mesh_deformation<SPOKES_AND_RIMS>, deform(5 iterations)
-//   SRE-ARAP  Surface_mesh_deformation<SRE_ARAP>, deform(5 iterations)
+//   SR-ARAP   Surface_mesh_deformation<SPOKES_AND_RIMS>, deform(--arap-iterations, default 5)
+//   SRE-ARAP  Surface_mesh_deformation<SRE_ARAP>, deform(--arap-iterations, default 5)
 // Cases: CGAL's cactus with its Botsch-Sorkine .sel/.def files (found in
 // libcgal-demo's archives, or in --cactus DIR), and a generated square bar
 // (about 100K vertices, eight times as long as wide) whose top is turned 90
@@ -21,7 +21,13 @@
 // volume change, the largest distance to the
 // analytic twist or bend (bar only), and ratios of SMD's times to ours.
 //
-//   deform_benchmark [--repeats K] [--bar-side N] [--cactus DIR]
+// With --write DIR, each case's rest mesh and every method's result are
+// written there as OFF files (<case>_rest.off, _ours.off, _naive.off,
+// _sr_arap.off, ...), for the figure script.
+//
+// --arap-iterations N (default 5) sets the ARAP iterations per edit.
+//
+//   deform_benchmark [--repeats K] [--bar-side N] [--cactus DIR] [--write DIR] [--arap-iterations N]
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/IO/deformation_files.h>
@@ -45,9 +51,13 @@ using vertex_descriptor = Mesh::Vertex_index;
 
 namespace {
 
+std::string write_dir; // --write: where the result meshes go (empty: nowhere)
+int arap_iterations = 5; // --arap-iterations: Surface_mesh_deformation::deform's iteration count
+
 struct Case
 {
   std::string name;
+  std::string slug;  // file name stem for --write
   PME::Triangle_soup soup;
   std::vector<PME::Selection_status> status;
   Eigen::Matrix4d T;
@@ -58,6 +68,7 @@ struct Row
 {
   double preprocess = 0.0, edit = 0.0, handle_error = 0.0, distortion = 0.0, rms = 0.0, max_distortion = 0.0, volume_change = 0.0, to_exact = -1.0;
   bool ok = false;
+  PME::Point_matrix X;  // the result's positions
 };
 
 PME::Point_matrix points_of(const Mesh& m) { return PME::read_indexed_mesh(m).points; }
@@ -67,6 +78,7 @@ void measure(const Case& c, const PME::Point_matrix& X, Row& r)
   const PME::Point_matrix X0 = PME::soup_points(c.soup);
   const double diag = PME::bounding_box_diagonal(X0);
   r.ok = X.allFinite();
+  r.X = X;
   for(std::size_t i = 0; i < c.status.size(); ++i)
     if(c.status[i] == PME::Selection_status::Handle)
     {
@@ -155,7 +167,7 @@ Row run_smd(const Case& c, int repeats)
     smd.reset();  // from the rest shape each time (not timed)
     const double t1 = pme_bench::now_seconds();
     for(std::size_t j = 0; j < control.size(); ++j) smd.set_target_position(control[j], targets[j]);
-    smd.deform(5, 0.0);
+    smd.deform(unsigned(arap_iterations), 0.0);
     best = std::min(best, pme_bench::now_seconds() - t1);
   }
   r.edit = best;
@@ -176,6 +188,17 @@ void run_case(const Case& c, int repeats)
   const Row naive = run_ours(c, true, repeats);
   const Row sr = run_smd<CGAL::SPOKES_AND_RIMS>(c, repeats);
   const Row sre = run_smd<CGAL::SRE_ARAP>(c, repeats);
+  auto write = [&](const char* method, const PME::Point_matrix& X) {
+    if(write_dir.empty() || X.rows() == 0) return;
+    const std::string path = write_dir + "/" + c.slug + "_" + method + ".off";
+    if(!pme_bench::write_off(path, X, c.soup.triangles)) std::fprintf(stderr, "cannot write %s\n", path.c_str());
+  };
+  write("rest", PME::soup_points(c.soup));
+  write("ours", ours.X);
+  write("ours_r3", refined.X);
+  write("naive", naive.X);
+  write("sr_arap", sr.X);
+  write("sre_arap", sre.X);
   auto print = [](const char* name, const Row& r) {
     if(!r.ok) { std::printf("%-9s failed\n", name); return; }
     std::printf("%-9s %10.4f %10.5f %10.2e %10.5f %10.5f %10.4f %+10.4f", name, r.preprocess, r.edit, r.handle_error,
@@ -231,6 +254,7 @@ Case bar_case(int n_side, bool bend)
   c.T.topLeftCorner<3, 3>() = R;
   c.T.topRightCorner<3, 1>() = moved_top - R * top;
   c.name = std::string("bar ") + (bend ? "bend" : "twist") + " 90 deg (generated, 1 x 1 x 8)";
+  c.slug = bend ? "bar_bend" : "bar_twist";
   return c;
 }
 
@@ -258,6 +282,7 @@ bool cactus_case(const std::string& dir_option, Case& c)
   c.status = PME::read_selection_file((dir / "cactus.sel").string(), c.soup.points.size());
   c.T = PME::read_transformation_file((dir / "cactus.def").string());
   c.name = "cactus (CGAL's Botsch-Sorkine files)";
+  c.slug = "cactus";
   if(dir_option.empty()) fs::remove_all(dir);
   return true;
 }
@@ -274,13 +299,15 @@ int main(int argc, char** argv)
     if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else if(a == "--bar-side" && i + 1 < argc) bar_side = std::max(1, std::atoi(argv[++i]));
     else if(a == "--cactus" && i + 1 < argc) cactus_dir = argv[++i];
+    else if(a == "--write" && i + 1 < argc) write_dir = argv[++i];
+    else if(a == "--arap-iterations" && i + 1 < argc) arap_iterations = std::max(1, std::atoi(argv[++i]));
     else
     {
-      std::fprintf(stderr, "usage: deform_benchmark [--repeats K] [--bar-side N] [--cactus DIR]\n");
+      std::fprintf(stderr, "usage: deform_benchmark [--repeats K] [--bar-side N] [--cactus DIR] [--write DIR] [--arap-iterations N]\n");
       return 2;
     }
   }
-  std::printf("SMD: CGAL Surface_mesh_deformation, ROI = every vertex not fixed, deform(5 iterations, tolerance 0)\n");
+  std::printf("SMD: CGAL Surface_mesh_deformation, ROI = every vertex not fixed, deform(%d iterations, tolerance 0)\n", arap_iterations);
   Case cactus;
   if(cactus_case(cactus_dir, cactus)) run_case(cactus, repeats);
   else std::printf("cactus files not found (apt-get install libcgal-demo, or --cactus DIR): skipped\n");

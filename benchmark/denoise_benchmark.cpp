@@ -22,7 +22,12 @@
 //
 // Beyond --peers-up-to vertices (default 200000) only ours and smooth_shape run.
 //
-//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N]
+// With --write DIR, every case's noisy, clean and result meshes are written
+// there as OFF files (<case>_noisy.off, _clean.off, _ours.off, _sdf_it.off,
+// _sdf_p.off, _sdfo_it.off, _sdfo_p.off, _smooth.off), for the figure
+// script; --sizes "" runs no sphere.
+//
+//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR]
 
 #include "benchmark_support.h"
 
@@ -57,8 +62,11 @@ using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 
 namespace {
 
+std::string write_dir; // --write: where the result meshes go (empty: nowhere)
+
 struct Result
 {
+  PME::Point_matrix X;  // the result's positions
   PME::Mesh_comparison c;
   double seconds = 0.0;
   bool ok = false;
@@ -80,6 +88,7 @@ Result time_on_copies(const PME::Triangle_soup& noisy, const PME::Point_matrix& 
   });
   r.c = PME::compare_shapes(X, clean, noisy.triangles);
   r.ok = X.allFinite();
+  r.X = X;
   return r;
 }
 
@@ -156,6 +165,7 @@ Result run_sdfilter(const PME::Triangle_soup& noisy, const PME::Point_matrix& cl
   });
   std::cout.rdbuf(saved);
   r.c = PME::compare_shapes(X, clean, noisy.triangles);
+  r.X = X;
   return r;
 }
 #endif
@@ -168,9 +178,19 @@ void print_row(const char* who, const Result& r, const Result& ours, double edge
               r.c.mean_vertex_distance / ours.c.mean_vertex_distance, r.seconds / ours.seconds);
 }
 
+void write_result(const std::string& name, const char* method, const PME::Point_matrix& X,
+                  const PME::Triangle_soup& soup)
+{
+  if(write_dir.empty() || X.rows() == 0) return;
+  const std::string path = write_dir + "/" + pme_bench::file_slug(name) + "_" + method + ".off";
+  if(!pme_bench::write_off(path, X, soup.triangles)) std::fprintf(stderr, "cannot write %s\n", path.c_str());
+}
+
 void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats,
               bool sweep = true, bool variants = true)
 {
+  write_result(name, "noisy", PME::soup_points(noisy), noisy);
+  write_result(name, "clean", clean, noisy);
   const PME::Point_matrix N = PME::soup_points(noisy);
   const PME::Mesh_comparison start = PME::compare_shapes(N, clean, noisy.triangles);
   const double edge = start.mean_edge_length;
@@ -180,6 +200,7 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
               "dst/us", "t/us");
   const Result ours = run_ours(noisy, clean, PME::Normal_filter_settings(), repeats);
   print_row("ours", ours, ours, edge);
+  write_result(name, "ours", ours.X, noisy);
   if(!variants)
   {
     double step = 0.0;
@@ -199,15 +220,19 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
   own.iterations = 10;
   print_row("ours-O", run_ours(noisy, clean, own, repeats), ours, edge);
 #ifdef PME_HAVE_MESHSDFILTER
-  print_row("SDF-it", run_sdfilter(noisy, clean, false, false, repeats), ours, edge);
-  print_row("SDF-P", run_sdfilter(noisy, clean, true, false, repeats), ours, edge);
-  print_row("SDFo-it", run_sdfilter(noisy, clean, false, true, repeats), ours, edge);
-  print_row("SDFo-P", run_sdfilter(noisy, clean, true, true, repeats), ours, edge);
+  const char* sdf_names[4][2] = {{"SDF-it", "sdf_it"}, {"SDF-P", "sdf_p"}, {"SDFo-it", "sdfo_it"}, {"SDFo-P", "sdfo_p"}};
+  for(int k = 0; k < 4; ++k)
+  {
+    const Result sdf = run_sdfilter(noisy, clean, (k & 1) != 0, k >= 2, repeats);
+    print_row(sdf_names[k][0], sdf, ours, edge);
+    write_result(name, sdf_names[k][1], sdf.X, noisy);
+  }
 #endif
   double step = 0.0;
   int iterations = 0;
   const Result smooth = run_smooth_shape(noisy, clean, edge, repeats, step, iterations, sweep);
   print_row("smooth", smooth, ours, edge);
+  write_result(name, "smooth", smooth.X, noisy);
   if(smooth.ok) std::printf("           (smooth_shape: time step %.2f edge^2, %d iterations)\n", step, iterations);
   std::fflush(stdout);
 }
@@ -227,9 +252,10 @@ int main(int argc, char** argv)
     else if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else if(a == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
     else if(a == "--peers-up-to" && i + 1 < argc) peers_up_to = std::atol(argv[++i]);
+    else if(a == "--write" && i + 1 < argc) write_dir = argv[++i];
     else
     {
-      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N]\n");
+      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR]\n");
       return 2;
     }
   }

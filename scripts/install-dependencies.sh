@@ -14,6 +14,7 @@ packages=(
   libopenblas0-pthread # optional: a fast BLAS for CHOLMOD (2-3 times faster factor and solve)
   libopenmesh-dev      # optional: OpenMesh in the tests and for MeshSDFilter
   libmeshsdfilter-dev  # optional: the denoising peer in denoise_benchmark (headers)
+  python3 povray povray-includes gnuplot-nox  # the manual's figures: python3 doc/make_figures.py
 )
 
 missing=()
