@@ -3,7 +3,8 @@
 # the whole test suite in the release preset and in the debug
 # AddressSanitizer/UBSan preset, then installs the library to a temporary
 # prefix and builds an outside project against it with find_package, and
-# builds the Doxygen reference, failing on any warning.
+# builds the Doxygen reference, failing on any warning, and (with the
+# release preset) renders the manual's figures into build/fig-check.
 #   scripts/test.sh            everything
 #   scripts/test.sh release    one preset only (release or sanitize)
 set -euo pipefail
@@ -31,3 +32,8 @@ cmake --build "$consumer_build" -j"$jobs" >/dev/null
 
 echo "=== the Doxygen reference (fails on any warning)" >&2
 bash scripts/build-reference.sh
+
+if [[ " ${presets[*]} " == *" release "* ]]; then
+  echo "=== the manual's figures render (doc/make_figures.py into build/fig-check)" >&2
+  python3 doc/make_figures.py --build build/release --out build/fig-check
+fi
