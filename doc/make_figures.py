@@ -304,12 +304,28 @@ def render(name, panels, yaw=30, pitch=20, roll=0.0, width=1600, title_rows=None
     with open(scene, "w") as f:
         f.write("\n".join(out) + "\n")
     png = os.path.join(FIG, name + ".png")
-    subprocess.run(["povray", "+I" + scene, "+O" + png, "+W%d" % width, "+H%d" % height, "+A0.2", "+R3", "-D",
+    subprocess.run(["povray", "+I" + scene, "+O" + png, "+W%d" % width, "+H%d" % height, "+A0.2", "+R3", "-J", "+WT1", "-D",
                     "+FN8", "-V", "+WL0", "Output_Alpha=off"], check=True, stdout=subprocess.DEVNULL,
                    stderr=subprocess.DEVNULL)
     shutil.rmtree(work)
+    strip_png_metadata(png)
     print("  %s: %d x %d, %d KB" % (os.path.relpath(png, ROOT), width, height, os.path.getsize(png) // 1024))
     check_size(png)
+
+
+def strip_png_metadata(png):
+    """Drops POV-Ray's render date (tIME, tEXt chunks): with one render
+    thread and no jitter, the same inputs then give the same bytes."""
+    with open(png, "rb") as f:
+        data = f.read()
+    out, k = [data[:8]], 8
+    while k < len(data):
+        n = int.from_bytes(data[k:k + 4], "big")
+        if data[k + 4:k + 8] not in (b"tIME", b"tEXt"):
+            out.append(data[k:k + 12 + n])
+        k += 12 + n
+    with open(png, "wb") as f:
+        f.write(b"".join(out))
 
 
 def check_size(png):

@@ -36,4 +36,10 @@ bash scripts/build-reference.sh
 if [[ " ${presets[*]} " == *" release "* ]]; then
   echo "=== the manual's figures render (doc/make_figures.py into build/fig-check)" >&2
   python3 doc/make_figures.py --build build/release --out build/fig-check
+  # The renders are deterministic (one POV-Ray thread, no jitter, no date):
+  # a difference means doc/fig is older than the code, or another CPU's
+  # rounding. Reported, not failed.
+  for f in build/fig-check/*.png; do
+    cmp -s "$f" "doc/fig/$(basename "$f")" || echo "note: $(basename "$f") differs from doc/fig (re-run python3 doc/make_figures.py)" >&2
+  done
 fi
