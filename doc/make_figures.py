@@ -551,6 +551,19 @@ def fig_merging(run):
         curves.append((label, sorted((k, sum(x) / len(x)) for k, x in rings.items())))
     plot("merging_profile", curves, "polar angle from the pole of the upper part (degrees)", "radius",
          "Merged hemispheres (radius 1 and 1.5): radius per latitude ring", xrange="0:180", key="top left")
+    # Cylindrical mapping: a dome's rim wrapped around a cylinder (the paper's tool ii).
+    dome = uv_hemisphere(0.6, 8, 24, True)
+    dome = ([(1.4 + z, x, y) for x, y, z in dome[0]], dome[1])
+    cyl = prism(circle_profile(40, 1.0), 16, 2.4, cap_top=False, cap_bottom=False)
+    cyl = ([(x, y, z - 1.2) for x, y, z in cyl[0]], cyl[1])
+    write_off(run.path("dome.off"), *dome)
+    write_off(run.path("cylinder.off"), *cyl)
+    run.tool("examples/pme_merge", run.path("dome.off"), run.path("cylinder.off"), "-o", run.path("wrapped.off"),
+             "--cylinder", "0,0,0,0,0,1")
+    pair = (dome[0] + cyl[0], dome[1] + [tuple(i + len(dome[0]) for i in t) for t in cyl[1]])
+    render("merging_cylinder", [Panel(*pair, 0, 0, "parts", GREY, edges=True),
+                                Panel(*read_mesh(run.path("wrapped.off")), 1, 0, "wrapped and merged", BLUE,
+                                      edges=True)], yaw=-60, pitch=15, width=720, align="center")
     panels = [Panel(*both, 0, 0, "parts", GREY, edges=True),
               Panel(*read_mesh(run.path("attached.off")), 1, 0, "projected and merged", BLUE, edges=True),
               Panel(*read_mesh(run.path("smoothed.off")), 2, 0, "seam smoothed (3 rings)", BLUE, edges=True)]
