@@ -63,15 +63,6 @@ def read_mesh(path):
     return V, F
 
 
-def write_off(path, V, F):
-    with open(path, "w") as f:
-        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
-        for v in V:
-            f.write("%.17g %.17g %.17g\n" % v)
-        for t in F:
-            f.write("%d %s\n" % (len(t), " ".join(str(i) for i in t)))
-
-
 def sub(a, b):
     return (a[0] - b[0], a[1] - b[1], a[2] - b[2])
 
@@ -89,108 +80,17 @@ def unit(a):
     return (a[0] / n, a[1] / n, a[2] / n) if n > 0 else (0.0, 0.0, 1.0)
 
 
-def face_normals(V, F):
-    return [unit(cross(sub(V[b], V[a]), sub(V[c], V[a]))) for a, b, c in F]
-
-
-def volume(V, F):
-    return sum(dot(V[a], cross(V[b], V[c])) for a, b, c in F) / 6.0
-
-
-def normal_errors(V, W, F):
-    """Per-face angle (degrees) between the normals of V and of W."""
-    return [math.degrees(math.acos(max(-1.0, min(1.0, dot(n, m)))))
-            for n, m in zip(face_normals(V, F), face_normals(W, F))]
-
-
-def uv_hemisphere(radius, rings, sectors, upper):
-    """Open hemisphere (pole to equator), faces outward."""
-    V = [(0.0, 0.0, radius if upper else -radius)]
-    for i in range(1, rings + 1):
-        phi = 0.5 * math.pi * i / rings
-        for j in range(sectors):
-            th = 2 * math.pi * j / sectors
-            z = radius * math.cos(phi) * (1 if upper else -1)
-            V.append((radius * math.sin(phi) * math.cos(th), radius * math.sin(phi) * math.sin(th), z))
-    F = []
-    ring = lambda i, j: 1 + (i - 1) * sectors + j % sectors
-    for j in range(sectors):
-        F.append((0, ring(1, j), ring(1, j + 1)))
-    for i in range(1, rings):
-        for j in range(sectors):
-            a, b, c, d = ring(i, j), ring(i, j + 1), ring(i + 1, j), ring(i + 1, j + 1)
-            F += [(a, c, d), (a, d, b)]
-    if not upper:
-        F = [(a, c, b) for a, b, c in F]
+def combined(*meshes):
+    """Several meshes as one vertex and face list (to show parts together)."""
+    V, F = [], []
+    for mv, mf in meshes:
+        F += [tuple(i + len(V) for i in t) for t in mf]
+        V += mv
     return V, F
 
 
-def prism(profile, rings, length, cap_top=True, cap_bottom=True):
-    """A closed curve (list of (x, y), counter-clockwise) swept along z from
-    0 to length in `rings` steps; caps are fans to a centre vertex."""
-    n = len(profile)
-    V = [(x, y, length * k / rings) for k in range(rings + 1) for (x, y) in profile]
-    F = []
-    for k in range(rings):
-        for j in range(n):
-            a, b = k * n + j, k * n + (j + 1) % n
-            F += [(a, b, b + n), (a, b + n, a + n)]
-    if cap_bottom:
-        V.append((0.0, 0.0, 0.0))
-        c = len(V) - 1
-        F += [(c, (j + 1) % n, j) for j in range(n)]
-    if cap_top:
-        V.append((0.0, 0.0, length))
-        c = len(V) - 1
-        top = rings * n
-        F += [(c, top + j, top + (j + 1) % n) for j in range(n)]
-    return V, F
-
-
-def square_profile(per_side, width):
-    h = width / 2
-    corners = [(-h, -h), (h, -h), (h, h), (-h, h)]
-    pts = []
-    for s in range(4):
-        (x0, y0), (x1, y1) = corners[s], corners[(s + 1) % 4]
-        for k in range(per_side):
-            t = k / per_side
-            pts.append((x0 + t * (x1 - x0), y0 + t * (y1 - y0)))
-    return pts
-
-
-def circle_profile(n, radius):
-    return [(radius * math.cos(2 * math.pi * j / n), radius * math.sin(2 * math.pi * j / n)) for j in range(n)]
-
-
-def bent(V, angle, length):
-    """Bends the z axis onto a circular arc of the same length in the xz plane."""
-    rho = length / angle
-    out = []
-    for x, y, z in V:
-        phi = angle * z / length
-        r = rho - x
-        out.append((rho - r * math.cos(phi), y, r * math.sin(phi)))
-    return out
-
-
-def twisted(V, angle, length):
-    out = []
-    for x, y, z in V:
-        a = angle * z / length
-        out.append((x * math.cos(a) - y * math.sin(a), x * math.sin(a) + y * math.cos(a), z))
-    return out
-
-
-def height_field(n, half, f):
-    V = [(-half + 2 * half * i / n, -half + 2 * half * j / n, 0.0) for j in range(n + 1) for i in range(n + 1)]
-    V = [(x, y, f(x, y)) for x, y, _ in V]
-    F = []
-    for j in range(n):
-        for i in range(n):
-            a = j * (n + 1) + i
-            F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
-    return V, F
+def moved(mesh, dz):
+    return [(x, y, z + dz) for x, y, z in mesh[0]], mesh[1]
 
 
 # ---------------------------------------------------------------- rendering
@@ -430,6 +330,21 @@ class Runner:
     def path(self, *p):
         return os.path.join(self.work, *p)
 
+    def generate(self, name, *args):
+        """A generated input (pme_generate: the library's shape generators)."""
+        self.tool("examples/pme_generate", *args, "-o", self.path(name))
+        return self.path(name)
+
+    def compare(self, a, b, angles_file=None):
+        """pme_compare's figures of a against b as a dict (and per-face angles)."""
+        extra = ["--face-angles", angles_file] if angles_file else []
+        words = self.tool("examples/pme_compare", a, b, *extra).split()
+        fields = {words[i]: float(words[i + 1]) for i in range(0, len(words), 2)}
+        if angles_file:
+            with open(angles_file) as f:
+                fields["face_angles"] = [float(x) for x in f]
+        return fields
+
 
 def frames(run, src, tgt, n, folder, linear=False):
     out = run.path(folder)
@@ -438,19 +353,18 @@ def frames(run, src, tgt, n, folder, linear=False):
 
 
 def fig_interpolation(run):
-    V, F = prism(circle_profile(32, 0.25), 80, 4.0)
-    src, tgt = run.path("tube.off"), run.path("tube_bent.off")
-    write_off(src, V, F)
-    write_off(tgt, bent(V, math.pi, 4.0), F)
+    src = run.generate("tube.off", "tube", 32, 80, 0.25, 4)
+    tgt = run.generate("tube_bent.off", "tube", 32, 80, 0.25, 4, "--bend", "%.17g,4" % math.pi)
     ours, lin = frames(run, src, tgt, 5, "ours5"), frames(run, src, tgt, 5, "lin5", linear=True)
     panels = [Panel(V, F, i, 0, "t = %.2g" % (i / 4), BLUE) for i, (V, F) in enumerate(ours)]
     panels += [Panel(V, F, i, 1, "t = %.2g" % (i / 4), ORANGE) for i, (V, F) in enumerate(lin)]
     render("interpolation_sequence", panels, yaw=0, pitch=10, title_rows=["Poisson", "linear"])
     curves = []
     for label, linear in (("Poisson interpolation (ours)", False), ("linear interpolation", True)):
-        fr = frames(run, src, tgt, 21, "vol_" + label[:3], linear)
-        v0 = volume(*fr[0])
-        curves.append((label, [(i / 20, volume(*m) / v0) for i, m in enumerate(fr)]))
+        folder = run.path("vol_" + label[:3])
+        run.tool("examples/pme_morph", src, tgt, "--frames", 21, "--out-dir", folder, *(["--linear"] if linear else []))
+        curves.append((label, [(i / 20, run.compare(os.path.join(folder, "frame_%03d.off" % i), src)["volume_ratio"])
+                               for i in range(21)]))
     plot("interpolation_volume", curves, "t", "volume / source volume",
          "Volume along the tube morph (180-degree bend)")
 
@@ -463,11 +377,10 @@ def fig_local(run):
 
 
 def fig_twist(run):
-    V, F = prism(square_profile(3, 1.0), 36, 6.0)
-    write_off(run.path("bar.off"), V, F)
-    write_off(run.path("bar_twisted.off"), twisted(V, 1.5 * math.pi, 6.0), F)
-    ours = frames(run, run.path("bar.off"), run.path("bar_twisted.off"), 5, "twist_ours")
-    lin = frames(run, run.path("bar.off"), run.path("bar_twisted.off"), 5, "twist_lin", linear=True)
+    bar = run.generate("bar.off", "bar", 3, 36, 1, 6)
+    twisted = run.generate("bar_twisted.off", "bar", 3, 36, 1, 6, "--twist", "%.17g,6" % (1.5 * math.pi))
+    ours = frames(run, bar, twisted, 5, "twist_ours")
+    lin = frames(run, bar, twisted, 5, "twist_lin", linear=True)
     panels = [Panel(V, F, 0, i, "Poisson, t = %.2g" % (i / 4), BLUE, flat=True)
               for i, (V, F) in enumerate(ours)]
     panels += [Panel(V, F, 1, i, "linear, t = %.2g" % (i / 4), ORANGE, flat=True)
@@ -496,14 +409,15 @@ def fig_denoising(run):
     out = run.path("denoise")
     os.makedirs(out, exist_ok=True)
     run.tool("benchmark/denoise_benchmark", "--data", run.path("no_data"), "--sizes", "", "--write", out)
-    clean = read_mesh(os.path.join(out, "cube_clean.off"))
+    clean_file = os.path.join(out, "cube_clean.off")
+    clean = read_mesh(clean_file)
     vmax = 20.0
     panels = []
     results = {}
     for stem in ("noisy", "ours", "sdf_it", "sdf_p", "sdfo_it", "sdfo_p", "smooth"):
-        V, F = read_mesh(os.path.join(out, "cube_%s.off" % stem))
-        err = normal_errors(V, clean[0], F)
-        results[stem] = (V, F, err, sum(err) / len(err))
+        mesh_file = os.path.join(out, "cube_%s.off" % stem)
+        c = run.compare(mesh_file, clean_file, run.path("angles_%s.txt" % stem))
+        results[stem] = read_mesh(mesh_file) + (c["face_angles"], c["mean_normal_angle_deg"])
     # MeshSDFilter: the best of its four settings (class defaults or its
     # program's options, iterative or Poisson vertex update) on this input.
     sdf = min(("sdf_it", "sdf_p", "sdfo_it", "sdfo_p"), key=lambda k: results[k][3])
@@ -517,24 +431,20 @@ def fig_denoising(run):
 
 
 def fig_merging(run):
-    A = uv_hemisphere(1.0, 16, 40, True)
-    B = uv_hemisphere(1.5, 16, 40, False)
-    write_off(run.path("upper.off"), *A)
-    write_off(run.path("lower.off"), *B)
+    run.generate("upper.off", "hemisphere", 32, 40, 1, "upper")
+    run.generate("lower.off", "hemisphere", 32, 40, 1.5, "lower")
+    A, B = read_mesh(run.path("upper.off")), read_mesh(run.path("lower.off"))
     run.tool("examples/pme_merge", run.path("upper.off"), run.path("lower.off"), "-o", run.path("merged.off"))
     run.tool("examples/pme_merge", run.path("upper.off"), run.path("lower.off"), "-o", run.path("naive.off"),
              "--naive")
-    apart = (A[0] + [(x, y, z - 0.8) for x, y, z in B[0]], A[1] + [tuple(i + len(A[0]) for i in t) for t in B[1]])
-    tube = prism(circle_profile(32, 0.5), 12, 1.2, cap_top=True, cap_bottom=False)
-    tube = ([(x, y, z + 0.35) for x, y, z in tube[0]], tube[1])
-    field = height_field(48, 1.6, lambda x, y: 0.12 * math.sin(2.2 * x) * math.cos(1.7 * y))
-    write_off(run.path("tube.off"), *tube)
-    write_off(run.path("field.off"), *field)
+    apart = combined(A, moved(B, -0.8))
+    run.generate("tube.off", "open-tube", 32, 12, 0.5, 0.35, 1.2, 1)
+    run.generate("field.off", "bumps", 48, 1.6, 0.12)
     run.tool("examples/pme_merge", run.path("tube.off"), run.path("field.off"), "-o", run.path("attached.off"),
              "--project", "0,0,-1")
     run.tool("examples/pme_merge", run.path("tube.off"), run.path("field.off"), "-o", run.path("smoothed.off"),
              "--project", "0,0,-1", "--smooth-seam", 3)
-    both = (tube[0] + field[0], tube[1] + [tuple(i + len(tube[0]) for i in t) for t in field[1]])
+    both = combined(read_mesh(run.path("tube.off")), read_mesh(run.path("field.off")))
     panels = [Panel(*apart, 0, 0, "parts (apart)", GREY, edges=True),
               Panel(*read_mesh(run.path("naive.off")), 1, 0, "naive", ORANGE, edges=True),
               Panel(*read_mesh(run.path("merged.off")), 2, 0, "ours", BLUE, edges=True)]
@@ -552,15 +462,11 @@ def fig_merging(run):
     plot("merging_profile", curves, "polar angle from the pole of the upper part (degrees)", "radius",
          "Merged hemispheres (radius 1 and 1.5): radius per latitude ring", xrange="0:180", key="top left")
     # Cylindrical mapping: a dome's rim wrapped around a cylinder (the paper's tool ii).
-    dome = uv_hemisphere(0.6, 8, 24, True)
-    dome = ([(1.4 + z, x, y) for x, y, z in dome[0]], dome[1])
-    cyl = prism(circle_profile(40, 1.0), 16, 2.4, cap_top=False, cap_bottom=False)
-    cyl = ([(x, y, z - 1.2) for x, y, z in cyl[0]], cyl[1])
-    write_off(run.path("dome.off"), *dome)
-    write_off(run.path("cylinder.off"), *cyl)
+    run.generate("dome.off", "hemisphere", 16, 24, 0.6, "upper", "--rotate", "y,90", "--translate", "1.4,0,0")
+    run.generate("cylinder.off", "open-tube", 40, 16, 1, -1.2, 2.4, 0)
     run.tool("examples/pme_merge", run.path("dome.off"), run.path("cylinder.off"), "-o", run.path("wrapped.off"),
              "--cylinder", "0,0,0,0,0,1")
-    pair = (dome[0] + cyl[0], dome[1] + [tuple(i + len(dome[0]) for i in t) for t in cyl[1]])
+    pair = combined(read_mesh(run.path("dome.off")), read_mesh(run.path("cylinder.off")))
     render("merging_cylinder", [Panel(*pair, 0, 0, "parts", GREY, edges=True),
                                 Panel(*read_mesh(run.path("wrapped.off")), 1, 0, "wrapped and merged", BLUE,
                                       edges=True)], yaw=-60, pitch=15, width=720, align="center")
@@ -571,10 +477,9 @@ def fig_merging(run):
 
 
 def fig_engine(run):
-    V, F = prism(square_profile(5, 1.0), 40, 8.0)
-    write_off(run.path("bar8.off"), V, F)
-    run.tool("examples/engine_reconstruct", run.path("bar8.off"))
-    panels = [Panel(V, F, 0, 0, "input", GREY, edges=True, flat=True),
+    bar = run.generate("bar8.off", "bar", 5, 40, 1, 8)
+    run.tool("examples/engine_reconstruct", bar)
+    panels = [Panel(*read_mesh(bar), 0, 0, "input", GREY, edges=True, flat=True),
               Panel(*read_mesh(run.path("engine_twisted.off")), 0, 1, "per-face twist maps, one Poisson solve", BLUE,
                     edges=True, flat=True)]
     render("engine_twist", panels, yaw=30, pitch=20, roll=-90, width=860, align="center")
@@ -595,7 +500,7 @@ def main():
     for tool in ("povray", "gnuplot"):
         if shutil.which(tool) is None:
             raise SystemExit("make_figures: %s not found (scripts/install-dependencies.sh installs it)" % tool)
-    needed = ["examples/pme_morph", "examples/pme_merge", "examples/local_morph", "examples/engine_reconstruct",
+    needed = ["examples/pme_generate", "examples/pme_compare", "examples/pme_morph", "examples/pme_merge", "examples/local_morph", "examples/engine_reconstruct",
               "benchmark/deform_benchmark", "benchmark/denoise_benchmark"]
     if not all(os.path.exists(os.path.join(args.build, n)) for n in needed):
         subprocess.run(["cmake", "--preset", "release"], cwd=ROOT, check=True)

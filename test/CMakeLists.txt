@@ -33,6 +33,8 @@ if(PME_BUILD_EXAMPLES)
   add_test(NAME tool_pme_morph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_morph.sh $<TARGET_FILE:pme_morph>)
   add_test(NAME tool_pme_denoise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_denoise.sh
            $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_compare>)
+  add_test(NAME tool_pme_generate COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_generate.sh
+           $<TARGET_FILE:pme_generate>)
   add_test(NAME tool_pme_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_merge.sh $<TARGET_FILE:pme_merge>)
   add_test(NAME tool_pme_deform COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_deform.sh
            $<TARGET_FILE:pme_deform> $<TARGET_FILE:pme_compare>)

@@ -52,6 +52,12 @@ expect_true "smoothed file written" test -s "$work/smoothed.obj"
 expect_ok "every option" "$denoise" bumpy.off -o opts.ply --sigma-f 1.5 --sigma-g 0.1 --iterations 2 --normal-passes 2 --rings 2 --guidance own --anchoring constrained
 expect_ok "compare a mesh with itself" "$compare" flat.off flat.off
 expect_true "itself: zero" test "$(field mean_normal_angle_deg)" = 0 -a "$(field max_vertex_distance)" = 0
+expect_ok "compare with per-face angles" "$compare" bumpy.off flat.off --face-angles angles.txt
+expect_true "one angle per face" test "$(wc -l <"$work/angles.txt")" = "$(field faces)"
+expect_true "the angles' mean is the mean normal angle" \
+  awk -v m="$(field mean_normal_angle_deg)" '{ s += $1 } END { d = s / NR - m; exit !(d < 1e-4 * m && d > -1e-4 * m) }' "$work/angles.txt"
+expect_ok "compare a closed mesh with itself" "$compare" tet.off tet.off
+expect_true "itself: volume ratio 1" test "$(field volume_ratio)" = 1
 
 expect_error "unreadable file" out.off "$denoise" missing.off -o out.off
 expect_error "garbage file" out.off "$denoise" garbage.off -o out.off
@@ -72,4 +78,7 @@ expect_error "compare: different connectivity" "" "$compare" tet.off tet_other.o
 expect_error "compare: different sizes" "" "$compare" tet.off flat.off
 expect_error "compare: unreadable" "" "$compare" missing.off flat.off
 expect_error "compare: one file" "" "$compare" flat.off
+expect_error "compare: angles of incompatible meshes" angles_bad.txt "$compare" tet.off flat.off --face-angles angles_bad.txt
+expect_error "compare: unwritable angles file" "" "$compare" bumpy.off flat.off --face-angles no_such_dir/a.txt
+expect_error "compare: unknown option" "" "$compare" bumpy.off flat.off --bogus x
 finish
