@@ -127,7 +127,7 @@ TEMPLATE_TEST_CASE("constrained vertices do not move; face normals are written",
   std::map<vd, bool> fixed;
   std::size_t k = 0;
   std::vector<std::size_t> fixed_index;
-  PME::internal::Indexed_mesh<TestType> im(m, CGAL::parameters::default_values());
+  PME::Indexed_mesh<TestType> im(m);
   for(std::size_t i = 0; i < im.number_of_vertices(); ++i)
     if(i % 7 == 0)
     {
@@ -159,7 +159,7 @@ TEMPLATE_TEST_CASE("local smoothing leaves the outside untouched and the seam co
   const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 / 20.0, 11);
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
-  PME::internal::Indexed_mesh<TestType> im(m, CGAL::parameters::default_values());
+  PME::Indexed_mesh<TestType> im(m);
   using fd = typename boost::graph_traits<TestType>::face_descriptor;
   std::vector<fd> region;
   std::vector<char> on_region(im.number_of_vertices(), 0);

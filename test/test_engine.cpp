@@ -224,7 +224,7 @@ TEMPLATE_TEST_CASE("engine: constrained vertices in the one-call function stay p
   TestType m = make_mesh<TestType>(PME::make_grid(10, 10));
   const PME::Point_matrix X0 = points_of(m);
   using vd = typename boost::graph_traits<TestType>::vertex_descriptor;
-  PME::internal::Indexed_mesh<TestType> im(m, CGAL::parameters::default_values());
+  PME::Indexed_mesh<TestType> im(m);
   std::map<vd, bool> flags;
   for(std::size_t i = 0; i < im.number_of_vertices(); ++i) flags[im.vertex(i)] = (i % 11 == 0); // the diagonal
   const Matrix3d R = Eigen::AngleAxisd(0.5, Vector3d::UnitZ()).toRotationMatrix();

@@ -3,7 +3,7 @@
 #ifndef PME_TEST_SUPPORT_H
 #define PME_TEST_SUPPORT_H
 
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -85,7 +85,7 @@ Mesh make_mesh(const Poisson_mesh_editing::Triangle_soup& s)
 template <class Mesh>
 Poisson_mesh_editing::Point_matrix points_of(const Mesh& m)
 {
-  Poisson_mesh_editing::internal::Indexed_mesh<Mesh> im(m, CGAL::parameters::default_values());
+  Poisson_mesh_editing::Indexed_mesh<Mesh> im(m);
   return im.read_points(get(CGAL::vertex_point, m));
 }
 

@@ -7,10 +7,11 @@
 /// Measures of shapes given as index arrays: volume, area, normals, distortion.
 
 // Measures of shapes given as index arrays (read a mesh with
-// `read_indexed_mesh()`), used by the tests, tools and benchmarks.
+// `read_indexed_mesh()` of Indexed_mesh.h), used by the tests, tools and benchmarks.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h> // read_indexed_mesh(), which callers of the measures use
+#include <Poisson_mesh_editing/types.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 
 #include <Eigen/Core>
@@ -151,30 +152,6 @@ inline Point_matrix linear_interpolation(const Point_matrix& A, const Point_matr
 {
   if(A.rows() != B.rows()) throw Invalid_input("linear_interpolation: different vertex counts");
   return (1.0 - t) * A + t * B;
-}
-
-/// \ingroup PkgPoissonMeshEditingMeasures
-/// A mesh read as index arrays: positions and triangles.
-struct Indexed_shape
-{
-  Point_matrix points;             ///< one row per vertex index
-  std::vector<Triangle> triangles; ///< by face index
-};
-
-/// \ingroup PkgPoissonMeshEditingMeasures
-/// Reads any triangle `FaceGraph` into index arrays through the named
-/// parameters `vertex_point_map`, `vertex_index_map`, `face_index_map`.
-/// Throws `Invalid_input` on a non-triangle face or a non-finite coordinate.
-template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
-Indexed_shape read_indexed_mesh(const TriangleMesh& tm,
-                                const NamedParameters& np = CGAL::parameters::default_values())
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  internal::Indexed_mesh<TriangleMesh> im(tm, np);
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              CGAL::get_const_property_map(CGAL::vertex_point, tm));
-  return Indexed_shape{im.read_points(vpm), im.triangles()};
 }
 
 } // namespace Poisson_mesh_editing

@@ -1,0 +1,248 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INDEXED_MESH_H
+#define PME_INDEXED_MESH_H
+
+/// \file Indexed_mesh.h
+/// The one place where a CGAL `FaceGraph` becomes index arrays, and back.
+
+// Every algorithm reads its meshes through this, so the numerical cores work
+// on plain arrays and know no mesh type.
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/types.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/number_utils.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// Rotates a triangle so that its smallest index comes first, keeping the
+/// orientation. Two meshes that list the same oriented triangle from
+/// different starting halfedges then agree corner by corner.
+inline Triangle canonical_triangle(Triangle t)
+{
+  const int m = int(std::min_element(t.begin(), t.end()) - t.begin());
+  std::rotate(t.begin(), t.begin() + m, t.end());
+  return t;
+}
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// A triangle `FaceGraph` read as index arrays: its vertices and faces
+/// numbered `0 .. n - 1`, the triangles as index triples, and the way back
+/// from an index to a descriptor and from a descriptor to an index.
+///
+/// The numbering is the one of the named parameters `vertex_index_map` and
+/// `face_index_map` when they are given (each must then be a bijection onto
+/// `[0, n)`). Otherwise it is CGAL's initialized index map made dense: a
+/// `CGAL::Surface_mesh` with removed elements that were not collected
+/// (the state after Euler operations) is numbered as its live elements in
+/// index order, so every algorithm gives the result of the collected mesh.
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+template <class TriangleMesh>
+class Indexed_mesh
+{
+  using GT = boost::graph_traits<TriangleMesh>;
+
+public:
+  /// The mesh's vertex type.
+  using vertex_descriptor = typename GT::vertex_descriptor;
+  /// The mesh's face type.
+  using face_descriptor = typename GT::face_descriptor;
+
+  /// Reads the connectivity of `tm`; `what` names the mesh in error
+  /// messages ("source", "target", ...). Named parameters:
+  /// `vertex_index_map`, `face_index_map`.
+  /// \throws Invalid_input on a face that is not a triangle, or a given
+  ///   index map that is not a bijection
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Indexed_mesh(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values(),
+                        const std::string& what = "mesh")
+    : name_(what)
+  {
+    using CGAL::parameters::is_default_parameter;
+    auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+    auto fim = CGAL::get_initialized_face_index_map(tm, np);
+    raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
+    raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
+
+    for(vertex_descriptor v : CGAL::make_range(vertices(tm))) vertices_.push_back(v);
+    number(vertices_, raw_vertex_, vertex_dense_,
+           !is_default_parameter<NamedParameters, CGAL::internal_np::vertex_index_t>::value, "vertex");
+    std::vector<face_descriptor> fd;
+    for(face_descriptor f : CGAL::make_range(faces(tm))) fd.push_back(f);
+    number(fd, raw_face_, face_dense_,
+           !is_default_parameter<NamedParameters, CGAL::internal_np::face_index_t>::value, "face");
+    face_descriptors_ = std::move(fd);
+
+    faces_.assign(face_descriptors_.size(), Triangle{{-1, -1, -1}});
+    for(std::size_t fi = 0; fi < face_descriptors_.size(); ++fi)
+    {
+      Triangle t{{-1, -1, -1}};
+      int k = 0;
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(face_descriptors_[fi], tm), tm))
+      {
+        if(k < 3) t[std::size_t(k)] = int(index(v));
+        ++k;
+      }
+      if(k != 3)
+        throw Invalid_input(name_ + ": face " + std::to_string(fi) + " has " + std::to_string(k) +
+                            " vertices; only triangle meshes are supported");
+      faces_[fi] = canonical_triangle(t);
+    }
+  }
+
+  /// The name given at construction.
+  const std::string& name() const { return name_; }
+  /// Number of vertices (live ones only).
+  std::size_t number_of_vertices() const { return vertices_.size(); }
+  /// Number of faces (live ones only).
+  std::size_t number_of_faces() const { return faces_.size(); }
+  /// The triangles, by face index.
+  const std::vector<Triangle>& triangles() const { return faces_; }
+  /// The vertex descriptors, by vertex index.
+  const std::vector<vertex_descriptor>& vertex_list() const { return vertices_; }
+  /// The vertex of index `i`.
+  vertex_descriptor vertex(std::size_t i) const { return vertices_.at(i); }
+  /// The face of index `i`.
+  face_descriptor face(std::size_t i) const { return face_descriptors_.at(i); }
+
+  /// The index of vertex `v`. \throws Invalid_input if `v` is not a live
+  /// vertex of the mesh
+  std::size_t index(vertex_descriptor v) const { return dense(raw_vertex_(v), vertex_dense_, vertices_.size(), "vertex"); }
+  /// The index of face `f`. \throws Invalid_input if `f` is not a live face of the mesh
+  std::size_t face_index(face_descriptor f) const
+  {
+    return dense(raw_face_(f), face_dense_, faces_.size(), "face");
+  }
+
+  /// Reads the positions through `vpm`, one row per vertex index.
+  /// \throws Invalid_input naming the vertex on a non-finite coordinate
+  template <class VertexPointMap>
+  Point_matrix read_points(const VertexPointMap& vpm) const
+  {
+    Point_matrix X(Eigen::Index(vertices_.size()), 3);
+    for(std::size_t i = 0; i < vertices_.size(); ++i)
+    {
+      const auto& p = get(vpm, vertices_[i]);
+      X(Eigen::Index(i), 0) = CGAL::to_double(p.x());
+      X(Eigen::Index(i), 1) = CGAL::to_double(p.y());
+      X(Eigen::Index(i), 2) = CGAL::to_double(p.z());
+      if(!X.row(Eigen::Index(i)).allFinite())
+        throw Invalid_input(name_ + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+    }
+    return X;
+  }
+
+  /// Writes the rows of `X` through `vpm` (call only once every check has passed).
+  template <class VertexPointMap>
+  void write_points(const Point_matrix& X, VertexPointMap vpm) const
+  {
+    using Point = typename boost::property_traits<VertexPointMap>::value_type;
+    for(std::size_t i = 0; i < vertices_.size(); ++i)
+      put(vpm, vertices_[i], Point(X(Eigen::Index(i), 0), X(Eigen::Index(i), 1), X(Eigen::Index(i), 2)));
+  }
+
+  /// Reads a boolean vertex property map into a vector indexed by vertex index.
+  template <class VertexBoolMap>
+  std::vector<bool> read_vertex_flags(const VertexBoolMap& m) const
+  {
+    std::vector<bool> flags(vertices_.size());
+    for(std::size_t i = 0; i < vertices_.size(); ++i) flags[i] = bool(get(m, vertices_[i]));
+    return flags;
+  }
+
+private:
+  static constexpr int absent = -1;
+
+  // Orders `elements` by index. Given maps must be bijections onto [0, n);
+  // CGAL's own may leave gaps (removed elements), which are closed up.
+  template <class Descriptor>
+  void number(std::vector<Descriptor>& elements, const std::function<std::size_t(Descriptor)>& raw,
+              std::vector<int>& dense_of_raw, bool given, const char* what) const
+  {
+    const std::size_t n = elements.size();
+    std::vector<std::pair<std::size_t, Descriptor>> by_raw;
+    by_raw.reserve(n);
+    for(const Descriptor& d : elements) by_raw.emplace_back(raw(d), d);
+    std::sort(by_raw.begin(), by_raw.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    bool identity = true;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(i > 0 && by_raw[i].first == by_raw[i - 1].first)
+        throw Invalid_input(name_ + ": the " + what + " index map gives index " + std::to_string(by_raw[i].first) +
+                            " twice");
+      if(by_raw[i].first != i)
+      {
+        if(given)
+          throw Invalid_input(name_ + ": the " + what + " index map is not a bijection onto [0, " + std::to_string(n) +
+                              ") (index " + std::to_string(by_raw[i].first) + ")");
+        identity = false;
+      }
+      elements[i] = by_raw[i].second;
+    }
+    dense_of_raw.clear();
+    if(!identity)
+    {
+      dense_of_raw.assign(n == 0 ? 0 : by_raw.back().first + 1, absent);
+      for(std::size_t i = 0; i < n; ++i) dense_of_raw[by_raw[i].first] = int(i);
+    }
+  }
+
+  std::size_t dense(std::size_t raw, const std::vector<int>& dense_of_raw, std::size_t n, const char* what) const
+  {
+    const std::size_t slots = dense_of_raw.empty() ? n : dense_of_raw.size();
+    if(raw >= slots)
+      throw Invalid_input(name_ + ": " + what + " index " + std::to_string(raw) + " is out of range (" +
+                          std::to_string(n) + " " + what + "s)");
+    if(dense_of_raw.empty()) return raw;
+    if(dense_of_raw[raw] == absent)
+      throw Invalid_input(name_ + ": " + what + " index " + std::to_string(raw) +
+                          " is not a " + what + " of the mesh (a removed element)");
+    return std::size_t(dense_of_raw[raw]);
+  }
+
+  std::string name_;
+  std::function<std::size_t(vertex_descriptor)> raw_vertex_;
+  std::function<std::size_t(face_descriptor)> raw_face_;
+  std::vector<vertex_descriptor> vertices_;
+  std::vector<face_descriptor> face_descriptors_;
+  std::vector<Triangle> faces_;
+  std::vector<int> vertex_dense_, face_dense_;
+};
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// Reads any triangle `FaceGraph` into index arrays through the named
+/// parameters `vertex_point_map`, `vertex_index_map`, `face_index_map`
+/// (numbering as `Indexed_mesh`).
+/// \throws Invalid_input on a non-triangle face or a non-finite coordinate
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+Indexed_shape read_indexed_mesh(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Indexed_mesh<TriangleMesh> im(tm, np);
+  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                              CGAL::get_const_property_map(CGAL::vertex_point, tm));
+  return Indexed_shape{im.read_points(vpm), im.triangles()};
+}
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INDEXED_MESH_H
