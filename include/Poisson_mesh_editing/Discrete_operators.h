@@ -7,15 +7,15 @@
 /// Per-face gradients, divergence and the cotangent Laplacian of a triangle mesh.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
-#include <Poisson_mesh_editing/shape_measures.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
+#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/types.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 
 #include <cmath>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -215,36 +215,11 @@ private:
     L_.makeCompressed();
   }
 
-  static int find(std::vector<int>& parent, int i)
-  {
-    while(parent[i] != i) { parent[i] = parent[parent[i]]; i = parent[i]; }
-    return i;
-  }
-
   void build_components()
   {
-    std::vector<int> parent(n_);
-    std::iota(parent.begin(), parent.end(), 0);
-    for(std::size_t f = 0; f < faces_.size(); ++f)
-    {
-      if(areas_[f] == 0.0) continue;
-      const int r0 = find(parent, faces_[f][0]);
-      for(int c = 1; c < 3; ++c)
-      {
-        const int r = find(parent, faces_[f][c]);
-        if(r != r0) parent[r] = r0;
-      }
-    }
-    component_.assign(n_, -1);
-    std::vector<int> label(n_, -1);
-    int next = 0;
-    for(std::size_t i = 0; i < n_; ++i)
-    {
-      const int r = find(parent, int(i));
-      if(label[r] < 0) label[r] = next++;
-      component_[i] = label[r];
-    }
-    n_components_ = std::size_t(next);
+    Components c = Poisson_mesh_editing::vertex_components(n_, faces_, [&](std::size_t f) { return areas_[f] != 0.0; });
+    component_ = std::move(c.label);
+    n_components_ = c.count;
   }
 
   std::size_t n_;

@@ -10,7 +10,8 @@
 // boundary-condition edits (Yu et al. 2004, section 3.3): shortest paths
 // over the edges (Boost Graph's Dijkstra) or CGAL's heat method.
 
-#include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/types.h>
 #include <Poisson_mesh_editing/exceptions.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -79,26 +80,7 @@ public:
       lengths[e].length = (X.row(edges[e].first) - X.row(edges[e].second)).norm();
     graph_ = Graph(boost::edges_are_sorted, edges.begin(), edges.end(), lengths.begin(), std::size_t(n));
 
-    // Components by a flood over the graph (the heat method needs them).
-    int count = 0;
-    std::vector<int> stack;
-    for(int s = 0; s < n; ++s)
-    {
-      if(components_[std::size_t(s)] >= 0) continue;
-      components_[std::size_t(s)] = count;
-      stack.assign(1, s);
-      while(!stack.empty())
-      {
-        const int v = stack.back();
-        stack.pop_back();
-        for(auto e : CGAL::make_range(boost::out_edges(std::size_t(v), graph_)))
-        {
-          const std::size_t w = boost::target(e, graph_);
-          if(components_[w] < 0) { components_[w] = count; stack.push_back(int(w)); }
-        }
-      }
-      ++count;
-    }
+    components_ = vertex_components(std::size_t(n), faces).label; // the heat method needs them
   }
 
   /// The method in use.

@@ -13,7 +13,8 @@
 // (row by row, `#` comments).
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/types.h>
 
 #include <Eigen/Core>
 
@@ -103,34 +104,7 @@ inline Eigen::Matrix4d read_transformation_file(const std::string& path)
 inline std::vector<std::vector<int>> connected_vertex_groups(const std::vector<Triangle>& faces,
                                                              const std::vector<bool>& flag)
 {
-  const std::size_t n = flag.size();
-  std::vector<int> parent(n);
-  for(std::size_t i = 0; i < n; ++i) parent[i] = int(i);
-  auto find = [&](int i) {
-    while(parent[std::size_t(i)] != i) i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
-    return i;
-  };
-  for(const Triangle& t : faces)
-    for(int c = 0; c < 3; ++c)
-    {
-      const int a = t[c], b = t[(c + 1) % 3];
-      if(a < 0 || b < 0 || std::size_t(a) >= n || std::size_t(b) >= n) continue;
-      if(flag[std::size_t(a)] && flag[std::size_t(b)])
-      {
-        const int ra = find(a), rb = find(b);
-        if(ra != rb) parent[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
-      }
-    }
-  std::vector<int> group_of(n, -1);
-  std::vector<std::vector<int>> groups;
-  for(std::size_t i = 0; i < n; ++i)
-  {
-    if(!flag[i]) continue;
-    const int r = find(int(i));
-    if(group_of[std::size_t(r)] < 0) { group_of[std::size_t(r)] = int(groups.size()); groups.emplace_back(); }
-    groups[std::size_t(group_of[std::size_t(r)])].push_back(int(i));
-  }
-  return groups;
+  return component_members(flagged_vertex_components(faces, flag));
 }
 
 } // namespace Poisson_mesh_editing

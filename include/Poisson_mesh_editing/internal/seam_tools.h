@@ -9,6 +9,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/shape_measures.h>
+#include <Poisson_mesh_editing/topology.h>
 
 #include <Eigen/Core>
 
@@ -34,110 +35,25 @@ struct Merge_part
   std::vector<Triangle> F;
 };
 
-inline std::uint64_t edge_key(int u, int v) { return (std::uint64_t(std::uint32_t(u)) << 32) | std::uint32_t(v); }
+using Poisson_mesh_editing::border_cycles;
 
-// border_out[v] = the vertex the border halfedge leaving v points to (-1 if
-// v is not on a border). A border halfedge runs against its face's edge.
-// Throws, naming the element, on an edge used twice in one direction or a
-// vertex on the border twice (non-manifold).
+// The border tools of topology.h on a part.
 inline std::vector<int> border_successors(const Merge_part& p)
 {
-  std::unordered_map<std::uint64_t, int> directed;
-  directed.reserve(3 * p.F.size());
-  for(std::size_t f = 0; f < p.F.size(); ++f)
-    for(int c = 0; c < 3; ++c)
-    {
-      const int u = p.F[f][c], v = p.F[f][(c + 1) % 3];
-      if(!directed.emplace(edge_key(u, v), int(f)).second)
-        throw Invalid_input(p.name + ": the edge from vertex " + std::to_string(u) + " to vertex " +
-                            std::to_string(v) + " is used twice in the same direction (faces " +
-                            std::to_string(directed[edge_key(u, v)]) + " and " + std::to_string(f) +
-                            "): a non-manifold edge or inconsistent orientation");
-    }
-  std::vector<int> out(std::size_t(p.X.rows()), -1);
-  for(const Triangle& t : p.F)
-    for(int c = 0; c < 3; ++c)
-    {
-      const int u = t[c], v = t[(c + 1) % 3];
-      if(directed.count(edge_key(v, u))) continue;
-      if(out[std::size_t(v)] >= 0)
-        throw Invalid_input(p.name + ": vertex " + std::to_string(v) +
-                            " is on the border twice (a non-manifold border vertex)");
-      out[std::size_t(v)] = u;
-    }
-  return out;
+  return Poisson_mesh_editing::border_successors(std::size_t(p.X.rows()), p.F, p.name);
 }
 
-// Every border cycle, each in border-halfedge order.
-inline std::vector<std::vector<int>> border_cycles(const std::vector<int>& out)
-{
-  std::vector<std::vector<int>> cycles;
-  std::vector<char> seen(out.size(), 0);
-  for(std::size_t s = 0; s < out.size(); ++s)
-  {
-    if(out[s] < 0 || seen[s]) continue;
-    std::vector<int> c;
-    int v = int(s);
-    while(!seen[std::size_t(v)])
-    {
-      seen[std::size_t(v)] = 1;
-      c.push_back(v);
-      v = out[std::size_t(v)];
-    }
-    cycles.push_back(std::move(c));
-  }
-  return cycles;
-}
-
-// The border cycle through the edge (u, v) (either direction), or the only
-// cycle when u < 0. Throws naming the problem.
 inline std::vector<int> choose_border(const Merge_part& p, int u, int v)
 {
-  const std::vector<int> out = border_successors(p);
-  const std::vector<std::vector<int>> cycles = border_cycles(out);
-  if(cycles.empty()) throw Invalid_input(p.name + ": the mesh has no border (it is closed)");
-  if(u < 0)
-  {
-    if(cycles.size() > 1)
-      throw Invalid_input(p.name + ": the mesh has " + std::to_string(cycles.size()) +
-                          " borders; choose one (a halfedge on it)");
-    return cycles.front();
-  }
-  int start = -1;
-  if(out[std::size_t(u)] == v) start = u;
-  else if(out[std::size_t(v)] == u) start = v;
-  if(start < 0)
-    throw Invalid_input(p.name + ": the halfedge from vertex " + std::to_string(u) + " to vertex " +
-                        std::to_string(v) + " is not on a border");
-  for(const std::vector<int>& c : cycles)
-    if(std::find(c.begin(), c.end(), start) != c.end()) return c;
-  return cycles.front(); // unreachable
+  return Poisson_mesh_editing::choose_border(std::size_t(p.X.rows()), p.F, u, v, p.name);
 }
 
-// The vertex of p from which a vertex outside the component of `seed` is
-// reached first (-1 if p is connected).
+// A vertex of p outside the component of `seed` (the lowest; -1 if p is connected).
 inline int vertex_outside_component(const Merge_part& p, int seed)
 {
-  const std::size_t n = std::size_t(p.X.rows());
-  std::vector<std::vector<int>> vf(n);
-  for(std::size_t f = 0; f < p.F.size(); ++f)
-    for(int c = 0; c < 3; ++c) vf[std::size_t(p.F[f][c])].push_back(int(f));
-  std::vector<char> seen(n, 0);
-  std::vector<int> stack(1, seed);
-  seen[std::size_t(seed)] = 1;
-  while(!stack.empty())
-  {
-    const int v = stack.back();
-    stack.pop_back();
-    for(int f : vf[std::size_t(v)])
-      for(int c = 0; c < 3; ++c)
-      {
-        const int w = p.F[std::size_t(f)][c];
-        if(!seen[std::size_t(w)]) { seen[std::size_t(w)] = 1; stack.push_back(w); }
-      }
-  }
-  for(std::size_t v = 0; v < n; ++v)
-    if(!seen[v]) return int(v);
+  const Components c = vertex_components(std::size_t(p.X.rows()), p.F);
+  for(std::size_t v = 0; v < c.label.size(); ++v)
+    if(c.label[v] != c.label[std::size_t(seed)]) return int(v);
   return -1;
 }
 

@@ -1,0 +1,254 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_TOPOLOGY_H
+#define PME_TOPOLOGY_H
+
+/// \file topology.h
+/// Connectivity of a triangle mesh given as index arrays: vertex rings,
+/// vertex-face incidence, connected components and border cycles. The one
+/// home of these; every algorithm asks here.
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/types.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The neighbours of every vertex through the triangles, sorted, each once.
+inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& faces)
+{
+  std::vector<std::vector<int>> ring(n);
+  for(const Triangle& t : faces)
+    for(int c = 0; c < 3; ++c)
+    {
+      ring[std::size_t(t[std::size_t(c)])].push_back(t[std::size_t((c + 1) % 3)]);
+      ring[std::size_t(t[std::size_t(c)])].push_back(t[std::size_t((c + 2) % 3)]);
+    }
+  for(std::vector<int>& r : ring)
+  {
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+  }
+  return ring;
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The faces around every vertex, by increasing face index.
+inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vector<Triangle>& faces)
+{
+  std::vector<std::vector<int>> vf(n);
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(int v : faces[f]) vf[std::size_t(v)].push_back(int(f));
+  return vf;
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// A labelling of elements into connected components.
+struct Components
+{
+  /// The component of every element, `0 .. count - 1` in order of each
+  /// component's lowest element; -1 for an element left out.
+  std::vector<int> label;
+  /// Number of components.
+  std::size_t count = 0;
+};
+
+namespace internal {
+
+// Union-find with path halving; the representative of a set is its lowest element.
+class Disjoint_sets
+{
+public:
+  explicit Disjoint_sets(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int i)
+  {
+    while(parent_[std::size_t(i)] != i) i = parent_[std::size_t(i)] = parent_[std::size_t(parent_[std::size_t(i)])];
+    return i;
+  }
+  void unite(int a, int b)
+  {
+    const int ra = find(a), rb = find(b);
+    if(ra != rb) parent_[std::size_t(std::max(ra, rb))] = std::min(ra, rb);
+  }
+  // Labels of the elements with keep(i), in order of their lowest element.
+  template <class Keep>
+  Components labels(const Keep& keep)
+  {
+    Components c;
+    const std::size_t n = parent_.size();
+    c.label.assign(n, -1);
+    std::vector<int> of_root(n, -1);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(!keep(i)) continue;
+      const std::size_t r = std::size_t(find(int(i)));
+      if(of_root[r] < 0) of_root[r] = int(c.count++);
+      c.label[i] = of_root[r];
+    }
+    return c;
+  }
+
+private:
+  std::vector<int> parent_;
+};
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The connected components of the `n` vertices through the faces for
+/// which `use_face(f)` is true (all faces by default). A vertex on no used
+/// face is a component of its own.
+template <class FacePredicate>
+Components vertex_components(std::size_t n, const std::vector<Triangle>& faces, const FacePredicate& use_face)
+{
+  internal::Disjoint_sets sets(n);
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    if(use_face(f))
+    {
+      sets.unite(faces[f][0], faces[f][1]);
+      sets.unite(faces[f][0], faces[f][2]);
+    }
+  return sets.labels([](std::size_t) { return true; });
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// \copydoc vertex_components(std::size_t, const std::vector<Triangle>&, const FacePredicate&)
+inline Components vertex_components(std::size_t n, const std::vector<Triangle>& faces)
+{
+  return vertex_components(n, faces, [](std::size_t) { return true; });
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The components of the vertices with `flag[i]` set, connected through
+/// the mesh edges whose two ends are both flagged; unflagged vertices get
+/// label -1.
+inline Components flagged_vertex_components(const std::vector<Triangle>& faces, const std::vector<bool>& flag)
+{
+  const std::size_t n = flag.size();
+  internal::Disjoint_sets sets(n);
+  for(const Triangle& t : faces)
+    for(std::size_t c = 0; c < 3; ++c)
+    {
+      const int a = t[c], b = t[(c + 1) % 3];
+      if(a < 0 || b < 0 || std::size_t(a) >= n || std::size_t(b) >= n) continue;
+      if(flag[std::size_t(a)] && flag[std::size_t(b)]) sets.unite(a, b);
+    }
+  return sets.labels([&](std::size_t i) { return bool(flag[i]); });
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The elements of each component, each list increasing, components in label order.
+inline std::vector<std::vector<int>> component_members(const Components& c)
+{
+  std::vector<std::vector<int>> groups(c.count);
+  for(std::size_t i = 0; i < c.label.size(); ++i)
+    if(c.label[i] >= 0) groups[std::size_t(c.label[i])].push_back(int(i));
+  return groups;
+}
+
+namespace internal {
+inline std::uint64_t edge_key(int u, int v) { return (std::uint64_t(std::uint32_t(u)) << 32) | std::uint32_t(v); }
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// For every vertex, the vertex its outgoing border halfedge points to (-1
+/// off the border); a border halfedge runs against its face's edge.
+/// `name` names the mesh in errors.
+/// \throws Invalid_input naming the element on an edge used twice in one
+///   direction (non-manifold or inconsistently oriented) or a vertex on the
+///   border twice (a non-manifold border vertex)
+inline std::vector<int> border_successors(std::size_t n, const std::vector<Triangle>& faces,
+                                          const std::string& name = "mesh")
+{
+  using internal::edge_key;
+  std::unordered_map<std::uint64_t, int> directed;
+  directed.reserve(3 * faces.size());
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t c = 0; c < 3; ++c)
+    {
+      const int u = faces[f][c], v = faces[f][(c + 1) % 3];
+      if(!directed.emplace(edge_key(u, v), int(f)).second)
+        throw Invalid_input(name + ": the edge from vertex " + std::to_string(u) + " to vertex " + std::to_string(v) +
+                            " is used twice in the same direction (faces " +
+                            std::to_string(directed[edge_key(u, v)]) + " and " + std::to_string(f) +
+                            "): a non-manifold edge or inconsistent orientation");
+    }
+  std::vector<int> out(n, -1);
+  for(const Triangle& t : faces)
+    for(std::size_t c = 0; c < 3; ++c)
+    {
+      const int u = t[c], v = t[(c + 1) % 3];
+      if(directed.count(edge_key(v, u))) continue;
+      if(out[std::size_t(v)] >= 0)
+        throw Invalid_input(name + ": vertex " + std::to_string(v) +
+                            " is on the border twice (a non-manifold border vertex)");
+      out[std::size_t(v)] = u;
+    }
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// Every border cycle of `border_successors()`, each in border-halfedge
+/// order from its lowest vertex, cycles in order of that vertex.
+inline std::vector<std::vector<int>> border_cycles(const std::vector<int>& successors)
+{
+  std::vector<std::vector<int>> cycles;
+  std::vector<char> seen(successors.size(), 0);
+  for(std::size_t s = 0; s < successors.size(); ++s)
+  {
+    if(successors[s] < 0 || seen[s]) continue;
+    std::vector<int> c;
+    int v = int(s);
+    while(!seen[std::size_t(v)])
+    {
+      seen[std::size_t(v)] = 1;
+      c.push_back(v);
+      v = successors[std::size_t(v)];
+    }
+    cycles.push_back(std::move(c));
+  }
+  return cycles;
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The border cycle through the edge `(u, v)` (either direction), or the
+/// only border cycle when `u < 0`.
+/// \throws Invalid_input naming the mesh if it has no border, several and
+///   none chosen, or `(u, v)` is not a border edge
+inline std::vector<int> choose_border(std::size_t n, const std::vector<Triangle>& faces, int u, int v,
+                                      const std::string& name = "mesh")
+{
+  const std::vector<int> out = border_successors(n, faces, name);
+  const std::vector<std::vector<int>> cycles = border_cycles(out);
+  if(cycles.empty()) throw Invalid_input(name + ": the mesh has no border (it is closed)");
+  if(u < 0)
+  {
+    if(cycles.size() > 1)
+      throw Invalid_input(name + ": the mesh has " + std::to_string(cycles.size()) +
+                          " borders; choose one (a halfedge on it)");
+    return cycles.front();
+  }
+  const bool in_range = std::size_t(u) < n && v >= 0 && std::size_t(v) < n;
+  int start = -1;
+  if(in_range && out[std::size_t(u)] == v) start = u;
+  else if(in_range && out[std::size_t(v)] == u) start = v;
+  if(start < 0)
+    throw Invalid_input(name + ": the halfedge from vertex " + std::to_string(u) + " to vertex " + std::to_string(v) +
+                        " is not on a border");
+  for(const std::vector<int>& c : cycles)
+    if(std::find(c.begin(), c.end(), start) != c.end()) return c;
+  throw Invalid_input(name + ": vertex " + std::to_string(start) + " is on no border cycle");
+}
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_TOPOLOGY_H
