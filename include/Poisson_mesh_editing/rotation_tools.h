@@ -189,6 +189,80 @@ inline Eigen::Quaterniond quaternion_average_from_moment(const Eigen::Matrix4d& 
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations
+/// How weighted rotations are averaged (within a condition, across
+/// conditions, and over a face's three corners).
+enum class Quaternion_averaging
+{
+  /// The dominant eigenvector of the weighted quaternion moment
+  /// (`weighted_quaternion_average`): independent of order and signs.
+  Order_independent,
+  /// The paper's sequence of slerps in a fixed order (condition order,
+  /// sample order, corner order; `sequential_slerp_average`).
+  Sequential_slerp
+};
+
+
+namespace internal {
+
+// The one weighted rotation average behind the public averages, the
+// deformation's propagation and merging: `k` unit quaternions `q` with
+// weights `w` (non-negative; zero weights are skipped). One input of
+// positive weight is returned as it is.
+inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const double* w, std::size_t k,
+                                            Quaternion_averaging how)
+{
+  std::size_t best = 0, used = 0;
+  for(std::size_t i = 0; i < k; ++i)
+    if(w[i] > 0.0) { ++used; if(w[i] > w[best] || w[best] == 0.0) best = i; }
+  if(used == 1) return q[best];
+  if(how == Quaternion_averaging::Sequential_slerp)
+  {
+    Eigen::Quaterniond acc = q[best];
+    double total = 0.0;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      if(!(w[i] > 0.0)) continue;
+      total += w[i];
+      acc = total == w[i] ? q[i] : slerp(acc, q[i], w[i] / total);
+    }
+    return acc;
+  }
+  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
+  for(std::size_t i = 0; i < k; ++i)
+    if(w[i] > 0.0) M.noalias() += w[i] * q[i].coeffs() * q[i].coeffs().transpose();
+  return quaternion_average_from_moment(M, q[best]);
+}
+
+// The same with equal weights.
+inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, std::size_t k, Quaternion_averaging how)
+{
+  const std::vector<double> ones(k, 1.0);
+  return average_rotations(q, ones.data(), k, how);
+}
+
+// Checks of the public averages: sizes and weights; returns the inputs normalized.
+inline std::vector<Eigen::Quaterniond> checked_rotations(const std::vector<Eigen::Quaterniond>& q,
+                                                         const std::vector<double>& w, const char* what)
+{
+  if(q.size() != w.size() || q.empty())
+    throw Invalid_input(std::string(what) + ": " + std::to_string(q.size()) + " quaternions and " +
+                        std::to_string(w.size()) + " weights");
+  double total = 0.0;
+  for(std::size_t i = 0; i < q.size(); ++i)
+  {
+    if(!(w[i] >= 0.0))
+      throw Invalid_input(std::string(what) + ": weight " + std::to_string(i) + " is negative or NaN");
+    total += w[i];
+  }
+  if(!(total > 0.0)) throw Invalid_input(std::string(what) + ": the weights sum to zero");
+  std::vector<Eigen::Quaterniond> n(q.size());
+  for(std::size_t i = 0; i < q.size(); ++i) n[i] = q[i].normalized();
+  return n;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingRotations
 /// Weighted average of unit quaternions, independent of their order and of
 /// their signs: the dominant eigenvector of `sum_i w_i q_i q_i^T` (Markley
 /// et al. 2007), in the hemisphere of the largest-weight input. Throws
@@ -197,24 +271,8 @@ inline Eigen::Quaterniond quaternion_average_from_moment(const Eigen::Matrix4d& 
 inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Quaterniond>& q,
                                                       const std::vector<double>& w)
 {
-  if(q.size() != w.size() || q.empty())
-    throw Invalid_input("weighted_quaternion_average: " + std::to_string(q.size()) +
-                        " quaternions and " + std::to_string(w.size()) + " weights");
-  Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
-  double total = 0.0;
-  for(std::size_t i = 0; i < q.size(); ++i)
-  {
-    if(!(w[i] >= 0.0))
-      throw Invalid_input("weighted_quaternion_average: weight " + std::to_string(i) +
-                          " is negative or NaN");
-    const Eigen::Vector4d v = q[i].normalized().coeffs();
-    M += w[i] * v * v.transpose();
-    total += w[i];
-  }
-  if(!(total > 0.0)) throw Invalid_input("weighted_quaternion_average: the weights sum to zero");
-  std::size_t best = 0;
-  for(std::size_t i = 1; i < w.size(); ++i) if(w[i] > w[best]) best = i;
-  return quaternion_average_from_moment(M, q[best].normalized());
+  const std::vector<Eigen::Quaterniond> n = internal::checked_rotations(q, w, "weighted_quaternion_average");
+  return internal::average_rotations(n.data(), w.data(), n.size(), Quaternion_averaging::Order_independent);
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations
@@ -227,21 +285,8 @@ inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Q
 inline Eigen::Quaterniond sequential_slerp_average(const std::vector<Eigen::Quaterniond>& q,
                                                    const std::vector<double>& w)
 {
-  if(q.size() != w.size() || q.empty())
-    throw Invalid_input("sequential_slerp_average: " + std::to_string(q.size()) +
-                        " quaternions and " + std::to_string(w.size()) + " weights");
-  Eigen::Quaterniond acc = Eigen::Quaterniond::Identity();
-  double total = 0.0;
-  for(std::size_t i = 0; i < q.size(); ++i)
-  {
-    if(!(w[i] >= 0.0))
-      throw Invalid_input("sequential_slerp_average: weight " + std::to_string(i) + " is negative or NaN");
-    if(w[i] == 0.0) continue;
-    total += w[i];
-    acc = total == w[i] ? q[i].normalized() : slerp(acc, q[i].normalized(), w[i] / total);
-  }
-  if(!(total > 0.0)) throw Invalid_input("sequential_slerp_average: the weights sum to zero");
-  return acc;
+  const std::vector<Eigen::Quaterniond> n = internal::checked_rotations(q, w, "sequential_slerp_average");
+  return internal::average_rotations(n.data(), w.data(), n.size(), Quaternion_averaging::Sequential_slerp);
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations
