@@ -99,7 +99,10 @@ TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their 
 
   d.translate(handle, Vector3d(0.3, -0.2, 0.5));
   d.rotate(handle, Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0).normalized()).toRotationMatrix(), Vector3d(0, 0, 3));
-  REQUIRE(d.deform());
+  const PME::Deformation_report& report = d.deform();
+  CHECK(report.solves == 1);
+  CHECK(report.conditions == 2);
+  CHECK(report.constrained_vertices == d.size(handle) + d.size(fixed));
   const Point_matrix X = pme_test::points_of(mesh);
   for(std::size_t k = 0; k < d.size(handle); ++k)
     CHECK((Vector3d(X.row(Eigen::Index(d.vertex_index(handle, k)))) - d.position(handle, k)).norm() <= 1e-9 * diag);

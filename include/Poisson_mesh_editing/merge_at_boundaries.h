@@ -7,7 +7,9 @@
 /// Merging two meshes at open boundaries (Yu et al. 2004, 4.2).
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
-#include <Poisson_mesh_editing/Poisson_deformation.h>
+#include <Poisson_mesh_editing/deformation_settings.h>
+#include <Poisson_mesh_editing/internal/deformation/Deformation_core.h>
+#include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
@@ -287,7 +289,7 @@ public:
 
 private:
   using Surface = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
-  using Part_deformation = Poisson_deformation<Surface, SolverTraits>;
+  using Part_deformation = internal::Deformation_core<SolverTraits>;
 
   struct Seam_vertex
   {
@@ -299,7 +301,6 @@ private:
 
   struct Part_field
   {
-    std::unique_ptr<Surface> mesh;
     std::unique_ptr<Part_deformation> deformation;
     std::size_t condition = 0;
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
@@ -862,23 +863,14 @@ private:
     for(int side = 0; side < 2; ++side)
     {
       Part_field& pf = field_[side];
-      pf.mesh = std::make_unique<Surface>();
       const internal::Merge_part& p = *parts[side];
-      std::vector<Surface::Vertex_index> vs;
-      for(Eigen::Index v = 0; v < p.X.rows(); ++v)
-        vs.push_back(pf.mesh->add_vertex(Surface::Point(p.X(v, 0), p.X(v, 1), p.X(v, 2))));
-      for(const Triangle& t : p.F)
-        if(pf.mesh->add_face(vs[std::size_t(t[0])], vs[std::size_t(t[1])], vs[std::size_t(t[2])]) ==
-           Surface::null_face())
-          throw Invalid_input(p.name + ": a face around vertex " + std::to_string(t[0]) +
-                              " makes the mesh non-manifold");
       Deformation_settings ds;
       ds.distances = settings_.distances;
-      pf.deformation = std::make_unique<Part_deformation>(*pf.mesh, ds);
-      std::vector<Surface::Vertex_index> curve;
-      for(int v : *loops[side]) curve.push_back(vs[std::size_t(v)]);
-      pf.condition = pf.deformation->add_editable(curve, Condition_shape::Closed_curve, settings_.propagation);
-      for(std::size_t k = 0; k < curve.size(); ++k) pf.frames.push_back(pf.deformation->frame(pf.condition, k));
+      pf.deformation = std::make_unique<Part_deformation>(p.X, p.F, ds, SolverTraits());
+      pf.condition = pf.deformation->add(Condition_kind::Editable, *loops[side], Condition_shape::Closed_curve,
+                                         settings_.propagation);
+      const internal::Condition_data& d = pf.deformation->condition(pf.condition);
+      for(std::size_t k = 0; k < d.vertices.size(); ++k) pf.frames.push_back(d.R[k] * d.F0[k]);
     }
   }
 
@@ -946,13 +938,13 @@ private:
       for(std::size_t k = 0; k < L.size(); ++k)
       {
         const std::size_t seam = std::size_t(map_[side][std::size_t(L[k])]);
-        pf.deformation->set_frame(pf.condition, pf.deformation->vertex(std::size_t(L[k])),
-                                  sq[seam].toRotationMatrix() * pf.frames[k], ss[seam]);
+        pf.deformation->conditions().set_frame(pf.condition, std::size_t(L[k]), sq[seam].toRotationMatrix() * pf.frames[k],
+                                               ss[seam]);
       }
       pf.deformation->propagate_changes();
       const std::vector<Eigen::Quaterniond>& pq = pf.deformation->vertex_rotations();
       const std::vector<double>& ps = pf.deformation->vertex_scales();
-      const std::vector<double>& strength = pf.deformation->strength(pf.condition);
+      const std::vector<double>& strength = pf.deformation->condition(pf.condition).strength;
       for(std::size_t v = 0; v < map_[side].size(); ++v)
       {
         const std::size_t m = std::size_t(map_[side][v]);
@@ -994,7 +986,7 @@ private:
   // Gaussian normal filtering of the faces near the seam, the rest held.
   Point_matrix smooth_seam(const Point_matrix& X) const
   {
-    const std::vector<std::vector<int>> ring = internal::vertex_rings(n_, faces_);
+    const std::vector<std::vector<int>> ring = vertex_rings(n_, faces_);
     std::vector<int> depth(n_, -1);
     std::vector<int> frontier;
     for(std::size_t s = 0; s < seam_.size(); ++s) { depth[s] = 0; frontier.push_back(int(s)); }

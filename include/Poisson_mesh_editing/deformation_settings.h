@@ -1,0 +1,150 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_DEFORMATION_SETTINGS_H
+#define PME_DEFORMATION_SETTINGS_H
+
+/// \file deformation_settings.h
+/// The kinds, shapes, settings and report of deformation by generalized
+/// boundary conditions (Yu et al. 2004, 3.2, 3.3), shared by
+/// `Poisson_deformation` and merging.
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/geodesic_distances.h>
+#include <Poisson_mesh_editing/rotation_tools.h>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Whether a boundary condition holds its vertices still or is edited.
+enum class Condition_kind
+{
+  Fixed,    ///< held still; takes part in the propagation as the identity
+  Editable  ///< moved, rotated, scaled by the edit operations
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// The shape of a boundary condition's vertex set, checked when it is added.
+enum class Condition_shape
+{
+  Vertex,        ///< one vertex
+  Open_curve,    ///< a path: consecutive vertices share an edge
+  Closed_curve,  ///< a cycle: also the last and the first share an edge
+  Region         ///< a set connected through the mesh edges among its vertices
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// How a free vertex weighs the constrained vertices of one condition
+/// (distances `d_c` along the original mesh, `d_min` the smallest).
+enum class Weighting_scheme
+{
+  Nearest,   ///< the rotation and scale of the nearest constrained vertex
+  Uniform,   ///< all constrained vertices equally
+  Linear,    ///< weight `1 / d_c`
+  Gaussian   ///< weight `exp(-(d_c - d_min)^2 / (2 sigma_d^2))`
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// The strength of a condition at a free vertex, a function of `d_min` and
+/// the influence radius `r`.
+enum class Strength_field
+{
+  Constant,  ///< 1 for `d_min <= r`, 0 beyond
+  Linear,    ///< `1 - d_min / r`, 0 beyond `r`
+  Cosine     ///< `(1 + cos(pi d_min / r)) / 2`, 0 beyond `r`
+};
+
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Propagated (the paper's method) or naive Poisson editing.
+enum class Editing_mode
+{
+  /// Frame and scale changes propagated to every face (Yu et al. 2004, 3.3).
+  Propagated,
+  /// Constrained vertices moved, original gradients kept (identity maps):
+  /// the paper's Fig. 7 baseline, which confines the change to narrow bands.
+  Naive
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// How one condition's changes reach the free vertices. Lengths are in the
+/// mesh's units; 0 asks for the automatic value.
+struct Propagation_settings
+{
+  /// Weights within the condition.
+  Weighting_scheme weighting = Weighting_scheme::Linear;
+  /// Width of the Gaussian weighting; 0: five mean edge lengths.
+  double sigma_d = 0.0;
+  /// Strength across conditions.
+  Strength_field strength = Strength_field::Linear;
+  /// Influence radius `r`; 0: just beyond the largest distance from the
+  /// condition to a vertex it can reach, so the strength falls to nearly 0
+  /// at the farthest vertex. Infinity is allowed with `Strength_field::Constant`.
+  double influence_radius = 0.0;
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Settings of a `Poisson_deformation` that apply to every condition.
+struct Deformation_settings
+{
+  Editing_mode mode = Editing_mode::Propagated;                               ///< propagated or naive
+  Quaternion_averaging averaging = Quaternion_averaging::Order_independent;   ///< rotation averaging
+  Distance_method distances = Distance_method::Dijkstra;                      ///< distance along the mesh
+  /// `Linear` and `Gaussian` weighting use up to this many constrained
+  /// vertices of a condition as distance sources (farthest-point samples
+  /// along it; each carries the average change of the constrained vertices
+  /// nearest to it). A condition with at most this many vertices is exact.
+  std::size_t max_distance_sources = 64;
+  /// Our addition, not in the paper (0: the paper's method): after the
+  /// propagated solve, this many passes that replace each face's rotation by
+  /// the rotation of its deformation gradient in the last solution (keeping
+  /// the propagated scale) and solve again, one back-substitution each. It
+  /// lets the rotations adapt where the propagated field disagrees with the
+  /// handle positions (see the manual).
+  int rotation_refinements = 0;
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// What the last `deform()` or `compute()` did.
+struct Deformation_report
+{
+  std::size_t conditions = 0;            ///< boundary conditions in use
+  std::size_t constrained_vertices = 0;  ///< vertices held at their condition's positions
+  std::size_t free_vertices = 0;         ///< vertices solved for
+  std::size_t degenerate_faces = 0;      ///< zero-area faces (identity map, zero weight)
+  std::size_t factorizations = 0;        ///< factorizations made since construction
+  std::size_t solves = 0;                ///< Poisson solves of the last edit (2 with moved vertices)
+  /// One vertex (the lowest index) of every connected component that no
+  /// condition touches: such a component has no guidance and stays where it is.
+  std::vector<std::size_t> unconstrained_components;
+};
+
+namespace internal {
+
+inline void check_deformation_settings(const Deformation_settings& s)
+{
+  if(s.rotation_refinements < 0)
+    throw Invalid_input("deformation settings: rotation_refinements must be 0 or more, got " +
+                        std::to_string(s.rotation_refinements));
+  if(s.max_distance_sources < 1)
+    throw Invalid_input("deformation settings: max_distance_sources must be at least 1");
+}
+
+inline void check_propagation_settings(const Propagation_settings& p)
+{
+  if(!(p.sigma_d >= 0.0) || !std::isfinite(p.sigma_d))
+    throw Invalid_input("propagation: sigma_d must be 0 (automatic) or positive and finite, got " +
+                        std::to_string(p.sigma_d));
+  if(!(p.influence_radius >= 0.0) || (std::isinf(p.influence_radius) && p.strength != Strength_field::Constant))
+    throw Invalid_input("propagation: the influence radius must be 0 (automatic) or positive, and finite "
+                        "unless the strength is constant; got " + std::to_string(p.influence_radius));
+}
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_DEFORMATION_SETTINGS_H
