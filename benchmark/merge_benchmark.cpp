@@ -206,19 +206,19 @@ int main(int argc, char** argv)
     {
       // the neck's border: its centre and mean-plane normal (away from the head)
       Mesh head = to_mesh(camel);
-      PME::internal::Merge_part part{"camel", PME::soup_points(camel), camel.triangles};
-      const std::vector<int> neck = PME::internal::choose_border(part, -1, -1);
+      const PME::Indexed_shape part{PME::soup_points(camel), camel.triangles};
+      const std::vector<int> neck = PME::choose_border(camel.points.size(), camel.triangles, -1, -1, "camel");
       Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero(), g = Eigen::Vector3d::Zero();
-      for(int v : neck) c += part.X.row(v).transpose();
+      for(int v : neck) c += part.points.row(v).transpose();
       c /= double(neck.size());
       for(std::size_t i = 0; i < neck.size(); ++i)
-        n += (part.X.row(neck[i]).transpose() - c).cross(part.X.row(neck[(i + 1) % neck.size()]).transpose() - c);
-      for(Eigen::Index v = 0; v < part.X.rows(); ++v) g += part.X.row(v).transpose();
-      g /= double(part.X.rows());
+        n += (part.points.row(neck[i]).transpose() - c).cross(part.points.row(neck[(i + 1) % neck.size()]).transpose() - c);
+      for(Eigen::Index v = 0; v < part.points.rows(); ++v) g += part.points.row(v).transpose();
+      g /= double(part.points.rows());
       n.normalize();
       if(n.dot(c - g) < 0.0) n = -n;
       double size = 0.0;
-      for(Eigen::Index v = 0; v < part.X.rows(); ++v) size = std::max(size, (part.X.row(v).transpose() - c).norm());
+      for(Eigen::Index v = 0; v < part.points.rows(); ++v) size = std::max(size, (part.points.row(v).transpose() - c).norm());
       // a bumpy field 0.15 * size beyond the neck, perpendicular to n
       const Eigen::Vector3d e1 = n.unitOrthogonal(), e2 = n.cross(e1);
       Triangle_soup ground = PME::make_height_field(200, 1.5 * size, [&](double x, double y) {

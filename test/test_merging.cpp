@@ -2,7 +2,11 @@
 // adaptation, the three correspondence tools, and bad input.
 #include "test_support.h"
 
+#include <Poisson_mesh_editing/Poisson_deformation.h>
+#include <Poisson_mesh_editing/denoise_by_normals.h>
 #include <Poisson_mesh_editing/merge_at_boundaries.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
 
 #include <catch2/catch.hpp>
 
@@ -45,10 +49,9 @@ struct Topology
 Topology topology(std::size_t n, const std::vector<Triangle>& F)
 {
   Topology t;
-  PME::internal::Merge_part p{"result", Point_matrix::Zero(Eigen::Index(n), 3), F};
   try
   {
-    t.borders = PME::internal::border_cycles(PME::internal::border_successors(p)).size();
+    t.borders = PME::border_cycles(PME::border_successors(n, F, "result")).size();
   }
   catch(const PME::Invalid_input&) { t.manifold = false; return t; }
   std::vector<std::vector<int>> around(n);
@@ -85,7 +88,7 @@ Topology topology(std::size_t n, const std::vector<Triangle>& F)
 template <class Mesh>
 std::vector<Triangle> triangles_of(const Mesh& m)
 {
-  return PME::internal::Indexed_mesh<Mesh>(m, CGAL::parameters::default_values()).triangles();
+  return PME::Indexed_mesh<Mesh>(m).triangles();
 }
 
 double min_angle(const Point_matrix& X, const Triangle& t)
@@ -290,8 +293,9 @@ TEST_CASE("jagged boundaries with different vertex counts merge by arc length an
     {
       // keys: the boundary vertices of A and B nearest to four directions
       s.correspondence = PME::Seam_correspondence::Key_pairs;
-      PME::internal::Merge_part pa{"A", PME::soup_points(top), top.triangles}, pb{"B", PME::soup_points(bottom), bottom.triangles};
-      const std::vector<int> la = PME::internal::choose_border(pa, -1, -1), lb = PME::internal::choose_border(pb, -1, -1);
+      const Point_matrix pa = PME::soup_points(top), pb = PME::soup_points(bottom);
+      const std::vector<int> la = PME::choose_border(top.points.size(), top.triangles, -1, -1),
+                             lb = PME::choose_border(bottom.points.size(), bottom.triangles, -1, -1);
       for(int q = 0; q < 4; ++q)
       {
         const Eigen::Vector2d d(std::cos(q * M_PI / 2 + 0.3), std::sin(q * M_PI / 2 + 0.3));
@@ -303,7 +307,7 @@ TEST_CASE("jagged boundaries with different vertex counts merge by arc length an
               best = v;
           return std::size_t(best);
         };
-        s.key_pairs.emplace_back(nearest(pa.X, la), nearest(pb.X, lb));
+        s.key_pairs.emplace_back(nearest(pa, la), nearest(pb, lb));
       }
       std::swap(s.key_pairs[1], s.key_pairs[3]); // any order is accepted
     }
@@ -491,9 +495,8 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
   s.correspondence = PME::Seam_correspondence::Key_pairs;
   fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "without key pairs");
   // key pairs: not on the boundary, out of range, out of order, twice
-  PME::internal::Merge_part pa{"A", pme_test::points_of(upper), triangles_of(upper)};
-  PME::internal::Merge_part pb{"B", pme_test::points_of(lower), triangles_of(lower)};
-  const std::vector<int> la = PME::internal::choose_border(pa, -1, -1), lb = PME::internal::choose_border(pb, -1, -1);
+  const std::vector<int> la = PME::choose_border(num_vertices(upper), triangles_of(upper), -1, -1),
+                         lb = PME::choose_border(num_vertices(lower), triangles_of(lower), -1, -1);
   std::size_t interior = 0;
   while(std::find(la.begin(), la.end(), int(interior)) != la.end()) ++interior;
   s.key_pairs = {{interior, std::size_t(lb[0])}};
@@ -550,5 +553,95 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
     const TestType with_extra = pme_test::make_mesh<TestType>(two);
     fails([&] { PME::merge_at_boundaries(with_extra, lower, out); },
           "mesh A: vertex " + std::to_string(base) + " is not connected to the chosen border");
+  }
+}
+
+// ---- the mesh states CGAL users have: removed, not collected elements ----
+
+namespace {
+
+using SM = pme_test::Surface_mesh;
+
+// The soup as a Surface_mesh whose first vertices and faces are garbage: a
+// separate triangle and a fan added before the soup, then removed and not
+// collected. Its live elements, in index order, are the soup's.
+SM mesh_with_garbage(const Triangle_soup& s)
+{
+  SM m;
+  std::vector<SM::Vertex_index> junk;
+  for(int k = 0; k < 5; ++k) junk.push_back(m.add_vertex(pme_test::Point(10.0 + k, 0.0, k % 2)));
+  std::vector<SM::Face_index> junk_faces{m.add_face(junk[0], junk[1], junk[2]), m.add_face(junk[2], junk[1], junk[3])};
+  std::vector<SM::Vertex_index> vs;
+  for(const Eigen::Vector3d& p : s.points) vs.push_back(m.add_vertex(pme_test::Point(p.x(), p.y(), p.z())));
+  for(const Triangle& t : s.triangles) m.add_face(vs[std::size_t(t[0])], vs[std::size_t(t[1])], vs[std::size_t(t[2])]);
+  for(SM::Face_index f : junk_faces) CGAL::Euler::remove_face(m.halfedge(f), m);
+  for(SM::Vertex_index v : junk)
+    if(!m.is_removed(v)) m.remove_vertex(v);
+  REQUIRE(m.has_garbage());
+  REQUIRE(m.number_of_vertices() == s.points.size());
+  REQUIRE(m.num_vertices() > s.points.size()); // the slots of the removed ones are still there
+  return m;
+}
+
+Point_matrix live_points(const SM& m) { return PME::read_indexed_mesh(m).points; }
+
+} // namespace
+
+TEST_CASE("a Surface_mesh with removed, not collected elements gives the collected mesh's result",
+          "[mesh states][deformation][denoising][merging]")
+{
+  const Triangle_soup bar = PME::make_square_bar(3, 12, 1.0, 4.0);
+  const SM clean = pme_test::make_mesh<SM>(bar);
+  const SM dirty = mesh_with_garbage(bar);
+  const PME::Indexed_shape a = PME::read_indexed_mesh(clean), b = PME::read_indexed_mesh(dirty);
+  REQUIRE(a.triangles == b.triangles);
+  REQUIRE(pme_test::max_row_distance(a.points, b.points) == 0.0);
+  const double tol = 1e-9 * pme_test::bbox_diagonal(a.points);
+
+  SECTION("deformation, and descriptors map to the collected numbering")
+  {
+    auto run = [&](SM m) {
+      PME::Poisson_deformation<SM> d(m);
+      std::vector<SM::Vertex_index> bottom, top;
+      const Point_matrix X = d.original_points();
+      for(std::size_t i = 0; i < std::size_t(X.rows()); ++i)
+      {
+        if(X(Eigen::Index(i), 2) < 1e-9) bottom.push_back(d.vertex(i));
+        if(X(Eigen::Index(i), 2) > 4.0 - 1e-9) top.push_back(d.vertex(i));
+        CHECK(d.index(d.vertex(i)) == i);
+      }
+      d.add_fixed(bottom);
+      const auto h = d.add_editable(top);
+      d.rotate(h, Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d(0.5, 0.5, 4.0));
+      CHECK(d.deform().solves == 1);
+      return live_points(m);
+    };
+    const Point_matrix Xc = run(clean), Xd = run(dirty);
+    CHECK(pme_test::max_row_distance(Xc, Xd) <= tol);
+    CHECK(pme_test::max_row_distance(Xc, a.points) > 0.1); // it did deform
+  }
+  SECTION("denoising")
+  {
+    SM c = pme_test::make_mesh<SM>(PME::with_gaussian_noise(bar, 0.02, 7)), d = mesh_with_garbage(PME::with_gaussian_noise(bar, 0.02, 7));
+    PME::denoise_by_normals(c);
+    PME::denoise_by_normals(d);
+    CHECK(pme_test::max_row_distance(live_points(c), live_points(d)) <= tol);
+  }
+  SECTION("merging, with the garbage in either input")
+  {
+    const Triangle_soup upper = PME::select_faces(PME::make_uv_sphere(10, 16), [](const Eigen::Vector3d& c) { return c.z() > 0.0; });
+    const Triangle_soup lower = scaled(PME::select_faces(PME::make_uv_sphere(10, 16), [](const Eigen::Vector3d& c) { return c.z() < 0.0; }), 1.3);
+    SM out_clean, out_dirty;
+    PME::merge_at_boundaries(pme_test::make_mesh<SM>(upper), pme_test::make_mesh<SM>(lower), out_clean);
+    PME::merge_at_boundaries(mesh_with_garbage(upper), mesh_with_garbage(lower), out_dirty);
+    REQUIRE(out_clean.number_of_vertices() == out_dirty.number_of_vertices());
+    CHECK(pme_test::max_row_distance(live_points(out_clean), live_points(out_dirty)) <= 1e-9 * 3.0);
+  }
+  SECTION("a descriptor of a removed vertex is refused by name")
+  {
+    SM m = mesh_with_garbage(bar);
+    PME::Poisson_deformation<SM> d(m);
+    const std::vector<SM::Vertex_index> removed{SM::Vertex_index(0)};
+    CHECK_THROWS_WITH(d.add_fixed(removed), Catch::Contains("not a vertex of the mesh"));
   }
 }
