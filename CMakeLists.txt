@@ -10,6 +10,19 @@ option(PME_BUILD_EXAMPLES "Build the examples and command-line tools" ${PROJECT_
 option(PME_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(PME_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
 option(PME_WITH_TBB "Use oneTBB for per-face loops when found" ON)
+option(PME_WARNINGS_AS_ERRORS "Fail the build of the project's own programs on a compiler warning" OFF)
+
+# Our own programs (tests, examples, benchmarks) compile with these warnings;
+# CGAL, Eigen and Boost are system headers, so the warnings are about our code.
+# -Wno-maybe-uninitialized: GCC 12 reports Eigen's own fixed-size SVD and
+# matrix storage (JacobiSVD<Matrix3d>) as maybe uninitialized where it is
+# inlined into our functions, at -O1 and -O2; a false positive we cannot fix.
+function(pme_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+  if(PME_WARNINGS_AS_ERRORS)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
 
 # CTest must be included before CGAL: CGAL's scripts otherwise declare
 # BUILD_TESTING OFF and ctest finds no test.

@@ -1,5 +1,6 @@
 function(pme_add_benchmark name)
   add_executable(${name} ${name}.cpp)
+  pme_warnings(${name})
   target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
 endfunction()
 

@@ -2,16 +2,21 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 
 function(pme_add_example name)
   add_executable(${name} ${name}.cpp)
+  pme_warnings(${name})
   target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
 endfunction()
 
-# Complete programs of the user manual.
-pme_add_example(engine_reconstruct)
-pme_add_example(interpolate_two_shapes)
-pme_add_example(local_morph)
-pme_add_example(denoise_mesh)
-pme_add_example(deform_bar)
-pme_add_example(merge_parts)
+# Complete programs of the user manual (the demo runs them from the release
+# preset; the sanitizer preset, which runs only the tools, leaves them out).
+option(PME_BUILD_MANUAL_EXAMPLES "Build the user manual's example programs" ON)
+if(PME_BUILD_MANUAL_EXAMPLES)
+  pme_add_example(engine_reconstruct)
+  pme_add_example(interpolate_two_shapes)
+  pme_add_example(local_morph)
+  pme_add_example(denoise_mesh)
+  pme_add_example(deform_bar)
+  pme_add_example(merge_parts)
+endif()
 
 # Command-line tools.
 pme_add_example(pme_morph)

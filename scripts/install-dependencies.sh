@@ -15,6 +15,7 @@ packages=(
   libopenmesh-dev      # optional: OpenMesh in the tests and for MeshSDFilter
   libmeshsdfilter-dev  # optional: the denoising peer in denoise_benchmark (headers)
   python3 povray povray-includes gnuplot-nox  # the manual's figures: python3 doc/make_figures.py
+  time                 # /usr/bin/time: benchmark/compile_time.sh (seconds and peak memory of a compile)
 )
 
 missing=()

@@ -11,6 +11,7 @@ get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/dat
 
 function(pme_add_test name)
   add_executable(${name} ${name}.cpp $<TARGET_OBJECTS:pme_catch_main>)
+  pme_warnings(${name})
   target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")
   if(OpenMesh_FOUND)
