@@ -143,7 +143,7 @@ int run(int argc, char** argv)
   try
   {
     const auto t0 = std::chrono::steady_clock::now();
-    const PME::Poisson_merger<> merger(a, ha, b, hb, s);
+    PME::Poisson_merger<> merger(a, ha, b, hb, s);
     Mesh result;
     const PME::Merge_report r = merger.write(result);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,0 +1,78 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INTERNAL_MERGING_MERGE_DATA_H
+#define PME_INTERNAL_MERGING_MERGE_DATA_H
+
+// What merging builds, step by step, on index arrays: the two parts and
+// their boundary loops (reading), the seam parameters (correspondence.h),
+// the seam and the stitched faces (stitching.h). Each step is a function
+// of this record; the front end (merge_at_boundaries.h) runs them in order.
+
+#include <Poisson_mesh_editing/internal/seam_tools.h>
+#include <Poisson_mesh_editing/merge_settings.h>
+#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/types.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+namespace internal {
+
+struct Seam_vertex
+{
+  int pos[2] = {-1, -1};      // position in loop A / aligned loop B, -1 if inserted
+  double t = 0.0;             // seam parameter
+  Eigen::Vector3d rest[2];    // on boundary A / B
+  Eigen::Vector3d on_b;       // where weight 1 puts it: rest[1], or on the landing curve of a cut
+};
+
+// A vertex added at the centre of a seam polygon, and the part it belongs to.
+struct Centre
+{
+  int vertex;
+  int side;
+  std::array<int, 3> corners;
+};
+
+struct Merge_data
+{
+  Merge_settings settings;
+  Merge_part A, B;
+  std::vector<int> LA, LB;                   // the boundary loops (B aligned with A after correspond())
+  std::vector<double> tA, tB, key_param;     // seam parameters of the loops' vertices; of the keys
+  std::vector<int> b_cut_index;              // after a cut: the new index of every input vertex of B (-1: cut away)
+  Point_matrix landing;                      // Projection / mapping: where each border vertex of A landed on B
+  std::vector<Seam_vertex> seam;
+  std::vector<int> map[2];                   // merged vertex of every vertex of A / B
+  std::vector<Triangle> faces;               // the merged faces (seam vertices first)
+  std::vector<int> face_part;                // 0: from A, 1: from B
+  std::vector<Eigen::Matrix3d> corners;      // each face's rest corners in its own part
+  std::vector<Centre> centres;
+  std::size_t n = 0;                         // merged vertices
+  Point_matrix rest_guess;                   // rest positions of the merged vertices
+  double weight = 0.5;
+  Merge_report report;
+};
+
+// The border cycle of B through vertex v.
+inline std::vector<int> border_through(const internal::Merge_part& p, int v)
+{
+  for(const std::vector<int>& c : internal::border_cycles(internal::border_successors(p)))
+    if(std::find(c.begin(), c.end(), v) != c.end()) return c;
+  throw Invalid_input(p.name + ": vertex " + std::to_string(v) + " is not on the cut's border");
+}
+
+// Smoothing passes of a loop of n vertices before its arc length is taken
+// as the seam parameter: enough to average out zigzags of about
+// sqrt(n) vertices (the jagged boundaries of the paper's Fig. 12).
+inline int loop_smoothing(std::size_t n) { return int(std::min<std::size_t>(n, 2000)); }
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INTERNAL_MERGING_MERGE_DATA_H

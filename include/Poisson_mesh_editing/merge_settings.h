@@ -1,0 +1,137 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_MERGE_SETTINGS_H
+#define PME_MERGE_SETTINGS_H
+
+/// \file merge_settings.h
+/// The correspondence tools, settings and report of merging at open boundaries.
+
+#include <Poisson_mesh_editing/deformation_settings.h>
+#include <Poisson_mesh_editing/exceptions.h>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingMerging
+/// How the vertices of the two boundaries are put in correspondence
+/// (Yu et al. 2004, 4.2, tools i to iii, plus an automatic one).
+enum class Seam_correspondence
+{
+  /// Automatic: both boundaries parameterized by arc length, with the start
+  /// and direction that best align them about their centroids.
+  Arc_length,
+  /// The user's key vertex pairs, interpolated by arc length in between.
+  Key_pairs,
+  /// Each vertex of boundary A cast along a direction onto mesh B (tool i):
+  /// the nearest vertex of the face hit, joined by shortest edge paths, is
+  /// boundary B, and the part of B it encloses is cut out.
+  Projection,
+  /// Boundary A flattened onto its mean plane and wrapped around a cylinder
+  /// axis onto mesh B (tool ii), then as `Projection`.
+  Cylindrical_mapping
+};
+
+/// \ingroup PkgPoissonMeshEditingMerging
+/// The settings of a merge, with their defaults. Lengths in mesh units.
+struct Merge_settings
+{
+  /// Correspondence tool.
+  Seam_correspondence correspondence = Seam_correspondence::Arc_length;
+  /// Where the seam goes: 0 on boundary A, 1 on boundary B, between them
+  /// by linear interpolation. Negative: automatic, 1 when mesh B is cut
+  /// (`Projection`, `Cylindrical_mapping`: the part goes onto the surface),
+  /// 0.5 otherwise.
+  double weight = -1.0;
+  /// `Projection`: the casting direction (need not be unit).
+  Eigen::Vector3d direction = Eigen::Vector3d(0.0, 0.0, -1.0);
+  /// `Cylindrical_mapping`: a point on the cylinder's axis and its direction.
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();
+  /// \copydoc axis_point
+  Eigen::Vector3d axis_direction = Eigen::Vector3d::UnitZ();
+  /// `Key_pairs`: (vertex of A, vertex of B) by vertex index, on the two
+  /// boundaries, in any order; along A the B vertices must follow one
+  /// direction (else "key pairs out of order").
+  std::vector<std::pair<std::size_t, std::size_t>> key_pairs;
+  /// When the correspondence runs the two boundaries the same way, mesh B's
+  /// faces are reversed so the result is consistently oriented; `false`
+  /// makes that an error instead.
+  bool reorient = true;
+  /// A vertex of one boundary and one of the other closer (in seam
+  /// parameter) than this fraction of the denser boundary's mean spacing become one
+  /// seam vertex; others are inserted into the other boundary's edges.
+  double snap_tolerance = 0.3;
+  /// Seam tangents and scale ratios are chords over this fraction of the
+  /// seam's vertices on each side (at least one vertex), which keeps jagged
+  /// boundaries from giving noisy rotations.
+  double tangent_window = 0.05;
+  /// How each part receives its seam's frame changes (weighting, strength,
+  /// radius; see the deformation chapter). Beyond its strength a vertex
+  /// keeps its shape: the change is blended with the identity by strength.
+  Propagation_settings propagation;
+  /// `Naive`: identity maps (the parts keep their gradients and the change
+  /// stays near the seam), the baseline the propagation is measured against.
+  Editing_mode mode = Editing_mode::Propagated;
+  /// Distances used by the propagation.
+  Distance_method distances = Distance_method::Dijkstra;
+  /// Seam smoothing after the solve (Yu et al. 2004, Fig. 14): the faces
+  /// within this many vertex rings of the seam are filtered by the
+  /// Gaussian normal filter of the denoising chapter (0: none).
+  int seam_smoothing_rings = 0;
+  /// Poisson solves of the seam smoothing.
+  int seam_smoothing_iterations = 2;
+};
+
+/// \ingroup PkgPoissonMeshEditingMerging
+/// What a merge did.
+struct Merge_report
+{
+  std::size_t vertices = 0;              ///< vertices of the merged mesh
+  std::size_t faces = 0;                 ///< faces of the merged mesh
+  std::size_t boundary_a_vertices = 0;   ///< vertices of boundary A
+  std::size_t boundary_b_vertices = 0;   ///< vertices of boundary B (after a cut)
+  std::size_t seam_vertices = 0;         ///< vertices of the seam in the result
+  std::size_t snapped_pairs = 0;         ///< boundary vertex pairs made one seam vertex
+  std::size_t centre_vertices = 0;       ///< vertices added inside faces with several split edges
+  std::size_t pockets_removed = 0;       ///< face pairs of A and B on the same three seam vertices, removed
+  std::size_t cut_faces = 0;             ///< faces of B removed by the cut
+  bool reoriented_b = false;             ///< mesh B's faces were reversed
+  double weight = 0.5;                   ///< the seam weight used
+  double max_seam_gap = 0.0;             ///< largest distance between corresponding points of the boundaries
+  std::size_t flipped_faces = 0;         ///< faces turned against their guidance by the solve
+  std::size_t smoothed_faces = 0;        ///< faces filtered by the seam smoothing
+  std::size_t factorizations = 0;        ///< factorizations made
+};
+
+namespace internal {
+
+inline void check_merge_settings(const Merge_settings& s)
+{
+  if(!(s.weight <= 1.0) || std::isnan(s.weight))
+    throw Invalid_input("merge: the weight must be in [0, 1] (or negative: automatic), got " +
+                        std::to_string(s.weight));
+  if(!(s.snap_tolerance >= 0.0 && s.snap_tolerance <= 0.5))
+    throw Invalid_input("merge: snap_tolerance must be in [0, 0.5], got " + std::to_string(s.snap_tolerance));
+  if(!(s.tangent_window >= 0.0 && s.tangent_window <= 0.25))
+    throw Invalid_input("merge: tangent_window must be in [0, 0.25], got " + std::to_string(s.tangent_window));
+  if(s.seam_smoothing_rings < 0 || s.seam_smoothing_iterations < 1)
+    throw Invalid_input("merge: seam smoothing needs rings >= 0 and iterations >= 1");
+  if(s.correspondence == Seam_correspondence::Projection && !(s.direction.allFinite() && s.direction.norm() > 0.0))
+    throw Invalid_input("merge: the projection direction must be finite and non-zero");
+  if(s.correspondence == Seam_correspondence::Cylindrical_mapping &&
+     !(s.axis_point.allFinite() && s.axis_direction.allFinite() && s.axis_direction.norm() > 0.0))
+    throw Invalid_input("merge: the cylinder axis must be finite with a non-zero direction");
+  if(s.correspondence == Seam_correspondence::Key_pairs && s.key_pairs.empty())
+    throw Invalid_input("merge: key-pair correspondence without key pairs");
+}
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_MERGE_SETTINGS_H
