@@ -86,7 +86,7 @@ std::size_t fix_bottom_grab_top(Deformation<Mesh>& d, const Bar& bar)
 } // namespace
 
 TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their targets; fixed ones stay",
-                   "[deformation]", pme_test::Surface_mesh, pme_test::Polyhedron)
+                   "[deformation]", PME_TEST_MESH_TYPES)
 {
   const Bar bar(4, 12, 1.0, 3.0);
   TestType mesh = pme_test::make_mesh<TestType>(bar.soup);
@@ -105,7 +105,8 @@ TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their 
   CHECK(report.constrained_vertices == d.size(handle) + d.size(fixed));
   const Point_matrix X = pme_test::points_of(mesh);
   for(std::size_t k = 0; k < d.size(handle); ++k)
-    CHECK((Vector3d(X.row(Eigen::Index(d.vertex_index(handle, k)))) - d.position(handle, k)).norm() <= 1e-9 * diag);
+    CHECK((Vector3d(X.row(Eigen::Index(d.vertex_index(handle, k)))) - d.position(handle, k)).norm() <=
+          pme_test::exact_tolerance<TestType>() * diag);
   for(std::size_t k = 0; k < d.size(fixed); ++k)
   {
     const Eigen::Index i = Eigen::Index(d.vertex_index(fixed, k));
@@ -117,7 +118,7 @@ TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their 
 }
 
 TEMPLATE_TEST_CASE("a rigid or similarity edit of a lone condition moves the whole mesh rigidly", "[deformation]",
-                   pme_test::Surface_mesh, pme_test::Polyhedron)
+                   PME_TEST_MESH_TYPES)
 {
   const PME::Triangle_soup s = PME::make_uv_sphere(12, 16, 1.0);
   TestType mesh = pme_test::make_mesh<TestType>(s);
@@ -142,7 +143,7 @@ TEMPLATE_TEST_CASE("a rigid or similarity edit of a lone condition moves the who
 }
 
 TEMPLATE_TEST_CASE("bar twist and bend: cross-sections keep their area, less distortion than naive Poisson",
-                   "[deformation]", pme_test::Surface_mesh, pme_test::Polyhedron)
+                   "[deformation]", PME_TEST_MESH_TYPES)
 {
   // A bar eight times as long as it is wide. Rotations alone cannot express
   // the shear of a twist (a side edge becomes a helix, longer than the
@@ -463,8 +464,7 @@ TEST_CASE("a component without a condition stays and is reported", "[deformation
   CHECK((Vector3d(X.row(first)) - Vector3d(X0.row(first)) - Vector3d(1, 2, 3)).norm() < 1e-12);
 }
 
-TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", pme_test::Surface_mesh,
-                   pme_test::Polyhedron)
+TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", PME_TEST_MESH_TYPES)
 {
   const Bar bar(4, 20, 1.0, 4.0);
   TestType a = pme_test::make_mesh<TestType>(bar.soup), b = a;
@@ -489,7 +489,7 @@ TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", pm
 }
 
 TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the culprit; nothing is written",
-                   "[deformation][errors]", pme_test::Surface_mesh, pme_test::Polyhedron)
+                   "[deformation][errors]", PME_TEST_MESH_TYPES)
 {
   const Bar bar(4, 10, 1.0, 2.0);
   TestType mesh = pme_test::make_mesh<TestType>(bar.soup);

@@ -11,6 +11,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/boost/graph/Dual.h>
 #include <boost/property_map/vector_property_map.hpp>
 
@@ -344,4 +345,31 @@ TEST_CASE("engine: a metric given face by face equals the shared one, and joins 
   apart[4](1, 1) = std::nan("");
   CHECK_THROWS_WITH(PME::Discrete_operators(std::size_t(X.rows()), s.triangles, apart),
                     Catch::Contains("face 4 has a non-finite corner"));
+}
+
+TEST_CASE("solver: CGAL's solver traits, adapted, give the default factorization's solution", "[engine][solvers]")
+{
+  using Cgal_ldlt = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+  using Adapted = PME::Cgal_factorization_traits<Cgal_ldlt>;
+  pme_test::Surface_mesh a = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(12, 8, 0.5, 2.0)), b = a;
+  const PME::Point_matrix X0 = points_of(a);
+  const Matrix3d R = Eigen::AngleAxisd(0.8, Vector3d(0.3, 1.0, 0.2).normalized()).toRotationMatrix();
+  PME::reconstruct_from_face_maps(a, Constant_face_map<pme_test::Surface_mesh>{R});
+  PME::reconstruct_from_face_maps(b, Constant_face_map<pme_test::Surface_mesh>{R},
+                                  CGAL::parameters::sparse_linear_solver(Adapted()));
+  CHECK(max_row_distance(points_of(a), points_of(b)) < 1e-9 * bbox_diagonal(X0));
+  CHECK(max_row_distance(points_of(a), X0) > 0.1);
+
+  // Through the solver class: Dirichlet values met, as with the default.
+  const PME::Discrete_operators ops = PME::make_discrete_operators(b);
+  std::vector<bool> fixed(ops.number_of_vertices(), false);
+  fixed[0] = fixed[5] = true;
+  const PME::Poisson_solver<Adapted> adapted(ops, fixed);
+  const PME::Poisson_solver<> plain(ops, fixed);
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(Eigen::Index(ops.number_of_vertices()), 3);
+  Eigen::MatrixXd x1 = X0, x2 = X0;
+  adapted.solve(rhs, x1);
+  plain.solve(rhs, x2);
+  CHECK((x1 - x2).norm() < 1e-9 * (1.0 + x2.norm()));
+  CHECK((x1.row(5) - X0.row(5)).norm() == 0.0);
 }

@@ -68,6 +68,12 @@ TEMPLATE_TEST_CASE("interpolation: end points reproduce source and target", "[in
   TestType out2 = a;
   PME::interpolate_shapes(a, b, 1.0, out2);
   CHECK(PME::max_vertex_distance(PME::read_indexed_mesh(out2).points, B) < 1e-8 * diag);
+  // ... into a mesh of another type, through the output's own point map.
+  pme_test::Polyhedron poly_out = make_mesh<pme_test::Polyhedron>(straight_tube());
+  auto poly_points = get(CGAL::vertex_point, poly_out);
+  PME::interpolate_shapes(a, b, 1.0, poly_out, CGAL::parameters::default_values(), CGAL::parameters::default_values(),
+                          CGAL::parameters::vertex_point_map(poly_points));
+  CHECK(PME::max_vertex_distance(PME::read_indexed_mesh(poly_out).points, B) < 1e-8 * diag);
 }
 
 TEMPLATE_TEST_CASE("interpolation: identical key shapes give the source at every t", "[interpolation]",

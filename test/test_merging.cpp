@@ -132,7 +132,7 @@ std::vector<double> radius_profile(const Merger& m, const Point_matrix& X, const
 }
 
 TEMPLATE_TEST_CASE("two sphere halves, one scaled by 1.5: closed, manifold, unflipped, smooth radius profile",
-                   "[merging]", pme_test::Surface_mesh, pme_test::Polyhedron)
+                   "[merging]", PME_TEST_MESH_TYPES)
 {
   const Triangle_soup sphere = PME::make_uv_sphere(24, 40);
   const Triangle_soup up = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
@@ -460,7 +460,7 @@ TEST_CASE("seam smoothing softens the crease between a tube and a plane", "[merg
 }
 
 TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output stays as it was", "[merging]",
-                   pme_test::Surface_mesh, pme_test::Polyhedron)
+                   PME_TEST_MESH_TYPES)
 {
   const Triangle_soup sphere = PME::make_uv_sphere(12, 16);
   const TestType closed = pme_test::make_mesh<TestType>(sphere);
@@ -480,7 +480,7 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
   fails([&] { PME::merge_at_boundaries(band, lower, out); }, "mesh A: the mesh has 2 borders");
   {
     // a halfedge that is not on a border
-    auto h = *halfedges(upper).begin();
+    typename boost::graph_traits<TestType>::halfedge_descriptor h = *halfedges(upper).begin();
     while(CGAL::is_border_edge(h, upper)) h = next(h, upper);
     fails([&] { PME::merge_at_boundaries(upper, h, lower, boost::graph_traits<TestType>::null_halfedge(), out); },
           "is not on a border");
@@ -643,5 +643,60 @@ TEST_CASE("a Surface_mesh with removed, not collected elements gives the collect
     PME::Poisson_deformation<SM> d(m);
     const std::vector<SM::Vertex_index> removed{SM::Vertex_index(0)};
     CHECK_THROWS_WITH(d.add_fixed(removed), Catch::Contains("not a vertex of the mesh"));
+  }
+}
+
+TEST_CASE("CGAL's form: (mesh, np) with the settings as a named parameter equals the settings form",
+          "[named parameters][deformation][denoising][merging]")
+{
+  const Triangle_soup bar = PME::make_square_bar(3, 10, 1.0, 3.0);
+  SECTION("deformation")
+  {
+    PME::Deformation_settings s;
+    s.mode = PME::Editing_mode::Naive;
+    SM a = pme_test::make_mesh<SM>(bar), b = a;
+    auto run = [&](PME::Poisson_deformation<SM>& d) {
+      std::vector<SM::Vertex_index> top;
+      for(Eigen::Index i = 0; i < d.original_points().rows(); ++i)
+        if(d.original_points()(i, 2) > 3.0 - 1e-9) top.push_back(d.vertex(std::size_t(i)));
+      const auto h = d.add_editable(top);
+      d.translate(h, Eigen::Vector3d(0.5, 0.0, 0.0));
+      return d.compute();
+    };
+    PME::Poisson_deformation<SM> by_settings(a, s);
+    PME::Poisson_deformation<SM> by_np(b, PME::parameters::deformation_settings(s, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, b))));
+    CHECK(by_np.settings().mode == PME::Editing_mode::Naive);
+    CHECK(pme_test::max_row_distance(run(by_settings), run(by_np)) == 0.0);
+  }
+  SECTION("the normal filter, on a region given by descriptors of a mesh with removed faces")
+  {
+    PME::Normal_filter_settings s;
+    s.iterations = 2;
+    const SM clean = pme_test::make_mesh<SM>(PME::with_gaussian_noise(bar, 0.02, 3));
+    const SM dirty = mesh_with_garbage(PME::with_gaussian_noise(bar, 0.02, 3));
+    std::vector<SM::Face_index> rc, rd;
+    for(SM::Face_index f : faces(clean)) if(rc.size() < 40) rc.push_back(f);
+    for(SM::Face_index f : faces(dirty)) if(rd.size() < 40) rd.push_back(f);
+    const PME::Normal_driven_filter<SM> a(rc, clean, s), b(rd, dirty, PME::parameters::filter_settings(s));
+    CHECK(b.report().iterations == 2);
+    const Point_matrix Xa = a.run(), Xb = b.run();
+    CHECK(pme_test::max_row_distance(Xa, Xb) <= 1e-9);
+    CHECK(pme_test::max_row_distance(Xa, live_points(clean)) > 0.0);
+  }
+  SECTION("merging: a pack per mesh, the settings in the first")
+  {
+    const Triangle_soup upper = PME::select_faces(PME::make_uv_sphere(8, 12), [](const Eigen::Vector3d& c) { return c.z() > 0.0; });
+    const Triangle_soup lower = scaled(PME::select_faces(PME::make_uv_sphere(8, 12), [](const Eigen::Vector3d& c) { return c.z() < 0.0; }), 1.2);
+    const SM a = pme_test::make_mesh<SM>(upper), b = pme_test::make_mesh<SM>(lower);
+    PME::Merge_settings s;
+    s.weight = 0.25;
+    SM o1, o2;
+    PME::merge_at_boundaries(a, b, o1, PME::parameters::merge_settings(s), CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, b)));
+    const auto none = boost::graph_traits<SM>::null_halfedge();
+    PME::Poisson_merger<> m(a, none, b, none, PME::parameters::merge_settings(s));
+    CHECK(m.weight() == 0.25);
+    m.write(o2);
+    REQUIRE(o1.number_of_vertices() == o2.number_of_vertices());
+    CHECK(pme_test::max_row_distance(live_points(o1), live_points(o2)) == 0.0);
   }
 }

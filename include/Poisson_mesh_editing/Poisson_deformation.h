@@ -93,7 +93,7 @@ public:
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   Poisson_deformation(TriangleMesh& tm, const Deformation_settings& settings,
                       const NamedParameters& np = CGAL::parameters::default_values())
-    : mesh_(tm, np, "mesh"), core_(read(tm, np, mesh_), mesh_.triangles(), settings, solver_traits(np))
+    : mesh_(tm, np, "mesh"), core_(read(tm, np, mesh_), mesh_.triangles(), settings, internal::solver_traits_from<SolverTraits>(np))
   {
     auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                   CGAL::get_property_map(CGAL::vertex_point, tm));
@@ -279,17 +279,6 @@ private:
     return mesh.read_points(vpm);
   }
 
-  template <class NamedParameters>
-  static SolverTraits solver_traits(const NamedParameters& np)
-  {
-    using Traits_from_np = typename CGAL::internal_np::Lookup_named_param_def<
-      CGAL::internal_np::sparse_linear_solver_t, NamedParameters, SolverTraits>::type;
-    static_assert(std::is_same<Traits_from_np, SolverTraits>::value,
-                  "the sparse_linear_solver named parameter must have the class's SolverTraits type");
-    return CGAL::parameters::choose_parameter<SolverTraits>(
-      CGAL::parameters::get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  }
-
   template <class VertexRange>
   std::vector<int> indices(const VertexRange& range) const
   {
@@ -331,8 +320,7 @@ Deformation_report deform_by_boundary_conditions(TriangleMesh& tm, const FixedRa
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using Traits = typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::sparse_linear_solver_t,
-                                                                    NamedParameters, Default_solver_traits>::type;
+  using Traits = internal::Solver_traits_of<NamedParameters, Default_solver_traits>;
   const Deformation_settings settings =
     choose_parameter(get_parameter(np, internal_np::deformation_settings), Deformation_settings());
   const Propagation_settings propagation =

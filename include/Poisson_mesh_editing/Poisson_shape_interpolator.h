@@ -339,7 +339,7 @@ private:
       if(it == vs.end()) throw Invalid_input("anchor_vertex: not a vertex of the source mesh");
       constrained[std::size_t(it - vs.begin())] = true;
     }
-    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, constrained);
+    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, constrained, internal::solver_traits_from<SolverTraits>(np));
   }
 
   std::size_t n() const { return source_.number_of_vertices(); }
@@ -450,18 +450,23 @@ private:
 
 /// \ingroup PkgPoissonMeshEditingInterpolation
 /// One in-between of `source` and `target` at time `t`, written into
-/// `output` through its internal vertex point map. `output` must be
-/// compatible with both (a copy of the source, say; it may be the source
-/// itself). `np1`, `np2` as for `Poisson_shape_interpolator`.
+/// `output` (of any `FaceGraph` type, compatible with both: a copy of the
+/// source, say, or the source itself) through `np_out`'s `vertex_point_map`
+/// (default: the output's internal point map). `np1`, `np2` as for
+/// `Poisson_shape_interpolator`; `np1`'s `sparse_linear_solver` chooses the
+/// factorization.
 /// \throws Invalid_input, Solver_failure as the class; `output` is then unchanged
-template <class TriangleMesh, class NP1 = CGAL::parameters::Default_named_parameters,
-          class NP2 = CGAL::parameters::Default_named_parameters>
+template <class TriangleMesh, class OutputMesh, class NP1 = CGAL::parameters::Default_named_parameters,
+          class NP2 = CGAL::parameters::Default_named_parameters,
+          class NPOut = CGAL::parameters::Default_named_parameters>
 Interpolation_report interpolate_shapes(const TriangleMesh& source, const TriangleMesh& target, double t,
-                                        TriangleMesh& output, const NP1& np1 = CGAL::parameters::default_values(),
-                                        const NP2& np2 = CGAL::parameters::default_values())
+                                        OutputMesh& output, const NP1& np1 = CGAL::parameters::default_values(),
+                                        const NP2& np2 = CGAL::parameters::default_values(),
+                                        const NPOut& np_out = CGAL::parameters::default_values())
 {
-  const Poisson_shape_interpolator<TriangleMesh> interpolator(source, target, np1, np2);
-  interpolator.interpolate(t, output);
+  const Poisson_shape_interpolator<TriangleMesh, internal::Solver_traits_of<NP1, Default_solver_traits>> interpolator(
+    source, target, np1, np2);
+  interpolator.interpolate(t, output, np_out);
   return interpolator.report();
 }
 

@@ -7,8 +7,8 @@
 /// Sparse factorizations the Poisson solver can use (CHOLMOD, Eigen's LDLT, any model of `PoissonFactorizationTraits`).
 
 // The sparse symmetric positive definite factorizations the Poisson solver
-// can use. A model of the concept `PoissonFactorizationTraits` is a
-// default-constructible, movable class with
+// can use. A model of the concept `PoissonFactorizationTraits` (the
+// manual's solvers page) is a default-constructible, copyable class with
 //   bool factor(const Eigen::SparseMatrix<double>& A);   // A SPD, both triangles stored
 //   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;  // A X = B, many columns
 //   static const char* name();
@@ -97,6 +97,63 @@ using Default_solver_traits = Cholmod_supernodal_traits;
 #else
 using Default_solver_traits = Eigen_simplicial_ldlt_traits;
 #endif
+
+/// \ingroup PkgPoissonMeshEditingSolvers
+/// Makes a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` (for
+/// example `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`, the
+/// type CGAL's own `sparse_linear_solver` parameters take) a model of
+/// `PoissonFactorizationTraits`: `factor()` copies the matrix into the
+/// traits' `Matrix` type (kept alive here, since CGAL's traits keep a
+/// pointer to it) and calls `factor(M, D)`; `solve()` calls
+/// `linear_solver(b, x)` column by column.
+/// \tparam CgalTraits a model of `SparseLinearAlgebraWithFactorTraits_d`
+template <class CgalTraits>
+class Cgal_factorization_traits
+{
+public:
+  /// Uses `CgalTraits()`.
+  Cgal_factorization_traits() = default;
+  /// Uses a copy of `traits` (its solver settings).
+  explicit Cgal_factorization_traits(const CgalTraits& traits) : prototype_(traits) {}
+
+  /// Factors `A` (symmetric; entries above the diagonal are dropped by a
+  /// symmetric CGAL matrix type).
+  bool factor(const Eigen::SparseMatrix<double>& A)
+  {
+    using Matrix = typename CgalTraits::Matrix;
+    matrix_ = std::make_shared<Matrix>(std::size_t(A.rows()));
+    for(Eigen::Index k = 0; k < A.outerSize(); ++k)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
+        matrix_->set_coef(std::size_t(it.row()), std::size_t(it.col()), it.value(), true);
+    traits_ = std::make_shared<CgalTraits>(prototype_);
+    typename CgalTraits::NT D;
+    return traits_->factor(*matrix_, D);
+  }
+
+  /// Solves `A X = B` for every column of `B`.
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
+  {
+    if(!traits_) return false;
+    using Vector = typename CgalTraits::Vector;
+    X.resize(B.rows(), B.cols());
+    for(Eigen::Index c = 0; c < B.cols(); ++c)
+    {
+      Vector b(std::size_t(B.rows())), x(std::size_t(B.rows()));
+      for(Eigen::Index i = 0; i < B.rows(); ++i) b[i] = B(i, c);
+      if(!traits_->linear_solver(b, x)) return false;
+      for(Eigen::Index i = 0; i < B.rows(); ++i) X(i, c) = x[i];
+    }
+    return true;
+  }
+
+  /// The name in messages.
+  static const char* name() { return "CGAL solver traits"; }
+
+private:
+  CgalTraits prototype_;
+  std::shared_ptr<typename CgalTraits::Matrix> matrix_;
+  std::shared_ptr<CgalTraits> traits_;
+};
 
 } // namespace Poisson_mesh_editing
 

@@ -112,7 +112,7 @@ struct Normal_filter_settings
 /// What a filter did.
 struct Filter_report
 {
-  std::size_t iterations = 0;        ///< Poisson solves done by the last run
+  std::size_t iterations = 0;        ///< Poisson solves a run makes
   std::size_t degenerate_faces = 0;  ///< zero-area faces of the input (identity map, zero weight)
   std::size_t components = 0;        ///< connected components
   std::size_t moved_vertices = 0;    ///< vertices free to move (not constrained, on a region face)
@@ -145,6 +145,14 @@ public:
   /// `progress(done, total)`, called after each Poisson solve.
   using Progress_callback = std::function<void(std::size_t, std::size_t)>;
 
+  /// Reads the whole of `tm` and factors the system, in CGAL's form: the
+  /// settings as the named parameter `PME::parameters::filter_settings(s)`
+  /// (default `Normal_filter_settings()`) beside the maps below.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  explicit Normal_driven_filter(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+    : Normal_driven_filter(tm, settings_of(np), np)
+  {}
+
   /// Reads the whole of `tm` and factors the system.
   /// \param tm the mesh to filter (read only; see `apply()`)
   /// \param settings the filter's settings (checked)
@@ -154,8 +162,8 @@ public:
   /// \throws Invalid_input on a non-triangle face, a non-finite coordinate,
   ///         a mesh with no edge of positive length or a setting out of range
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
-  explicit Normal_driven_filter(const TriangleMesh& tm, const Normal_filter_settings& settings = Normal_filter_settings(),
-                                const NamedParameters& np = CGAL::parameters::default_values())
+  Normal_driven_filter(const TriangleMesh& tm, const Normal_filter_settings& settings,
+                       const NamedParameters& np = CGAL::parameters::default_values())
     : mesh_(tm, np, "mesh")
   {
     initialize(tm, std::vector<char>(mesh_.number_of_faces(), 1), settings, np);
@@ -167,20 +175,15 @@ public:
   /// region stays continuous. Other parameters as above.
   /// \throws Invalid_input also if `region` is empty or names a face twice
   template <class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm,
-                       const Normal_filter_settings& settings = Normal_filter_settings(),
+  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm, const Normal_filter_settings& settings,
                        const NamedParameters& np = CGAL::parameters::default_values())
     : mesh_(tm, np, "mesh")
   {
-    auto fim = CGAL::get_initialized_face_index_map(tm, np);
     std::vector<char> in_region(mesh_.number_of_faces(), 0);
     std::size_t count = 0;
     for(face_descriptor f : region)
     {
-      const std::size_t i = std::size_t(get(fim, f));
-      if(i >= in_region.size())
-        throw Invalid_input("region: face index " + std::to_string(i) + " is out of range (" +
-                            std::to_string(in_region.size()) + " faces)");
+      const std::size_t i = mesh_.face_index(f);
       if(in_region[i]) throw Invalid_input("region: face " + std::to_string(i) + " is given twice");
       in_region[i] = 1;
       ++count;
@@ -188,6 +191,13 @@ public:
     if(count == 0) throw Invalid_input("region: no face given");
     initialize(tm, std::move(in_region), settings, np);
   }
+
+  /// The region form in CGAL's form (settings as `PME::parameters::filter_settings(s)`).
+  template <class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm,
+                       const NamedParameters& np = CGAL::parameters::default_values())
+    : Normal_driven_filter(region, tm, settings_of(np), np)
+  {}
 
   Normal_driven_filter(const Normal_driven_filter&) = delete;
   Normal_driven_filter& operator=(const Normal_driven_filter&) = delete;
@@ -216,7 +226,6 @@ public:
       X = x;
       if(progress) progress(it + 1, total);
     }
-    last_iterations_ = total;
     return X;
   }
 
@@ -265,11 +274,12 @@ public:
     settings_ = s;
   }
 
-  /// What the filter found, and the number of iterations of the last run.
+  /// What the filter found, and the number of iterations a run makes
+  /// (`settings().iterations`: every run makes them all).
   Filter_report report() const
   {
     Filter_report r = report_;
-    r.iterations = last_iterations_;
+    r.iterations = std::size_t(settings_.iterations);
     return r;
   }
 
@@ -293,6 +303,13 @@ public:
   }
 
 private:
+  template <class NamedParameters>
+  static Normal_filter_settings settings_of(const NamedParameters& np)
+  {
+    return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::filter_settings),
+                                              Normal_filter_settings());
+  }
+
   std::size_t n() const { return mesh_.number_of_vertices(); }
 
   // filter_normals(X) from the unit normals of X, already computed.
@@ -392,12 +409,8 @@ private:
       for(std::size_t f = 0; f < F.size(); ++f)
         for(int c = 0; c < 3; ++c) screening[std::size_t(F[f][c])] += mu * ops_->area(f) / 3.0;
     }
-    using Traits_from_np = typename CGAL::internal_np::Lookup_named_param_def<
-      CGAL::internal_np::sparse_linear_solver_t, NamedParameters, SolverTraits>::type;
-    static_assert(std::is_same<Traits_from_np, SolverTraits>::value,
-                  "the sparse_linear_solver named parameter must have the class's SolverTraits type");
-    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(
-      *ops_, fixed, screening, choose_parameter<SolverTraits>(get_parameter(np, CGAL::internal_np::sparse_linear_solver)));
+    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, fixed, screening,
+                                                             internal::solver_traits_from<SolverTraits>(np));
 
     report_.degenerate_faces = ops_->degenerate_faces().size();
     report_.components = ops_->number_of_components();
@@ -539,7 +552,6 @@ private:
   double mean_edge_ = 0.0;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   Filter_report report_;
-  mutable std::size_t last_iterations_ = 0;
 };
 
 namespace internal {
@@ -562,8 +574,7 @@ Normal_filter_settings settings_from(const NamedParameters& np, bool bilateral)
 }
 
 template <class TriangleMesh, class NamedParameters>
-using Filter_solver_traits = typename CGAL::internal_np::Lookup_named_param_def<
-  CGAL::internal_np::sparse_linear_solver_t, NamedParameters, Default_solver_traits>::type;
+using Filter_solver_traits = Solver_traits_of<NamedParameters, Default_solver_traits>;
 
 // The one-call functions: build the filter (on a region when `region` is
 // given), run it and write the result into `tm`.

@@ -85,7 +85,7 @@ public:
                  const Merge_settings& settings = Merge_settings(),
                  const NPA& np_a = CGAL::parameters::default_values(),
                  const NPB& np_b = CGAL::parameters::default_values())
-    : traits_(solver_traits(np_a))
+    : traits_(internal::solver_traits_from<SolverTraits>(np_a))
   {
     internal::check_merge_settings(settings);
     m_.settings = settings;
@@ -222,17 +222,6 @@ private:
   // The seam smoothing runs the normal filter, which reads a mesh.
   using Surface = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
 
-  template <class NamedParameters>
-  static SolverTraits solver_traits(const NamedParameters& np)
-  {
-    using Traits_from_np = typename CGAL::internal_np::Lookup_named_param_def<
-      CGAL::internal_np::sparse_linear_solver_t, NamedParameters, SolverTraits>::type;
-    static_assert(std::is_same<Traits_from_np, SolverTraits>::value,
-                  "the sparse_linear_solver named parameter must have the class's SolverTraits type");
-    return CGAL::parameters::choose_parameter<SolverTraits>(
-      CGAL::parameters::get_parameter(np, CGAL::internal_np::sparse_linear_solver));
-  }
-
   template <class Mesh, class NP>
   static void read_part(const Mesh& m, typename boost::graph_traits<Mesh>::halfedge_descriptor h, const NP& np,
                         const std::string& name, internal::Merge_part& part, int& u, int& v)
@@ -358,18 +347,21 @@ Merge_report merge_at_boundaries(const MeshA& mesh_a, typename boost::graph_trai
   using CGAL::parameters::get_parameter;
   const Merge_settings settings =
     choose_parameter(get_parameter(np_a, internal_np::merge_settings), Merge_settings());
-  Poisson_merger<> merger(mesh_a, border_a, mesh_b, border_b, settings, np_a, np_b);
+  Poisson_merger<internal::Solver_traits_of<NPA, Default_solver_traits>> merger(mesh_a, border_a, mesh_b, border_b,
+                                                                               settings, np_a, np_b);
   return merger.write(output);
 }
 
 /// \ingroup PkgPoissonMeshEditingMerging
 /// `merge_at_boundaries()` at the only border of each mesh (or, with a
 /// cutting correspondence, the only border of `mesh_a`); `np_a`, `np_b` as there.
-template <class MeshA, class MeshB, class OutputMesh, class NPA = CGAL::parameters::Default_named_parameters,
-          class NPB = CGAL::parameters::Default_named_parameters>
+// (The packs are spelled as CGAL's class so that a call with halfedges,
+// the form above, can never match this one.)
+template <class MeshA, class MeshB, class OutputMesh, typename CGAL_NP_TEMPLATE_PARAMETERS_1,
+          typename CGAL_NP_TEMPLATE_PARAMETERS_2>
 Merge_report merge_at_boundaries(const MeshA& mesh_a, const MeshB& mesh_b, OutputMesh& output,
-                                 const NPA& np_a = CGAL::parameters::default_values(),
-                                 const NPB& np_b = CGAL::parameters::default_values())
+                                 const CGAL_NP_CLASS_1& np_a = CGAL::parameters::default_values(),
+                                 const CGAL_NP_CLASS_2& np_b = CGAL::parameters::default_values())
 {
   return merge_at_boundaries(mesh_a, boost::graph_traits<MeshA>::null_halfedge(), mesh_b,
                              boost::graph_traits<MeshB>::null_halfedge(), output, np_a, np_b);

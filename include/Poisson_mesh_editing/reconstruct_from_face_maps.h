@@ -11,6 +11,7 @@
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -61,8 +62,7 @@ Reconstruction_report reconstruct_from_face_maps(TriangleMesh& tm, const FaceMap
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-  using Traits = typename CGAL::internal_np::Lookup_named_param_def<
-    CGAL::internal_np::sparse_linear_solver_t, NamedParameters, Default_solver_traits>::type;
+  using Traits = internal::Solver_traits_of<NamedParameters, Default_solver_traits>;
 
   internal::Indexed_mesh<TriangleMesh> im(tm, np);
   auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
@@ -81,8 +81,7 @@ Reconstruction_report reconstruct_from_face_maps(TriangleMesh& tm, const FaceMap
                           " has a non-finite entry");
   }
 
-  const Poisson_solver<Traits> solver(ops, im.read_vertex_flags(vcm),
-                                      choose_parameter<Traits>(get_parameter(np, CGAL::internal_np::sparse_linear_solver)));
+  const Poisson_solver<Traits> solver(ops, im.read_vertex_flags(vcm), internal::solver_traits_from<Traits>(np));
   const Eigen::MatrixXd rhs = guidance_divergence(ops, X0, maps);
   Eigen::MatrixXd X = X0;
   solver.solve(rhs, X);

@@ -15,6 +15,8 @@
 
 #include <CGAL/Named_function_parameters.h>
 
+#include <type_traits>
+
 namespace Poisson_mesh_editing {
 namespace internal_np {
 
@@ -29,6 +31,27 @@ enum propagation_settings_t { propagation_settings };
 enum merge_settings_t { merge_settings };
 
 } // namespace internal_np
+
+namespace internal {
+
+// The solver traits a pack asks for with CGAL's `sparse_linear_solver`
+// (which here carries a model of our `PoissonFactorizationTraits`), or `Default`.
+template <class NamedParameters, class Default>
+using Solver_traits_of = typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::sparse_linear_solver_t,
+                                                                            NamedParameters, Default>::type;
+
+// The `sparse_linear_solver` object of a pack (a default-constructed one
+// if absent); it must be of the class's SolverTraits type.
+template <class SolverTraits, class NamedParameters>
+SolverTraits solver_traits_from(const NamedParameters& np)
+{
+  static_assert(std::is_same<Solver_traits_of<NamedParameters, SolverTraits>, SolverTraits>::value,
+                "the sparse_linear_solver named parameter must have the class's SolverTraits type");
+  return CGAL::parameters::choose_parameter<SolverTraits>(
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+}
+
+} // namespace internal
 
 namespace parameters {
 
