@@ -121,7 +121,7 @@ Components vertex_components(std::size_t n, const std::vector<Triangle>& faces, 
 }
 
 /// \ingroup PkgPoissonMeshEditingTopology
-/// \copydoc vertex_components(std::size_t, const std::vector<Triangle>&, const FacePredicate&)
+/// The connected components of the `n` vertices through all the faces.
 inline Components vertex_components(std::size_t n, const std::vector<Triangle>& faces)
 {
   return vertex_components(n, faces, [](std::size_t) { return true; });
