@@ -168,11 +168,13 @@ TEMPLATE_TEST_CASE("two sphere halves, one scaled by 1.5: closed, manifold, unfl
 
   const std::vector<double> profile = radius_profile(merger, merger.compute(), up, low, 1.5, 24);
   REQUIRE(profile.size() == 25);
-  CHECK(profile[12] == Approx(1.25).epsilon(1e-9)); // the seam halfway
+  // OpenMesh stores the inputs at float precision (CGAL's point map), hence its tolerance.
+  const double tol = std::max(1e-9, pme_test::exact_tolerance<TestType>());
+  CHECK(profile[12] == Approx(1.25).epsilon(tol)); // the seam halfway
   std::vector<double> steps;
   for(std::size_t i = 0; i + 1 < profile.size(); ++i)
   {
-    CHECK(profile[i + 1] >= profile[i] - 1e-9); // monotone from A to B
+    CHECK(profile[i + 1] >= profile[i] - tol); // monotone from A to B
     steps.push_back(profile[i + 1] - profile[i]);
   }
   // smooth: no step (the seam's included) above 2.5 times the median step
