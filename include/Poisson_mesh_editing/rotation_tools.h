@@ -233,13 +233,6 @@ inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const d
   return quaternion_average_from_moment(M, q[best]);
 }
 
-// The same with equal weights.
-inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, std::size_t k, Quaternion_averaging how)
-{
-  const std::vector<double> ones(k, 1.0);
-  return average_rotations(q, ones.data(), k, how);
-}
-
 // Checks of the public averages: sizes and weights; returns the inputs normalized.
 inline std::vector<Eigen::Quaterniond> checked_rotations(const std::vector<Eigen::Quaterniond>& q,
                                                          const std::vector<double>& w, const char* what)

@@ -152,7 +152,8 @@ private:
     const Eigen::Quaterniond q3[3] = {vertex_q_[std::size_t(t[0])], vertex_q_[std::size_t(t[1])],
                                       vertex_q_[std::size_t(t[2])]};
     const bool same = q3[0].coeffs() == q3[1].coeffs() && q3[0].coeffs() == q3[2].coeffs();
-    const Eigen::Quaterniond qf = same ? q3[0] : average_rotations(q3, 3, settings_.averaging);
+    static constexpr double ones[3] = {1.0, 1.0, 1.0};
+    const Eigen::Quaterniond qf = same ? q3[0] : average_rotations(q3, ones, 3, settings_.averaging);
     return face_scale(t) * qf.toRotationMatrix();
   }
 
