@@ -8,25 +8,26 @@
 
 // Distances along a mesh from a set of source vertices, for propagating
 // boundary-condition edits (Yu et al. 2004, section 3.3): shortest paths
-// over the edges (Boost Graph's Dijkstra) or CGAL's heat method.
+// over the edges (Boost Graph's Dijkstra) or the heat method of Crane et
+// al. (2013) on the engine's operators and factorization.
 
+#include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Sparse_solver_traits.h>
+#include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
-#include <Poisson_mesh_editing/exceptions.h>
-
-#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
-#include <CGAL/Simple_cartesian.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
 #include <algorithm>
-#include <cstring>
+#include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
-#include <new>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,9 +42,10 @@ enum class Distance_method
   /// Graph's Dijkstra): exact on the edge graph, longer than the true
   /// geodesic by up to about 8% on regular triangulations.
   Dijkstra,
-  /// CGAL's heat method (`Heat_method_3`, direct mode): a smooth
-  /// approximation of the true geodesic distance, two back-substitutions
-  /// of a factorization made once per mesh.
+  /// The heat method (Crane, Weischedel and Wardetzky 2013), in the form
+  /// of CGAL's `Heat_method_3` direct mode: a smooth approximation of the
+  /// true geodesic distance, two back-substitutions of factorizations
+  /// made once per mesh (with the engine's operators and default solver).
   Heat_method
 };
 
@@ -51,12 +53,13 @@ enum class Distance_method
 /// Distances along a triangle mesh given as index arrays, from any set of
 /// source vertices. Vertices of a component without a source are at
 /// infinity. Built once per mesh; every query reuses the edge graph (and,
-/// for the heat method, its factorization).
+/// for the heat method, the two factorizations, made by the constructor).
 class Vertex_distances
 {
 public:
-  /// Prepares the edge graph of `faces` over the vertices `X`
-  /// (`Invalid_input` if a face names a vertex out of range).
+  /// Prepares the edge graph of `faces` over the vertices `X` and, for the
+  /// heat method, factors its two systems (`Invalid_input` if a face names
+  /// a vertex out of range; `Solver_failure` if a factorization fails).
   Vertex_distances(const Point_matrix& X, const std::vector<Triangle>& faces,
                    Distance_method method = Distance_method::Dijkstra)
     : X_(X), faces_(faces), method_(method), components_(X.rows(), -1)
@@ -81,6 +84,7 @@ public:
     graph_ = Graph(boost::edges_are_sorted, edges.begin(), edges.end(), lengths.begin(), std::size_t(n));
 
     components_ = vertex_components(std::size_t(n), faces).label; // the heat method needs them
+    if(method_ == Distance_method::Heat_method) prepare_heat(lengths);
   }
 
   /// The method in use.
@@ -107,10 +111,6 @@ public:
 private:
   struct Edge_length { double length; };
   using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Edge_length>;
-  using Heat_point = CGAL::Simple_cartesian<double>::Point_3;
-  using Heat_mesh = CGAL::Surface_mesh<Heat_point>;
-  using Heat_solver = CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<Heat_mesh>;
-
   std::vector<double> dijkstra(const std::vector<int>& sources, std::vector<int>* nearest) const
   {
     const std::size_t n = std::size_t(X_.rows());
@@ -146,62 +146,96 @@ private:
     return d;
   }
 
+  // The heat method's matrices, as CGAL's direct mode builds them: the
+  // lumped mass matrix M (a third of each face's area per corner), the
+  // cotangent Laplacian L with 1e-8 added on the diagonal (so that it can
+  // be factored), the time step t = h^2 (h the mean edge length); factored:
+  // M + t L (the heat flow) and L (the Poisson step).
+  void prepare_heat(const std::vector<Edge_length>& lengths)
+  {
+    heat_ = std::make_unique<Heat_data>(X_, faces_);
+    Heat_data& H = *heat_;
+    const Eigen::Index n = X_.rows();
+    double total = 0.0;
+    for(const Edge_length& e : lengths) total += e.length;
+    const double h = lengths.empty() ? 0.0 : total / double(lengths.size());
+    Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+      for(int c = 0; c < 3; ++c) mass[faces_[f][c]] += H.ops.area(f) / 3.0;
+    Eigen::SparseMatrix<double> I(n, n);
+    I.setIdentity();
+    H.poisson_matrix = H.ops.cotangent_laplacian() + 1e-8 * I;
+    H.heat_matrix = h * h * H.poisson_matrix;
+    for(Eigen::Index i = 0; i < n; ++i) H.heat_matrix.coeffRef(i, i) += mass[i];
+    if(!H.heat_flow.factor(H.heat_matrix) || !H.poisson.factor(H.poisson_matrix))
+      throw Solver_failure("distances: the heat method's factorization failed (" +
+                           std::string(Default_solver_traits::name()) + ")");
+  }
+
   std::vector<double> heat(const std::vector<int>& sources) const
   {
-    if(!heat_)
-    {
-      heat_mesh_ = std::make_unique<Heat_mesh>();
-      for(Eigen::Index i = 0; i < X_.rows(); ++i) heat_mesh_->add_vertex(Heat_point(X_(i, 0), X_(i, 1), X_(i, 2)));
-      for(const Triangle& t : faces_)
-        if(heat_mesh_->add_face(Heat_mesh::Vertex_index(t[0]), Heat_mesh::Vertex_index(t[1]),
-                                Heat_mesh::Vertex_index(t[2])) == Heat_mesh::null_face())
-          throw Invalid_input("distances: the heat method needs a manifold mesh");
-      // CGAL 5.5's solver swaps members it has not initialized (UBSan: "load
-      // of value 190 ... for type 'bool'" in its build()); construct it in
-      // zero-filled storage so those members start defined.
-      void* storage = ::operator new(sizeof(Heat_solver));
-      std::memset(storage, 0, sizeof(Heat_solver));
-      try
-      {
-        heat_.reset(new(storage) Heat_solver(*heat_mesh_));
-      }
-      catch(...)
-      {
-        ::operator delete(storage);
-        throw;
-      }
-    }
-    heat_->clear_sources();
-    std::vector<char> reached(std::size_t(X_.rows()), 0);
+    const std::size_t n = std::size_t(X_.rows());
     std::vector<char> comp_has(components_.empty() ? 0 : std::size_t(*std::max_element(components_.begin(), components_.end()) + 1), 0);
     // Only the sources on the frontier of the source set: inside a source
-    // region the heat gradient has no meaning, and CGAL would integrate it
-    // (distances then come out short by about the region's radius).
-    std::vector<char> is_source(std::size_t(X_.rows()), 0);
+    // region the heat gradient has no meaning, and integrating it makes
+    // distances come out short by about the region's radius.
+    std::vector<char> is_source(n, 0);
     for(int s : sources) is_source[std::size_t(s)] = 1;
-    std::size_t added = 0;
+    std::vector<int> frontier;
     for(int s : sources)
     {
       comp_has[std::size_t(components_[std::size_t(s)])] = 1;
-      bool frontier = false;
       for(auto e : CGAL::make_range(boost::out_edges(std::size_t(s), graph_)))
-        if(!is_source[boost::target(e, graph_)]) { frontier = true; break; }
-      if(frontier) { heat_->add_source(Heat_mesh::Vertex_index(s)); ++added; }
+        if(!is_source[boost::target(e, graph_)]) { frontier.push_back(s); break; }
     }
-    std::vector<double> d(std::size_t(X_.rows()), std::numeric_limits<double>::infinity());
-    if(added == 0)  // the sources cover their components
+    std::sort(frontier.begin(), frontier.end());
+    frontier.erase(std::unique(frontier.begin(), frontier.end()), frontier.end());
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> d(n, inf);
+    if(frontier.empty())  // the sources cover their components
     {
-      for(std::size_t i = 0; i < d.size(); ++i)
+      for(std::size_t i = 0; i < n; ++i)
         if(comp_has[std::size_t(components_[i])]) d[i] = 0.0;
       return d;
     }
-    auto dmap = heat_mesh_->add_property_map<Heat_mesh::Vertex_index, double>("v:pme_distance", 0.0).first;
-    heat_->estimate_geodesic_distances(dmap);
-    for(std::size_t i = 0; i < d.size(); ++i)
-      d[i] = comp_has[std::size_t(components_[i])] ? std::max(0.0, double(dmap[Heat_mesh::Vertex_index(i)]))
-                                                   : std::numeric_limits<double>::infinity();
+    // 1. Heat flow for one time step from the sources.
+    Eigen::MatrixXd delta = Eigen::MatrixXd::Zero(Eigen::Index(n), 1), u, phi;
+    for(int s : frontier) delta(s, 0) = 1.0;
+    const Heat_data& H = *heat_;
+    if(!H.heat_flow.solve(delta, u)) throw Solver_failure("distances: the heat method's heat-flow solve failed");
+    // 2. The unit field along the heat's gradient, face by face (heat
+    // values scaled to unit size first, so that tiny ones keep a direction).
+    Eigen::Matrix<double, Eigen::Dynamic, 3> field(Eigen::Index(faces_.size()), 3);
+    for(std::size_t f = 0; f < faces_.size(); ++f)
+    {
+      const Triangle& t = faces_[f];
+      Eigen::Vector3d uf(std::abs(u(t[0], 0)), std::abs(u(t[1], 0)), std::abs(u(t[2], 0)));
+      const double top = uf.maxCoeff();
+      if(top > 0.0) uf /= top;
+      const Eigen::Vector3d g = H.ops.hat_gradients(f) * uf;
+      const double l = g.norm();
+      field.row(Eigen::Index(f)) = (l > 0.0 ? Eigen::Vector3d(g / l) : Eigen::Vector3d::Zero()).transpose();
+    }
+    // 3. The potential whose gradient best fits the field, L phi = -Div X
+    // (the field points up the heat, toward the sources).
+    const Eigen::MatrixXd div = -H.ops.divergence(field);
+    if(!H.poisson.solve(div, phi)) throw Solver_failure("distances: the heat method's Poisson solve failed");
+    // 4. Distances: how far phi is from its nearest value at a source.
+    std::vector<double> at_sources;
+    at_sources.reserve(frontier.size());
+    for(int s : frontier) at_sources.push_back(phi(s, 0));
+    std::sort(at_sources.begin(), at_sources.end());
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      if(!comp_has[std::size_t(components_[i])]) continue;
+      const double p = phi(Eigen::Index(i), 0);
+      const auto above = std::lower_bound(at_sources.begin(), at_sources.end(), p);
+      double best = inf;
+      if(above != at_sources.end()) best = *above - p;
+      if(above != at_sources.begin()) best = std::min(best, p - *(above - 1));
+      d[i] = best;
+    }
     for(int s : sources) d[std::size_t(s)] = 0.0;
-    heat_mesh_->remove_property_map(dmap);
     return d;
   }
 
@@ -210,8 +244,17 @@ private:
   Distance_method method_;
   Graph graph_;
   std::vector<int> components_;
-  mutable std::unique_ptr<Heat_mesh> heat_mesh_;
-  mutable std::unique_ptr<Heat_solver> heat_;
+  // The heat method's operators, matrices and factorizations, on the heap
+  // so that moving the object does not move the matrices the traits may
+  // keep references to.
+  struct Heat_data
+  {
+    explicit Heat_data(const Point_matrix& X, const std::vector<Triangle>& F) : ops(X, F) {}
+    Discrete_operators ops;
+    Eigen::SparseMatrix<double> heat_matrix, poisson_matrix;
+    Default_solver_traits heat_flow, poisson;
+  };
+  std::unique_ptr<Heat_data> heat_;
 };
 
 } // namespace Poisson_mesh_editing

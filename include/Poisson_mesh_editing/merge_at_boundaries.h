@@ -10,9 +10,10 @@
 #include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
+#include <Poisson_mesh_editing/filter_settings.h>
+#include <Poisson_mesh_editing/internal/filtering/Normal_filter_core.h>
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
 #include <Poisson_mesh_editing/internal/merging/correspondence.h>
 #include <Poisson_mesh_editing/internal/merging/seam_fields.h>
@@ -22,10 +23,8 @@
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -219,9 +218,6 @@ public:
   const Merge_settings& settings() const { return m_.settings; }
 
 private:
-  // The seam smoothing runs the normal filter, which reads a mesh.
-  using Surface = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
-
   template <class Mesh, class NP>
   static void read_part(const Mesh& m, typename boost::graph_traits<Mesh>::halfedge_descriptor h, const NP& np,
                         const std::string& name, internal::Merge_part& part, int& u, int& v)
@@ -302,23 +298,19 @@ private:
           if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
       frontier = std::move(next);
     }
-    Surface sm;
-    std::vector<Surface::Vertex_index> vs;
-    for(std::size_t v = 0; v < m_.n; ++v)
-      vs.push_back(sm.add_vertex(Surface::Point(X(Eigen::Index(v), 0), X(Eigen::Index(v), 1), X(Eigen::Index(v), 2))));
-    std::vector<Surface::Face_index> region;
-    for(const Triangle& t : m_.faces)
+    std::vector<char> region(m_.faces.size(), 0);
+    for(std::size_t f = 0; f < m_.faces.size(); ++f)
     {
-      const Surface::Face_index f = sm.add_face(vs[std::size_t(t[0])], vs[std::size_t(t[1])], vs[std::size_t(t[2])]);
-      if(f == Surface::null_face()) throw Invalid_input("merge: the stitched faces are not manifold (please report this)");
-      if(depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 || depth[std::size_t(t[2])] >= 0) region.push_back(f);
+      const Triangle& t = m_.faces[f];
+      region[f] = depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 || depth[std::size_t(t[2])] >= 0;
     }
     Normal_filter_settings fs;
     fs.bilateral = false;
     fs.iterations = m_.settings.seam_smoothing_iterations;
     fs.anchoring = Anchoring::Constrained;
-    const Normal_driven_filter<Surface> filter(region, sm, fs);
-    m_.report.smoothed_faces = region.size();
+    m_.report.smoothed_faces = std::size_t(std::count(region.begin(), region.end(), 1));
+    const internal::Normal_filter_core<SolverTraits> filter(X, m_.faces, std::move(region),
+                                                            std::vector<bool>(m_.n, false), fs, traits_);
     return filter.run();
   }
 

@@ -52,6 +52,38 @@ inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vect
 }
 
 /// \ingroup PkgPoissonMeshEditingTopology
+/// The faces sharing an edge with each face (the dual graph), by face index.
+/// At a non-manifold edge every pair of its faces is adjacent.
+inline std::vector<std::vector<int>> face_adjacency(const std::vector<Triangle>& faces)
+{
+  std::vector<std::pair<std::uint64_t, int>> edges;
+  edges.reserve(3 * faces.size());
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+    {
+      std::uint64_t a = std::uint32_t(faces[f][c]), b = std::uint32_t(faces[f][(c + 1) % 3]);
+      if(a > b) std::swap(a, b);
+      edges.emplace_back((a << 32) | b, int(f));
+    }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::vector<int>> adj(faces.size());
+  for(std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while(j < edges.size() && edges[j].first == edges[i].first) ++j;
+    for(std::size_t a = i; a < j; ++a)
+      for(std::size_t b = a + 1; b < j; ++b)
+        if(edges[a].second != edges[b].second)
+        {
+          adj[std::size_t(edges[a].second)].push_back(edges[b].second);
+          adj[std::size_t(edges[b].second)].push_back(edges[a].second);
+        }
+    i = j;
+  }
+  return adj;
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
 /// A labelling of elements into connected components.
 struct Components
 {

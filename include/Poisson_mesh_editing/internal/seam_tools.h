@@ -4,7 +4,7 @@
 #define PME_INTERNAL_SEAM_TOOLS_H
 
 // Index-level tools of merging (Yu et al. 2004, 4.2): border cycles, seam
-// parameters from key pairs, line casting, and cutting a mesh along a
+// parameters from key pairs, and cutting a mesh along a
 // closed vertex path. Meshes are index arrays (Point_matrix + triangles).
 
 #include <Poisson_mesh_editing/exceptions.h>
@@ -198,47 +198,6 @@ inline double alignment_cost(const Point_matrix& XA, const std::vector<int>& LA,
   for(std::size_t i = 0; i < LA.size(); i += step)
     cost += (XA.row(LA[i]).transpose() - ca - (loop_point(XB, LB, tB, tA[i]) - cb)).squaredNorm();
   return cost;
-}
-
-// Closest intersection of the line o + s d with the triangles of p, by the
-// preferred parameter: the one minimizing |s - prefer| among s >= min_s.
-struct Line_hit
-{
-  int face = -1;
-  double s = 0.0;
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();
-};
-
-inline Line_hit cast_line(const Merge_part& p, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double prefer,
-                          double min_s)
-{
-  Line_hit best;
-  double best_score = std::numeric_limits<double>::infinity();
-  for(std::size_t f = 0; f < p.F.size(); ++f)
-  {
-    const Eigen::Vector3d a = p.X.row(p.F[f][0]).transpose(), b = p.X.row(p.F[f][1]).transpose(),
-                          c = p.X.row(p.F[f][2]).transpose();
-    const Eigen::Vector3d e1 = b - a, e2 = c - a, h = d.cross(e2);
-    const double det = e1.dot(h);
-    if(std::abs(det) < 1e-300) continue;
-    const Eigen::Vector3d w = o - a;
-    const double u = w.dot(h) / det;
-    if(u < -1e-12 || u > 1.0 + 1e-12) continue;
-    const Eigen::Vector3d q = w.cross(e1);
-    const double v = d.dot(q) / det;
-    if(v < -1e-12 || u + v > 1.0 + 1e-12) continue;
-    const double s = e2.dot(q) / det;
-    if(s < min_s) continue;
-    const double score = std::abs(s - prefer);
-    if(score < best_score)
-    {
-      best_score = score;
-      best.face = int(f);
-      best.s = s;
-      best.point = o + s * d;
-    }
-  }
-  return best;
 }
 
 // Shortest edge path from a to b (Dijkstra, edge lengths), both ends included.

@@ -10,6 +10,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/line_casting.h>
 #include <Poisson_mesh_editing/internal/seam_tools.h>
 #include <Poisson_mesh_editing/topology.h>
 
@@ -39,6 +40,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
   double min_s = -std::numeric_limits<double>::infinity();
   Eigen::Vector3d centre_o, centre_d;
   double centre_prefer = 0.0;
+  const Line_caster caster(mg.B);
   if(mg.settings.correspondence == Seam_correspondence::Projection)
   {
     const Eigen::Vector3d d = mg.settings.direction.normalized();
@@ -56,7 +58,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
     const double h0 = (c - o).dot(ax);
     min_s = 0.0;
     // prefer the surface nearest to boundary A: the hit closest to A's centre
-    const Line_hit hc = cast_line(mg.B, o + h0 * ax, er, (c - o - h0 * ax).norm(), 0.0);
+    const Line_hit hc = caster.cast(o + h0 * ax, er, (c - o - h0 * ax).norm(), 0.0);
     if(hc.face < 0) throw Invalid_input("merge: the cylinder axis ray toward boundary A misses mesh B");
     const double r0 = hc.s;
     // Boundary A on its mean plane (Newell normal), axes along the cylinder.
@@ -86,7 +88,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
   mg.landing = Point_matrix::Zero(mg.A.X.rows(), 3);
   for(std::size_t i = 0; i < m; ++i)
   {
-    const Line_hit h = cast_line(mg.B, origin[i], dir[i], prefer[i], min_s);
+    const Line_hit h = caster.cast(origin[i], dir[i], prefer[i], min_s);
     if(h.face < 0)
       throw Invalid_input("merge: the line from boundary vertex " + std::to_string(mg.LA[i]) +
                           " of mesh A misses mesh B");
@@ -102,7 +104,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
     source.push_back(mg.LA[i]);
   }
   while(snapped.size() > 1 && snapped.back() == snapped.front()) { snapped.pop_back(); source.pop_back(); }
-  const Line_hit hc = cast_line(mg.B, centre_o, centre_d, centre_prefer, min_s);
+  const Line_hit hc = caster.cast(centre_o, centre_d, centre_prefer, min_s);
   if(hc.face < 0) throw Invalid_input("merge: the line from boundary A's centre misses mesh B");
   const std::vector<int> cycle = closed_simple_path(mg.B, snapped);
   if(cycle.size() < 3)

@@ -1,0 +1,333 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INTERNAL_FILTERING_NORMAL_FILTER_CORE_H
+#define PME_INTERNAL_FILTERING_NORMAL_FILTER_CORE_H
+
+// The normal filter on index arrays (Yu et al. 2004, 4.3): it knows no mesh
+// type. `Normal_driven_filter` reads a mesh into it; merging runs it on the
+// stitched arrays to smooth the seam. How it chooses its per-face maps:
+// filter the face normals (bilateral, or Gaussian on distance only), then
+// each face's map is the minimal rotation taking its normal onto the
+// filtered one; one Poisson solve per iteration puts the faces together.
+
+#include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Poisson_solver.h>
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/face_map_guidance.h>
+#include <Poisson_mesh_editing/filter_settings.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/rotation_tools.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/types.h>
+
+#include <Eigen/Core>
+
+#ifdef PME_HAS_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+namespace internal {
+
+// The filter of one triangle domain, with its factorization. `in_region[f]`
+// tells whether face f is filtered; `fixed[v]` whether vertex v may not move
+// (a vertex on no region face never moves).
+template <class SolverTraits>
+class Normal_filter_core
+{
+public:
+  using Progress_callback = std::function<void(std::size_t, std::size_t)>;
+
+  Normal_filter_core(Point_matrix X0, std::vector<Triangle> faces, std::vector<char> in_region,
+                     std::vector<bool> fixed, const Normal_filter_settings& settings, const SolverTraits& traits)
+    : X0_(std::move(X0)), F_(std::move(faces)), in_region_(std::move(in_region))
+  {
+    check_filter_settings(settings);
+    settings_ = settings;
+    const std::vector<Triangle>& F = F_;
+    if(F.empty()) throw Invalid_input("mesh: no face to filter");
+    if(in_region_.size() != F.size() || fixed.size() != std::size_t(X0_.rows()))
+      throw Invalid_input("normal filter: the region or the fixed vertices do not match the mesh");
+
+    mean_edge_ = mean_edge_length(X0_, F);
+    if(!(mean_edge_ > 0.0)) throw Invalid_input("mesh: no edge of positive length");
+
+    ops_ = std::make_unique<Discrete_operators>(X0_, F);
+    adjacency_ = face_adjacency(F);
+    build_patches();
+
+    std::vector<char> on_region(n(), 0);
+    for(std::size_t f = 0; f < F.size(); ++f)
+      if(in_region_[f])
+        for(int c = 0; c < 3; ++c) on_region[std::size_t(F[f][c])] = 1;
+    for(std::size_t i = 0; i < n(); ++i)
+      if(!on_region[i]) fixed[i] = true;
+
+    std::vector<double> screening;
+    if(settings_.anchoring == Anchoring::Screened)
+    {
+      screening.assign(n(), 0.0);
+      const double mu = settings_.screening_weight / (mean_edge_ * mean_edge_);
+      for(std::size_t f = 0; f < F.size(); ++f)
+        for(int c = 0; c < 3; ++c) screening[std::size_t(F[f][c])] += mu * ops_->area(f) / 3.0;
+    }
+    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, fixed, screening, traits);
+
+    report_.degenerate_faces = ops_->degenerate_faces().size();
+    report_.components = ops_->number_of_components();
+    report_.mean_edge_length = mean_edge_;
+    report_.moved_vertices = std::size_t(std::count(fixed.begin(), fixed.end(), false));
+  }
+
+  Normal_filter_core(const Normal_filter_core&) = delete;
+  Normal_filter_core& operator=(const Normal_filter_core&) = delete;
+
+  // settings().iterations iterations from the input positions.
+  Point_matrix run(const Progress_callback& progress = Progress_callback()) const
+  {
+    Point_matrix X = X0_;
+    const std::size_t total = std::size_t(settings_.iterations);
+    Eigen::MatrixXd rhs, x;
+    for(std::size_t it = 0; it < total; ++it)
+    {
+      const std::vector<Eigen::Vector3d> n0 = face_normals(X, F_);
+      const std::vector<Eigen::Vector3d> target = filter_from(X, n0);
+      rhs.setZero(Eigen::Index(n()), 3);
+      add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
+        if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
+          return Eigen::Matrix3d::Identity();
+        return minimal_rotation(n0[f], target[f]);
+      }, rhs);
+      x = X;
+      solver_->solve(rhs, x);
+      X = x;
+      if(progress) progress(it + 1, total);
+    }
+    return X;
+  }
+
+  std::vector<Eigen::Vector3d> filter_normals(const Point_matrix& X) const
+  {
+    return filter_from(X, face_normals(X, F_));
+  }
+
+  const Normal_filter_settings& settings() const { return settings_; }
+
+  void set_settings(const Normal_filter_settings& s)
+  {
+    check_filter_settings(s);
+    if(s.anchoring != settings_.anchoring ||
+       (s.anchoring == Anchoring::Screened && s.screening_weight != settings_.screening_weight))
+      throw Invalid_input("normal filter: the anchoring and the screening weight are factored into the matrix; "
+                          "build a new filter to change them");
+    settings_ = s;
+  }
+
+  Filter_report report() const
+  {
+    Filter_report r = report_;
+    r.iterations = std::size_t(settings_.iterations);
+    return r;
+  }
+
+  const std::vector<Triangle>& triangles() const { return F_; }
+  const Point_matrix& input_points() const { return X0_; }
+
+private:
+  std::size_t n() const { return std::size_t(X0_.rows()); }
+
+  // filter_normals(X) from the unit normals of X, already computed.
+  std::vector<Eigen::Vector3d> filter_from(const Point_matrix& X, std::vector<Eigen::Vector3d> normals) const
+  {
+    const std::vector<Triangle>& F = F_;
+    const std::size_t nf = F.size();
+    std::vector<Eigen::Vector3d> centroid(nf);
+    std::vector<double> area(nf);
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const Triangle& t = F[f];
+      centroid[f] = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
+      area[f] = 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm();
+    }
+    const double sf = settings_.sigma_f * mean_edge_;
+    const std::vector<std::vector<int>> nbhd = neighbourhoods(centroid, 2.0 * sf);
+    const double inv2f = 1.0 / (2.0 * sf * sf);
+    const double inv2g = 1.0 / (2.0 * settings_.sigma_g * settings_.sigma_g);
+    const bool patch = settings_.bilateral && settings_.guidance == Range_guidance::Patch_normals;
+    // With patch guidance both Gaussians are cut off at two sigmas: a face
+    // then ignores the faces across a feature sharper than 2 sigma_g (72
+    // degrees by default), and a clean mesh with such features is a fixed
+    // point of the filter. With the faces' own normals the range Gaussian
+    // is the paper's, not cut: on strong noise nearly every neighbour is
+    // beyond 2 sigma_g, and a cut would leave the noise in place.
+    const double range_cutoff = patch ? 2.0 * settings_.sigma_g : std::numeric_limits<double>::infinity();
+
+    std::vector<Eigen::Vector3d> next(nf), guide;
+    for(int pass = 0; pass < settings_.normal_iterations; ++pass)
+    {
+      if(patch) guide = patch_guidance(normals, area);
+      const std::vector<Eigen::Vector3d>& ref = patch ? guide : normals;
+      for_each_face(nf, [&](std::size_t i) {
+        next[i] = normals[i];
+        if(normals[i].squaredNorm() == 0.0 || !in_region_[i]) return;
+        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+        for(int jj : nbhd[i])
+        {
+          const std::size_t j = std::size_t(jj);
+          if(normals[j].squaredNorm() == 0.0) continue;
+          double exponent = (centroid[i] - centroid[j]).squaredNorm() * inv2f;
+          if(settings_.bilateral)
+          {
+            const double a = std::acos(std::max(-1.0, std::min(1.0, ref[i].dot(ref[j]))));
+            if(a > range_cutoff) continue;
+            exponent += a * a * inv2g;
+          }
+          acc += area[j] * std::exp(-exponent) * normals[j];
+        }
+        const double l = acc.norm();
+        if(l > 0.0) next[i] = acc / l;
+      });
+      normals.swap(next);
+    }
+    return normals;
+  }
+
+  // Patch of face f: the faces sharing a vertex with f (f included).
+  void build_patches()
+  {
+    const std::vector<Triangle>& F = F_;
+    std::vector<std::vector<int>> around(n());
+    for(std::size_t f = 0; f < F.size(); ++f)
+      for(int c = 0; c < 3; ++c) around[std::size_t(F[f][c])].push_back(int(f));
+    patches_.assign(F.size(), {});
+    for(std::size_t f = 0; f < F.size(); ++f)
+    {
+      std::vector<int>& P = patches_[f];
+      for(int c = 0; c < 3; ++c)
+        P.insert(P.end(), around[std::size_t(F[f][c])].begin(), around[std::size_t(F[f][c])].end());
+      std::sort(P.begin(), P.end());
+      P.erase(std::unique(P.begin(), P.end()), P.end());
+    }
+  }
+
+  // Guidance normal of each face: the area-weighted mean normal of the
+  // most consistent patch (smallest spread of normals) among the
+  // patches containing the face. Candidates: the vertex-ring patches of the
+  // faces it shares a vertex with, and the edge-ring patches (a face and its
+  // edge neighbours) of the face and its edge neighbours. The second kind
+  // matters where all three corners of a face lie on a sharp edge (a cube's
+  // corner triangles): every vertex-ring patch through it then straddles the
+  // edge, but an edge-ring patch on its own side does not. Being smaller, an
+  // edge-ring patch is used only when it is far more consistent.
+  std::vector<Eigen::Vector3d> patch_guidance(const std::vector<Eigen::Vector3d>& normals,
+                                              const std::vector<double>& area) const
+  {
+    const std::size_t nf = normals.size();
+    std::vector<double> spread(nf), small_spread(nf);
+    std::vector<Eigen::Vector3d> mean(nf), small_mean(nf), guide(nf);
+    // Spread of a patch: the largest squared distance of a member's normal
+    // from the patch's mean normal (linear in the patch size, so a vertex of
+    // high valence costs no more than its faces).
+    auto measure = [&](std::size_t k, const std::vector<int>& P, double& worst, Eigen::Vector3d& m) {
+      m = area[k] * normals[k];
+      for(int q : P)
+        if(std::size_t(q) != k) m += area[std::size_t(q)] * normals[std::size_t(q)];
+      const double l = m.norm();
+      m = l > 0.0 ? Eigen::Vector3d(m / l) : normals[k];
+      worst = (normals[k] - m).squaredNorm();
+      for(int q : P) worst = std::max(worst, (normals[std::size_t(q)] - m).squaredNorm());
+    };
+    for_each_face(nf, [&](std::size_t k) {
+      measure(k, patches_[k], spread[k], mean[k]);
+      measure(k, adjacency_[k], small_spread[k], small_mean[k]);
+    });
+    for_each_face(nf, [&](std::size_t i) {
+      std::size_t best = i;
+      for(int k : patches_[i])
+        if(spread[std::size_t(k)] < spread[best]) best = std::size_t(k);
+      guide[i] = mean[best];
+      // A smaller patch has a smaller spread by its size alone; it is taken
+      // only if it is much more consistent (a quarter of the squared spread).
+      std::size_t small = i;
+      for(int k : adjacency_[i])
+        if(small_spread[std::size_t(k)] < small_spread[small]) small = std::size_t(k);
+      if(small_spread[small] < 0.25 * spread[best]) guide[i] = small_mean[small];
+    });
+    return guide;
+  }
+
+  // Faces near each face: within `rings` edge-rings, or whose centroid lies
+  // within `radius`, grown over shared edges (so a facing sheet of the
+  // surface nearby in space but far along it does not count).
+  std::vector<std::vector<int>> neighbourhoods(const std::vector<Eigen::Vector3d>& centroid, double radius) const
+  {
+    const std::size_t nf = centroid.size();
+    std::vector<std::vector<int>> out(nf);
+    // mark[g] == i + 1: face g is already in face i's neighbourhood.
+    auto gather = [&](std::size_t i, std::vector<std::size_t>& mark) {
+      std::vector<int>& N = out[i];
+      N.push_back(int(i));
+      mark[i] = i + 1;
+      std::size_t ring_begin = 0;
+      for(int ring = 1; ring_begin < N.size(); ++ring)
+      {
+        if(settings_.rings > 0 && ring > settings_.rings) break;
+        const std::size_t ring_end = N.size();
+        for(std::size_t q = ring_begin; q < ring_end; ++q)
+          for(int g : adjacency_[std::size_t(N[q])])
+          {
+            if(mark[std::size_t(g)] == i + 1) continue;
+            mark[std::size_t(g)] = i + 1;
+            if(settings_.rings == 0 && (centroid[std::size_t(g)] - centroid[i]).norm() > radius) continue;
+            N.push_back(g);
+          }
+        ring_begin = ring_end;
+      }
+    };
+#ifdef PME_HAS_TBB
+    if(nf >= internal::parallel_threshold)
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1 + nf / 16), [&](const tbb::blocked_range<std::size_t>& r) {
+        std::vector<std::size_t> mark(nf, 0);
+        for(std::size_t i = r.begin(); i != r.end(); ++i) gather(i, mark);
+      });
+      return out;
+    }
+#endif
+    std::vector<std::size_t> mark(nf, 0);
+    for(std::size_t i = 0; i < nf; ++i) gather(i, mark);
+    return out;
+  }
+
+  // body(i) for every face, in parallel on large meshes; each body writes
+  // only its own face's entries, so results do not depend on the threads.
+  template <class Body>
+  static void for_each_face(std::size_t nf, const Body& body) { internal::for_each_index(nf, body); }
+
+  Point_matrix X0_;
+  std::vector<Triangle> F_;
+  std::vector<char> in_region_;
+  Normal_filter_settings settings_;
+  std::unique_ptr<Discrete_operators> ops_;
+  std::vector<std::vector<int>> adjacency_;
+  std::vector<std::vector<int>> patches_;
+  double mean_edge_ = 0.0;
+  std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
+  Filter_report report_;
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INTERNAL_FILTERING_NORMAL_FILTER_CORE_H
