@@ -123,6 +123,48 @@ TEMPLATE_TEST_CASE("engine: identity maps reproduce the mesh", "[engine]", PME_T
   }
 }
 
+// geom_traits whose point construction counts its calls.
+struct Counting_traits
+{
+  struct Construct
+  {
+    int* calls;
+    Point operator()(double x, double y, double z) const
+    {
+      ++*calls;
+      return Point(x, y, z);
+    }
+  };
+  int* calls;
+  Construct construct_point_3_object() const { return Construct{calls}; }
+};
+
+TEST_CASE("engine: written points are built by the geom_traits given", "[engine]")
+{
+  Surface_mesh m = make_mesh<Surface_mesh>(PME::make_uv_sphere(8, 12, 1.0));
+  const PME::Point_matrix X0 = points_of(m);
+  int calls = 0;
+  PME::reconstruct_from_face_maps(m, Constant_face_map<Surface_mesh>{2.0 * Matrix3d::Identity()},
+                                  CGAL::parameters::geom_traits(Counting_traits{&calls}));
+  CHECK(calls == int(num_vertices(m)));  // every written point, and only those
+  CHECK(bbox_diagonal(points_of(m)) == Approx(2.0 * bbox_diagonal(X0)).epsilon(1e-9));
+}
+
+#ifdef PME_TEST_OPENMESH
+TEST_CASE("engine: an OpenMesh with Vec3d points is read and written at double precision", "[engine]")
+{
+  // 1 + 1e-12 is not a float: a write through CGAL's OpenMesh point map
+  // (which casts to float) would round it to 1.
+  OpenMesh_tri m = make_mesh<OpenMesh_tri>(PME::make_uv_sphere(8, 12, 1.0 + 1e-12));
+  const PME::Point_matrix X0 = points_of(m);
+  CHECK(X0.rowwise().norm().maxCoeff() > 1.0 + 0.5e-12);
+  PME::reconstruct_from_face_maps(m, Constant_face_map<OpenMesh_tri>{Matrix3d::Identity()});
+  const PME::Point_matrix X1 = points_of(m);
+  CHECK(max_row_distance(X1, X0) < 1e-13);
+  CHECK(X1.rowwise().norm().maxCoeff() > 1.0 + 0.5e-12);
+}
+#endif
+
 TEMPLATE_TEST_CASE("engine: one rotation or scale for all faces gives the moved mesh", "[engine]", PME_TEST_MESH_TYPES)
 {
   const Matrix3d R = Eigen::AngleAxisd(2.1, Vector3d(1.0, -2.0, 0.5).normalized()).toRotationMatrix();

@@ -168,8 +168,8 @@ TEMPLATE_TEST_CASE("two sphere halves, one scaled by 1.5: closed, manifold, unfl
 
   const std::vector<double> profile = radius_profile(merger, merger.compute(), up, low, 1.5, 24);
   REQUIRE(profile.size() == 25);
-  // OpenMesh stores the inputs at float precision (CGAL's point map), hence its tolerance.
-  const double tol = std::max(1e-9, pme_test::exact_tolerance<TestType>());
+  // The same tolerance for every mesh type (OpenMesh's Vec3d points are read and written as doubles).
+  const double tol = pme_test::exact_tolerance<TestType>();
   CHECK(profile[12] == Approx(1.25).epsilon(tol)); // the seam halfway
   std::vector<double> steps;
   for(std::size_t i = 0; i + 1 < profile.size(); ++i)

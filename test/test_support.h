@@ -46,12 +46,11 @@ using OpenMesh_tri = OpenMesh::TriMesh_ArrayKernelT<OpenMesh_double_traits>;
 #endif
 
 // Relative tolerance of an exact reconstruction written through the mesh's
-// default point map. CGAL 5.5's OpenMesh point map casts to float in put()
-// (properties_OpenMesh.h), so written positions carry float rounding there.
+// default point map, the same for every mesh type: CGAL 5.5's OpenMesh
+// point map casts to float in put(), but the library reads and writes an
+// OpenMesh with Vec3d points at double precision by itself
+// (vertex_point_map_of), so the OpenMesh cases meet 1e-9 too.
 template <class Mesh> constexpr double exact_tolerance() { return 1e-9; }
-#ifdef PME_TEST_OPENMESH
-template <> constexpr double exact_tolerance<OpenMesh_tri>() { return 1e-6; }
-#endif
 
 // The shared data folder, or "" when it is absent.
 inline std::string data_dir()

@@ -18,6 +18,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/number_utils.h>
 
+#include <boost/property_map/property_map.hpp>
+
 #include <Eigen/Core>
 
 #include <algorithm>
@@ -25,6 +27,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -40,6 +43,85 @@ inline Triangle canonical_triangle(Triangle t)
   std::rotate(t.begin(), t.begin() + m, t.end());
   return t;
 }
+
+namespace internal {
+
+// A position in double precision: the value type of the point map below.
+struct Double_point
+{
+  Double_point() = default;
+  Double_point(double x, double y, double z) : c{x, y, z} {}
+  double x() const { return c[0]; }
+  double y() const { return c[1]; }
+  double z() const { return c[2]; }
+  double c[3] = {0.0, 0.0, 0.0};
+};
+
+// Whether `Mesh` stores its points as a 3-vector of doubles behind
+// `point(v)` / `set_point(v, p)` (an OpenMesh with `Vec3d` points): CGAL's
+// OpenMesh point map would cast them to float in `put`.
+template <class Mesh, class = void>
+struct Has_double_point_storage : std::false_type {};
+template <class Mesh>
+struct Has_double_point_storage<
+  Mesh, std::void_t<typename Mesh::Point::value_type, decltype(Mesh::Point::size()),
+                    decltype(std::declval<Mesh&>().set_point(
+                      std::declval<typename boost::graph_traits<Mesh>::vertex_descriptor>(),
+                      std::declval<const typename Mesh::Point&>())),
+                    decltype(std::declval<const Mesh&>().point(
+                      std::declval<typename boost::graph_traits<Mesh>::vertex_descriptor>())[2])>>
+  : std::bool_constant<std::is_same<typename Mesh::Point::value_type, double>::value &&
+                       Mesh::Point::size() == 3>
+{};
+
+// Reads and writes such a mesh's points at double precision.
+template <class Mesh, class MeshPointer>
+struct Double_point_storage_map
+{
+  using key_type = typename boost::graph_traits<Mesh>::vertex_descriptor;
+  using value_type = Double_point;
+  using reference = Double_point;
+  using category = std::conditional_t<std::is_const<std::remove_pointer_t<MeshPointer>>::value,
+                                      boost::readable_property_map_tag, boost::read_write_property_map_tag>;
+  MeshPointer mesh = nullptr;
+  friend Double_point get(const Double_point_storage_map& m, key_type v)
+  {
+    const auto& p = m.mesh->point(v);
+    return Double_point(p[0], p[1], p[2]);
+  }
+  friend void put(const Double_point_storage_map& m, key_type v, const Double_point& p)
+  {
+    m.mesh->set_point(v, typename Mesh::Point(p.x(), p.y(), p.z()));
+  }
+};
+
+template <class Mesh>
+auto default_point_map(Mesh& tm)
+{
+  if constexpr(Has_double_point_storage<Mesh>::value) return Double_point_storage_map<Mesh, Mesh*>{&tm};
+  else return CGAL::get_property_map(CGAL::vertex_point, tm);
+}
+template <class Mesh>
+auto default_const_point_map(const Mesh& tm)
+{
+  if constexpr(Has_double_point_storage<Mesh>::value) return Double_point_storage_map<Mesh, const Mesh*>{&tm};
+  else return CGAL::get_const_property_map(CGAL::vertex_point, tm);
+}
+
+// Builds points of type Point from three doubles: Point(x, y, z), the
+// default when no `geom_traits` is given.
+template <class Point>
+struct Construct_point_by_constructor
+{
+  Point operator()(double x, double y, double z) const { return Point(x, y, z); }
+};
+template <class Point>
+struct Point_constructor_traits
+{
+  Construct_point_by_constructor<Point> construct_point_3_object() const { return {}; }
+};
+
+} // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingEngine
 /// A triangle `FaceGraph` read as index arrays: its vertices and faces
@@ -149,13 +231,16 @@ public:
     return X;
   }
 
-  /// Writes the rows of `X` through `vpm` (call only once every check has passed).
-  template <class VertexPointMap>
-  void write_points(const Point_matrix& X, VertexPointMap vpm) const
+  /// Writes the rows of `X` through `vpm` (call only once every check has
+  /// passed), each point built by `construct(x, y, z)` (default: the map's
+  /// value type's constructor; see `point_construction_of()`).
+  template <class VertexPointMap,
+            class Construct = internal::Construct_point_by_constructor<
+              typename boost::property_traits<VertexPointMap>::value_type>>
+  void write_points(const Point_matrix& X, VertexPointMap vpm, const Construct& construct = Construct()) const
   {
-    using Point = typename boost::property_traits<VertexPointMap>::value_type;
     for(std::size_t i = 0; i < vertices_.size(); ++i)
-      put(vpm, vertices_[i], Point(X(Eigen::Index(i), 0), X(Eigen::Index(i), 1), X(Eigen::Index(i), 2)));
+      put(vpm, vertices_[i], construct(X(Eigen::Index(i), 0), X(Eigen::Index(i), 1), X(Eigen::Index(i), 2)));
   }
 
   /// Reads a boolean vertex property map into a vector indexed by vertex index.
@@ -227,6 +312,43 @@ private:
   std::vector<int> vertex_dense_, face_dense_;
 };
 
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// The vertex point map an algorithm reads and writes: `np`'s
+/// `vertex_point_map`, else the mesh's own. For a mesh that stores its
+/// points as doubles behind `point(v)` / `set_point(v, p)` (an OpenMesh
+/// with `Vec3d` points) the mesh's own map is read and written at double
+/// precision (CGAL's OpenMesh map casts to float when it writes).
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+auto vertex_point_map_of(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                            internal::default_point_map(tm));
+}
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// `vertex_point_map_of()` for reading only.
+template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
+auto const_vertex_point_map_of(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                            internal::default_const_point_map(tm));
+}
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// The functor that builds the points an algorithm writes through the
+/// point map `VertexPointMap`: `np`'s `geom_traits`' `construct_point_3_object()`
+/// if given, else `Point(x, y, z)` of the map's value type.
+template <class VertexPointMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+auto point_construction_of(const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using Point = typename boost::property_traits<VertexPointMap>::value_type;
+  using Traits = typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NamedParameters,
+                                                                    internal::Point_constructor_traits<Point>>::type;
+  return CGAL::parameters::choose_parameter<Traits>(CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits))
+    .construct_point_3_object();
+}
+
 /// \ingroup PkgPoissonMeshEditingEngine
 /// Reads any triangle `FaceGraph` into index arrays through the named
 /// parameters `vertex_point_map`, `vertex_index_map`, `face_index_map`
@@ -238,9 +360,7 @@ Indexed_shape read_indexed_mesh(const TriangleMesh& tm, const NamedParameters& n
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   Indexed_mesh<TriangleMesh> im(tm, np);
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              CGAL::get_const_property_map(CGAL::vertex_point, tm));
-  return Indexed_shape{im.read_points(vpm), im.triangles()};
+  return Indexed_shape{im.read_points(const_vertex_point_map_of(tm, np)), im.triangles()};
 }
 
 } // namespace Poisson_mesh_editing

@@ -95,9 +95,9 @@ public:
                       const NamedParameters& np = CGAL::parameters::default_values())
     : mesh_(tm, np, "mesh"), core_(read(tm, np, mesh_), mesh_.triangles(), settings, internal::solver_traits_from<SolverTraits>(np))
   {
-    auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                  CGAL::get_property_map(CGAL::vertex_point, tm));
-    write_ = [this, vpm](const Point_matrix& X) { mesh_.write_points(X, vpm); };
+    auto vpm = vertex_point_map_of(tm, np);
+    auto construct = point_construction_of<decltype(vpm)>(np);
+    write_ = [this, vpm, construct](const Point_matrix& X) { mesh_.write_points(X, vpm, construct); };
   }
 
   Poisson_deformation(const Poisson_deformation&) = delete;
@@ -274,8 +274,7 @@ private:
   template <class NamedParameters>
   static Point_matrix read(const TriangleMesh& tm, const NamedParameters& np, const Indexed_mesh<TriangleMesh>& mesh)
   {
-    auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                  CGAL::get_const_property_map(CGAL::vertex_point, tm));
+    auto vpm = const_vertex_point_map_of(tm, np);
     return mesh.read_points(vpm);
   }
 

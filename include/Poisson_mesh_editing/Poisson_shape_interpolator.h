@@ -20,7 +20,7 @@
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/face_rotations.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
@@ -93,7 +93,7 @@ public:
                              const NP2& np2 = CGAL::parameters::default_values())
     : source_(source, np1, "source")
   {
-    internal::Indexed_mesh<TriangleMesh> tgt(target, np2, "target");
+    Indexed_mesh<TriangleMesh> tgt(target, np2, "target");
     internal::check_same_connectivity(source_, tgt);
     keys_.push_back(source_.read_points(point_map(source, np1)));
     keys_.push_back(tgt.read_points(point_map(target, np2)));
@@ -111,7 +111,7 @@ public:
     keys_.push_back(source_.read_points(point_map(keys[0].get(), np)));
     for(std::size_t i = 1; i < keys.size(); ++i)
     {
-      internal::Indexed_mesh<TriangleMesh> k(keys[i].get(), np, "key shape " + std::to_string(i));
+      Indexed_mesh<TriangleMesh> k(keys[i].get(), np, "key shape " + std::to_string(i));
       internal::check_same_connectivity(source_, k);
       keys_.push_back(k.read_points(point_map(keys[i].get(), np)));
     }
@@ -151,7 +151,7 @@ public:
   {
     if(!(weight >= 0.0 && weight <= 1.0))
       throw Invalid_input("set_deformation: the weight must be in [0, 1], got " + std::to_string(weight));
-    internal::Indexed_mesh<TriangleMesh> e(edited_source, np, "edited source");
+    Indexed_mesh<TriangleMesh> e(edited_source, np, "edited source");
     internal::check_same_connectivity(source_, e);
     Face_polar_factors d = face_polar_factors(keys_[0], e.read_points(point_map(edited_source, np)),
                                               source_.triangles(), adjacency_);
@@ -192,13 +192,13 @@ public:
   template <class OutputMesh, class NP = CGAL::parameters::Default_named_parameters>
   void interpolate(double t, OutputMesh& output, const NP& np = CGAL::parameters::default_values()) const
   {
-    internal::Indexed_mesh<OutputMesh> out(output, np, "output");
+    Indexed_mesh<OutputMesh> out(output, np, "output");
     internal::check_same_connectivity(source_, out);
     const Point_matrix X = interpolate(t);
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
-    out.write_points(X, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                         CGAL::get_property_map(CGAL::vertex_point, output)));
+    auto vpm = vertex_point_map_of(output, np);
+    out.write_points(X, vpm, point_construction_of<decltype(vpm)>(np));
   }
 
   /// Writes the in-between at time `t` through `vpm`, a writable property
@@ -284,8 +284,7 @@ private:
   template <class Mesh, class NP>
   static auto point_map(const Mesh& m, const NP& np)
   {
-    return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                              CGAL::get_const_property_map(CGAL::vertex_point, m));
+    return const_vertex_point_map_of(m, np);
   }
 
   static const std::vector<std::reference_wrapper<const TriangleMesh>>&
@@ -320,7 +319,7 @@ private:
     if constexpr(!std::is_same<decltype(domain), CGAL::internal_np::Param_not_found>::value)
     {
       const TriangleMesh& dm = *domain;
-      internal::Indexed_mesh<TriangleMesh> d(dm, np, "domain");
+      Indexed_mesh<TriangleMesh> d(dm, np, "domain");
       internal::check_same_connectivity(source_, d);
       domain_points = d.read_points(point_map(dm, np));
     }
@@ -435,7 +434,7 @@ private:
                        [&](std::size_t v) { return two_key_weights(hv.empty() ? t : hv[v]); }, rhs, x, col);
   }
 
-  internal::Indexed_mesh<TriangleMesh> source_;
+  Indexed_mesh<TriangleMesh> source_;
   std::vector<Point_matrix> keys_;
   std::vector<std::vector<int>> adjacency_;
   std::vector<std::vector<Eigen::Vector3d>> rotations_; // per key shape 1.., per face

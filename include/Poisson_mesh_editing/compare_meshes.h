@@ -10,7 +10,7 @@
 // figures of denoising against a ground truth, usable on any FaceGraph.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 
@@ -105,13 +105,11 @@ Mesh_comparison compare_meshes(const TM1& a, const TM2& b, const NP1& np1 = CGAL
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  internal::Indexed_mesh<TM1> ia(a, np1, "first mesh");
-  internal::Indexed_mesh<TM2> ib(b, np2, "second mesh");
+  Indexed_mesh<TM1> ia(a, np1, "first mesh");
+  Indexed_mesh<TM2> ib(b, np2, "second mesh");
   internal::check_same_connectivity(ia, ib);
-  const Point_matrix A = ia.read_points(choose_parameter(get_parameter(np1, CGAL::internal_np::vertex_point),
-                                                         CGAL::get_const_property_map(CGAL::vertex_point, a)));
-  const Point_matrix B = ib.read_points(choose_parameter(get_parameter(np2, CGAL::internal_np::vertex_point),
-                                                         CGAL::get_const_property_map(CGAL::vertex_point, b)));
+  const Point_matrix A = ia.read_points(const_vertex_point_map_of(a, np1));
+  const Point_matrix B = ib.read_points(const_vertex_point_map_of(b, np2));
   return compare_shapes(A, B, ia.triangles());
 }
 

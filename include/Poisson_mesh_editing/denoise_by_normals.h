@@ -139,8 +139,8 @@ public:
     Indexed_mesh<TriangleMesh> out(tm, np, "output");
     internal::check_same_connectivity(mesh_, out);
     const Point_matrix X = run(progress);
-    out.write_points(X, choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                         CGAL::get_property_map(CGAL::vertex_point, tm)));
+    auto vpm = vertex_point_map_of(tm, np);
+    out.write_points(X, vpm, point_construction_of<decltype(vpm)>(np));
     write_face_normals(out, X, get_parameter(np, CGAL::internal_np::face_normal));
     return report();
   }
@@ -186,8 +186,7 @@ private:
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     check_filter_settings(settings);
-    auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                CGAL::get_const_property_map(CGAL::vertex_point, tm));
+    auto vpm = const_vertex_point_map_of(tm, np);
     auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                 CGAL::Static_boolean_property_map<vertex_descriptor, false>());
     core_ = std::make_unique<internal::Normal_filter_core<SolverTraits>>(

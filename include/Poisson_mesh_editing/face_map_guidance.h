@@ -80,7 +80,10 @@ public:
     if(std::size_t(rhs.rows()) != ops_->number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
       throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
     // Accumulate row-major (one cache line per corner), then add once.
-    buffer_.setZero(rhs.rows(), 3);
+    // The scratch space is the call's own, so one object can serve several
+    // threads at once.
+    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> buffer =
+      Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(rhs.rows(), 3);
     const std::size_t nf = K_.size();
 #ifdef PME_HAS_TBB
     if(nf >= parallel_threshold)
@@ -88,18 +91,18 @@ public:
       // The maps (the costly part: a rotation per face) in parallel, the
       // scatter serially, in face order: the result does not depend on the
       // number of threads.
-      contrib_.resize(nf);
+      std::vector<Eigen::Matrix3d> contributions(nf);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
         for(std::size_t f = r.begin(); f != r.end(); ++f)
-          contrib_[f] = ops_->area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval()
+          contributions[f] = ops_->area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval()
                                              : Eigen::Matrix3d(K_[f] * map_of_face(f).transpose());
       });
       for(std::size_t f = 0; f < nf; ++f)
       {
         const Triangle& t = ops_->faces()[f];
-        for(int c = 0; c < 3; ++c) buffer_.row(t[c]) += contrib_[f].row(c);
+        for(int c = 0; c < 3; ++c) buffer.row(t[c]) += contributions[f].row(c);
       }
-      rhs.middleCols<3>(first_column) += buffer_;
+      rhs.middleCols<3>(first_column) += buffer;
       return;
     }
 #endif
@@ -108,9 +111,9 @@ public:
       if(ops_->area(f) == 0.0) continue;
       const Eigen::Matrix3d contrib = K_[f] * map_of_face(f).transpose(); // row c: corner c
       const Triangle& t = ops_->faces()[f];
-      for(int c = 0; c < 3; ++c) buffer_.row(t[c]) += contrib.row(c);
+      for(int c = 0; c < 3; ++c) buffer.row(t[c]) += contrib.row(c);
     }
-    rhs.middleCols<3>(first_column) += buffer_;
+    rhs.middleCols<3>(first_column) += buffer;
   }
 
   /// With TBB (macro `PME_HAS_TBB`), meshes with at least this many faces
@@ -134,9 +137,6 @@ private:
 
   const Discrete_operators* ops_;
   std::vector<Eigen::Matrix3d> K_;
-  // Scratch space: one object must not be used by two threads at once.
-  mutable Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> buffer_;
-  mutable std::vector<Eigen::Matrix3d> contrib_;
 };
 
 /// \ingroup PkgPoissonMeshEditingEngine

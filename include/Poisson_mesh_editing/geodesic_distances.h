@@ -62,29 +62,41 @@ public:
   /// a vertex out of range; `Solver_failure` if a factorization fails).
   Vertex_distances(const Point_matrix& X, const std::vector<Triangle>& faces,
                    Distance_method method = Distance_method::Dijkstra)
-    : X_(X), faces_(faces), method_(method), components_(X.rows(), -1)
+    : X_(X), faces_(faces), method_(method)
   {
-    const int n = int(X.rows());
-    std::vector<std::pair<int, int>> edges;
-    edges.reserve(6 * faces.size());
+    const std::size_t n = std::size_t(X.rows());
     for(std::size_t f = 0; f < faces.size(); ++f)
       for(int c = 0; c < 3; ++c)
-      {
-        const int a = faces[f][c], b = faces[f][(c + 1) % 3];
-        if(a < 0 || b < 0 || a >= n || b >= n)
+        if(faces[f][c] < 0 || std::size_t(faces[f][c]) >= n)
           throw Invalid_input("distances: face " + std::to_string(f) + " names a vertex out of range");
-        edges.emplace_back(a, b);
-        edges.emplace_back(b, a);
+    // Each vertex's sorted ring gives its out-edges in order: the graph is
+    // built in place, with no sort of the edge list.
+    const std::vector<std::vector<int>> ring = vertex_rings(n, faces);
+    std::size_t m = 0;
+    for(const std::vector<int>& r : ring) m += r.size();
+    std::vector<std::size_t> from, to;
+    std::vector<Edge_length> lengths;
+    from.reserve(m);
+    to.reserve(m);
+    lengths.reserve(m);
+    for(std::size_t v = 0; v < n; ++v)
+      for(int w : ring[v])
+      {
+        from.push_back(v);
+        to.push_back(std::size_t(w));
+        lengths.push_back(Edge_length{(X.row(Eigen::Index(v)) - X.row(w)).norm()});
       }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    std::vector<Edge_length> lengths(edges.size());
-    for(std::size_t e = 0; e < edges.size(); ++e)
-      lengths[e].length = (X.row(edges[e].first) - X.row(edges[e].second)).norm();
-    graph_ = Graph(boost::edges_are_sorted, edges.begin(), edges.end(), lengths.begin(), std::size_t(n));
+    double total = 0.0;
+    for(const Edge_length& e : lengths) total += e.length;
+    const double mean_edge = m == 0 ? 0.0 : total / double(m);
+    // (The in-place construction takes the arrays' contents.)
+    graph_ = Graph(boost::construct_inplace_from_sources_and_targets, from, to, lengths, n);
 
-    components_ = vertex_components(std::size_t(n), faces).label; // the heat method needs them
-    if(method_ == Distance_method::Heat_method) prepare_heat(lengths);
+    if(method_ == Distance_method::Heat_method)
+    {
+      components_ = vertex_components(n, faces).label;
+      prepare_heat(mean_edge);
+    }
   }
 
   /// The method in use.
@@ -108,8 +120,53 @@ public:
     return d;
   }
 
+  /// The shortest path over the edges from vertex `a` to vertex `b`, both
+  /// included (Dijkstra, stopped when `b` is reached); empty if `b` cannot
+  /// be reached. `Invalid_input` if a vertex is out of range.
+  std::vector<int> shortest_path(int a, int b) const
+  {
+    const std::size_t n = std::size_t(X_.rows());
+    if(a < 0 || b < 0 || std::size_t(a) >= n || std::size_t(b) >= n)
+      throw Invalid_input("distances: path end " + std::to_string(a < 0 || std::size_t(a) >= n ? a : b) +
+                          " is out of range");
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> d(n, inf);
+    std::vector<std::size_t> pred(n);
+    const auto index = boost::get(boost::vertex_index, graph_);
+    try
+    {
+      boost::dijkstra_shortest_paths(graph_, std::size_t(a),
+                                     boost::predecessor_map(boost::make_iterator_property_map(pred.begin(), index))
+                                       .distance_map(boost::make_iterator_property_map(d.begin(), index))
+                                       .weight_map(boost::get(&Edge_length::length, graph_))
+                                       .visitor(Stop_at{std::size_t(b)}));
+    }
+    catch(const Reached&)
+    {}
+    std::vector<int> path;
+    if(d[std::size_t(b)] == inf) return path;
+    for(std::size_t v = std::size_t(b);; v = pred[v])
+    {
+      path.push_back(int(v));
+      if(v == std::size_t(a) || pred[v] == v) break;
+    }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
 private:
   struct Edge_length { double length; };
+  // Dijkstra stops (by this exception, Boost Graph's way) once it settles the target.
+  struct Reached {};
+  struct Stop_at : boost::default_dijkstra_visitor
+  {
+    std::size_t target;
+    explicit Stop_at(std::size_t t) : target(t) {}
+    template <class Graph> void examine_vertex(std::size_t v, const Graph&) const
+    {
+      if(v == target) throw Reached();
+    }
+  };
   using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Edge_length>;
   std::vector<double> dijkstra(const std::vector<int>& sources, std::vector<int>* nearest) const
   {
@@ -151,14 +208,11 @@ private:
   // cotangent Laplacian L with 1e-8 added on the diagonal (so that it can
   // be factored), the time step t = h^2 (h the mean edge length); factored:
   // M + t L (the heat flow) and L (the Poisson step).
-  void prepare_heat(const std::vector<Edge_length>& lengths)
+  void prepare_heat(double h)
   {
     heat_ = std::make_unique<Heat_data>(X_, faces_);
     Heat_data& H = *heat_;
     const Eigen::Index n = X_.rows();
-    double total = 0.0;
-    for(const Edge_length& e : lengths) total += e.length;
-    const double h = lengths.empty() ? 0.0 : total / double(lengths.size());
     Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
     for(std::size_t f = 0; f < faces_.size(); ++f)
       for(int c = 0; c < 3; ++c) mass[faces_[f][c]] += H.ops.area(f) / 3.0;

@@ -184,11 +184,10 @@ public:
     for(std::size_t v = 0; v < points.size(); ++v) vs.push_back(add_vertex(result));
     for(const std::vector<std::size_t>& p : polygons)
       CGAL::Euler::add_face(std::vector<typename GT::vertex_descriptor>{vs[p[0]], vs[p[1]], vs[p[2]]}, result);
-    auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np_out, CGAL::internal_np::vertex_point),
-                                                  CGAL::get_property_map(CGAL::vertex_point, result));
-    using Point = typename boost::property_traits<decltype(vpm)>::value_type;
+    auto vpm = vertex_point_map_of(result, np_out);
+    const auto construct = point_construction_of<decltype(vpm)>(np_out);
     for(std::size_t v = 0; v < points.size(); ++v)
-      put(vpm, vs[v], Point(points[v].x(), points[v].y(), points[v].z()));
+      put(vpm, vs[v], construct(points[v].x(), points[v].y(), points[v].z()));
     out = std::move(result);
     return m_.report;
   }
@@ -223,8 +222,7 @@ private:
                         const std::string& name, internal::Merge_part& part, int& u, int& v)
   {
     Indexed_mesh<Mesh> im(m, np, name);
-    auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
-                                                  CGAL::get_const_property_map(CGAL::vertex_point, m));
+    auto vpm = const_vertex_point_map_of(m, np);
     part.name = name;
     part.X = im.read_points(vpm);
     part.F = im.triangles();

@@ -8,7 +8,7 @@
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 
 #include <CGAL/Named_function_parameters.h>
 
@@ -53,7 +53,7 @@ template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_
 void check_triangle_mesh(const TriangleMesh& tm,
                          const NamedParameters& np = CGAL::parameters::default_values())
 {
-  internal::Indexed_mesh<TriangleMesh> im(tm, np);
+  Indexed_mesh<TriangleMesh> im(tm, np);
   (void)im;
 }
 
@@ -69,8 +69,8 @@ void check_compatible(const TM1& tm1, const TM2& tm2,
                       const NP1& np1 = CGAL::parameters::default_values(),
                       const NP2& np2 = CGAL::parameters::default_values())
 {
-  internal::Indexed_mesh<TM1> a(tm1, np1, "first mesh");
-  internal::Indexed_mesh<TM2> b(tm2, np2, "second mesh");
+  Indexed_mesh<TM1> a(tm1, np1, "first mesh");
+  Indexed_mesh<TM2> b(tm2, np2, "second mesh");
   internal::check_same_connectivity(a, b);
 }
 

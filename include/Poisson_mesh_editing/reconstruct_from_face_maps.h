@@ -10,7 +10,7 @@
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -64,9 +64,8 @@ Reconstruction_report reconstruct_from_face_maps(TriangleMesh& tm, const FaceMap
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   using Traits = internal::Solver_traits_of<NamedParameters, Default_solver_traits>;
 
-  internal::Indexed_mesh<TriangleMesh> im(tm, np);
-  auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                              CGAL::get_property_map(CGAL::vertex_point, tm));
+  Indexed_mesh<TriangleMesh> im(tm, np);
+  auto vpm = vertex_point_map_of(tm, np);
   auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                               CGAL::Static_boolean_property_map<vertex_descriptor, false>());
   const Point_matrix X0 = im.read_points(vpm);
@@ -86,7 +85,7 @@ Reconstruction_report reconstruct_from_face_maps(TriangleMesh& tm, const FaceMap
   Eigen::MatrixXd X = X0;
   solver.solve(rhs, X);
 
-  im.write_points(X, vpm);
+  im.write_points(X, vpm, point_construction_of<decltype(vpm)>(np));
   Reconstruction_report report;
   report.degenerate_faces = ops.degenerate_faces().size();
   report.gauge_components = solver.gauge_vertices().size();

@@ -11,7 +11,7 @@
 // builds any CGAL FaceGraph from it.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Indexed_mesh.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -353,14 +353,14 @@ void soup_to_mesh(const Triangle_soup& soup, TriangleMesh& tm)
 {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
   if(num_vertices(tm) != 0) throw Invalid_input("soup_to_mesh: the output mesh is not empty");
-  auto vpm = get(CGAL::vertex_point, tm);
-  using Point = typename boost::property_traits<decltype(vpm)>::value_type;
+  auto vpm = vertex_point_map_of(tm);
+  const auto construct = point_construction_of<decltype(vpm)>();
   std::vector<vertex_descriptor> vs;
   vs.reserve(soup.points.size());
   for(const Eigen::Vector3d& p : soup.points)
   {
     vertex_descriptor v = add_vertex(tm);
-    put(vpm, v, Point(p.x(), p.y(), p.z()));
+    put(vpm, v, construct(p.x(), p.y(), p.z()));
     vs.push_back(v);
   }
   for(std::size_t f = 0; f < soup.triangles.size(); ++f)

@@ -8,6 +8,7 @@
 // closed vertex path. Meshes are index arrays (Point_matrix + triangles).
 
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/geodesic_distances.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
 
@@ -18,7 +19,6 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <string>
 #include <unordered_map>
 #include <utility>
@@ -200,48 +200,18 @@ inline double alignment_cost(const Point_matrix& XA, const std::vector<int>& LA,
   return cost;
 }
 
-// Shortest edge path from a to b (Dijkstra, edge lengths), both ends included.
-inline std::vector<int> shortest_edge_path(const Point_matrix& X, const std::vector<std::vector<int>>& ring, int a,
-                                           int b)
-{
-  const std::size_t n = std::size_t(X.rows());
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> prev(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  dist[std::size_t(a)] = 0.0;
-  queue.emplace(0.0, a);
-  while(!queue.empty())
-  {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if(d > dist[std::size_t(v)]) continue;
-    if(v == b) break;
-    for(int w : ring[std::size_t(v)])
-    {
-      const double nd = d + (X.row(w) - X.row(v)).norm();
-      if(nd < dist[std::size_t(w)]) { dist[std::size_t(w)] = nd; prev[std::size_t(w)] = v; queue.emplace(nd, w); }
-    }
-  }
-  std::vector<int> path;
-  if(!std::isfinite(dist[std::size_t(b)])) return path;
-  for(int v = b; v >= 0; v = prev[std::size_t(v)]) path.push_back(v);
-  std::reverse(path.begin(), path.end());
-  return path;
-}
-
 // A closed vertex path through the snapped vertices (in order), joined by
 // shortest edge paths, with every loop it makes on itself cut out so that
 // it visits each vertex once. keep[k] tells whether snapped vertex k is on it.
 inline std::vector<int> closed_simple_path(const Merge_part& p, const std::vector<int>& snapped)
 {
-  const std::vector<std::vector<int>> ring = vertex_rings(std::size_t(p.X.rows()), p.F);
+  const Vertex_distances edges(p.X, p.F);
   std::vector<int> walk;
   for(std::size_t k = 0; k < snapped.size(); ++k)
   {
     const int a = snapped[k], b = snapped[(k + 1) % snapped.size()];
     if(a == b) continue;
-    const std::vector<int> seg = shortest_edge_path(p.X, ring, a, b);
+    const std::vector<int> seg = edges.shortest_path(a, b);
     if(seg.empty())
       throw Invalid_input(p.name + ": vertices " + std::to_string(a) + " and " + std::to_string(b) +
                           ", where consecutive boundary vertices of the other mesh land, are not connected");
