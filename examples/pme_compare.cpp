@@ -51,14 +51,11 @@ int main(int argc, char** argv)
     if(!angles_file.empty())
     {
       const std::vector<double> angles = PME::normal_angles(sa.points, sb.points, sa.triangles);
-      std::ofstream out(angles_file);
-      out.precision(9);
-      for(double x : angles) out << x << "\n";
-      if(!out)
-      {
-        std::remove(angles_file.c_str());
-        throw pme_tool::Tool_error(angles_file + ": cannot write the file");
-      }
+      pme_tool::Staged_file out(angles_file);
+      out.stream().precision(9);
+      for(double x : angles) out.stream() << x << "\n";
+      out.finish();
+      out.publish();
     }
     std::printf("mean_normal_angle_deg %.6g max_normal_angle_deg %.6g mean_vertex_distance %.6g "
                 "max_vertex_distance %.6g mean_vertex_distance_rel_diag %.6g mean_vertex_distance_rel_edge %.6g "

@@ -77,6 +77,17 @@ int run(int argc, char** argv)
   settings.distances = choose<PME::Distance_method>(
     "distances", distances, {{"dijkstra", PME::Distance_method::Dijkstra}, {"heat", PME::Distance_method::Heat_method}});
   if(vm.count("naive")) settings.mode = PME::Editing_mode::Naive;
+  // Options are checked before the mesh is read, so that a bad option is
+  // not reported as a fault of the mesh file.
+  try
+  {
+    PME::check_propagation_settings(prop);
+    PME::check_deformation_settings(settings);
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(e.what());
+  }
 
   Mesh mesh = pme_tool::read_triangle_mesh(inputs[0]);
   std::vector<PME::Selection_status> status;
@@ -94,7 +105,7 @@ int run(int argc, char** argv)
   {
     const double det = T.topLeftCorner<3, 3>().determinant();
     if(!(std::abs(det - 1.0) <= 1e-4))
-      throw Tool_error(def + ": --rigid: the matrix scales volumes by " + std::to_string(det) + ", it is not rigid");
+      throw Tool_error(def + ": --rigid: the matrix scales volumes by " + pme_tool::number_text(det) + ", it is not rigid");
   }
   std::size_t conditions[2] = {0, 0};
   try

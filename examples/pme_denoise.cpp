@@ -48,8 +48,13 @@ int run(int argc, char** argv)
   if(out.empty()) throw Tool_error("give the output file with -o OUT");
   if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
   st.bilateral = vm.count("smooth") == 0;
+  // Bounds on the work a command line can ask for (each iteration is a
+  // normal filter and a Poisson solve; a progress bar shows on a terminal).
+  if(st.iterations > 10000) throw Tool_error("--iterations must be at most 10000, got " + std::to_string(st.iterations));
+  if(st.normal_iterations > 1000)
+    throw Tool_error("--normal-passes must be at most 1000, got " + std::to_string(st.normal_iterations));
   if(!(sigma_g_pi > 0.0 && std::isfinite(sigma_g_pi)))
-    throw Tool_error("--sigma-g must be positive (in units of pi), got " + std::to_string(sigma_g_pi));
+    throw Tool_error("--sigma-g must be positive (in units of pi), got " + pme_tool::number_text(sigma_g_pi));
   st.sigma_g = sigma_g_pi * M_PI;
   if(anchoring == "screened") st.anchoring = PME::Anchoring::Screened;
   else if(anchoring == "constrained") st.anchoring = PME::Anchoring::Constrained;
@@ -82,6 +87,8 @@ int run(int argc, char** argv)
   std::cerr << "pme_denoise: wrote " << out << " (" << (st.bilateral ? "denoised" : "smoothed") << ", "
             << report.iterations << " iterations, " << num_vertices(mesh) << " vertices";
   if(report.degenerate_faces) std::cerr << ", " << report.degenerate_faces << " degenerate faces left as they were";
+  if(report.clean_input) std::cerr << ", clean piecewise-planar input: returned unchanged";
+  if(report.flipped_faces) std::cerr << "; warning: " << report.flipped_faces << " faces flipped (folds; try fewer iterations or a smaller sigma-f)";
   std::cerr << ")\n";
   return 0;
 }

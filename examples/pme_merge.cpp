@@ -59,7 +59,7 @@ Mesh::Halfedge_index border_edge(const std::string& option, const std::string& t
   const std::vector<double> uv = numbers(option, text, 2);
   for(double x : uv)
     if(!(x >= 0.0 && x < double(num_vertices(m)) && x == std::floor(x)))
-      throw Tool_error("--" + option + ": " + std::to_string(x) + " is not a vertex index of the mesh");
+      throw Tool_error("--" + option + ": " + pme_tool::number_text(x) + " is not a vertex index of the mesh");
   const auto h = CGAL::halfedge(Mesh::Vertex_index(Mesh::size_type(uv[0])), Mesh::Vertex_index(Mesh::size_type(uv[1])), m);
   if(!h.second)
     throw Tool_error("--" + option + ": vertices " + text + " do not share an edge");
@@ -98,7 +98,7 @@ int run(int argc, char** argv)
   if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
   if(int(!project.empty()) + int(!keys.empty()) + int(!cylinder.empty()) > 1)
     throw Tool_error("give at most one of --project, --keys and --cylinder");
-  if(!(s.weight <= 1.0)) throw Tool_error("--weight must be at most 1, got " + std::to_string(s.weight));
+  if(!(s.weight <= 1.0)) throw Tool_error("--weight must be at most 1, got " + pme_tool::number_text(s.weight));
   if(s.propagation.influence_radius < 0.0 || !std::isfinite(s.propagation.influence_radius))
     throw Tool_error("--radius must be finite and at least 0");
   if(s.seam_smoothing_rings < 0) throw Tool_error("--smooth-seam must be at least 0");

@@ -93,13 +93,14 @@ int run(int argc, char** argv)
   if(want_time == want_frames) throw Tool_error("give exactly one of -t T and --frames N");
   if(want_time)
   {
-    if(!(t >= 0.0 && t <= 1.0)) throw Tool_error("-t must be in [0, 1], got " + std::to_string(t));
+    if(!(t >= 0.0 && t <= 1.0)) throw Tool_error("-t must be in [0, 1], got " + pme_tool::number_text(t));
     if(out.empty()) throw Tool_error("-t needs -o OUT");
     if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
   }
   else
   {
     if(frames < 2) throw Tool_error("--frames must be at least 2, got " + std::to_string(frames));
+    if(frames > 100000) throw Tool_error("--frames must be at most 100000, got " + std::to_string(frames));
     if(out_dir.empty()) throw Tool_error("--frames needs --out-dir DIR");
   }
   if(anchor >= 0 && std::size_t(anchor) >= num_vertices(source))
@@ -134,22 +135,28 @@ int run(int argc, char** argv)
     return 0;
   }
 
+  // All frames or none: each is staged beside its target and finished
+  // (flushed, checked) before the first replaces anything; a folder this
+  // run created is removed again if it fails.
   std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if(ec || !fs::is_directory(out_dir)) throw Tool_error(out_dir + ": cannot create the folder");
+  const bool existed = fs::exists(out_dir, ec);
+  if(existed && !fs::is_directory(out_dir, ec)) throw Tool_error(out_dir + ": exists and is not a folder");
+  if(!existed)
+  {
+    fs::create_directories(out_dir, ec);
+    if(ec || !fs::is_directory(out_dir)) throw Tool_error(out_dir + ": cannot create the folder");
+  }
   std::vector<double> times;
   for(int i = 0; i < frames; ++i) times.push_back(double(i) / double(frames - 1));
-  std::vector<std::string> written;
   pme_tool::Progress_bar bar("pme_morph");
   const double v0 = PME::enclosed_volume(A, psi->triangles());
   try
   {
+    pme_tool::Staged_meshes staged;
     Mesh result = source;
     auto write_frame = [&](std::size_t i, const PME::Point_matrix& X) {
       set_points(result, X);
-      const std::string path = (fs::path(out_dir) / frame_name(i, times.size())).string();
-      pme_tool::write_mesh(path, result);
-      written.push_back(path);
+      staged.add((fs::path(out_dir) / frame_name(i, times.size())).string(), result);
     };
     if(linear)
       for(std::size_t i = 0; i < times.size(); ++i)
@@ -159,10 +166,11 @@ int run(int argc, char** argv)
       }
     else
       psi->interpolate_sequence(times, write_frame, std::ref(bar));
+    staged.publish();
   }
   catch(...)
   {
-    for(const std::string& p : written) std::remove(p.c_str());
+    if(!existed) fs::remove(out_dir, ec); // only if empty
     throw;
   }
   const double vmid = PME::enclosed_volume(shape_at(0.5), psi->triangles());

@@ -1,21 +1,29 @@
 // Shared pieces of the command-line tools: reading a mesh with a clear
-// error, writing without leaving partial files, and a progress bar.
+// error, writing atomically (a complete new file or none: never a partial
+// one, never the loss of a file that was there), and a progress bar.
 #ifndef PME_TOOL_SUPPORT_H
 #define PME_TOOL_SUPPORT_H
 
+#include <Poisson_mesh_editing/IO/mesh_file.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
 
@@ -31,6 +39,15 @@ struct Tool_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+// A number as the tools print it (up to 12 significant digits: 1.0000000001
+// stays itself, where std::to_string would print 1.000000).
+inline std::string number_text(double x)
+{
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+
 inline bool has_mesh_extension(const std::string& path)
 {
   const auto dot = path.find_last_of('.');
@@ -41,31 +58,32 @@ inline bool has_mesh_extension(const std::string& path)
 }
 
 // Reads a triangle mesh, keeping the file's vertex and face order (so two
-// files with the same face lists give compatible meshes).
+// files with the same face lists give compatible meshes), with the
+// library's strict reader: every error names the file, the line or element
+// and the cause.
 inline Mesh read_triangle_mesh(const std::string& path)
 {
   if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported file type (use .off, .obj or .ply)");
+  Poisson_mesh_editing::Indexed_shape s;
+  try
   {
-    std::ifstream probe(path);
-    if(!probe) throw Tool_error(path + ": cannot open the file");
+    s = Poisson_mesh_editing::read_triangle_mesh_file(path);
+    Poisson_mesh_editing::check_coordinates(s.points, path);
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(e.what());
   }
   std::vector<Point> points;
+  points.reserve(std::size_t(s.points.rows()));
+  for(Eigen::Index i = 0; i < s.points.rows(); ++i) points.emplace_back(s.points(i, 0), s.points(i, 1), s.points(i, 2));
   std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)) || points.empty())
-    throw Tool_error(path + ": not a readable mesh (bad syntax, or a coordinate that is not a number)");
-  for(std::size_t i = 0; i < points.size(); ++i)
-    if(!std::isfinite(points[i].x()) || !std::isfinite(points[i].y()) || !std::isfinite(points[i].z()))
-      throw Tool_error(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+  polygons.reserve(s.triangles.size());
+  for(const auto& t : s.triangles)
+    polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
   for(std::size_t f = 0; f < polygons.size(); ++f)
-  {
-    if(polygons[f].size() != 3)
-      throw Tool_error(path + ": face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
-                       " vertices; only triangle meshes are supported");
-    for(std::size_t v : polygons[f])
-      if(v >= points.size())
-        throw Tool_error(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                         ", out of range");
-  }
+    if(polygons[f][0] == polygons[f][1] || polygons[f][1] == polygons[f][2] || polygons[f][0] == polygons[f][2])
+      throw Tool_error(path + ": face " + std::to_string(f) + " names a vertex twice");
   if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
     throw Tool_error(path + ": the faces do not form an oriented manifold mesh");
   Mesh m;
@@ -89,17 +107,210 @@ int run_tool(const char* name, Body&& body)
   return 1;
 }
 
-// Writes `m` to `path` (format by extension); on failure removes what was
-// written and throws.
+// An output file staged beside its target: written to a new file in the
+// target's folder, flushed, checked and synced (finish()), then renamed
+// over the target (publish()). On any failure the staged file is removed
+// and the target is as it was; a file that was there is never truncated or
+// deleted. A target that exists and is not a regular file (a device, a
+// pipe) is written in place, never removed nor replaced.
+class Staged_file
+{
+public:
+  explicit Staged_file(std::string target) : target_(std::move(target))
+  {
+    struct stat st;
+    const bool exists = ::stat(target_.c_str(), &st) == 0;
+    if(exists && S_ISDIR(st.st_mode)) throw Tool_error(target_ + ": is a folder, not a file");
+    if(exists && !S_ISREG(st.st_mode))
+    {
+      direct_ = true;
+      stream_.open(target_, std::ios::binary);
+      if(!stream_) fail("cannot open the file");
+      return;
+    }
+    // Follow a symbolic link, so that the file it names is replaced, not the link.
+    std::string real = target_;
+    if(char* r = ::realpath(target_.c_str(), nullptr)) { real = r; std::free(r); }
+    final_ = real;
+    const std::size_t slash = real.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? std::string(".") : real.substr(0, slash + 1);
+    const std::string base = slash == std::string::npos ? real : real.substr(slash + 1);
+    std::string pattern = (slash == std::string::npos ? std::string() : dir) + "." + base + ".pme-XXXXXX";
+    std::vector<char> buf(pattern.begin(), pattern.end());
+    buf.push_back('\0');
+    const int fd = ::mkstemp(buf.data());
+    if(fd < 0) fail("cannot create a file in its folder");
+    staged_ = buf.data();
+    // The permissions the target has, or a new file's.
+    mode_t mode = 0;
+    if(exists) mode = st.st_mode & 07777;
+    else
+    {
+      const mode_t mask = ::umask(0);
+      ::umask(mask);
+      mode = 0666 & ~mask;
+    }
+    ::fchmod(fd, mode);
+    ::close(fd);
+    stream_.open(staged_, std::ios::binary | std::ios::trunc);
+    if(!stream_) fail("cannot write the file");
+  }
+
+  Staged_file(const Staged_file&) = delete;
+  Staged_file& operator=(const Staged_file&) = delete;
+
+  ~Staged_file()
+  {
+    if(!staged_.empty() && !published_) std::remove(staged_.c_str());
+  }
+
+  std::ostream& stream() { return stream_; }
+  const std::string& target() const { return target_; }
+
+  // Flushes, checks and syncs what was written; throws (and removes the
+  // staged file) if anything failed, e.g. on a full disk.
+  void finish()
+  {
+    errno = 0;
+    stream_.flush();
+    const bool good = stream_.good();
+    stream_.close();
+    if(!good || stream_.fail()) fail("cannot write the file");
+    if(direct_) return;
+    const int fd = ::open(staged_.c_str(), O_RDONLY);
+    if(fd < 0 || ::fsync(fd) != 0)
+    {
+      if(fd >= 0) ::close(fd);
+      fail("cannot write the file");
+    }
+    ::close(fd);
+  }
+
+  // Moves the finished file over the target.
+  void publish()
+  {
+    if(direct_) return;
+    errno = 0;
+    if(std::rename(staged_.c_str(), final_.c_str()) != 0) fail("cannot replace the file");
+    published_ = true;
+  }
+
+private:
+  [[noreturn]] void fail(const std::string& what)
+  {
+    const int e = errno;
+    if(stream_.is_open()) stream_.close();
+    if(!staged_.empty()) { std::remove(staged_.c_str()); staged_.clear(); }
+    throw Tool_error(target_ + ": " + what + (e != 0 ? std::string(" (") + std::strerror(e) + ")" : std::string()));
+  }
+
+  std::string target_, final_, staged_;
+  std::ofstream stream_;
+  bool direct_ = false, published_ = false;
+};
+
+inline std::string lower_extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  std::string ext = dot == std::string::npos ? std::string() : path.substr(dot + 1);
+  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// Writes `m` into a staged file in the format of the target's extension
+// (binary PLY, as CGAL writes it by file name); finish() is the caller's.
+inline void write_mesh_to(Staged_file& file, const Mesh& m)
+{
+  const std::string ext = lower_extension(file.target());
+  std::ostream& os = file.stream();
+  bool ok = false;
+  if(ext == "off")
+  {
+    os.precision(17);
+    ok = CGAL::IO::write_OFF(os, m, CGAL::parameters::stream_precision(17));
+  }
+  else if(ext == "obj")
+  {
+    os.precision(17);
+    ok = CGAL::IO::write_OBJ(os, m, CGAL::parameters::stream_precision(17));
+  }
+  else
+  {
+    CGAL::IO::set_mode(os, CGAL::IO::BINARY);
+    ok = CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17));
+  }
+  if(!ok) file.finish(); // reports the stream's failure; otherwise:
+  if(!ok) throw Tool_error(file.target() + ": cannot write the file");
+}
+
+// Writes `m` to `path` (format by extension), atomically: the file at
+// `path` is either the whole new mesh or what it was before.
+// A result with a coordinate that is not finite, or beyond what the tools
+// read back, is refused before anything is written; so is an empty one.
+inline void check_finite_result(const std::string& path, const Mesh& m)
+{
+  Poisson_mesh_editing::Point_matrix X(Eigen::Index(m.number_of_vertices()), 3);
+  Eigen::Index i = 0;
+  for(Mesh::Vertex_index v : m.vertices())
+  {
+    const Point& p = m.point(v);
+    X.row(i++) = Eigen::RowVector3d(p.x(), p.y(), p.z());
+  }
+  try
+  {
+    Poisson_mesh_editing::check_coordinates(X, path + ": the result");
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(std::string(e.what()) + "; nothing written");
+  }
+  if(m.number_of_faces() == 0) throw Tool_error(path + ": the result has no face; nothing written");
+}
+
 inline void write_mesh(const std::string& path, const Mesh& m)
 {
   if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported output type (use .off, .obj or .ply)");
-  if(!CGAL::IO::write_polygon_mesh(path, m, CGAL::parameters::stream_precision(17)))
-  {
-    std::remove(path.c_str());
-    throw Tool_error(path + ": cannot write the file");
-  }
+  check_finite_result(path, m);
+  Staged_file file(path);
+  write_mesh_to(file, m);
+  file.finish();
+  file.publish();
 }
+
+// Several meshes written all or nothing: every file is staged and finished
+// before the first is published.
+class Staged_meshes
+{
+public:
+  void add(const std::string& path, const Mesh& m)
+  {
+    if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported output type (use .off, .obj or .ply)");
+    check_finite_result(path, m);
+    files_.push_back(std::make_unique<Staged_file>(path));
+    write_mesh_to(*files_.back(), m);
+    files_.back()->finish();
+  }
+  // Publishes all; if a rename fails, says which files were replaced.
+  void publish()
+  {
+    for(std::size_t i = 0; i < files_.size(); ++i)
+    {
+      try
+      {
+        files_[i]->publish();
+      }
+      catch(const Tool_error& e)
+      {
+        throw Tool_error(std::string(e.what()) + "; " + std::to_string(i) + " of " + std::to_string(files_.size()) +
+                         " files were written before it, the others are as they were");
+      }
+    }
+  }
+  std::size_t size() const { return files_.size(); }
+
+private:
+  std::vector<std::unique_ptr<Staged_file>> files_;
+};
 
 // A progress bar on stderr, drawn only when stderr is a terminal.
 class Progress_bar

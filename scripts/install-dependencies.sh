@@ -16,6 +16,7 @@ packages=(
   libmeshsdfilter-dev  # optional: the denoising peer in denoise_benchmark (headers)
   python3 povray povray-includes gnuplot-nox  # the manual's figures: python3 doc/make_figures.py
   time                 # /usr/bin/time: benchmark/compile_time.sh (seconds and peak memory of a compile)
+  clang libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes: scripts/fuzz.sh
 )
 
 missing=()

@@ -3,7 +3,8 @@
 # the whole test suite in the release preset and in the debug
 # AddressSanitizer/UBSan preset, then installs the library to a temporary
 # prefix and builds an outside project against it with find_package, and
-# builds the Doxygen reference, failing on any warning, and (with the
+# fuzzes the readers and the one-call functions for a bounded time
+# (scripts/fuzz.sh), builds the Doxygen reference, failing on any warning, and (with the
 # release preset) renders the manual's figures into build/fig-check.
 #   scripts/test.sh            everything
 #   scripts/test.sh release    one preset only (release or sanitize)
@@ -29,6 +30,9 @@ cmake --install build/"${presets[0]}" --prefix "$prefix" >/dev/null
 cmake -S test/consumer -B "$consumer_build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$consumer_build" -j"$jobs" >/dev/null
 "$consumer_build"/pme_consumer
+
+echo "=== fuzzing: the readers and the one-call functions (libFuzzer, ASan, UBSan; scripts/fuzz.sh)" >&2
+bash scripts/fuzz.sh "${PME_FUZZ_SECONDS:-20}"
 
 echo "=== the Doxygen reference (fails on any warning)" >&2
 bash scripts/build-reference.sh

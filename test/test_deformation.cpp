@@ -9,9 +9,11 @@
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 #include <Poisson_mesh_editing/shape_measures.h>
+#include <Poisson_mesh_editing/topology.h>
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -238,6 +240,40 @@ TEST_CASE("Nearest copies the nearest constrained vertex's change; Uniform gives
       for(std::size_t v = 21; v < q.size(); ++v) CHECK(angle_between(q[v], mean) < 1e-9);
     }
   }
+}
+
+TEST_CASE("Vertex_distances: a shortest path is an edge path as long as the distance", "[deformation][distances]")
+{
+  PME::Triangle_soup a = PME::make_grid(20, 20, 1.0, 1.0), b = PME::make_grid(3, 3, 1.0, 1.0);
+  for(Eigen::Vector3d& p : a.points) p.z() = 0.1 * std::sin(5.0 * p.x()) * std::cos(3.0 * p.y());
+  // Two components: the bumpy grid, and a small flat one beside it.
+  const int na = int(a.points.size());
+  for(const Eigen::Vector3d& p : b.points) a.points.push_back(p + Eigen::Vector3d(3.0, 0.0, 0.0));
+  for(PME::Triangle t : b.triangles) a.triangles.push_back({t[0] + na, t[1] + na, t[2] + na});
+  const PME::Point_matrix X = PME::soup_points(a);
+  const PME::Vertex_distances dist(X, a.triangles);
+  const std::vector<std::vector<int>> ring = PME::vertex_rings(std::size_t(X.rows()), a.triangles);
+  for(int from : {0, 37, 220})
+  {
+    const std::vector<double> d = dist.from({from});
+    for(int to : {0, 5, 199, 440})
+    {
+      const std::vector<int> path = dist.shortest_path(from, to);
+      REQUIRE(!path.empty());
+      CHECK(path.front() == from);
+      CHECK(path.back() == to);
+      double length = 0.0;
+      for(std::size_t k = 0; k + 1 < path.size(); ++k)
+      {
+        const std::vector<int>& r = ring[std::size_t(path[k])];
+        CHECK(std::binary_search(r.begin(), r.end(), path[k + 1]));  // an edge
+        length += (X.row(path[k]) - X.row(path[k + 1])).norm();
+      }
+      CHECK(length == Approx(d[std::size_t(to)]).margin(1e-12));
+    }
+  }
+  CHECK(dist.shortest_path(0, na + 1).empty());  // another component
+  CHECK_THROWS_AS(dist.shortest_path(0, int(X.rows())), PME::Invalid_input);
 }
 
 TEST_CASE("Linear and Gaussian weights follow their formulas; a narrow Gaussian tends to Nearest",

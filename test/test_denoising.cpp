@@ -44,9 +44,95 @@ TEMPLATE_TEST_CASE("a clean plane and a clean cube are fixed points of denoising
     TestType m = make_mesh<TestType>(s);
     const PME::Point_matrix X0 = points_of(m);
     const PME::Filter_report r = PME::denoise_by_normals(m);
-    CHECK(r.iterations == 5);
+    CHECK(r.clean_input);
+    CHECK(r.iterations == 0);
     CHECK(max_row_distance(points_of(m), X0) <= exact_tolerance<TestType>() * bbox_diagonal(X0));
+    // With the clean-input test off, the filter itself keeps them (5 iterations).
+    TestType m2 = make_mesh<TestType>(s);
+    PME::Normal_filter_settings off;
+    off.clean_feature_angle = 0.0;
+    const PME::Filter_report r2 = PME::denoise_by_normals(m2, PME::parameters::filter_settings(off));
+    CHECK(!r2.clean_input);
+    CHECK(r2.iterations == 5);
+    CHECK(max_row_distance(points_of(m2), X0) <= exact_tolerance<TestType>() * bbox_diagonal(X0));
   }
+}
+
+TEST_CASE("coarse clean solids come back unchanged; noise or smoothing are not clean", "[denoising]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  PME::Triangle_soup octahedron;
+  octahedron.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  octahedron.triangles = {{{0, 2, 4}}, {{2, 1, 4}}, {{1, 3, 4}}, {{3, 0, 4}},
+                          {{2, 0, 5}}, {{1, 2, 5}}, {{3, 1, 5}}, {{0, 3, 5}}};
+  PME::Triangle_soup tetrahedron;
+  tetrahedron.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetrahedron.triangles = {{{0, 2, 1}}, {{0, 1, 3}}, {{1, 2, 3}}, {{0, 3, 2}}};
+  // The 8-vertex cube shrank to 2% of its volume and the octahedron to
+  // 0.06% before the clean-input test; each comes back within 1e-9 of the
+  // diagonal now.
+  for(const PME::Triangle_soup& s : {PME::make_cube(1), octahedron, tetrahedron})
+  {
+    Mesh m = make_mesh<Mesh>(s);
+    const PME::Point_matrix X0 = points_of(m);
+    const PME::Filter_report r = PME::denoise_by_normals(m);
+    CHECK(r.clean_input);
+    CHECK(r.flipped_faces == 0);
+    CHECK(max_row_distance(points_of(m), X0) <= 1e-9 * bbox_diagonal(X0));
+  }
+  // Noise far below the mesh size still leaves edges between flat and sharp.
+  {
+    Mesh m = make_mesh<Mesh>(PME::with_gaussian_noise(PME::make_cube(4), 1e-6, 3));
+    CHECK(!PME::denoise_by_normals(m).clean_input);
+  }
+  // Smoothing is meant to round features: the test does not apply to it.
+  {
+    Mesh m = make_mesh<Mesh>(PME::make_cube(1));
+    const PME::Point_matrix X0 = points_of(m);
+    const PME::Filter_report r = PME::smooth_by_normals(m);
+    CHECK(!r.clean_input);
+    CHECK(max_row_distance(points_of(m), X0) > 1e-3 * bbox_diagonal(X0));
+  }
+  // A setting out of range is refused.
+  PME::Normal_filter_settings bad;
+  bad.clean_feature_angle = 4.0;
+  Mesh m = make_mesh<Mesh>(PME::make_cube(1));
+  CHECK_THROWS_WITH(PME::denoise_by_normals(m, PME::parameters::filter_settings(bad)),
+                    Catch::Contains("clean_feature_angle must be in [0, pi], got 4"));
+}
+
+TEST_CASE("the report counts the faces a run flips", "[denoising]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // Heavy noise and many iterations of a wide filter: some faces fold.
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_cube(6), 0.6 / 6.0, 11);
+  Mesh m = make_mesh<Mesh>(noisy);
+  const PME::Point_matrix X0 = points_of(m);
+  PME::Normal_filter_settings s;
+  s.sigma_f = 3.0;
+  s.iterations = 20;
+  const PME::Normal_driven_filter<Mesh> filter(m, PME::parameters::filter_settings(s));
+  const PME::Filter_report r = filter.apply(m);
+  const auto a = PME::face_normals(X0, noisy.triangles), b = PME::face_normals(points_of(m), noisy.triangles);
+  std::size_t flipped = 0;
+  for(std::size_t f = 0; f < a.size(); ++f) flipped += a[f].dot(b[f]) < 0.0 ? 1 : 0;
+  CHECK(r.flipped_faces == flipped);  // an independent count
+  CHECK(filter.flipped_faces(X0) == 0);
+  // A known case: the clean sharpsphere of the shared data, denoised with
+  // the defaults (it is not piecewise planar), gets 9 folded faces.
+  const std::string dir = data_dir();
+  if(dir.empty()) return;
+  Mesh sphere;
+  if(!read_mesh(dir + "/denoise/sharpsphere/clean.obj", sphere)) return;
+  const PME::Point_matrix S0 = points_of(sphere);
+  const PME::Filter_report rs = PME::denoise_by_normals(sphere);
+  CHECK(!rs.clean_input);
+  const auto sa = PME::face_normals(S0, PME::read_indexed_mesh(sphere).triangles),
+             sb = PME::face_normals(points_of(sphere), PME::read_indexed_mesh(sphere).triangles);
+  std::size_t sphere_flipped = 0;
+  for(std::size_t f = 0; f < sa.size(); ++f) sphere_flipped += sa[f].dot(sb[f]) < 0.0 ? 1 : 0;
+  CHECK(rs.flipped_faces == sphere_flipped);
+  CHECK(rs.flipped_faces == 9);
 }
 
 TEMPLATE_TEST_CASE("a noisy plane becomes flat", "[denoising]", PME_TEST_MESH_TYPES)

@@ -117,6 +117,32 @@ TEMPLATE_TEST_CASE("errors: a non-finite coordinate is named, nothing is written
   }
 }
 
+TEMPLATE_TEST_CASE("errors: a mesh beyond 1e70 or smaller than 1e-70 is refused, saying why; nothing is written",
+                   "[errors]", PME_TEST_MESH_TYPES)
+{
+  for(double scale : {1e300, 1e80, 1e-80, 1e-300})
+  {
+    PME::Triangle_soup s = PME::make_uv_sphere(6, 8, 1.0);
+    for(Eigen::Vector3d& p : s.points) p *= scale;
+    TestType m = make_mesh<TestType>(s);
+    const PME::Point_matrix X0 = stored_points_of(m);
+    CHECK_THROWS_WITH(PME::reconstruct_from_face_maps(m, Identity_map<TestType>{}),
+                      Contains(scale > 1.0 ? "beyond the supported magnitude 1e70 (scale the mesh down)"
+                                           : "below the supported 1e-70 (scale the mesh up)"));
+    CHECK(stored_points_of(m) == X0);
+  }
+  // Just inside the range, the identity reconstructs the mesh.
+  for(double scale : {1e60, 1e-60})
+  {
+    PME::Triangle_soup s = PME::make_uv_sphere(6, 8, 1.0);
+    for(Eigen::Vector3d& p : s.points) p *= scale;
+    TestType m = make_mesh<TestType>(s);
+    const PME::Point_matrix X0 = points_of(m);
+    PME::reconstruct_from_face_maps(m, Identity_map<TestType>{});
+    CHECK(max_row_distance(points_of(m), X0) < 1e-9 * bbox_diagonal(X0));
+  }
+}
+
 TEMPLATE_TEST_CASE("errors: a non-finite face map is named, nothing is written", "[errors]", PME_TEST_MESH_TYPES)
 {
   TestType m = make_mesh<TestType>(PME::make_grid(4, 4));

@@ -540,6 +540,21 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
     const TestType nan_mesh = pme_test::make_mesh<TestType>(bad);
     fails([&] { PME::merge_at_boundaries(upper, nan_mesh, out); }, "mesh B: vertex 3 has a non-finite coordinate");
   }
+  // Coordinates whose squares overflow (the single triangles of a hostile
+  // user: this crashed before the range check), and two single triangles,
+  // which leave nothing once stitched.
+  {
+    Triangle_soup t1, t2;
+    t1.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    t1.triangles = {{{0, 1, 2}}};
+    t2 = t1;
+    for(Eigen::Vector3d& p : t2.points) p = 1e300 * p + Eigen::Vector3d(0, 0, 1e300);
+    const TestType small = pme_test::make_mesh<TestType>(t1), huge = pme_test::make_mesh<TestType>(t2);
+    fails([&] { PME::merge_at_boundaries(small, huge, out); }, "beyond the supported magnitude 1e70");
+    for(Eigen::Vector3d& p : t2.points) p = 1e-300 * p + Eigen::Vector3d(0, 0, 1);
+    const TestType lifted = pme_test::make_mesh<TestType>(t2);
+    fails([&] { PME::merge_at_boundaries(small, lifted, out); }, "nothing to merge");
+  }
   {
     Triangle_soup two = PME::select_faces(sphere, [](const Eigen::Vector3d& c) { return c.z() > 0; });
     const std::size_t base = two.points.size();

@@ -88,6 +88,21 @@ Poisson_mesh_editing::Point_matrix points_of(const Mesh& m)
   return im.read_points(get(CGAL::vertex_point, m));
 }
 
+// The positions as stored, read without the library's checks (for meshes
+// the library refuses).
+template <class Mesh>
+Poisson_mesh_editing::Point_matrix stored_points_of(const Mesh& m)
+{
+  Poisson_mesh_editing::Point_matrix X(Eigen::Index(num_vertices(m)), 3);
+  Eigen::Index i = 0;
+  for(auto v : vertices(m))
+  {
+    const auto& p = get(CGAL::vertex_point, m, v);
+    X.row(i++) = Eigen::RowVector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+  }
+  return X;
+}
+
 inline double bbox_diagonal(const Poisson_mesh_editing::Point_matrix& X)
 {
   return (X.colwise().maxCoeff() - X.colwise().minCoeff()).norm();

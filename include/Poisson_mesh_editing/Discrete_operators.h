@@ -41,13 +41,13 @@ public:
 
   /// Builds the operators of the triangles `faces` over the vertex
   /// positions `points` (one row per vertex). Throws `Invalid_input` if a
-  /// face names a vertex out of range or a coordinate is not finite.
+  /// face names a vertex out of range or a coordinate is out of range (see
+  /// `check_coordinates()`).
   Discrete_operators(const Point_matrix& points, std::vector<Triangle> faces,
                      double degenerate_tolerance = default_degenerate_tolerance)
     : n_(std::size_t(points.rows())), faces_(std::move(faces))
   {
-    if(!points.allFinite())
-      throw Invalid_input("domain mesh: a vertex has a non-finite coordinate");
+    check_coordinates(points, "domain mesh");
     build([&](std::size_t f, int c) -> Eigen::Vector3d { return points.row(faces_[f][c]).transpose(); },
           degenerate_tolerance);
   }
@@ -149,7 +149,7 @@ private:
   {
     if(!(degenerate_tolerance >= 0.0 && degenerate_tolerance < 1.0))
       throw Invalid_input("degenerate_tolerance must be in [0, 1), got " +
-                          std::to_string(degenerate_tolerance));
+                          internal::number_text(degenerate_tolerance));
     const std::size_t nf = faces_.size();
     areas_.assign(nf, 0.0);
     normals_.assign(nf, Eigen::Vector3d::Zero());

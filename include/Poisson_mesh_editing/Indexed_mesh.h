@@ -214,7 +214,9 @@ public:
   }
 
   /// Reads the positions through `vpm`, one row per vertex index.
-  /// \throws Invalid_input naming the vertex on a non-finite coordinate
+  /// \throws Invalid_input naming the vertex on a non-finite coordinate or
+  ///         one beyond `max_coordinate_magnitude`, or if the mesh spans
+  ///         less than `min_mesh_extent` (see `check_coordinates()`)
   template <class VertexPointMap>
   Point_matrix read_points(const VertexPointMap& vpm) const
   {
@@ -225,9 +227,8 @@ public:
       X(Eigen::Index(i), 0) = CGAL::to_double(p.x());
       X(Eigen::Index(i), 1) = CGAL::to_double(p.y());
       X(Eigen::Index(i), 2) = CGAL::to_double(p.z());
-      if(!X.row(Eigen::Index(i)).allFinite())
-        throw Invalid_input(name_ + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
     }
+    check_coordinates(X, name_);
     return X;
   }
 

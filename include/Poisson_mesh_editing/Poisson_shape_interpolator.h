@@ -150,7 +150,7 @@ public:
                        const NP& np = CGAL::parameters::default_values())
   {
     if(!(weight >= 0.0 && weight <= 1.0))
-      throw Invalid_input("set_deformation: the weight must be in [0, 1], got " + std::to_string(weight));
+      throw Invalid_input("set_deformation: the weight must be in [0, 1], got " + internal::number_text(weight));
     Indexed_mesh<TriangleMesh> e(edited_source, np, "edited source");
     internal::check_same_connectivity(source_, e);
     Face_polar_factors d = face_polar_factors(keys_[0], e.read_points(point_map(edited_source, np)),
@@ -345,7 +345,7 @@ private:
 
   static void check_time(double t)
   {
-    if(!(t >= 0.0 && t <= 1.0)) throw Invalid_input("interpolation time must be in [0, 1], got " + std::to_string(t));
+    if(!(t >= 0.0 && t <= 1.0)) throw Invalid_input("interpolation time must be in [0, 1], got " + internal::number_text(t));
   }
 
   void check_weights(const std::vector<double>& w) const
@@ -372,8 +372,8 @@ private:
     {
       h[i] = transition_(source_.vertex(i), t);
       if(!(h[i] >= 0.0 && h[i] <= 1.0))
-        throw Invalid_input("transition function: h(vertex " + std::to_string(i) + ", " + std::to_string(t) +
-                            ") = " + std::to_string(h[i]) + " is not in [0, 1]");
+        throw Invalid_input("transition function: h(vertex " + std::to_string(i) + ", " + internal::number_text(t) +
+                            ") = " + internal::number_text(h[i]) + " is not in [0, 1]");
     }
     return h;
   }

@@ -141,9 +141,9 @@ public:
     B_.makeCompressed();
 
     if(!free_list_.empty() && !traits_.factor(A_))
-      throw Solver_failure(std::string("Poisson_solver: the ") + SolverTraits::name() +
-                           " factorization of the " + std::to_string(free_list_.size()) +
-                           "-unknown system failed (is every face of a component degenerate?)");
+      throw Solver_failure("the Poisson system of " + std::to_string(free_list_.size()) +
+                           " unknowns could not be factored (" + SolverTraits::name() +
+                           "): is every face of a component degenerate?");
   }
 
   Poisson_solver(const Poisson_solver&) = delete;            // the factorization may point at A_

@@ -73,7 +73,14 @@ using Eigen_simplicial_ldlt_traits =
 namespace internal {
 struct Supernodal_mode
 {
-  template <class S> void operator()(S& s) const { s.setMode(Eigen::CholmodSupernodalLLt); }
+  template <class S> void operator()(S& s) const
+  {
+    s.setMode(Eigen::CholmodSupernodalLLt);
+    // No messages of CHOLMOD's own on the user's terminal (they name its
+    // source files): a failure is reported by factor() / solve() and turned
+    // into a Solver_failure with a message of ours.
+    s.cholmod().print = 0;
+  }
 };
 struct Cholmod_supernodal_name
 {

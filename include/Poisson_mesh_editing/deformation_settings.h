@@ -123,8 +123,8 @@ struct Deformation_report
   std::vector<std::size_t> unconstrained_components;
 };
 
-namespace internal {
-
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Throws `Invalid_input` naming the first setting of `s` out of range.
 inline void check_deformation_settings(const Deformation_settings& s)
 {
   if(s.rotation_refinements < 0)
@@ -134,16 +134,21 @@ inline void check_deformation_settings(const Deformation_settings& s)
     throw Invalid_input("deformation settings: max_distance_sources must be at least 1");
 }
 
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Throws `Invalid_input` naming the first setting of `p` out of range.
 inline void check_propagation_settings(const Propagation_settings& p)
 {
   if(!(p.sigma_d >= 0.0) || !std::isfinite(p.sigma_d))
     throw Invalid_input("propagation: sigma_d must be 0 (automatic) or positive and finite, got " +
-                        std::to_string(p.sigma_d));
+                        internal::number_text(p.sigma_d));
   if(!(p.influence_radius >= 0.0) || (std::isinf(p.influence_radius) && p.strength != Strength_field::Constant))
     throw Invalid_input("propagation: the influence radius must be 0 (automatic) or positive, and finite "
-                        "unless the strength is constant; got " + std::to_string(p.influence_radius));
+                        "unless the strength is constant; got " + internal::number_text(p.influence_radius));
 }
 
+namespace internal {
+using Poisson_mesh_editing::check_deformation_settings;
+using Poisson_mesh_editing::check_propagation_settings;
 } // namespace internal
 } // namespace Poisson_mesh_editing
 

@@ -121,7 +121,8 @@ public:
   Normal_driven_filter& operator=(const Normal_driven_filter&) = delete;
 
   /// Runs `settings().iterations` iterations from the input positions and
-  /// returns the result, one row per vertex index. The object is unchanged.
+  /// returns the result, one row per vertex index (a clean input, see
+  /// `Filter_report::clean_input`, comes back unchanged). The object is unchanged.
   /// \throws Solver_failure if a solve fails
   Point_matrix run(const Progress_callback& progress = Progress_callback()) const { return core_->run(progress); }
 
@@ -142,7 +143,20 @@ public:
     auto vpm = vertex_point_map_of(tm, np);
     out.write_points(X, vpm, point_construction_of<decltype(vpm)>(np));
     write_face_normals(out, X, get_parameter(np, CGAL::internal_np::face_normal));
-    return report();
+    Filter_report r = report();
+    r.flipped_faces = flipped_faces(X);
+    return r;
+  }
+
+  /// The faces whose normal in `X` (one row per vertex index) makes more
+  /// than 90 degrees with the input's: folds a run made.
+  std::size_t flipped_faces(const Point_matrix& X) const
+  {
+    const std::vector<Eigen::Vector3d> a = face_normals(core_->input_points(), triangles()), b = face_normals(X, triangles());
+    std::size_t flipped = 0;
+    for(std::size_t f = 0; f < a.size(); ++f)
+      if(a[f].dot(b[f]) < 0.0) ++flipped;
+    return flipped;
   }
 
   /// The filtered normals of the shape `X` (one row per vertex index), by

@@ -6,6 +6,7 @@
 /// \file exceptions.h
 /// The exception classes every check of the library throws.
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,39 @@ public:
   /// Constructs the error with its message.
   explicit Solver_failure(const std::string& what) : Error(what) {}
 };
+
+namespace internal {
+// A number as messages print it: the shortest form up to 12 significant
+// digits (std::to_string's fixed six decimals would show 1.0000000001 as
+// 1.000000 and 1e-9 as 0.000000).
+inline std::string number_text(double x)
+{
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", x);
+  return buf;
+}
+// Text from a file as messages show it: control characters and bytes
+// outside ASCII as \xNN (so that a message stays one printable line), cut
+// after 40 characters.
+inline std::string printable(const std::string& text)
+{
+  static const char hex[] = "0123456789abcdef";
+  std::string out;
+  for(std::size_t i = 0; i < text.size() && i < 40; ++i)
+  {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if(c >= 0x20 && c < 0x7f) out += char(c);
+    else
+    {
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  if(text.size() > 40) out += "...";
+  return out;
+}
+} // namespace internal
 
 } // namespace Poisson_mesh_editing
 

@@ -75,6 +75,14 @@ struct Normal_filter_settings
   Anchoring anchoring = Anchoring::Screened;
   /// See `Anchoring::Screened`; dimensionless.
   double screening_weight = 0.1;
+  /// Our addition: with the bilateral filter, an input whose every edge
+  /// (within the region) is flat (its two faces' normals within 1e-9
+  /// radians) or at least this sharp (radians) is a clean, piecewise-planar
+  /// mesh: it has nothing to denoise and is returned unchanged (the report's
+  /// `clean_input`). A cube's edges are 90 degrees, an octahedron's 70.5, a
+  /// tetrahedron's 109.5; noise leaves edges in between. `0` turns the test
+  /// off. In `[0, pi]`.
+  double clean_feature_angle = 3.14159265358979323846 / 3.0;
 };
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -86,6 +94,13 @@ struct Filter_report
   std::size_t components = 0;        ///< connected components
   std::size_t moved_vertices = 0;    ///< vertices free to move (not constrained, on a region face)
   double mean_edge_length = 0.0;     ///< the unit of `sigma_f`
+  /// The input is clean and piecewise planar (see
+  /// `Normal_filter_settings::clean_feature_angle`): a run returns it unchanged.
+  bool clean_input = false;
+  /// Faces of the result whose normal makes more than 90 degrees with the
+  /// input's (filled by `Normal_driven_filter::apply()` and the one-call
+  /// functions; the tools warn about them). A flip is a fold the filter made.
+  std::size_t flipped_faces = 0;
 };
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -93,14 +108,16 @@ struct Filter_report
 inline void check_filter_settings(const Normal_filter_settings& s)
 {
   auto bad = [](const std::string& what) { throw Invalid_input("normal filter: " + what); };
-  if(!(s.sigma_f > 0.0 && std::isfinite(s.sigma_f))) bad("sigma_f must be positive and finite, got " + std::to_string(s.sigma_f));
+  if(!(s.sigma_f > 0.0 && std::isfinite(s.sigma_f))) bad("sigma_f must be positive and finite, got " + internal::number_text(s.sigma_f));
   if(s.bilateral && !(s.sigma_g > 0.0 && std::isfinite(s.sigma_g)))
-    bad("sigma_g must be positive and finite, got " + std::to_string(s.sigma_g));
+    bad("sigma_g must be positive and finite, got " + internal::number_text(s.sigma_g));
   if(s.rings < 0) bad("rings must be 0 (neighbourhood by distance) or positive, got " + std::to_string(s.rings));
   if(s.normal_iterations < 1) bad("normal_iterations must be at least 1, got " + std::to_string(s.normal_iterations));
   if(s.iterations < 1) bad("number_of_iterations must be at least 1, got " + std::to_string(s.iterations));
+  if(!(s.clean_feature_angle >= 0.0 && s.clean_feature_angle <= 3.14159265358979323846))
+    bad("clean_feature_angle must be in [0, pi], got " + internal::number_text(s.clean_feature_angle));
   if(s.anchoring == Anchoring::Screened && !(s.screening_weight > 0.0 && std::isfinite(s.screening_weight)))
-    bad("screening_weight must be positive and finite, got " + std::to_string(s.screening_weight));
+    bad("screening_weight must be positive and finite, got " + internal::number_text(s.screening_weight));
 }
 
 } // namespace Poisson_mesh_editing

@@ -129,8 +129,7 @@ public:
     if(a < 0 || b < 0 || std::size_t(a) >= n || std::size_t(b) >= n)
       throw Invalid_input("distances: path end " + std::to_string(a < 0 || std::size_t(a) >= n ? a : b) +
                           " is out of range");
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> d(n, inf);
+    std::vector<double> d(n);
     std::vector<std::size_t> pred(n);
     const auto index = boost::get(boost::vertex_index, graph_);
     try
@@ -144,7 +143,8 @@ public:
     catch(const Reached&)
     {}
     std::vector<int> path;
-    if(d[std::size_t(b)] == inf) return path;
+    // (Boost's default "infinity" is the largest double: unreached is "no predecessor".)
+    if(b != a && pred[std::size_t(b)] == std::size_t(b)) return path;
     for(std::size_t v = std::size_t(b);; v = pred[v])
     {
       path.push_back(int(v));

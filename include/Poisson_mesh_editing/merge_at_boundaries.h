@@ -271,6 +271,9 @@ private:
     internal::correspond(m_, keys, LB);
     internal::build_seam(m_);
     internal::stitch(m_);
+    if(m_.faces.empty())
+      throw Invalid_input("merge: the stitched mesh has no face (each mesh is no more than its boundary); "
+                          "nothing to merge");
     ops_ = std::make_unique<Discrete_operators>(m_.n, m_.faces, m_.corners);
     guidance_ = std::make_unique<Face_map_guidance>(*ops_, m_.corners);
     fields_.build(m_);

@@ -115,11 +115,11 @@ inline void check_merge_settings(const Merge_settings& s)
 {
   if(!(s.weight <= 1.0) || std::isnan(s.weight))
     throw Invalid_input("merge: the weight must be in [0, 1] (or negative: automatic), got " +
-                        std::to_string(s.weight));
+                        internal::number_text(s.weight));
   if(!(s.snap_tolerance >= 0.0 && s.snap_tolerance <= 0.5))
-    throw Invalid_input("merge: snap_tolerance must be in [0, 0.5], got " + std::to_string(s.snap_tolerance));
+    throw Invalid_input("merge: snap_tolerance must be in [0, 0.5], got " + internal::number_text(s.snap_tolerance));
   if(!(s.tangent_window >= 0.0 && s.tangent_window <= 0.25))
-    throw Invalid_input("merge: tangent_window must be in [0, 0.25], got " + std::to_string(s.tangent_window));
+    throw Invalid_input("merge: tangent_window must be in [0, 0.25], got " + internal::number_text(s.tangent_window));
   if(s.seam_smoothing_rings < 0 || s.seam_smoothing_iterations < 1)
     throw Invalid_input("merge: seam smoothing needs rings >= 0 and iterations >= 1");
   if(s.correspondence == Seam_correspondence::Projection && !(s.direction.allFinite() && s.direction.norm() > 0.0))

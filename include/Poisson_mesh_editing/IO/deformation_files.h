@@ -51,7 +51,7 @@ inline std::vector<Selection_status> read_selection_file(const std::string& path
     std::string word;
     if(!(words >> word) || word[0] == '#') continue;
     if(word != "0" && word != "1" && word != "2")
-      throw Invalid_input(path + ":" + std::to_string(number) + ": status '" + word + "' is not 0, 1 or 2");
+      throw Invalid_input(path + ":" + std::to_string(number) + ": status '" + internal::printable(word) + "' is not 0, 1 or 2");
     std::string extra;
     if(words >> extra && extra[0] != '#')
       throw Invalid_input(path + ":" + std::to_string(number) + ": one status per line expected");
@@ -85,7 +85,7 @@ inline Eigen::Matrix4d read_transformation_file(const std::string& path)
       double x = 0.0;
       try { x = std::stod(word, &used); } catch(const std::exception&) { used = 0; }
       if(used != word.size() || !std::isfinite(x))
-        throw Invalid_input(path + ":" + std::to_string(number) + ": '" + word + "' is not a finite number");
+        throw Invalid_input(path + ":" + std::to_string(number) + ": '" + internal::printable(word) + "' is not a finite number");
       v.push_back(x);
     }
   }

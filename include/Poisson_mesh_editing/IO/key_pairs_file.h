@@ -46,7 +46,7 @@ inline std::vector<std::pair<std::size_t, std::size_t>> read_key_pairs_file(cons
     for(int k = 0; k < 2; ++k)
     {
       if(w[k].find_first_not_of("0123456789") != std::string::npos || w[k].size() > 18)
-        throw Invalid_input(where + "'" + w[k] + "' is not a vertex index");
+        throw Invalid_input(where + "'" + internal::printable(w[k]) + "' is not a vertex index");
       v[k] = std::stoull(w[k]);
     }
     if(v[0] >= vertices_a)

@@ -88,16 +88,23 @@ public:
     report_.components = ops_->number_of_components();
     report_.mean_edge_length = mean_edge_;
     report_.moved_vertices = std::size_t(std::count(fixed.begin(), fixed.end(), false));
+    report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
   }
 
   Normal_filter_core(const Normal_filter_core&) = delete;
   Normal_filter_core& operator=(const Normal_filter_core&) = delete;
 
-  // settings().iterations iterations from the input positions.
+  // settings().iterations iterations from the input positions (none for a
+  // clean input, which is a fixed point).
   Point_matrix run(const Progress_callback& progress = Progress_callback()) const
   {
     Point_matrix X = X0_;
     const std::size_t total = std::size_t(settings_.iterations);
+    if(clean())
+    {
+      if(progress) progress(total, total);
+      return X;
+    }
     Eigen::MatrixXd rhs, x;
     for(std::size_t it = 0; it < total; ++it)
     {
@@ -132,20 +139,45 @@ public:
       throw Invalid_input("normal filter: the anchoring and the screening weight are factored into the matrix; "
                           "build a new filter to change them");
     settings_ = s;
+    report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
   }
 
   Filter_report report() const
   {
     Filter_report r = report_;
-    r.iterations = std::size_t(settings_.iterations);
+    r.iterations = clean() ? 0 : std::size_t(settings_.iterations);
     return r;
   }
 
   const std::vector<Triangle>& triangles() const { return F_; }
+  // Whether a run returns the input unchanged (clean and piecewise planar,
+  // under the settings in force).
+  bool clean() const { return report_.clean_input; }
   const Point_matrix& input_points() const { return X0_; }
 
 private:
   std::size_t n() const { return std::size_t(X0_.rows()); }
+
+  // Every edge with a region face on a side is flat or a sharp feature (see
+  // Normal_filter_settings::clean_feature_angle); no face is degenerate.
+  bool is_clean_piecewise_planar() const
+  {
+    const std::vector<Eigen::Vector3d> nrm = face_normals(X0_, F_);
+    const double sharp = std::cos(settings_.clean_feature_angle);
+    for(std::size_t i = 0; i < F_.size(); ++i)
+    {
+      if(!in_region_[i]) continue;
+      if(nrm[i].squaredNorm() == 0.0) return false;
+      for(int j : adjacency_[i])
+      {
+        const Eigen::Vector3d& m = nrm[std::size_t(j)];
+        if(m.squaredNorm() == 0.0) return false;
+        const double flat = (nrm[i] - m).norm(); // the angle, to first order
+        if(flat > 1e-9 && nrm[i].dot(m) > sharp) return false;
+      }
+    }
+    return true;
+  }
 
   // filter_normals(X) from the unit normals of X, already computed.
   std::vector<Eigen::Vector3d> filter_from(const Point_matrix& X, std::vector<Eigen::Vector3d> normals) const

@@ -163,6 +163,8 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
       }
     }
   }
+  if(keys.empty()) // every alignment cost was NaN or infinite
+    throw Invalid_input("merge: no alignment of the two boundaries has a finite cost (coordinates too large?)");
   for(const auto& k : keys)
   {
     if(pos_a[std::size_t(k.first)] < 0)
