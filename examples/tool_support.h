@@ -239,8 +239,11 @@ inline void write_mesh_to(Staged_file& file, const Mesh& m)
     CGAL::IO::set_mode(os, CGAL::IO::BINARY);
     ok = CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17));
   }
-  if(!ok) file.finish(); // reports the stream's failure; otherwise:
-  if(!ok) throw Tool_error(file.target() + ": cannot write the file");
+  if(!ok)
+  {
+    file.finish(); // throws with the stream's failure, if that was the cause
+    throw Tool_error(file.target() + ": cannot write the file");
+  }
 }
 
 // Writes `m` to `path` (format by extension), atomically: the file at

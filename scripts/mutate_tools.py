@@ -108,7 +108,7 @@ def tools(build):
     }
 
 
-def seeds(rng_format):
+def seeds():
     grid = grid_off(4, 0.2)
     files = {
         "grid.off": grid, "grid.obj": obj_of(grid), "grid.ply": ply_of(grid),
@@ -121,7 +121,7 @@ def seeds(rng_format):
 
 
 def run_one(args):
-    tool, exe, make_argv, inputs, mutant_of, seed_text, k, timeout = args
+    tool, exe, make_argv, inputs, mutant_of, k, timeout = args
     rng = random.Random(k)
     work = tempfile.mkdtemp(prefix="pme_mut_")
     try:
@@ -179,14 +179,14 @@ def main():
     ap.add_argument("--timeout", type=float, default=20.0)
     ap.add_argument("--tools", default="")
     a = ap.parse_args()
-    files = seeds(a.seed)
+    files = seeds()
     table = tools(a.build)
     chosen = [t for t in table if not a.tools or t in a.tools.split(",")]
     jobs = []
     for ti, t in enumerate(chosen):
         exe, mutated, make_argv = table[t]
         for k in range(a.mutants):
-            jobs.append((t, exe, make_argv, files, mutated, None, a.seed * 1000003 + k * 7919 + ti * 104729, a.timeout))
+            jobs.append((t, exe, make_argv, files, mutated, a.seed * 1000003 + k * 7919 + ti * 104729, a.timeout))
     counts = {t: {} for t in chosen}
     examples = {}
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
