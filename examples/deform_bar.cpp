@@ -15,7 +15,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 
 #include <iostream>
 #include <vector>
@@ -42,7 +42,7 @@ int main()
   bottom.push_back(Vertex((n_along + 1) * ring));
   top.push_back(Vertex((n_along + 1) * ring + 1));
   auto write = [](const char* name, const Mesh& m) {
-    CGAL::IO::write_polygon_mesh(name, m, CGAL::parameters::stream_precision(17));
+    CGAL::IO::write_OFF(name, m, CGAL::parameters::stream_precision(17));
   };
 
   try

@@ -8,7 +8,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 
 #include <iostream>
 
@@ -40,7 +40,7 @@ int main()
       psi.interpolate(i / 4.0, frame);
       char name[32];
       std::snprintf(name, sizeof name, "local_%03d.off", i);
-      CGAL::IO::write_polygon_mesh(name, frame, CGAL::parameters::stream_precision(17));
+      CGAL::IO::write_OFF(name, frame, CGAL::parameters::stream_precision(17));
       std::cout << "wrote " << name << "\n";
     }
   }

@@ -13,7 +13,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 
 #include <cmath>
 #include <iostream>
@@ -24,7 +24,7 @@ using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_ker
 int main()
 {
   auto write = [](const char* name, const Mesh& m) {
-    CGAL::IO::write_polygon_mesh(name, m, CGAL::parameters::stream_precision(17));
+    CGAL::IO::write_OFF(name, m, CGAL::parameters::stream_precision(17));
   };
   try
   {

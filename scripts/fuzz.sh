@@ -16,13 +16,21 @@ cxx=${FUZZ_CXX:-clang++}
 flags=(-std=c++17 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -DCGAL_EIGEN3_ENABLED -Iinclude -I/usr/include/eigen3 -w)
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
-for target in fuzz_readers fuzz_algorithms; do
+targets=(fuzz_readers fuzz_algorithms)
+# Build the targets side by side (one compiler each; they are independent),
+# rebuilding one when its source or any header is newer than its binary.
+pids=()
+for target in "${targets[@]}"; do
   exe="$out/$target"
-  # rebuild when the target or any header is newer than the binary
   if [ ! -x "$exe" ] || [ -n "$(find fuzz/$target.cpp include -newer "$exe" -print -quit)" ]; then
     echo "=== build $target" >&2
-    "$cxx" "${flags[@]}" "fuzz/$target.cpp" -o "$exe" -lgmp -lmpfr
+    "$cxx" "${flags[@]}" "fuzz/$target.cpp" -o "$exe.new" -lgmp -lmpfr && mv "$exe.new" "$exe" &
+    pids+=($!)
   fi
+done
+for pid in "${pids[@]}"; do wait "$pid"; done
+for target in "${targets[@]}"; do
+  exe="$out/$target"
   regressions=(fuzz/regressions/$target/*)
   if [ -e "${regressions[0]}" ]; then
     echo "=== $target: ${#regressions[@]} regression inputs" >&2

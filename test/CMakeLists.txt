@@ -9,25 +9,31 @@ target_link_libraries(pme_catch_main PUBLIC Catch2::Catch2)
 # PME_DATA_DIR in the environment overrides it at run time.
 get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
-function(pme_add_test name)
-  add_executable(${name} ${name}.cpp $<TARGET_OBJECTS:pme_catch_main>)
-  pme_warnings(${name})
-  target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
-  target_compile_definitions(${name} PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")
-  if(OpenMesh_FOUND)
-    target_compile_definitions(${name} PRIVATE PME_TEST_OPENMESH)
-    target_link_libraries(${name} PRIVATE OpenMeshCore)
-  endif()
-  add_test(NAME ${name} COMMAND ${name})
-endfunction()
-
-pme_add_test(test_rotation_tools)
-pme_add_test(test_engine)
-pme_add_test(test_engine_errors)
-pme_add_test(test_interpolation)
-pme_add_test(test_denoising)
-pme_add_test(test_deformation)
-pme_add_test(test_merging)
+# The Catch2 tests: one program whose sources are compiled as two unity
+# batches (each source keeps its helpers in its own namespace). Parsing
+# Catch2, CGAL and Eigen costs about 25 s per translation unit; seven units
+# paid it seven times. -DPME_TEST_UNITY=OFF compiles them one by one (a
+# faster rebuild after editing one file). Each source is its own ctest
+# entry, run by its file-name tag (Catch2's -#).
+option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
+# In this order the two batches take about as long to compile.
+set(pme_test_sources test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp
+                     test_engine.cpp test_denoising.cpp test_deformation.cpp)
+add_executable(pme_tests ${pme_test_sources} $<TARGET_OBJECTS:pme_catch_main>)
+pme_warnings(pme_tests)
+target_link_libraries(pme_tests PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
+target_compile_definitions(pme_tests PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")
+if(OpenMesh_FOUND)
+  target_compile_definitions(pme_tests PRIVATE PME_TEST_OPENMESH)
+  target_link_libraries(pme_tests PRIVATE OpenMeshCore)
+endif()
+if(PME_TEST_UNITY)
+  set_target_properties(pme_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+endif()
+foreach(source ${pme_test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  add_test(NAME ${name} COMMAND pme_tests "-#" "[#${name}]")
+endforeach()
 
 # The command-line tools through their command lines.
 if(PME_BUILD_EXAMPLES)

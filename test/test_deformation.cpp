@@ -17,6 +17,9 @@
 #include <cmath>
 #include <vector>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_deformation {
+
 namespace PME = Poisson_mesh_editing;
 using PME::Point_matrix;
 using Eigen::Matrix3d;
@@ -655,3 +658,5 @@ TEST_CASE("selection groups: one condition per connected group of flagged vertic
   CHECK(groups[1] == std::vector<int>{24});
   CHECK(groups[2] == std::vector<int>{40, 47, 48});
 }
+
+} // namespace pme_test_deformation

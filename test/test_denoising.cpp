@@ -13,6 +13,9 @@
 #include <map>
 #include <random>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_denoising {
+
 namespace PME = Poisson_mesh_editing;
 using namespace pme_test;
 
@@ -573,3 +576,5 @@ TEST_CASE("denoising: quad faces are rejected; degenerate faces are kept and rep
   CHECK(r.degenerate_faces >= 1);
   CHECK(points_of(m).allFinite());
 }
+
+} // namespace pme_test_denoising

@@ -18,6 +18,9 @@
 #include <map>
 #include <random>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_engine {
+
 namespace PME = Poisson_mesh_editing;
 using namespace pme_test;
 using Eigen::Matrix3d;
@@ -415,3 +418,5 @@ TEST_CASE("solver: CGAL's solver traits, adapted, give the default factorization
   CHECK((x1 - x2).norm() < 1e-9 * (1.0 + x2.norm()));
   CHECK((x1.row(5) - X0.row(5)).norm() == 0.0);
 }
+
+} // namespace pme_test_engine

@@ -11,6 +11,9 @@
 
 #include <limits>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_engine_errors {
+
 namespace PME = Poisson_mesh_editing;
 using namespace pme_test;
 using Catch::Matchers::Contains;
@@ -191,3 +194,5 @@ TEST_CASE("errors: a component whose faces are all degenerate fails to factor wi
   solver.solve(rhs, x);
   CHECK(x == Eigen::MatrixXd(X));
 }
+
+} // namespace pme_test_engine_errors

@@ -11,6 +11,9 @@
 
 #include <limits>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_interpolation {
+
 namespace PME = Poisson_mesh_editing;
 using namespace pme_test;
 using Catch::Matchers::Contains;
@@ -365,3 +368,5 @@ TEST_CASE("named parameters of our own chain with CGAL's")
                        Surface_mesh::Vertex_index(1000000)))),
                     Contains("anchor_vertex"));
 }
+
+} // namespace pme_test_interpolation

@@ -15,6 +15,9 @@
 #include <map>
 #include <set>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_merging {
+
 namespace PME = Poisson_mesh_editing;
 using PME::Point_matrix;
 using PME::Triangle;
@@ -717,3 +720,5 @@ TEST_CASE("CGAL's form: (mesh, np) with the settings as a named parameter equals
     CHECK(pme_test::max_row_distance(live_points(o1), live_points(o2)) == 0.0);
   }
 }
+
+} // namespace pme_test_merging

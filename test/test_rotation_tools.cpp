@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <random>
 
+// In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
+namespace pme_test_rotation_tools {
+
 namespace PME = Poisson_mesh_editing;
 using Eigen::Matrix3d;
 using Eigen::Quaterniond;
@@ -199,3 +202,5 @@ TEST_CASE("minimal rotation maps a onto b about a x b, antiparallel included")
   CHECK(PME::minimal_rotation(Vector3d(0, 1, 0), Vector3d(0, 3, 0)).isIdentity(1e-14));
   CHECK_THROWS_AS(PME::minimal_rotation(Vector3d::Zero(), Vector3d::UnitX()), PME::Invalid_input);
 }
+
+} // namespace pme_test_rotation_tools
