@@ -1,33 +1,43 @@
 // Deformation against CGAL's Surface_mesh_deformation (ARAP), side by side
 // on the same mesh, fixed set, handle set and handle transformation:
-//   ours      Poisson_deformation, default settings (linear weighting,
-//             linear strength, order-independent averaging, Dijkstra)
-//   ours-R3   the same with 3 rotation refinements (our addition: each face's
-//             rotation re-read from the last solution, solved again)
-//   naive     the same with naive Poisson editing (original gradients)
-//   SR-ARAP   Surface_mesh_deformation<SPOKES_AND_RIMS>, deform(--arap-iterations, default 5)
-//   SRE-ARAP  Surface_mesh_deformation<SRE_ARAP>, deform(--arap-iterations, default 5)
+//   ours      Poisson_deformation, default settings: the propagated solve
+//             (linear weighting, linear strength, order-independent
+//             averaging, Dijkstra) then the as-rigid-as-possible refinement
+//             (Anderson-accelerated local-global iterations on the kept
+//             factorization, stopped at a relative energy decrease of 1e-4)
+//   ours-LG   the same refinement without acceleration (plain local-global)
+//   paper     the propagated solve alone (refinement off: Yu et al. 2004)
+//   naive     naive Poisson editing (original gradients)
+//   SR-5, SR-100     Surface_mesh_deformation<SPOKES_AND_RIMS>, deform(5 or
+//                    --arap-iterations, default 100; tolerance 0)
+//   SRE-5, SRE-100   Surface_mesh_deformation<SRE_ARAP>, the same
 // Cases: CGAL's cactus with its Botsch-Sorkine .sel/.def files (found in
-// libcgal-demo's archives, or in --cactus DIR), and a generated square bar
-// (about 100K vertices, eight times as long as wide) whose top is turned 90
-// degrees about its axis (twist) or about a horizontal axis and moved onto
-// the quarter circle (bend); its bottom is fixed.
+// libcgal-demo's archives, or in --cactus DIR); a generated round bar
+// (radius 0.5, length 6, 80 vertices around and 320 rings: 25,682 vertices)
+// whose top 5% is shifted sideways by 2 with the bottom 5% fixed (shift),
+// or whose top ring is turned 90 degrees about its axis (twist) or about a
+// horizontal axis and moved onto the quarter circle (bend: the ends come
+// closer, a compressed bend) with the bottom ring fixed; and a 120 x 120
+// bumpy plane (z = 0.05 sin(2.2 x) cos(1.7 y) over [-1, 1]^2) with its border
+// fixed and a central disc (radius 0.15) lifted by 0.5, a quarter of the width.
 // Printed per method: preprocess time (construction, conditions,
 // factorization), time per edit (best of --repeats; ours: set the
-// transformation, propagate, solve, write the mesh; SMD: set the targets,
-// deform), the largest handle error (relative to the bounding-box
-// diagonal), the distortion (distance of the per-face deformation gradient
-// from a rotation: area-weighted mean, root mean square, largest), the
-// volume change, the largest distance to the
-// analytic twist or bend (bar only), and ratios of SMD's times to ours.
+// transformation, propagate, solve, refine, write the mesh; SMD: set the
+// targets, deform), refinement iterations (ours), the largest handle error
+// (relative to the bounding-box diagonal), the stretch (distance |H - R| of
+// the per-face deformation gradient from its rotation: area-weighted mean,
+// root mean square, largest), the volume change, folded faces (turned by
+// more than 90 degrees from a neighbour), the largest distance to the
+// analytic twist or bend (relative to the diagonal), and ratios.
 //
 // With --write DIR, each case's rest mesh and every method's result are
-// written there as OFF files (<case>_rest.off, _ours.off, _naive.off,
-// _sr_arap.off, ...), for the figure script.
+// written there as OFF files (<case>_rest.off, _ours.off, _paper.off,
+// _naive.off, _sr_5.off, _sr_100.off, ...), for the figure script.
 //
-// --arap-iterations N (default 5) sets the ARAP iterations per edit.
-//
-//   deform_benchmark [--repeats K] [--bar-side N] [--cactus DIR] [--write DIR] [--arap-iterations N]
+//   deform_benchmark [--repeats K] [--bar-around N] [--cases LIST] [--cactus DIR] [--write DIR]
+//                    [--arap-iterations N]
+// --bar-around N: vertices around the bar (default 80; 4 N rings); --cases:
+// comma-separated among cactus, shift, plane, twist, bend (default all).
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/IO/deformation_files.h>
@@ -51,8 +61,8 @@ using vertex_descriptor = Mesh::Vertex_index;
 
 namespace {
 
-std::string write_dir; // --write: where the result meshes go (empty: nowhere)
-int arap_iterations = 5; // --arap-iterations: Surface_mesh_deformation::deform's iteration count
+std::string write_dir;    // --write: where the result meshes go (empty: nowhere)
+int arap_iterations = 100; // --arap-iterations: the long SMD runs' iteration count
 
 struct Case
 {
@@ -66,7 +76,10 @@ struct Case
 
 struct Row
 {
-  double preprocess = 0.0, edit = 0.0, handle_error = 0.0, distortion = 0.0, rms = 0.0, max_distortion = 0.0, volume_change = 0.0, to_exact = -1.0;
+  double preprocess = 0.0, edit = 0.0, handle_error = 0.0, mean = 0.0, rms = 0.0, max = 0.0, volume_change = 0.0,
+         to_exact = -1.0;
+  std::size_t folded = 0;
+  int iterations = -1;  // refinement iterations (ours), or SMD's
   bool ok = false;
   PME::Point_matrix X;  // the result's positions
 };
@@ -87,21 +100,26 @@ void measure(const Case& c, const PME::Point_matrix& X, Row& r)
       r.handle_error = std::max(r.handle_error, (Eigen::Vector3d(X.row(Eigen::Index(i))) - target).norm() / diag);
     }
   const PME::Distortion dist = PME::deformation_distortion(X0, X, c.soup.triangles);
-  r.distortion = dist.mean;
+  r.mean = dist.mean;
   r.rms = dist.rms;
-  r.max_distortion = dist.max;
-  r.volume_change = PME::enclosed_volume(X, c.soup.triangles) / PME::enclosed_volume(X0, c.soup.triangles) - 1.0;
+  r.max = dist.max;
+  r.folded = PME::folded_faces(X0, X, c.soup.triangles);
+  const double v0 = PME::enclosed_volume(X0, c.soup.triangles);
+  r.volume_change = std::abs(v0) > 1e-12 ? PME::enclosed_volume(X, c.soup.triangles) / v0 - 1.0 : 0.0;
   if(c.exact.rows() == X.rows()) r.to_exact = PME::max_vertex_distance(X, c.exact) / diag;
 }
 
-Row run_ours(const Case& c, bool naive, int repeats, int refinements = 0)
+enum class Ours { Default, Plain_local_global, Paper, Naive };
+
+Row run_ours(const Case& c, Ours variant, int repeats)
 {
   Mesh m;
   PME::soup_to_mesh(c.soup, m);
   Row r;
   PME::Deformation_settings settings;
-  if(naive) settings.mode = PME::Editing_mode::Naive;
-  settings.rotation_refinements = refinements;
+  if(variant == Ours::Naive) settings.mode = PME::Editing_mode::Naive;
+  if(variant == Ours::Paper) settings.refinement.max_iterations = 0;
+  if(variant == Ours::Plain_local_global) settings.refinement.acceleration_depth = 0;
   std::unique_ptr<PME::Poisson_deformation<Mesh>> d;
   std::vector<std::size_t> handles;
   const double t0 = pme_bench::now_seconds();
@@ -122,20 +140,22 @@ Row run_ours(const Case& c, bool naive, int repeats, int refinements = 0)
     handles.push_back(d->add_editable(as_vertices(g)));
   d->prepare();
   r.preprocess = pme_bench::now_seconds() - t0;
+  PME::Deformation_report report;
   r.edit = pme_bench::best_time(repeats, [&] {
     for(std::size_t h : handles)
     {
       d->reset(h);
       d->transform(h, c.T);
     }
-    d->deform();
+    report = d->deform();
   });
+  r.iterations = int(report.refinement_iterations);
   measure(c, points_of(m), r);
   return r;
 }
 
 template <CGAL::Deformation_algorithm_tag Tag>
-Row run_smd(const Case& c, int repeats)
+Row run_smd(const Case& c, int iterations, int repeats)
 {
   Mesh m;
   PME::soup_to_mesh(c.soup, m);
@@ -167,10 +187,11 @@ Row run_smd(const Case& c, int repeats)
     smd.reset();  // from the rest shape each time (not timed)
     const double t1 = pme_bench::now_seconds();
     for(std::size_t j = 0; j < control.size(); ++j) smd.set_target_position(control[j], targets[j]);
-    smd.deform(unsigned(arap_iterations), 0.0);
+    smd.deform(unsigned(iterations), 0.0);
     best = std::min(best, pme_bench::now_seconds() - t1);
   }
   r.edit = best;
+  r.iterations = iterations;
   measure(c, points_of(m), r);
   return r;
 }
@@ -181,60 +202,84 @@ void run_case(const Case& c, int repeats)
   for(PME::Selection_status s : c.status) ++counts[int(s)];
   std::printf("\n== %s: %zu vertices, %zu faces; %zu fixed, %zu deformable, %zu handle\n", c.name.c_str(),
               c.soup.points.size(), c.soup.triangles.size(), counts[0], counts[1], counts[2]);
-  std::printf("%-9s %10s %10s %10s %10s %10s %10s %10s %10s\n", "method", "preproc s", "edit s", "handle err",
-              "dist mean", "dist rms", "dist max", "volume chg", "to exact");
-  const Row ours = run_ours(c, false, repeats);
-  const Row refined = run_ours(c, false, repeats, 3);
-  const Row naive = run_ours(c, true, repeats);
-  const Row sr = run_smd<CGAL::SPOKES_AND_RIMS>(c, repeats);
-  const Row sre = run_smd<CGAL::SRE_ARAP>(c, repeats);
-  auto write = [&](const char* method, const PME::Point_matrix& X) {
+  std::printf("%-8s %9s %9s %5s %9s %8s %8s %8s %8s %6s %9s\n", "method", "preproc s", "edit s", "iter",
+              "handle er", "str mean", "str rms", "str max", "volume", "folded", "to exact");
+  const int long_repeats = std::min(repeats, 2);
+  struct Named { const char* name; const char* slug; Row row; };
+  std::vector<Named> rows;
+  rows.push_back({"ours", "ours", run_ours(c, Ours::Default, repeats)});
+  rows.push_back({"ours-LG", "ours_lg", run_ours(c, Ours::Plain_local_global, repeats)});
+  rows.push_back({"paper", "paper", run_ours(c, Ours::Paper, repeats)});
+  rows.push_back({"naive", "naive", run_ours(c, Ours::Naive, repeats)});
+  const std::string sr_long = "SR-" + std::to_string(arap_iterations), sre_long = "SRE-" + std::to_string(arap_iterations);
+  const std::string sr_slug = "sr_" + std::to_string(arap_iterations), sre_slug = "sre_" + std::to_string(arap_iterations);
+  rows.push_back({"SR-5", "sr_5", run_smd<CGAL::SPOKES_AND_RIMS>(c, 5, repeats)});
+  rows.push_back({sr_long.c_str(), sr_slug.c_str(), run_smd<CGAL::SPOKES_AND_RIMS>(c, arap_iterations, long_repeats)});
+  rows.push_back({"SRE-5", "sre_5", run_smd<CGAL::SRE_ARAP>(c, 5, repeats)});
+  rows.push_back({sre_long.c_str(), sre_slug.c_str(), run_smd<CGAL::SRE_ARAP>(c, arap_iterations, long_repeats)});
+  auto write = [&](const std::string& method, const PME::Point_matrix& X) {
     if(write_dir.empty() || X.rows() == 0) return;
     const std::string path = write_dir + "/" + c.slug + "_" + method + ".off";
     if(!pme_bench::write_off(path, X, c.soup.triangles)) std::fprintf(stderr, "cannot write %s\n", path.c_str());
   };
   write("rest", PME::soup_points(c.soup));
-  write("ours", ours.X);
-  write("ours_r3", refined.X);
-  write("naive", naive.X);
-  write("sr_arap", sr.X);
-  write("sre_arap", sre.X);
-  auto print = [](const char* name, const Row& r) {
-    if(!r.ok) { std::printf("%-9s failed\n", name); return; }
-    std::printf("%-9s %10.4f %10.5f %10.2e %10.5f %10.5f %10.4f %+10.4f", name, r.preprocess, r.edit, r.handle_error,
-                r.distortion, r.rms, r.max_distortion, r.volume_change);
-    if(r.to_exact >= 0.0) std::printf(" %10.5f", r.to_exact);
+  for(const Named& n : rows)
+  {
+    write(n.slug, n.row.X);
+    const Row& r = n.row;
+    if(!r.ok) { std::printf("%-8s failed\n", n.name); continue; }
+    std::printf("%-8s %9.4f %9.5f %5d %9.2e %8.4f %8.4f %8.4f %+7.2f%% %6zu", n.name, r.preprocess, r.edit,
+                r.iterations, r.handle_error, r.mean, r.rms, r.max, 100.0 * r.volume_change, r.folded);
+    if(r.to_exact >= 0.0) std::printf(" %9.5f", r.to_exact);
     std::printf("\n");
-  };
-  print("ours", ours);
-  print("ours-R3", refined);
-  print("naive", naive);
-  print("SR-ARAP", sr);
-  print("SRE-ARAP", sre);
+  }
+  const Row& ours = rows[0].row;
+  const Row& sr = rows[5].row;
+  const Row& sre = rows[7].row;
   if(ours.ok && sr.ok && sre.ok)
-    std::printf("ratios to ours: edit time SR-ARAP %.1fx, SRE-ARAP %.1fx; preprocess SR-ARAP %.2fx, SRE-ARAP %.2fx; "
-                "mean distortion SR-ARAP/ours %.2f, SRE-ARAP/ours %.2f, naive/ours %.2f; rms distortion SR-ARAP/ours %.2f, "
-                "SRE-ARAP/ours %.2f, naive/ours %.2f\n",
-                sr.edit / ours.edit, sre.edit / ours.edit, sr.preprocess / ours.preprocess,
-                sre.preprocess / ours.preprocess, sr.distortion / ours.distortion, sre.distortion / ours.distortion,
-                naive.distortion / ours.distortion, sr.rms / ours.rms, sre.rms / ours.rms, naive.rms / ours.rms);
+    std::printf("ratios: stretch mean ours/%s %.3f, ours/%s %.3f; edit time %s/ours %.1fx, %s/ours %.1fx, "
+                "SR-5/ours %.1fx; refinement iterations %d accelerated, %d plain\n",
+                sr_long.c_str(), ours.mean / sr.mean, sre_long.c_str(), ours.mean / sre.mean, sr_long.c_str(),
+                sr.edit / ours.edit, sre_long.c_str(), sre.edit / ours.edit, rows[4].row.edit / ours.edit,
+                ours.iterations, rows[1].row.iterations);
 }
 
-Case bar_case(int n_side, bool bend)
+// Fixed and handle status by a predicate on the rest position.
+template <class Predicate>
+void select(Case& c, PME::Selection_status status, const Predicate& p)
 {
-  const double width = 1.0, length = 8.0;
-  const int n_along = 8 * n_side;
+  for(std::size_t i = 0; i < c.soup.points.size(); ++i)
+    if(p(c.soup.points[i])) c.status[i] = status;
+}
+
+Case round_bar(int n_around)
+{
   Case c;
-  c.soup = PME::make_square_bar(n_side, n_along, width, length);
-  const int ring = 4 * n_side;
+  c.soup = PME::make_capped_tube(n_around, 4 * n_around, 0.5, 6.0);
   c.status.assign(c.soup.points.size(), PME::Selection_status::Deformable);
-  for(int k = 0; k < ring; ++k)
-  {
-    c.status[std::size_t(k)] = PME::Selection_status::Fixed;
-    c.status[std::size_t(n_along * ring + k)] = PME::Selection_status::Handle;
-  }
-  c.status[std::size_t((n_along + 1) * ring)] = PME::Selection_status::Fixed;       // bottom centre
-  c.status[std::size_t((n_along + 1) * ring + 1)] = PME::Selection_status::Handle;  // top centre
+  c.T = Eigen::Matrix4d::Identity();
+  return c;
+}
+
+Case shift_case(int n_around)
+{
+  Case c = round_bar(n_around);
+  const double eps = 1e-9;
+  select(c, PME::Selection_status::Fixed, [&](const Eigen::Vector3d& p) { return p.z() <= 0.3 + eps; });
+  select(c, PME::Selection_status::Handle, [&](const Eigen::Vector3d& p) { return p.z() >= 5.7 - eps; });
+  c.T(0, 3) = 2.0;
+  c.name = "round bar, top 5% shifted sideways by 2 (generated, radius 0.5, length 6)";
+  c.slug = "bar_shift";
+  return c;
+}
+
+Case end_ring_case(int n_around, bool bend)
+{
+  const double length = 6.0;
+  Case c = round_bar(n_around);
+  const double eps = 1e-9;
+  select(c, PME::Selection_status::Fixed, [&](const Eigen::Vector3d& p) { return p.z() <= eps; });
+  select(c, PME::Selection_status::Handle, [&](const Eigen::Vector3d& p) { return p.z() >= length - eps; });
   const Eigen::Vector3d top(0, 0, length);
   Eigen::Matrix3d R;
   Eigen::Vector3d moved_top = top;
@@ -250,11 +295,28 @@ Case bar_case(int n_side, bool bend)
     R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     c.exact = PME::soup_points(PME::twisted_copy(c.soup, M_PI / 2, length));
   }
-  c.T = Eigen::Matrix4d::Identity();
   c.T.topLeftCorner<3, 3>() = R;
   c.T.topRightCorner<3, 1>() = moved_top - R * top;
-  c.name = std::string("bar ") + (bend ? "bend" : "twist") + " 90 deg (generated, 1 x 1 x 8)";
+  c.name = std::string("round bar, top ring ") + (bend ? "bent 90 deg onto the quarter circle" : "twisted 90 deg") +
+           " (generated)";
   c.slug = bend ? "bar_bend" : "bar_twist";
+  return c;
+}
+
+Case plane_case()
+{
+  Case c;
+  c.soup = PME::make_height_field(120, 1.0, [](double x, double y) { return 0.05 * std::sin(2.2 * x) * std::cos(1.7 * y); });
+  c.status.assign(c.soup.points.size(), PME::Selection_status::Deformable);
+  const double eps = 1e-9;
+  select(c, PME::Selection_status::Fixed, [&](const Eigen::Vector3d& p) {
+    return std::abs(p.x()) >= 1.0 - eps || std::abs(p.y()) >= 1.0 - eps;
+  });
+  select(c, PME::Selection_status::Handle, [&](const Eigen::Vector3d& p) { return p.x() * p.x() + p.y() * p.y() <= 0.15 * 0.15; });
+  c.T = Eigen::Matrix4d::Identity();
+  c.T(2, 3) = 0.5;
+  c.name = "bumpy plane 120 x 120, border fixed, central disc lifted by a quarter of the width (generated)";
+  c.slug = "plane_lift";
   return c;
 }
 
@@ -291,27 +353,36 @@ bool cactus_case(const std::string& dir_option, Case& c)
 
 int main(int argc, char** argv)
 {
-  int repeats = 5, bar_side = 56;
-  std::string cactus_dir;
+  int repeats = 5, bar_around = 80;
+  std::string cactus_dir, cases = "cactus,shift,plane,twist,bend";
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
-    else if(a == "--bar-side" && i + 1 < argc) bar_side = std::max(1, std::atoi(argv[++i]));
+    else if(a == "--bar-around" && i + 1 < argc) bar_around = std::max(8, std::atoi(argv[++i]));
+    else if(a == "--cases" && i + 1 < argc) cases = argv[++i];
     else if(a == "--cactus" && i + 1 < argc) cactus_dir = argv[++i];
     else if(a == "--write" && i + 1 < argc) write_dir = argv[++i];
     else if(a == "--arap-iterations" && i + 1 < argc) arap_iterations = std::max(1, std::atoi(argv[++i]));
     else
     {
-      std::fprintf(stderr, "usage: deform_benchmark [--repeats K] [--bar-side N] [--cactus DIR] [--write DIR] [--arap-iterations N]\n");
+      std::fprintf(stderr, "usage: deform_benchmark [--repeats K] [--bar-around N] [--cases LIST] [--cactus DIR] "
+                           "[--write DIR] [--arap-iterations N]\n");
       return 2;
     }
   }
-  std::printf("SMD: CGAL Surface_mesh_deformation, ROI = every vertex not fixed, deform(%d iterations, tolerance 0)\n", arap_iterations);
+  auto wanted = [&](const std::string& name) { return ("," + cases + ",").find("," + name + ",") != std::string::npos; };
+  std::printf("SMD: CGAL Surface_mesh_deformation, ROI = every vertex not fixed, deform(5 and %d iterations, "
+              "tolerance 0), from the rest shape each time\n", arap_iterations);
   Case cactus;
-  if(cactus_case(cactus_dir, cactus)) run_case(cactus, repeats);
-  else std::printf("cactus files not found (apt-get install libcgal-demo, or --cactus DIR): skipped\n");
-  run_case(bar_case(bar_side, false), repeats);
-  run_case(bar_case(bar_side, true), repeats);
+  if(wanted("cactus"))
+  {
+    if(cactus_case(cactus_dir, cactus)) run_case(cactus, repeats);
+    else std::printf("cactus files not found (apt-get install libcgal-demo, or --cactus DIR): skipped\n");
+  }
+  if(wanted("shift")) run_case(shift_case(bar_around), repeats);
+  if(wanted("plane")) run_case(plane_case(), repeats);
+  if(wanted("twist")) run_case(end_ring_case(bar_around, false), repeats);
+  if(wanted("bend")) run_case(end_ring_case(bar_around, true), repeats);
   return 0;
 }

@@ -389,20 +389,34 @@ def fig_twist(run):
 
 
 def fig_deformation(run):
-    """The benchmark's bar cases at a size where edges show: the same fixed
-    bottom, handle top and transformation for every method."""
-    out5, out100 = run.path("deform5"), run.path("deform100")
-    for d, k in ((out5, 5), (out100, 100)):
-        os.makedirs(d, exist_ok=True)
-        run.tool("benchmark/deform_benchmark", "--bar-side", 6, "--repeats", 1, "--write", d, "--arap-iterations", k)
-    names = [(out5, "rest", "rest", GREY), (out5, "ours", "ours", BLUE), (out5, "naive", "naive Poisson", ORANGE),
-             (out5, "sr_arap", "ARAP, 5 it.", GREEN), (out100, "sr_arap", "ARAP, 100 it.", GREEN)]
-    panels = []
-    for row, case in enumerate(("bar_twist", "bar_bend")):
-        for col, (d, stem, label, color) in enumerate(names):
-            V, F = read_mesh(os.path.join(d, "%s_%s.off" % (case, stem)))
-            panels.append(Panel(V, F, col, row, label, color, edges=True, flat=True))
-    render("deformation_bar", panels, yaw=30, pitch=12, title_rows=["twist", "bend"], width=1060)
+    """The benchmark's cases at a size where edges show, every method on the
+    same fixed set, handle set and transformation: the round bar twisted and
+    bent by its top ring, the bar shifted sideways by its top 5%, and CGAL's
+    cactus when libcgal-demo's files are installed."""
+    out = run.path("deform")
+    os.makedirs(out, exist_ok=True)
+    run.tool("benchmark/deform_benchmark", "--bar-around", 16, "--repeats", 1, "--write", out,
+             "--cases", "cactus,shift,twist,bend")
+    methods = [("rest", "rest", GREY), ("ours", "ours", BLUE), ("paper", "paper (no refinement)", BLUE),
+               ("naive", "naive Poisson", ORANGE), ("sr_5", "SR-ARAP, 5 it.", GREEN),
+               ("sr_100", "SR-ARAP, 100 it.", GREEN), ("sre_5", "SRE-ARAP, 5 it.", GREEN),
+               ("sre_100", "SRE-ARAP, 100 it.", GREEN)]
+
+    def panels_of(cases):
+        panels = []
+        for row, case in enumerate(cases):
+            for col, (stem, label, color) in enumerate(methods):
+                V, F = read_mesh(os.path.join(out, "%s_%s.off" % (case, stem)))
+                panels.append(Panel(V, F, col, row, label, color, edges=True, flat=True))
+        return panels
+
+    render("deformation_bar", panels_of(("bar_twist", "bar_bend")), yaw=30, pitch=12, title_rows=["twist", "bend"],
+           width=1250)
+    render("deformation_shift", panels_of(("bar_shift",)), yaw=0, pitch=5, width=1250)
+    if os.path.exists(os.path.join(out, "cactus_rest.off")):
+        render("deformation_cactus", panels_of(("cactus",)), yaw=20, pitch=10, width=1250)
+    else:
+        print("  cactus files not found (apt-get install libcgal-demo): deformation_cactus.png not rendered")
 
 
 def fig_denoising(run):

@@ -2,13 +2,14 @@
 // function (twist a bar by turning its top), then an interactive session
 // with the class, which factors once and answers every edit with one
 // back-substitution: a bend, a scale, a rotation of the normals of a curve
-// about their tangents, a vertex moved on its own, and naive Poisson
-// editing for comparison.
+// about their tangents, a vertex moved on its own, naive Poisson editing
+// for comparison, and a handle shifted sideways with and without the
+// rigidity refinement.
 //
 //   deform_bar
 // Uses a generated square bar 1 x 1 x 8 (2,082 vertices) and writes
-// twisted.off, bent.off, bent_scaled.off, normals_turned.off, vertex_moved.off
-// and bent_naive.off.
+// twisted.off, bent.off, bent_scaled.off, normals_turned.off, vertex_moved.off,
+// bent_naive.off, shifted.off and shifted_paper.off.
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 #include <Poisson_mesh_editing/shape_measures.h>
@@ -115,6 +116,25 @@ int main()
     write("bent_naive.off", naive_mesh);
     std::cout << "naive bend: mean distortion "
               << PME::deformation_distortion(X0, baseline.compute(), baseline.triangles()).mean << "\n";
+
+    // A handle moved, not turned: the top shifted sideways. The paper's
+    // propagation has no rotation to spread (its result is naive editing's
+    // shear); the rigidity refinement (on by default) turns the faces.
+    for(int refine = 0; refine < 2; ++refine)
+    {
+      Mesh shifted = bar;
+      PME::Deformation_settings s;
+      if(!refine) s.refinement.max_iterations = 0; // the paper's method
+      PME::Poisson_deformation<Mesh> d(shifted, s);
+      d.add_fixed(bottom);
+      d.translate(d.add_editable(top), Eigen::Vector3d(2.0, 0, 0));
+      const PME::Deformation_report& r = d.deform();
+      write(refine ? "shifted.off" : "shifted_paper.off", shifted);
+      std::cout << (refine ? "shift, refined: " : "shift, paper's method: ") << "mean distortion "
+                << PME::deformation_distortion(X0, d.compute(), d.triangles()).mean << ", "
+                << r.refinement_iterations << " refinement iterations, rigidity energy " << r.initial_energy
+                << " -> " << r.energy << ", " << r.folded_faces << " folded faces\n";
+    }
   }
   catch(const PME::Error& e)
   {

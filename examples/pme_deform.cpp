@@ -41,6 +41,7 @@ int run(int argc, char** argv)
 {
   std::string out, sel, def, weighting = "linear", strength = "linear", averaging = "eigen", distances = "dijkstra";
   PME::Propagation_settings prop;
+  PME::Deformation_settings settings;
   po::options_description opts("pme_deform: deformation by generalized boundary conditions (Yu et al. 2004)\n\n"
                                "  pme_deform MESH --sel FILE.sel --def FILE.def -o OUT [options]\n\n"
                                "Options");
@@ -57,6 +58,13 @@ int run(int argc, char** argv)
     "quaternion average: 'eigen' (order-independent) or 'slerp' (the paper's sequence)")(
     "distances", po::value<std::string>(&distances)->default_value(distances), "'dijkstra' (edge graph) or 'heat' (heat method)")(
     "naive", "naive Poisson editing: move the handles, keep the original gradients")(
+    "refine", po::value<int>(&settings.refinement.max_iterations)->default_value(settings.refinement.max_iterations),
+    "most as-rigid-as-possible refinement iterations after the propagated solve (0: off, the paper's method)")(
+    "refine-tolerance", po::value<double>(&settings.refinement.tolerance)->default_value(settings.refinement.tolerance),
+    "stop refining when an iteration lowers the rigidity energy by less than this fraction")(
+    "acceleration", po::value<int>(&settings.refinement.acceleration_depth)->default_value(settings.refinement.acceleration_depth),
+    "past steps combined by Anderson acceleration (0: plain local-global iterations)")(
+    "allow-folds", "let the refinement fold faces (by default it stops before the first fold)")(
     "rigid", "require a rigid transformation (refuse a scale)");
   std::vector<std::string> inputs;
   po::variables_map vm;
@@ -70,7 +78,7 @@ int run(int argc, char** argv)
   prop.weighting = choose<W>("weighting", weighting,
                              {{"nearest", W::Nearest}, {"uniform", W::Uniform}, {"linear", W::Linear}, {"gaussian", W::Gaussian}});
   prop.strength = choose<S>("strength", strength, {{"constant", S::Constant}, {"linear", S::Linear}, {"cosine", S::Cosine}});
-  PME::Deformation_settings settings;
+  if(vm.count("allow-folds")) settings.refinement.stop_before_folding = false;
   settings.averaging = choose<PME::Quaternion_averaging>(
     "averaging", averaging,
     {{"eigen", PME::Quaternion_averaging::Order_independent}, {"slerp", PME::Quaternion_averaging::Sequential_slerp}});
@@ -143,9 +151,16 @@ int run(int argc, char** argv)
       }
       ++conditions[1];
     }
-    deformation.deform();
+    const PME::Deformation_report& report = deformation.deform();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pme_tool::write_mesh(out, mesh);
+    if(report.refinement_stop != PME::Refinement_stop::Not_run)
+    {
+      static const char* const why[] = {"not run", "converged", "iteration limit", "stopped before a fold"};
+      std::cerr << "pme_deform: refinement: " << report.refinement_iterations << " iterations ("
+                << why[int(report.refinement_stop)] << "), rigidity energy " << report.initial_energy << " -> "
+                << report.energy << ", " << report.folded_faces << " folded faces\n";
+    }
     std::cerr << "pme_deform: wrote " << out << " (" << num_vertices(mesh) << " vertices, " << conditions[0]
               << " fixed and " << conditions[1] << " handle conditions, "
               << (settings.mode == PME::Editing_mode::Naive ? "naive" : "propagated") << ", " << seconds << " s";

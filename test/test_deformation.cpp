@@ -105,7 +105,8 @@ TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their 
   d.translate(handle, Vector3d(0.3, -0.2, 0.5));
   d.rotate(handle, Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0).normalized()).toRotationMatrix(), Vector3d(0, 0, 3));
   const PME::Deformation_report& report = d.deform();
-  CHECK(report.solves == 1);
+  // The propagated solve, naive editing's (a candidate start), then one per refinement iteration.
+  CHECK(report.solves == 2 + report.refinement_iterations);
   CHECK(report.conditions == 2);
   CHECK(report.constrained_vertices == d.size(handle) + d.size(fixed));
   const Point_matrix X = pme_test::points_of(mesh);
@@ -421,7 +422,7 @@ TEST_CASE("the factorization and distances are kept across edits; adding a condi
     d.rotate(top, Eigen::AngleAxisd(0.3 * k, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
     const Point_matrix X = d.compute();
     CHECK(d.report().factorizations == 1);
-    CHECK(d.report().solves == 1);
+    CHECK(d.report().solves == 2 + d.report().refinement_iterations);
     if(k > 1) CHECK(PME::max_vertex_distance(X, last) > 1e-3);
     last = X;
   }
@@ -450,7 +451,8 @@ TEST_CASE("a vertex moved on its own reaches its target; its rotation comes from
   d.move_vertex(handle, d.vertex(centre), target);
   const Point_matrix X = d.compute();
   CHECK((Vector3d(X.row(centre)) - target).norm() < 1e-12);
-  CHECK(d.report().solves == 2);
+  // The intermediate solve, the propagated one, naive editing's, the refinement's.
+  CHECK(d.report().solves == 3 + d.report().refinement_iterations);
   CHECK(angle_between(d.vertex_rotations()[std::size_t(centre)], Quaterniond::Identity()) > 0.05);
 }
 
@@ -625,6 +627,7 @@ TEST_CASE("rotation refinements adapt rotations that disagree with the handle's 
   {
     PME::Deformation_settings s;
     s.rotation_refinements = refine ? 3 : 0;
+    s.refinement.max_iterations = 0; // the older fixed passes against none
     Deformation<Mesh> d(mesh, s);
     const auto top = fix_bottom_grab_top(d, bar);
     d.prepare();
@@ -643,6 +646,167 @@ TEST_CASE("rotation refinements adapt rotations that disagree with the handle's 
   PME::Deformation_settings bad;
   bad.rotation_refinements = -1;
   CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("rotation_refinements"));
+}
+
+// A bar whose top 10% is shifted sideways by `shift` with the bottom 10%
+// fixed: the propagation sees no rotation to spread (naive Poisson editing,
+// a shear); the refinement must turn the faces.
+struct Shifted_bar_result
+{
+  Point_matrix X;
+  PME::Deformation_report report;
+  double mean_stretch = 0.0;
+};
+
+Shifted_bar_result shift_bar(const PME::Refinement_settings& r, double shift = 1.0)
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(3, 40, 0.5, 4.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  PME::Deformation_settings s;
+  s.refinement = r;
+  Deformation<Mesh> d(mesh, s);
+  std::vector<int> bottom, top;
+  for(std::size_t i = 0; i < bar.soup.points.size(); ++i)
+  {
+    const double z = bar.soup.points[i].z();
+    if(z <= 0.4 + 1e-9) bottom.push_back(int(i));
+    if(z >= 3.6 - 1e-9) top.push_back(int(i));
+  }
+  d.add_fixed(descriptors(d, bottom));
+  const auto h = d.add_editable(descriptors(d, top));
+  d.translate(h, Vector3d(shift, 0, 0));
+  Shifted_bar_result out;
+  out.X = d.compute();
+  out.report = d.report();
+  for(std::size_t k = 0; k < top.size(); ++k)
+    CHECK((Vector3d(out.X.row(top[k])) - Vector3d(bar.soup.points[std::size_t(top[k])]) - Vector3d(shift, 0, 0)).norm() <
+          1e-9);
+  for(int i : bottom) CHECK((Vector3d(out.X.row(i)) - Vector3d(bar.soup.points[std::size_t(i)])).norm() < 1e-9);
+  out.mean_stretch = PME::deformation_distortion(d.original_points(), out.X, d.triangles()).mean;
+  return out;
+}
+
+TEST_CASE("the rigidity refinement turns the faces of a moved handle and lowers the energy", "[deformation][refinement]")
+{
+  PME::Refinement_settings off;
+  off.max_iterations = 0;
+  const Shifted_bar_result paper = shift_bar(off);
+  CHECK(paper.report.refinement_stop == PME::Refinement_stop::Not_run);
+  CHECK(paper.report.solves == 1);
+  CHECK(paper.report.energy == paper.report.initial_energy);
+
+  const Shifted_bar_result ours = shift_bar(PME::Refinement_settings());
+  INFO("stretch: paper " << paper.mean_stretch << ", refined " << ours.mean_stretch << " in "
+                          << ours.report.refinement_iterations << " iterations; energy "
+                          << ours.report.initial_energy << " -> " << ours.report.energy);
+  CHECK(ours.report.refinement_stop == PME::Refinement_stop::Converged);
+  CHECK(ours.report.initial_energy == Approx(paper.report.energy).epsilon(1e-9));
+  CHECK(ours.report.energy < 0.5 * ours.report.initial_energy);
+  CHECK(ours.mean_stretch < 0.6 * paper.mean_stretch);
+  CHECK(ours.report.folded_faces == 0);
+  CHECK(ours.report.solves == 2 + ours.report.refinement_iterations); // with naive editing's, a candidate start
+  CHECK(ours.report.factorizations == 1);
+
+  // Plain local-global iterations reach the same energy, in more steps.
+  PME::Refinement_settings plain;
+  plain.acceleration_depth = 0;
+  plain.max_iterations = 2000;
+  plain.tolerance = 1e-6;
+  PME::Refinement_settings tight;
+  tight.tolerance = 1e-6;
+  const Shifted_bar_result slow = shift_bar(plain), fast = shift_bar(tight);
+  INFO("iterations to a 1e-6 decrease: plain " << slow.report.refinement_iterations << ", accelerated "
+                                               << fast.report.refinement_iterations);
+  CHECK(fast.report.energy == Approx(slow.report.energy).epsilon(0.01));
+  CHECK(2 * fast.report.refinement_iterations < slow.report.refinement_iterations);
+
+  // The iteration cap is honoured and said.
+  PME::Refinement_settings capped;
+  capped.max_iterations = 2;
+  const Shifted_bar_result two = shift_bar(capped);
+  CHECK(two.report.refinement_stop == PME::Refinement_stop::Iteration_limit);
+  CHECK(two.report.refinement_iterations == 2);
+  CHECK(two.report.energy < two.report.initial_energy);
+}
+
+TEST_CASE("the refinement stops before folding a sheet pushed past its fixed edge, unless allowed",
+          "[deformation][refinement]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // A slightly bumpy square of side 2 whose right edge is moved 2.6 to the
+  // left, past its fixed left edge: naive editing's start mirrors every
+  // face alike (no neighbours turned apart); turning the faces back folds
+  // the sheet on the way to a smooth U-turn.
+  const PME::Triangle_soup sheet = PME::make_height_field(30, 1.0, [](double x, double y) {
+    return 0.02 * std::sin(3.0 * x) * std::cos(2.0 * y);
+  });
+  PME::Deformation_report reports[2];
+  for(int allow = 0; allow < 2; ++allow)
+  {
+    Mesh mesh = pme_test::make_mesh<Mesh>(sheet);
+    PME::Deformation_settings s;
+    s.refinement.stop_before_folding = allow == 0;
+    s.refinement.max_iterations = 200;
+    Deformation<Mesh> d(mesh, s);
+    std::vector<int> left, right;
+    for(std::size_t i = 0; i < sheet.points.size(); ++i)
+    {
+      if(sheet.points[i].x() <= -1.0 + 1e-9) left.push_back(int(i));
+      if(sheet.points[i].x() >= 1.0 - 1e-9) right.push_back(int(i));
+    }
+    d.add_fixed(descriptors(d, left));
+    const auto h = d.add_editable(descriptors(d, right));
+    d.translate(h, Vector3d(-2.6, 0, 0));
+    const Point_matrix X = d.compute();
+    reports[allow] = d.report();
+    CHECK(reports[allow].folded_faces == PME::folded_faces(d.original_points(), X, d.triangles()));
+  }
+  INFO("guarded: " << reports[0].refinement_iterations << " iterations, energy " << reports[0].energy
+                   << "; allowed: " << reports[1].refinement_iterations << " iterations, energy " << reports[1].energy);
+  CHECK(reports[0].refinement_stop == PME::Refinement_stop::Folding);
+  CHECK(reports[0].folded_faces == 0);
+  CHECK(reports[0].energy < reports[0].initial_energy);
+  CHECK(reports[1].refinement_stop == PME::Refinement_stop::Converged);
+  CHECK(reports[1].energy < 0.5 * reports[0].energy);
+}
+
+TEST_CASE("refinement settings out of range are refused, naming the setting", "[deformation][refinement]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  Mesh mesh = pme_test::make_mesh<Mesh>(PME::make_grid(2, 2));
+  PME::Deformation_settings s;
+  s.refinement.max_iterations = -1;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.max_iterations"));
+  s = PME::Deformation_settings();
+  s.refinement.tolerance = 1.0;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.tolerance"));
+  s.refinement.tolerance = std::nan("");
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.tolerance"));
+  s = PME::Deformation_settings();
+  s.refinement.acceleration_depth = 51;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.acceleration_depth"));
+}
+
+TEST_CASE("folded faces: a crease folded flat counts the faces along it, a smooth bend none",
+          "[deformation][refinement]")
+{
+  const PME::Triangle_soup grid = PME::make_grid(10, 4, 1.0, 0.4);  // 11 x 5 vertices, x in [0, 1]
+  const Point_matrix X0 = PME::soup_points(grid);
+  Point_matrix folded = X0, bent = X0;
+  for(Eigen::Index i = 0; i < X0.rows(); ++i)
+  {
+    const double x = X0(i, 0);
+    if(x > 0.5 + 1e-9) { folded(i, 0) = 1.0 - x; folded(i, 2) = 0.01; }  // folded back over the left half
+    const double a = 0.5 * x;  // a gentle arc, 0.5 rad in all
+    bent(i, 0) = std::sin(a) / 0.5;
+    bent(i, 2) = (1.0 - std::cos(a)) / 0.5;
+  }
+  CHECK(PME::folded_faces(X0, bent, grid.triangles) == 0);
+  CHECK(PME::folded_faces(X0, X0, grid.triangles) == 0);
+  // The crease at x = 0.5: on each side, the triangle of each of the 4
+  // squares that has an edge on it.
+  CHECK(PME::folded_faces(X0, folded, grid.triangles) == 8);
 }
 
 TEST_CASE("selection groups: one condition per connected group of flagged vertices", "[deformation][io]")

@@ -633,7 +633,8 @@ TEST_CASE("a Surface_mesh with removed, not collected elements gives the collect
       d.add_fixed(bottom);
       const auto h = d.add_editable(top);
       d.rotate(h, Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d(0.5, 0.5, 4.0));
-      CHECK(d.deform().solves == 1);
+      const PME::Deformation_report& r = d.deform();
+      CHECK(r.solves == 2 + r.refinement_iterations);
       return live_points(m);
     };
     const Point_matrix Xc = run(clean), Xd = run(dirty);

@@ -86,6 +86,66 @@ TEST_CASE("polar decomposition gives a proper rotation and a symmetric factor")
   CHECK((pd.S - S).norm() < 1e-12);
 }
 
+TEST_CASE("nearest rotation: the polar factor, from far in many steps and from near in few")
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.5, 2.0);
+  for(int trial = 0; trial < 50; ++trial)
+  {
+    // A rotation times a symmetric positive definite stretch: det > 0.
+    const Matrix3d R = random_quaternion(rng).toRotationMatrix();
+    const Matrix3d Q = random_quaternion(rng).toRotationMatrix();
+    const Vector3d sigma(u(rng), u(rng), u(rng));
+    const Matrix3d H = R * Q * sigma.asDiagonal() * Q.transpose();
+    Quaterniond q = Quaterniond::Identity();
+    PME::nearest_rotation(H, q, 200);
+    CHECK(rotation_distance(q.toRotationMatrix(), PME::polar_decomposition(H).R) < 1e-7);
+    // From a start 0.05 rad away, a few steps suffice.
+    Quaterniond near = Quaterniond(Eigen::AngleAxisd(0.05, Vector3d::UnitX())) * Quaterniond(R);
+    const int steps = PME::nearest_rotation(H, near);
+    CHECK(steps <= 12);
+    CHECK(rotation_distance(near.toRotationMatrix(), R) < 1e-7);
+  }
+  // A rotation is its own nearest rotation: no step.
+  const Quaterniond r = random_quaternion(rng);
+  Quaterniond q = r;
+  CHECK(PME::nearest_rotation(r.toRotationMatrix(), q) == 0);
+}
+
+TEST_CASE("nearest face rotation: the polar factor of the face's deformation gradient, in closed form")
+{
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0.0, 1.0);
+  auto point = [&] { return Vector3d(g(rng), g(rng), g(rng)); };
+  for(int trial = 0; trial < 100; ++trial)
+  {
+    const Vector3d p0 = point(), p1 = point(), p2 = point(), q0 = point(), q1 = point(), q2 = point();
+    Matrix3d H;
+    REQUIRE(PME::deformation_gradient(p0, p1, p2, q0, q1, q2, H));
+    const Vector3d n0 = (p1 - p0).cross(p2 - p0).normalized(), n1 = (q1 - q0).cross(q2 - q0).normalized();
+    const Matrix3d J = H - n1 * n0.transpose();  // the tangential part: J n0 = 0
+    CHECK((J * n0).norm() < 1e-9 * (1.0 + J.norm()));
+    double alignment = 0.0;
+    const Matrix3d R = PME::nearest_face_rotation(J, n0, n1, &alignment);
+    CHECK(rotation_distance(R, PME::polar_decomposition(H).R) < 1e-9);
+    CHECK((R * n0 - n1).norm() < 1e-12);
+    CHECK(alignment == Approx((R.transpose() * J).trace()).margin(1e-12));
+  }
+}
+
+TEST_CASE("folded faces: neighbours turned apart by more than 90 degrees, as quaternions or matrices")
+{
+  const std::vector<std::vector<int>> chain = {{1}, {0, 2}, {1}};  // three faces in a row
+  const Quaterniond a = Quaterniond::Identity(), b(Eigen::AngleAxisd(1.4, Vector3d::UnitX()));
+  const Quaterniond c(Eigen::AngleAxisd(1.7, Vector3d::UnitX()));  // 97 degrees from a
+  CHECK(PME::count_folded_faces(std::vector<Quaterniond>{a, b, b}, chain) == 0);
+  CHECK(PME::count_folded_faces(std::vector<Quaterniond>{a, c, c}, chain) == 2);
+  CHECK(PME::count_folded_faces(std::vector<Matrix3d>{a.toRotationMatrix(), c.toRotationMatrix(), a.toRotationMatrix()},
+                                chain) == 3);
+  CHECK(PME::count_folded_faces(std::vector<Matrix3d>{a.toRotationMatrix(), b.toRotationMatrix(), a.toRotationMatrix()},
+                                chain) == 0);
+}
+
 TEST_CASE("rotation power follows the axis and scales the angle")
 {
   std::mt19937 rng(3);

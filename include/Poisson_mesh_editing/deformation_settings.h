@@ -88,6 +88,59 @@ struct Propagation_settings
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation
+/// Where the rigidity refinement starts.
+enum class Refinement_start
+{
+  /// The solve of lower rigidity energy among the propagated one and naive
+  /// editing's (one more back-substitution): the propagated solve where the
+  /// conditions turn, naive editing where the propagated rotations
+  /// disagree with the handles' motion.
+  Lower_energy,
+  Propagated,  ///< the propagated solve (the paper's result)
+  Naive        ///< naive Poisson editing's solve (original gradients)
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Our addition to the paper: the as-rigid-as-possible refinement that
+/// follows the propagated solve. It minimizes `E = sum_f A_f |J_f - s_f R_f|^2`
+/// (`J_f` the face's deformation gradient in its tangent plane, `s_f` the
+/// propagated scale, `R_f` a rotation) by local-global steps on the kept
+/// factorization: each face's `R_f` is the rotation nearest to `J_f`, then
+/// one back-substitution gives new positions; Anderson acceleration combines
+/// the last steps (a step that raises `E` is replaced by the plain one). A
+/// handle that is moved rather than turned thereby turns the faces it
+/// drags, which the propagation alone cannot (see the manual).
+struct Refinement_settings
+{
+  /// The most local-global iterations per edit; 0 switches the refinement
+  /// off (the paper's method).
+  int max_iterations = 30;
+  /// Stop when `E` falls by less than this fraction per iteration, on
+  /// average over the last three iterations.
+  double tolerance = 1e-3;
+  /// How many past steps Anderson acceleration combines (0: plain
+  /// local-global iterations).
+  int acceleration_depth = 6;
+  /// Stop before an iteration that makes a face fold (turn by more than 90
+  /// degrees from a neighbour, `count_folded_faces()`) when the propagated
+  /// solution has no fold: converged ARAP buckles a compressed bar into
+  /// folds, which a user rarely wants.
+  bool stop_before_folding = true;
+  /// The solve the iterations start from.
+  Refinement_start start = Refinement_start::Lower_energy;
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Why the refinement of the last edit stopped.
+enum class Refinement_stop
+{
+  Not_run,         ///< refinement off, or naive editing
+  Converged,       ///< the energy fell by less than the tolerance
+  Iteration_limit, ///< `max_iterations` reached
+  Folding          ///< the next iteration would have folded a face; its previous result is kept
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
 /// Settings of a `Poisson_deformation` that apply to every condition.
 struct Deformation_settings
 {
@@ -106,6 +159,9 @@ struct Deformation_settings
   /// lets the rotations adapt where the propagated field disagrees with the
   /// handle positions (see the manual).
   int rotation_refinements = 0;
+  /// The as-rigid-as-possible refinement (our addition; on by default).
+  /// `rotation_refinements > 0` replaces it by that many plain passes.
+  Refinement_settings refinement;
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation
@@ -117,7 +173,23 @@ struct Deformation_report
   std::size_t free_vertices = 0;         ///< vertices solved for
   std::size_t degenerate_faces = 0;      ///< zero-area faces (identity map, zero weight)
   std::size_t factorizations = 0;        ///< factorizations made since construction
-  std::size_t solves = 0;                ///< Poisson solves of the last edit (2 with moved vertices)
+  /// Back-substitutions of the last edit: 1 for the propagated solve (2
+  /// with moved vertices), 1 for naive editing's when the refinement starts
+  /// from the solve of lower energy, and one per refinement iteration (and
+  /// one more when it stops before a fold).
+  std::size_t solves = 0;
+  std::size_t refinement_iterations = 0;  ///< refinement iterations of the last edit
+  std::size_t rejected_accelerations = 0; ///< accelerated steps replaced by plain ones
+  Refinement_stop refinement_stop = Refinement_stop::Not_run; ///< why the refinement stopped
+  Refinement_start refinement_start = Refinement_start::Propagated; ///< the solve it started from
+  /// The rigidity energy `E / sum_f A_f` (see `Refinement_settings`; an
+  /// area-weighted mean) of the solve the refinement started from.
+  double initial_energy = 0.0;
+  /// The rigidity energy of the result (equal to `initial_energy` when the
+  /// refinement did not run).
+  double energy = 0.0;
+  /// Faces of the result turned by more than 90 degrees from a neighbour.
+  std::size_t folded_faces = 0;
   /// One vertex (the lowest index) of every connected component that no
   /// condition touches: such a component has no guidance and stays where it is.
   std::vector<std::size_t> unconstrained_components;
@@ -130,6 +202,16 @@ inline void check_deformation_settings(const Deformation_settings& s)
   if(s.rotation_refinements < 0)
     throw Invalid_input("deformation settings: rotation_refinements must be 0 or more, got " +
                         std::to_string(s.rotation_refinements));
+  const Refinement_settings& r = s.refinement;
+  if(r.max_iterations < 0 || r.max_iterations > 100000)
+    throw Invalid_input("deformation settings: refinement.max_iterations must be 0 to 100000, got " +
+                        std::to_string(r.max_iterations));
+  if(!(r.tolerance >= 0.0 && r.tolerance < 1.0))
+    throw Invalid_input("deformation settings: refinement.tolerance must be in [0, 1), got " +
+                        internal::number_text(r.tolerance));
+  if(r.acceleration_depth < 0 || r.acceleration_depth > 50)
+    throw Invalid_input("deformation settings: refinement.acceleration_depth must be 0 to 50, got " +
+                        std::to_string(r.acceleration_depth));
   if(s.max_distance_sources < 1)
     throw Invalid_input("deformation settings: max_distance_sources must be at least 1");
 }

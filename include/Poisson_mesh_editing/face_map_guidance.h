@@ -71,19 +71,36 @@ public:
     precompute([&](std::size_t f, int c) -> Eigen::RowVector3d { return face_corners[f].row(c); });
   }
 
+  /// Scratch space of `add_divergence()`; a caller that adds many times
+  /// (an iteration) keeps one and saves two allocations per call.
+  struct Workspace
+  {
+    std::vector<Eigen::Matrix3d> contributions;                      ///< one per face
+    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> sums;  ///< one row per vertex
+  };
+
   /// Adds the divergence of the guidance of the maps `map_of_face(f)` into
   /// columns `first_column .. first_column + 2` of `rhs` (`n x k`); as
   /// `add_guidance_divergence()`, for this object's domain and source.
   template <class FaceMapFunction>
   void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column = 0) const
   {
+    // The scratch space is the call's own, so one object can serve several
+    // threads at once.
+    Workspace scratch;
+    add_divergence(map_of_face, rhs, first_column, scratch);
+  }
+
+  /// The same with the caller's scratch space.
+  template <class FaceMapFunction>
+  void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column,
+                      Workspace& scratch) const
+  {
     if(std::size_t(rhs.rows()) != ops_->number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
       throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
     // Accumulate row-major (one cache line per corner), then add once.
-    // The scratch space is the call's own, so one object can serve several
-    // threads at once.
-    Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> buffer =
-      Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>::Zero(rhs.rows(), 3);
+    auto& buffer = scratch.sums;
+    buffer.setZero(rhs.rows(), 3);
     const std::size_t nf = K_.size();
 #ifdef PME_HAS_TBB
     if(nf >= parallel_threshold)
@@ -91,7 +108,8 @@ public:
       // The maps (the costly part: a rotation per face) in parallel, the
       // scatter serially, in face order: the result does not depend on the
       // number of threads.
-      std::vector<Eigen::Matrix3d> contributions(nf);
+      std::vector<Eigen::Matrix3d>& contributions = scratch.contributions;
+      contributions.resize(nf);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
         for(std::size_t f = r.begin(); f != r.end(); ++f)
           contributions[f] = ops_->area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval()

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -87,6 +88,119 @@ inline Polar_decomposition polar_decomposition(const Eigen::Matrix3d& H)
   out.R = U * V.transpose();
   out.S = V * sigma.asDiagonal() * V.transpose();
   return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The rotation nearest to `H` (the one maximizing `trace(R^T H)`, the `R`
+/// of `polar_decomposition(H)` when `det H > 0`), by Newton's method on the
+/// rotation from `q`, which is updated in place. With `M = R^T H`, `S` its
+/// symmetric part and `v` the axial vector of `M - M^T`, the step turns `R`
+/// by `omega = (trace(S) I - S)^-1 v` in its own frame (the maximizer of
+/// the second-order model of `trace(R^T H)`); where that matrix is not
+/// positive definite (far from the answer) it takes the scalar step
+/// `v / |trace M|` of Müller et al. (2016) instead. From a nearby `q` (the
+/// last iteration's, in a local-global loop) one or two steps suffice,
+/// also for the nearly rank-2 `H` of a flat vertex ring, where the scalar
+/// step alone converges slowly. Stops when a step turns by less than
+/// `tolerance` radians or after `max_steps`; returns the steps taken.
+inline int nearest_rotation(const Eigen::Matrix3d& H, Eigen::Quaterniond& q, int max_steps = 20,
+                            double tolerance = 1e-9)
+{
+  int step = 0;
+  for(; step < max_steps; ++step)
+  {
+    const Eigen::Matrix3d M = q.toRotationMatrix().transpose() * H;
+    const Eigen::Vector3d v(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+    const Eigen::Matrix3d S = 0.5 * (M + M.transpose());
+    const Eigen::Matrix3d A = S.trace() * Eigen::Matrix3d::Identity() - S;
+    // A is symmetric: positive definite when its leading minors are (then
+    // Eigen inverts the 3 x 3 by cofactors).
+    const double m1 = A(0, 0), m2 = A(0, 0) * A(1, 1) - A(0, 1) * A(0, 1), det = A.determinant();
+    const double small = 1e-12 * (1.0 + std::abs(S.trace()));
+    const bool newton = m1 > small && m2 > small * small && det > small * small * small;
+    Eigen::Vector3d omega;
+    if(newton)
+      omega = A.inverse() * v;
+    else
+      omega = v / (std::abs(M.trace()) + 1e-12);
+    const double angle = omega.norm();
+    if(!(angle > tolerance)) break; // also stops on a NaN
+    // The turn's quaternion (cos(a/2), sin(a/2) axis); by its Taylor series
+    // below 0.01 rad (error under 1e-11), which saves a sincos per step.
+    Eigen::Quaterniond turn;
+    if(angle < 0.01)
+    {
+      const double a2 = angle * angle;
+      turn.w() = 1.0 - a2 / 8.0;
+      turn.vec() = (0.5 - a2 / 48.0) * omega;
+    }
+    else
+      turn = Eigen::Quaterniond(Eigen::AngleAxisd(std::min(angle, 1.0), omega / angle)); // at most a radian a step
+    q = (q * turn).normalized();
+    // Newton converges quadratically: after a step this small the next
+    // would be below 1e-8 rad; stop without computing it.
+    if(newton && angle < 1e-4 && tolerance >= 1e-8) return step + 1;
+  }
+  return step;
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The rotation nearest to a face's deformation gradient, in closed form:
+/// `J` maps the plane orthogonal to the unit normal `n0` into the plane
+/// orthogonal to the unit normal `n1` (and `n0` to zero), as the gradient
+/// of the deformed positions on a face does; the result maximizes
+/// `trace(R^T J)` among the rotations taking `n0` to `n1`. It equals the
+/// `R` of `polar_decomposition(J + n1 n0^T)` when `J` keeps the face's
+/// orientation, and costs no SVD: in orthonormal bases of the two planes
+/// `J` is a 2 x 2 matrix `A`, whose nearest rotation turns by
+/// `atan2(A_10 - A_01, A_00 + A_11)`. `alignment`, when given, receives
+/// `trace(R^T J)` (the local-global energy needs it).
+inline Eigen::Matrix3d nearest_face_rotation(const Eigen::Matrix3d& J, const Eigen::Vector3d& n0,
+                                             const Eigen::Vector3d& n1, double* alignment = nullptr)
+{
+  const Eigen::Vector3d t1 = n0.unitOrthogonal(), t2 = n0.cross(t1);
+  const Eigen::Vector3d u1 = n1.unitOrthogonal(), u2 = n1.cross(u1);
+  const Eigen::Vector3d Jt1 = J * t1, Jt2 = J * t2;
+  const double c = u1.dot(Jt1) + u2.dot(Jt2), s = u2.dot(Jt1) - u1.dot(Jt2);
+  const double r = std::sqrt(c * c + s * s);
+  const double cs = r > 0.0 ? c / r : 1.0, sn = r > 0.0 ? s / r : 0.0;
+  if(alignment) *alignment = r;
+  return cs * (u1 * t1.transpose() + u2 * t2.transpose()) + sn * (u2 * t1.transpose() - u1 * t2.transpose()) +
+         n1 * n0.transpose();
+}
+
+namespace internal {
+// Whether two rotations differ by more than 90 degrees.
+inline bool turned_apart(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b)
+{
+  return std::abs(a.dot(b)) < std::sqrt(0.5); // cos(angle / 2) < cos 45
+}
+inline bool turned_apart(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
+{
+  return a.cwiseProduct(b).sum() < 1.0; // trace(a^T b) = 1 + 2 cos(angle)
+}
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The number of faces turned by more than 90 degrees from an edge
+/// neighbour (`face_neighbours`, from `face_adjacency()`), given each
+/// face's rotation (the rotation of its deformation gradient, as
+/// `Eigen::Quaterniond` or `Eigen::Matrix3d`): the folds of a deformation.
+/// A smooth deformation turns neighbours by a few degrees; a crease folded
+/// flat turns them by nearly 180.
+template <class Rotation>
+std::size_t count_folded_faces(const std::vector<Rotation>& face_rotations,
+                               const std::vector<std::vector<int>>& face_neighbours)
+{
+  std::size_t folded = 0;
+  for(std::size_t f = 0; f < face_rotations.size() && f < face_neighbours.size(); ++f)
+    for(int g : face_neighbours[f])
+      if(internal::turned_apart(face_rotations[f], face_rotations[std::size_t(g)]))
+      {
+        ++folded;
+        break;
+      }
+  return folded;
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations

@@ -13,6 +13,7 @@
 #include <Poisson_mesh_editing/Indexed_mesh.h> // read_indexed_mesh(), which callers of the measures use
 #include <Poisson_mesh_editing/types.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
+#include <Poisson_mesh_editing/topology.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -65,6 +66,26 @@ inline Distortion deformation_distortion(const Point_matrix& X0, const Point_mat
     d.rms = std::sqrt(acc2 / area_sum);
   }
   return d;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// The number of faces that the deformation `X0 -> X` turns by more than 90
+/// degrees from an edge neighbour (`count_folded_faces()` of the rotations
+/// of the faces' deformation gradients): the folds that a deformation which
+/// buckles makes. Degenerate faces of `X0` count as unrotated.
+inline std::size_t folded_faces(const Point_matrix& X0, const Point_matrix& X, const std::vector<Triangle>& faces)
+{
+  if(X0.rows() != X.rows()) throw Invalid_input("folded_faces: different vertex counts");
+  std::vector<Eigen::Quaterniond> q(faces.size(), Eigen::Quaterniond::Identity());
+  for(std::size_t f = 0; f < faces.size(); ++f)
+  {
+    const Triangle& t = faces[f];
+    Eigen::Matrix3d H;
+    if(deformation_gradient(X0.row(t[0]).transpose(), X0.row(t[1]).transpose(), X0.row(t[2]).transpose(),
+                            X.row(t[0]).transpose(), X.row(t[1]).transpose(), X.row(t[2]).transpose(), H))
+      q[f] = Eigen::Quaterniond(polar_decomposition(H).R);
+  }
+  return count_folded_faces(q, face_adjacency(faces));
 }
 
 /// \ingroup PkgPoissonMeshEditingMeasures

@@ -63,6 +63,23 @@ expect_true "naive is 0.3 away (the twist stays at the top)" awk -v d="$(field m
 expect_ok "a uniform scale is a similarity" "$deform" bar.off --sel bar.sel --def scale.def -o scaled.obj
 expect_ok "every option" "$deform" bar.off --sel bar.sel --def twist.def -o opts.ply --weighting gaussian --sigma-d 0.5 \
   --strength cosine --radius 12 --averaging slerp --distances heat
+# A handle moved, not turned: the top ring shifted sideways by 2. The
+# rigidity refinement (on by default) turns the bar's faces; without it
+# (--refine 0, the paper's method) the result is naive editing's shear.
+printf '1 0 0 2\n0 1 0 0\n0 0 1 0\n0 0 0 1\n' >"$work/shift.def"
+expect_ok "shift, refined (default)" "$deform" bar.off --sel bar.sel --def shift.def -o shift_ours.off
+expect_true "the refinement is reported" grep -Eq '^pme_deform: refinement: [0-9]+ iterations \((converged|iteration limit)\), rigidity energy [0-9.e+-]+ -> [0-9.e+-]+, 0 folded faces$' "$work/err.txt"
+expect_true "the last line still ends with the seconds" bash -c "tail -n 1 '$work/err.txt' | grep -Eq '^pme_deform: wrote .* [0-9.e+-]+ s\\)\$'"
+expect_ok "shift, the paper's method" "$deform" bar.off --sel bar.sel --def shift.def -o shift_paper.off --refine 0
+expect_true "no refinement line with --refine 0" bash -c "! grep -q refinement '$work/err.txt'"
+expect_ok "shift, naive" "$deform" bar.off --sel bar.sel --def shift.def -o shift_naive.off --naive
+expect_ok "compare the paper's shift with naive editing's" "$compare" shift_paper.off shift_naive.off
+expect_true "without refinement a moved handle gives naive editing" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 1e-6) }'
+expect_ok "compare the refined shift with naive editing's" "$compare" shift_ours.off shift_naive.off
+expect_true "the refinement changes the shape" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d > 0.05) }'
+expect_ok "refinement options" "$deform" bar.off --sel bar.sel --def shift.def -o shift_opts.off --refine 5 \
+  --refine-tolerance 0 --acceleration 0 --allow-folds
+expect_true "the iteration cap is honoured" grep -q 'refinement: 5 iterations (iteration limit)' "$work/err.txt"
 for w in nearest uniform linear; do
   expect_ok "weighting $w" "$deform" bar.off --sel bar.sel --def twist.def -o w_$w.off --weighting $w --strength constant
 done
@@ -101,5 +118,8 @@ expect_error "bad strength" out.off "$deform" bar.off --sel bar.sel --def twist.
 expect_error "negative radius" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --radius -1
 expect_error "negative sigma-d" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --sigma-d -1
 expect_error "bad distances" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --distances euclid
+expect_error "negative refinement iterations" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --refine -1
+expect_error "refinement tolerance 1" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --refine-tolerance 1
+expect_error "acceleration depth 99" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --acceleration 99
 expect_error "two inputs" out.off "$deform" bar.off bar.off --sel bar.sel --def twist.def -o out.off
 finish

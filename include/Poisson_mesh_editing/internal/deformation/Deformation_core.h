@@ -14,6 +14,8 @@
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/internal/deformation/Condition_set.h>
 #include <Poisson_mesh_editing/internal/deformation/Propagation.h>
+#include <Poisson_mesh_editing/internal/deformation/Rigidity_refinement.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -37,7 +39,8 @@ public:
   Deformation_core(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
                    const SolverTraits& traits)
     : settings_(checked(settings)), domain_(std::move(X0), std::move(F)), conditions_(domain_),
-      propagation_(domain_, settings_), ops_(domain_.X0, domain_.faces), traits_(traits)
+      propagation_(domain_, settings_), ops_(domain_.X0, domain_.faces), guidance_(ops_, domain_.X0),
+      refinement_(ops_, guidance_), traits_(traits)
   {
     if(domain_.faces.empty()) throw Invalid_input("mesh: no face to deform");
     report_.degenerate_faces = ops_.degenerate_faces().size();
@@ -91,7 +94,7 @@ public:
     const bool naive = settings_.mode == Editing_mode::Naive;
     if(!naive && conditions_.any_moved())
     {
-      const Point_matrix Y = solve_with(qc, sc, x, false);
+      const Point_matrix Y = solve_with(qc, sc, x, false, false);
       conditions_.refit_moved(Y, qc);
     }
     return solve_with(qc, sc, x, naive);
@@ -145,62 +148,73 @@ private:
     }
   }
 
-  // The per-face map: the average of the corners' rotations times the
-  // geometric mean of their scales.
-  Eigen::Matrix3d face_map(const Triangle& t) const
+  // The per-face maps of the propagated changes: the average of the
+  // corners' rotations and the geometric mean of their scales.
+  void propagated_face_maps()
   {
-    const Eigen::Quaterniond q3[3] = {vertex_q_[std::size_t(t[0])], vertex_q_[std::size_t(t[1])],
-                                      vertex_q_[std::size_t(t[2])]};
-    const bool same = q3[0].coeffs() == q3[1].coeffs() && q3[0].coeffs() == q3[2].coeffs();
-    static constexpr double ones[3] = {1.0, 1.0, 1.0};
-    const Eigen::Quaterniond qf = same ? q3[0] : average_rotations(q3, ones, 3, settings_.averaging);
-    return face_scale(t) * qf.toRotationMatrix();
-  }
-
-  double face_scale(const Triangle& t) const
-  {
-    return std::cbrt(vertex_s_[std::size_t(t[0])] * vertex_s_[std::size_t(t[1])] * vertex_s_[std::size_t(t[2])]);
+    const std::vector<Triangle>& F = domain_.faces;
+    face_q_.resize(F.size());
+    face_s_.resize(F.size());
+    for_each_index(F.size(), [&](std::size_t f) {
+      const Triangle& t = F[f];
+      const Eigen::Quaterniond q3[3] = {vertex_q_[std::size_t(t[0])], vertex_q_[std::size_t(t[1])],
+                                        vertex_q_[std::size_t(t[2])]};
+      const bool same = q3[0].coeffs() == q3[1].coeffs() && q3[0].coeffs() == q3[2].coeffs();
+      static constexpr double ones[3] = {1.0, 1.0, 1.0};
+      face_q_[f] = same ? q3[0] : average_rotations(q3, ones, 3, settings_.averaging);
+      face_s_[f] = std::cbrt(vertex_s_[std::size_t(t[0])] * vertex_s_[std::size_t(t[1])] * vertex_s_[std::size_t(t[2])]);
+    });
   }
 
   // One Poisson solve with the maps of the propagated changes (identity in
-  // naive mode), then the optional rotation refinements; x holds the
-  // Dirichlet values.
+  // naive mode), then the as-rigid-as-possible refinement (or the older
+  // fixed number of rotation refinements); x holds the Dirichlet values.
   Point_matrix solve_with(const std::vector<Eigen::Quaterniond>& qc, const std::vector<double>& sc,
-                          const Eigen::MatrixXd& x_in, bool naive)
+                          const Eigen::MatrixXd& x_in, bool naive, bool refine = true)
   {
-    const Point_matrix& X0 = domain_.X0;
-    const std::vector<Triangle>& F = domain_.faces;
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(domain_.size()), 3);
     if(naive)
     {
       vertex_q_.assign(domain_.size(), Eigen::Quaterniond::Identity());
       vertex_s_.assign(domain_.size(), 1.0);
-      add_guidance_divergence(ops_, X0, [](std::size_t) { return Eigen::Matrix3d::Identity(); }, rhs);
     }
     else
-    {
       propagation_.propagate(conditions_, qc, sc, vertex_q_, vertex_s_);
-      add_guidance_divergence(ops_, X0, [&](std::size_t f) { return face_map(F[f]); }, rhs);
-    }
-    Eigen::MatrixXd x = x_in;
-    solver_->solve(rhs, x);
+    propagated_face_maps();
+    Eigen::MatrixXd x = refinement_.global_step(
+      [&](std::size_t f) -> Eigen::Matrix3d { return face_s_[f] * face_q_[f].toRotationMatrix(); }, x_in, *solver_);
     ++report_.solves;
-    for(int pass = 0; !naive && pass < settings_.rotation_refinements; ++pass)
+    Refinement_settings r = settings_.refinement;
+    const bool fixed_count = settings_.rotation_refinements > 0;
+    if(fixed_count) r.max_iterations = settings_.rotation_refinements;
+    if(naive || !refine) r.max_iterations = 0;
+    report_.refinement_start = Refinement_start::Propagated;
+    if(r.max_iterations > 0 && !fixed_count && r.start != Refinement_start::Propagated)
     {
-      const Point_matrix X = x;
-      rhs.setZero();
-      add_guidance_divergence(ops_, X0, [&](std::size_t f) -> Eigen::Matrix3d {
-        const Triangle& t = F[f];
-        Eigen::Matrix3d H;
-        if(!deformation_gradient(X0.row(t[0]).transpose(), X0.row(t[1]).transpose(), X0.row(t[2]).transpose(),
-                                 X.row(t[0]).transpose(), X.row(t[1]).transpose(), X.row(t[2]).transpose(), H))
-          return Eigen::Matrix3d::Identity();
-        return face_scale(t) * polar_decomposition(H).R;
-      }, rhs);
-      x = x_in;
-      solver_->solve(rhs, x);
+      // Where the propagated rotations disagree with the handles' motion
+      // (the cactus), naive editing can be nearer to rigid: start from the
+      // solve of lower energy (one more back-substitution).
+      Eigen::MatrixXd x_naive =
+        refinement_.global_step([](std::size_t) { return Eigen::Matrix3d::Identity(); }, x_in, *solver_);
       ++report_.solves;
+      rotations_.vertex = vertex_q_;
+      const double E_naive = refinement_.local_step(x_naive, face_s_, rotations_, false);
+      rotations_.vertex = vertex_q_;
+      if(r.start == Refinement_start::Naive || E_naive < refinement_.local_step(x, face_s_, rotations_, false))
+      {
+        x.swap(x_naive);
+        report_.refinement_start = Refinement_start::Naive;
+      }
     }
+    Rigidity_refinement::Outcome out;
+    rotations_.vertex = vertex_q_; // the propagated rotations start the search
+    x = refinement_.run(std::move(x), x_in, face_s_, rotations_, r, *solver_, out, fixed_count);
+    report_.solves += out.solves;
+    report_.refinement_iterations = out.iterations;
+    report_.rejected_accelerations = out.rejected;
+    report_.refinement_stop = out.stop;
+    report_.initial_energy = out.initial_energy;
+    report_.energy = out.energy;
+    report_.folded_faces = out.folded_faces;
     return x;
   }
 
@@ -209,10 +223,15 @@ private:
   Condition_set conditions_;
   Change_propagation propagation_;
   Discrete_operators ops_;
+  Face_map_guidance guidance_;
+  Rigidity_refinement refinement_;
   SolverTraits traits_;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   std::vector<Eigen::Quaterniond> vertex_q_;
   std::vector<double> vertex_s_;
+  std::vector<Eigen::Quaterniond> face_q_; // per-face propagated rotations
+  Rigidity_refinement::Rotations rotations_; // of the result (refined)
+  std::vector<double> face_s_;             // per-face scales
   Deformation_report report_;
 };
 

@@ -1,0 +1,227 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INTERNAL_DEFORMATION_RIGIDITY_REFINEMENT_H
+#define PME_INTERNAL_DEFORMATION_RIGIDITY_REFINEMENT_H
+
+// The as-rigid-as-possible refinement of a deformation (our addition; see
+// Refinement_settings): local-global iterations on the kept factorization
+// (Sorkine and Alexa 2007), accelerated as Peng et al. (2018) do. One
+// rotation R_v per vertex, and E = sum_f A_f / 3 sum_{v of f}
+// |J_f - s_f R_v P_f|^2, with J_f the gradient of x on face f (zero along
+// the original normal), P_f the original tangent projector and s_f the
+// propagated scale: the spokes-and-rims energy of CGAL's SR-ARAP written
+// with face gradients. Rotations per face alone would let the surface
+// crease at no cost (each face rigid, the cactus folds); per vertex, the
+// faces around a vertex share one. The local step is each vertex's nearest
+// rotation; the face maps of the global step are the means of their
+// corners' rotations (which is how deformation chooses its per-face maps
+// here), and one Poisson solve with them minimizes E for those rotations.
+
+#include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/deformation_settings.h>
+#include <Poisson_mesh_editing/face_map_guidance.h>
+#include <Poisson_mesh_editing/internal/Anderson_acceleration.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/rotation_tools.h>
+#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/types.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+namespace internal {
+
+class Rigidity_refinement
+{
+public:
+  struct Outcome
+  {
+    std::size_t iterations = 0, solves = 0, rejected = 0, folded_faces = 0;
+    Refinement_stop stop = Refinement_stop::Not_run;
+    double initial_energy = 0.0, energy = 0.0;
+  };
+
+  /// The rotations of one iterate: per vertex (the unknowns of the local
+  /// step, as quaternions, each the start of its next search) and per face
+  /// (the nearest rotation of the face's own gradient, for the fold count).
+  struct Rotations
+  {
+    std::vector<Eigen::Quaterniond> vertex;
+    std::vector<Eigen::Matrix3d> vertex_matrix, face;
+  };
+
+  Rigidity_refinement(const Discrete_operators& ops, const Face_map_guidance& guidance)
+    : ops_(&ops), guidance_(&guidance), incident_(vertex_faces(ops.number_of_vertices(), ops.faces()))
+  {
+    for(std::size_t f = 0; f < ops.number_of_faces(); ++f) total_area_ += ops.area(f);
+  }
+
+  /// The local step at `x`: each vertex's rotation nearest to the
+  /// area-weighted sum of its faces' gradients (the search starts from
+  /// `R.vertex`), and the rigidity energy per area with those rotations.
+  /// With `face_rotations`, also each face's own nearest rotation (for the
+  /// fold count).
+  double local_step(const Eigen::MatrixXd& x, const std::vector<double>& scales, Rotations& R,
+                    bool face_rotations = true)
+  {
+    const std::size_t nf = ops_->number_of_faces(), nv = ops_->number_of_vertices();
+    J_.resize(nf);
+    R.face.resize(face_rotations ? nf : 0);
+    for_each_index(nf, [&](std::size_t f) {
+      if(ops_->area(f) == 0.0)
+      {
+        J_[f].setZero();
+        if(face_rotations) R.face[f].setIdentity();
+        return;
+      }
+      const Triangle& t = ops_->faces()[f];
+      Eigen::Matrix3d P; // rows: corners
+      for(int c = 0; c < 3; ++c) P.row(c) = x.row(t[c]);
+      J_[f] = (ops_->hat_gradients(f) * P).transpose(); // J(k, d) = d x_k / d d
+      if(!face_rotations) return;
+      const Eigen::Vector3d& n0 = ops_->normal(f);
+      Eigen::Vector3d n1 = (P.row(1) - P.row(0)).cross(P.row(2) - P.row(0)).transpose();
+      const double l = n1.norm();
+      n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
+      R.face[f] = nearest_face_rotation(J_[f], n0, n1);
+    });
+    R.vertex.resize(nv, Eigen::Quaterniond::Identity());
+    R.vertex_matrix.resize(nv);
+    for_each_index(nv, [&](std::size_t v) {
+      Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+      for(int f : incident_[v]) C += (ops_->area(std::size_t(f)) * scales[std::size_t(f)]) * J_[std::size_t(f)];
+      nearest_rotation(C, R.vertex[v], 4, 1e-8); // warm: from the last iterate's rotation
+      R.vertex_matrix[v] = R.vertex[v].toRotationMatrix();
+    });
+    energy_.assign(nf, 0.0);
+    for_each_index(nf, [&](std::size_t f) {
+      const double a = ops_->area(f);
+      if(a == 0.0) return;
+      const double s = scales[f];
+      energy_[f] = a * (J_[f].squaredNorm() - 2.0 * s * face_map(f, R.vertex_matrix).cwiseProduct(J_[f]).sum() +
+                        2.0 * s * s);
+    });
+    double sum = 0.0;
+    for(double v : energy_) sum += v; // in face order: independent of the threads
+    return total_area_ > 0.0 ? std::max(0.0, sum / total_area_) : 0.0;
+  }
+
+  /// One Poisson solve with the maps `map_of_face(f)`; `x_fixed` holds the
+  /// Dirichlet values.
+  template <class FaceMapFunction, class Solver>
+  Eigen::MatrixXd global_step(const FaceMapFunction& map_of_face, const Eigen::MatrixXd& x_fixed, const Solver& solver)
+  {
+    rhs_.setZero(x_fixed.rows(), 3);
+    guidance_->add_divergence(map_of_face, rhs_, 0, scratch_);
+    Eigen::MatrixXd x = x_fixed;
+    solver.solve(rhs_, x);
+    return x;
+  }
+
+  /// Faces turned by more than 90 degrees from a neighbour (the face
+  /// adjacency is built on the first call).
+  std::size_t folded_faces(const Rotations& R)
+  {
+    if(neighbours_.empty()) neighbours_ = face_adjacency(ops_->faces());
+    return count_folded_faces(R.face, neighbours_);
+  }
+
+  /// Refines `x` (positions meeting the Dirichlet values `x_fixed`); the
+  /// vertex rotations of `R` start the first local step, and `R` receives
+  /// the final rotations. `exact_count` runs exactly `s.max_iterations`
+  /// plain iterations (the older `rotation_refinements`).
+  template <class Solver>
+  Eigen::MatrixXd run(Eigen::MatrixXd x, const Eigen::MatrixXd& x_fixed, const std::vector<double>& scales,
+                      Rotations& R, const Refinement_settings& s, const Solver& solver, Outcome& out,
+                      bool exact_count = false)
+  {
+    out = Outcome();
+    double E = local_step(x, scales, R);
+    out.initial_energy = E;
+    const bool watch_folds = s.stop_before_folding && !exact_count && s.max_iterations > 0 && folded_faces(R) == 0;
+    bool faces_current = true; // whether R.face belongs to x
+    const double tolerance = exact_count ? -std::numeric_limits<double>::infinity() : s.tolerance;
+    const bool accelerated = s.acceleration_depth > 0 && !exact_count;
+    Anderson_acceleration accelerate(accelerated ? s.acceleration_depth : 0);
+    out.stop = s.max_iterations > 0 ? Refinement_stop::Iteration_limit : Refinement_stop::Not_run;
+    constexpr std::size_t window = 3;
+    std::vector<double> history{E};
+    for(int it = 0; it < s.max_iterations; ++it)
+    {
+      const Eigen::MatrixXd g = global_step(
+        [&](std::size_t f) -> Eigen::Matrix3d { return scales[f] * face_map(f, R.vertex_matrix); }, x_fixed, solver);
+      ++out.solves;
+      Eigen::MatrixXd x_next = accelerate.next(x, g);
+      next_.vertex = R.vertex;
+      double E_next = local_step(x_next, scales, next_, watch_folds);
+      if(accelerated && !(E_next <= E))
+      {
+        // The accelerated step raised the energy (or left the valid
+        // region): take the plain step, which cannot, and start afresh.
+        ++out.rejected;
+        accelerate.reset();
+        x_next = g;
+        next_.vertex = R.vertex;
+        E_next = local_step(x_next, scales, next_, watch_folds);
+      }
+      if(watch_folds && folded_faces(next_) > 0)
+      {
+        out.stop = Refinement_stop::Folding;
+        break;
+      }
+      x = std::move(x_next);
+      std::swap(R, next_);
+      faces_current = watch_folds;
+      E = E_next;
+      ++out.iterations;
+      // The mean relative decrease per iteration over the last `window`
+      // iterations: accelerated steps fall unevenly, so one small step
+      // does not mean convergence.
+      history.push_back(E);
+      const std::size_t back = std::min<std::size_t>(window, history.size() - 1);
+      const double before = history[history.size() - 1 - back];
+      const double decrease = before > 0.0 ? (before - E) / before / double(back) : 0.0;
+      if(decrease < tolerance || E == 0.0)
+      {
+        out.stop = Refinement_stop::Converged;
+        break;
+      }
+    }
+    out.energy = E;
+    if(!faces_current) local_step(x, scales, R); // the same x: its face rotations for the count
+    out.folded_faces = folded_faces(R);
+    return x;
+  }
+
+private:
+  // The global step's map of face f: the mean of its corners' rotations (it
+  // minimizes the corners' energies sum_c |J - s R_c P|^2 / 3).
+  Eigen::Matrix3d face_map(std::size_t f, const std::vector<Eigen::Matrix3d>& vertex_matrix) const
+  {
+    const Triangle& t = ops_->faces()[f];
+    return (vertex_matrix[std::size_t(t[0])] + vertex_matrix[std::size_t(t[1])] + vertex_matrix[std::size_t(t[2])]) /
+           3.0;
+  }
+
+  const Discrete_operators* ops_;
+  const Face_map_guidance* guidance_;
+  std::vector<std::vector<int>> incident_; // faces around each vertex
+  double total_area_ = 0.0;
+  // Scratch space of the iterations, kept across them.
+  std::vector<std::vector<int>> neighbours_; // built on first use
+  std::vector<Eigen::Matrix3d> J_;
+  std::vector<double> energy_;
+  Rotations next_;
+  Eigen::MatrixXd rhs_;
+  Face_map_guidance::Workspace scratch_;
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INTERNAL_DEFORMATION_RIGIDITY_REFINEMENT_H
