@@ -1,5 +1,14 @@
+# Which benchmarks the default build ("all") makes: "all", or a list. The
+# others stay targets to build by name. The test command (scripts/test.sh)
+# builds only the two that render the manual's figures: each benchmark is a
+# minute of compiling, and the CI's 25 minutes are shared by two presets.
+set(PME_BENCHMARKS "all" CACHE STRING "Benchmarks built by default: all, or a ;-list of their names")
 function(pme_add_benchmark name)
-  add_executable(${name} ${name}.cpp)
+  if(PME_BENCHMARKS STREQUAL "all" OR name IN_LIST PME_BENCHMARKS)
+    add_executable(${name} ${name}.cpp)
+  else()
+    add_executable(${name} EXCLUDE_FROM_ALL ${name}.cpp)
+  endif()
   pme_warnings(${name})
   target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
 endfunction()

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then builds and runs
-# the whole test suite in the release preset and in the debug
-# AddressSanitizer/UBSan preset, then installs the library to a temporary
+# the whole test suite in the release preset and the library's tests in the
+# debug AddressSanitizer/UBSan preset, then installs the library to a temporary
 # prefix and builds an outside project against it with find_package, and
 # fuzzes the readers and the one-call functions for a bounded time
 # (scripts/fuzz.sh), builds the Doxygen reference, failing on any warning, and (with the
@@ -17,7 +17,14 @@ presets=("$@")
 
 for preset in "${presets[@]}"; do
   echo "=== preset $preset" >&2
-  cmake --preset "$preset" >/dev/null
+  # Release builds the two benchmarks the figures need (the others are
+  # targets by name: cmake --build --preset release --target engine_benchmark);
+  # the sanitizer preset builds the library's tests one source at a time
+  # (unity batches compile slower under ASan) and no tools (their tests run
+  # in release; the readers and algorithms they call are fuzzed under ASan below).
+  extra=()
+  [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark")
+  cmake --preset "$preset" "${extra[@]}" >/dev/null
   cmake --build --preset "$preset" -j"$jobs"
   ctest --preset "$preset" -j"$jobs"
 done
