@@ -44,6 +44,13 @@ using OpenMesh_tri = OpenMesh::TriMesh_ArrayKernelT<OpenMesh_double_traits>;
 #else
 #define PME_TEST_MESH_TYPES pme_test::Surface_mesh, pme_test::Polyhedron
 #endif
+#ifdef PME_TEST_ONE_MESH_TYPE
+// The sanitizer preset: the mesh-generic tests on Surface_mesh only (the
+// index-level cores, where memory errors would be, are the same for every
+// mesh type; release runs all of them).
+#undef PME_TEST_MESH_TYPES
+#define PME_TEST_MESH_TYPES pme_test::Surface_mesh
+#endif
 
 // Relative tolerance of an exact reconstruction written through the mesh's
 // default point map, the same for every mesh type: CGAL 5.5's OpenMesh
