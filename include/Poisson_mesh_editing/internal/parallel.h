@@ -18,7 +18,7 @@ namespace Poisson_mesh_editing {
 namespace internal {
 
 /// Items below this count are processed serially.
-constexpr std::size_t parallel_threshold = 8192;
+constexpr std::size_t parallel_threshold = 2048;
 
 template <class Body>
 void for_each_index(std::size_t n, const Body& body)
