@@ -4,12 +4,14 @@
 // back-substitution: a bend, a scale, a rotation of the normals of a curve
 // about their tangents, a vertex moved on its own, naive Poisson editing
 // for comparison, and a handle shifted sideways with and without the
-// rigidity refinement.
+// rigidity refinement; last, multiresolution editing of a 90,601-vertex
+// bumpy plane (edits on a pyramid's 3,000-vertex coarsest level, details
+// added back) against one full-resolution solve.
 //
 //   deform_bar
 // Uses a generated square bar 1 x 1 x 8 (2,082 vertices) and writes
 // twisted.off, bent.off, bent_scaled.off, normals_turned.off, vertex_moved.off,
-// bent_naive.off, shifted.off and shifted_paper.off.
+// bent_naive.off, shifted.off, shifted_paper.off and plane_multires.off.
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 #include <Poisson_mesh_editing/shape_measures.h>
@@ -18,6 +20,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 
+#include <chrono>
+#include <cmath>
 #include <iostream>
 #include <vector>
 
@@ -135,6 +139,44 @@ int main()
                 << r.refinement_iterations << " refinement iterations, rigidity energy " << r.initial_energy
                 << " -> " << r.energy << ", " << r.folded_faces << " folded faces\n";
     }
+
+    // Multiresolution: a bumpy plane, its border fixed, a disc lifted and
+    // turned, edited three times on the pyramid's coarsest level.
+    Mesh plane;
+    PME::soup_to_mesh(PME::make_height_field(300, 1.0, [](double x, double y) {
+                        return 0.05 * std::sin(2.2 * x) * std::cos(1.7 * y) + 0.01 * std::sin(50 * x) * std::sin(50 * y);
+                      }),
+                      plane);
+    PME::Deformation_settings ms;
+    ms.multiresolution.enabled = true;
+    ms.multiresolution.coarse_vertices = 3000;
+    PME::Poisson_deformation<Mesh> md(plane, PME::parameters::deformation_settings(ms));
+    std::vector<Vertex> edge, disc;
+    for(Vertex v : plane.vertices())
+    {
+      const auto& p = plane.point(v);
+      if(std::max(std::abs(p.x()), std::abs(p.y())) > 1.0 - 1e-9) edge.push_back(v);
+      else if(p.x() * p.x() + p.y() * p.y() < 0.15 * 0.15) disc.push_back(v);
+    }
+    md.add_fixed(edge);
+    const auto lift = md.add_editable(disc);
+    md.prepare(); // the pyramid and the coarse factorization
+    for(int e = 1; e <= 3; ++e)
+    {
+      md.reset(lift);
+      md.translate(lift, Eigen::Vector3d(0, 0, 0.1 * e));
+      md.rotate(lift, Eigen::AngleAxisd(0.15 * e, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                Eigen::Vector3d(0, 0, 0.1 * e));
+      const auto t0 = std::chrono::steady_clock::now();
+      const PME::Deformation_report& r = md.deform();
+      std::cout << "multiresolution edit " << e << ": solved on " << r.solve_vertices << " of "
+                << num_vertices(plane) << " vertices in "
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
+    }
+    write("plane_multires.off", plane);
+    const PME::Point_matrix multi = md.compute(), full = md.compute_full_resolution(); // the final full solve
+    std::cout << "multiresolution vs full resolution: mean distance "
+              << (multi - full).rowwise().norm().mean() / (2.0 * std::sqrt(2.0)) << " of the diagonal\n";
   }
   catch(const PME::Error& e)
   {

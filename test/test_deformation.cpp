@@ -1,10 +1,12 @@
 // Deformation by generalized boundary conditions (Yu et al. 2004, 3.3 and
 // 4.1): constraints met, rigid edits reproduced, the bar twist and bend
 // against naive Poisson editing, the defining property of every weighting
-// scheme and strength field, caching, and bad input.
+// scheme and strength field, caching, bad input, and multiresolution
+// editing on a mesh pyramid.
 #include "test_support.h"
 
 #include <Poisson_mesh_editing/IO/deformation_files.h>
+#include <Poisson_mesh_editing/Mesh_pyramid.h>
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/shape_generators.h>
@@ -821,6 +823,199 @@ TEST_CASE("selection groups: one condition per connected group of flagged vertic
   CHECK(groups[0] == std::vector<int>{0, 1, 7, 8});
   CHECK(groups[1] == std::vector<int>{24});
   CHECK(groups[2] == std::vector<int>{40, 47, 48});
+}
+
+
+// ---- multiresolution (Yu et al. 2004, 4.1.1) ----
+
+namespace {
+
+// A wavy plane with small bumps (the details, about 9 grid edges wide),
+// half width 1.
+PME::Triangle_soup bumpy_plane(int n)
+{
+  const double k = n / 3.0;
+  return PME::make_height_field(n, 1.0, [k](double x, double y) {
+    return 0.05 * std::sin(2.2 * x) * std::cos(1.7 * y) + 0.02 * std::sin(k * x) * std::sin(k * y);
+  });
+}
+
+// Mean length of the umbrella vector (a vertex minus the mean of its
+// neighbours) over the vertices flagged: how much detail there is.
+double detail_size(const Point_matrix& X, const std::vector<std::vector<int>>& rings, const std::vector<char>& use)
+{
+  double sum = 0.0;
+  std::size_t count = 0;
+  for(std::size_t v = 0; v < rings.size(); ++v)
+  {
+    if(!use[v] || rings[v].empty()) continue;
+    Vector3d mean = Vector3d::Zero();
+    for(int w : rings[v]) mean += X.row(w).transpose();
+    sum += (X.row(Eigen::Index(v)).transpose() - mean / double(rings[v].size())).norm();
+    ++count;
+  }
+  return count ? sum / double(count) : 0.0;
+}
+
+} // namespace
+
+TEST_CASE("mesh pyramid: nested levels keep pinned vertices and regions; unedited or rigidly moved, it collapses "
+          "to the mesh",
+          "[deformation][multiresolution]")
+{
+  const PME::Triangle_soup soup = bumpy_plane(60);
+  const Point_matrix X = PME::soup_points(soup);
+  const std::size_t n = std::size_t(X.rows());
+  std::vector<int> group(n, -1);
+  std::vector<char> pinned(n, 0);
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const double r = X.row(Eigen::Index(v)).head<2>().norm();
+    if(r < 0.3) group[v] = 0;          // a region: merges within itself
+    if(std::abs(X(Eigen::Index(v), 0) - 0.5) < 1e-9) pinned[v] = 1; // a line of pinned vertices
+  }
+  std::size_t reported = 0;
+  const PME::Mesh_pyramid P(X, soup.triangles, 300, 2, group, pinned, [&](std::size_t done, std::size_t total) {
+    CHECK(total == 2);
+    reported = done;
+  });
+  CHECK(reported == 2);
+  REQUIRE(P.number_of_levels() == 3);
+  const std::size_t pinned_count = std::size_t(std::count(pinned.begin(), pinned.end(), 1));
+  CHECK(P.coarsest().vertices.size() >= 300);
+  CHECK(P.coarsest().vertices.size() <= 300 + pinned_count);
+  for(std::size_t k = 1; k < P.number_of_levels(); ++k)
+  {
+    const auto& fine = P.level(k - 1).vertices;
+    for(int v : P.level(k).vertices) CHECK(std::binary_search(fine.begin(), fine.end(), v));
+    // a plane stays a disc: V - E + F = 1, and no face turns over
+    const auto& L = P.level(k);
+    CHECK(PME::vertex_components(L.vertices.size(), L.faces).count == 1);
+    for(const PME::Triangle& t : L.faces)
+    {
+      const Vector3d a = X.row(L.vertices[std::size_t(t[0])]), b = X.row(L.vertices[std::size_t(t[1])]),
+                     c = X.row(L.vertices[std::size_t(t[2])]);
+      CHECK((b - a).cross(c - a).z() > 0.0);
+    }
+  }
+  const auto& top = P.coarsest();
+  std::vector<char> kept(n, 0);
+  for(int v : top.vertices) kept[std::size_t(v)] = 1;
+  for(std::size_t v = 0; v < n; ++v)
+    if(pinned[v]) CHECK(kept[v]);
+  // the four corners stay (a border vertex moves along the border only)
+  for(int corner : {0, 60, 60 * 61, 61 * 61 - 1}) CHECK(kept[std::size_t(corner)]);
+
+  Point_matrix Y(Eigen::Index(top.vertices.size()), 3);
+  for(std::size_t i = 0; i < top.vertices.size(); ++i) Y.row(Eigen::Index(i)) = X.row(top.vertices[i]);
+  Point_matrix Z;
+  P.collapse(Y, std::vector<Matrix3d>(top.vertices.size(), Matrix3d::Identity()), Z);
+  CHECK(PME::max_vertex_distance(Z, X) < 1e-6);
+  // a similarity of the coarsest level, maps s R: the mesh moved by it
+  const Matrix3d R = Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Vector3d t(0.3, -1.0, 2.0);
+  const double s = 1.5;
+  const Point_matrix Ys = ((s * Y * R.transpose()).rowwise() + t.transpose()).eval();
+  P.collapse(Ys, std::vector<Matrix3d>(top.vertices.size(), s * R), Z);
+  const Point_matrix Xs = ((s * X * R.transpose()).rowwise() + t.transpose()).eval();
+  CHECK(PME::max_vertex_distance(Z, Xs) < 1e-6);
+  CHECK_THROWS_WITH(PME::Mesh_pyramid(X, soup.triangles, 2), Catch::Contains("coarse size must be at least 4"));
+}
+
+TEST_CASE("multiresolution deformation: targets met exactly, near the full-resolution solve, details kept; the "
+          "pyramid is rebuilt with the constrained set",
+          "[deformation][multiresolution]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  Mesh mesh = pme_test::make_mesh<Mesh>(bumpy_plane(120));
+  PME::Deformation_settings s;
+  s.multiresolution.enabled = true;
+  s.multiresolution.coarse_vertices = 1500;
+  Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
+  const Point_matrix X0 = d.original_points();
+  std::vector<int> border, disc;
+  for(int v = 0; v < int(X0.rows()); ++v)
+  {
+    if(X0.row(v).head<2>().cwiseAbs().maxCoeff() > 0.999) border.push_back(v);
+    else if(X0.row(v).head<2>().norm() < 0.15) disc.push_back(v);
+  }
+  d.add_fixed(descriptors(d, border));
+  const auto h = d.add_editable(descriptors(d, disc));
+  d.translate(h, Vector3d(0, 0, 0.3));
+  d.rotate(h, Eigen::AngleAxisd(0.4, Vector3d::UnitX()).toRotationMatrix(), Vector3d(0, 0, 0.3));
+  const PME::Deformation_report& r = d.deform();
+  CHECK(r.level == PME::Solve_level::Coarse_level);
+  CHECK(r.pyramids == 1);
+  REQUIRE(d.pyramid() != nullptr);
+  CHECK(r.solve_vertices == d.pyramid()->coarsest().vertices.size());
+  CHECK(r.solve_vertices < 1500 + border.size());
+  const Point_matrix Xm = pme_test::points_of(mesh);
+  for(std::size_t k = 0; k < disc.size(); ++k)
+    CHECK((Xm.row(disc[k]).transpose() - d.position(h, k)).norm() < 1e-12);
+  for(int v : border) CHECK((Xm.row(v) - X0.row(v)).norm() < 1e-12);
+
+  const Point_matrix Xf = d.compute_full_resolution();
+  CHECK(d.report().level == PME::Solve_level::Full_resolution);
+  const double diag = 2.0 * std::sqrt(2.0);
+  const double mean = (Xm - Xf).rowwise().norm().mean() / diag;
+  INFO("mean distance from the full-resolution result: " << mean << " of the diagonal");
+  CHECK(mean < 0.004);
+  CHECK(mean > 0.0); // a different solve, not the same one
+  // the details: the bumps around the handle keep their size (the umbrella
+  // vectors' mean length; the bumps' curvature is ten times the bend's)
+  const auto rings = PME::vertex_rings(std::size_t(X0.rows()), d.triangles());
+  std::vector<char> near(std::size_t(X0.rows()), 0);
+  for(int v = 0; v < int(X0.rows()); ++v)
+  {
+    const double rr = X0.row(v).head<2>().norm();
+    near[std::size_t(v)] = rr > 0.2 && rr < 0.5;
+  }
+  const double dm = detail_size(Xm, rings, near), df = detail_size(Xf, rings, near), d0 = detail_size(X0, rings, near);
+  INFO("detail size " << dm << " (multiresolution), " << df << " (full resolution), " << d0 << " (original)");
+  CHECK(std::abs(dm - d0) < 0.05 * d0);
+  // a coarse solve again: the pyramid and the coarse factorization are kept
+  d.translate(h, Vector3d(0, 0, 0.05));
+  d.deform();
+  CHECK(d.report().pyramids == 1);
+  CHECK(d.report().factorizations == 2); // the coarse level's and the full mesh's
+  // a new condition: a new pyramid, with its vertex on the coarse level
+  const auto pin = d.add_fixed(descriptors(d, {int(X0.rows()) / 2 + 30}), PME::Condition_shape::Vertex);
+  d.deform();
+  CHECK(d.report().pyramids == 2);
+  CHECK(d.report().level == PME::Solve_level::Coarse_level);
+  const auto& top = d.pyramid()->coarsest().vertices;
+  CHECK(std::find(top.begin(), top.end(), int(d.vertex_index(pin, 0))) != top.end());
+}
+
+TEST_CASE("multiresolution on a small mesh solves at full resolution and says so; its settings are checked",
+          "[deformation][multiresolution]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(4, 20, 1.0, 4.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  Mesh plain = mesh;
+  PME::Deformation_settings s;
+  s.multiresolution.enabled = true; // the automatic 3,000 coarse vertices: too many for this bar
+  Deformation<Mesh> d(mesh, s), e(plain);
+  for(Deformation<Mesh>* x : {&d, &e})
+  {
+    const auto top = fix_bottom_grab_top(*x, bar);
+    x->rotate(top, Eigen::AngleAxisd(0.5, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
+    x->deform();
+  }
+  CHECK(d.report().level == PME::Solve_level::Mesh_too_small);
+  CHECK(d.pyramid() == nullptr);
+  CHECK(PME::max_vertex_distance(pme_test::points_of(mesh), pme_test::points_of(plain)) == 0.0);
+
+  PME::Deformation_settings bad;
+  bad.multiresolution.coarse_vertices = 3;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("multiresolution.coarse_vertices"));
+  bad = PME::Deformation_settings();
+  bad.multiresolution.coarse_fraction = 0.7;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("multiresolution.coarse_fraction"));
+  bad = PME::Deformation_settings();
+  bad.multiresolution.levels = 0;
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("multiresolution.levels"));
 }
 
 } // namespace pme_test_deformation

@@ -147,10 +147,12 @@ public:
   }
   /// The current scale factor of the `k`-th vertex of `c` (1 before any edit).
   double scale_factor(Condition c, std::size_t k) const { return core_.condition(c).s.at(k); }
-  /// The strength of condition `c` at every vertex (1 on its own vertices).
-  const std::vector<double>& strength(Condition c) const { return core_.condition(c).strength; }
-  /// The distance along the original mesh from every vertex to condition `c`.
-  const std::vector<double>& distance(Condition c) const { return core_.condition(c).dmin; }
+  /// The strength of condition `c` at every vertex (1 on its own vertices);
+  /// computed on the first call (or full-resolution solve) after `c` is added.
+  const std::vector<double>& strength(Condition c) const { return core_.attached(c).strength; }
+  /// The distance along the original mesh from every vertex to condition `c`
+  /// (computed as `strength()` is).
+  const std::vector<double>& distance(Condition c) const { return core_.attached(c).dmin; }
   /// The mesh vertex of index `i` (for building vertex ranges).
   vertex_descriptor vertex(std::size_t i) const { return mesh_.vertex(i); }
   /// The index of mesh vertex `v` (\throws Invalid_input if it is not a vertex of the mesh).
@@ -235,18 +237,39 @@ public:
   /// Makes the factorization for the current constrained set now, so that
   /// the next edit costs only propagation and back-substitution (otherwise
   /// the first `compute()` or `deform()` after a change of the set does it).
+  /// In multiresolution (`Multiresolution_settings`), builds the pyramid
+  /// and factors its coarsest level.
   void prepare() { core_.prepare(); }
 
   /// Computes the deformation and writes it into the mesh given at
-  /// construction; returns what it did (`report()`). On any failure it
+  /// construction; returns what it did (`report()`). In multiresolution
+  /// the edit is solved on the pyramid's coarsest level and the details
+  /// are added back (`report().level` says which). On any failure it
   /// throws (`Invalid_input`, `Solver_failure`) with the reason and the
   /// mesh is left as it was.
   const Deformation_report& deform()
   {
-    const Point_matrix X = core_.compute();
-    write_(X);
+    core_.compute_into(result_);
+    write_(result_);
     return core_.report();
   }
+
+  /// As `compute()`, by a solve on the whole mesh whatever the
+  /// multiresolution settings (the paper's final full-resolution solve;
+  /// it factors the whole mesh on its first call for a constrained set).
+  Point_matrix compute_full_resolution() { return core_.compute_full_resolution(); }
+
+  /// As `deform()`, by a solve on the whole mesh (see `compute_full_resolution()`).
+  const Deformation_report& deform_full_resolution()
+  {
+    result_ = core_.compute_full_resolution();
+    write_(result_);
+    return core_.report();
+  }
+
+  /// The pyramid of the current constrained set in multiresolution, or
+  /// null (multiresolution off, not built yet, or the mesh too small).
+  const Mesh_pyramid* pyramid() const { return core_.pyramid(); }
 
   /// Writes the original positions back into the mesh (conditions and
   /// edits are kept).
@@ -256,8 +279,8 @@ public:
   const Point_matrix& original_points() const { return core_.original_points(); }
   /// The mesh's triangles as index triples.
   const std::vector<Triangle>& triangles() const { return core_.triangles(); }
-  /// The per-vertex rotations and scales of the last propagation (the maps
-  /// of the last solve; identity in naive mode).
+  /// The per-vertex rotations and scales of the last full-resolution
+  /// propagation (the maps of the last solve; identity in naive mode).
   const std::vector<Eigen::Quaterniond>& vertex_rotations() const { return core_.vertex_rotations(); }
   /// \copydoc vertex_rotations
   const std::vector<double>& vertex_scales() const { return core_.vertex_scales(); }
@@ -296,7 +319,8 @@ private:
   }
 
   Indexed_mesh<TriangleMesh> mesh_;
-  Core core_;
+  mutable Core core_; // distances are computed on first demand
+  Point_matrix result_; // kept across edits: no allocation per edit
   std::function<void(const Point_matrix&)> write_;
 };
 

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -141,6 +142,38 @@ enum class Refinement_stop
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation
+/// Multiresolution editing (Yu et al. 2004, 4.1.1): a `Mesh_pyramid` built
+/// once per constrained set keeps every condition on its coarsest level;
+/// propagation, the Poisson solve and the refinement run there, and every
+/// edit returns the full mesh with its details added back. Off by default.
+struct Multiresolution_settings
+{
+  /// Solve on the coarse level (on: multiresolution; off: full resolution).
+  bool enabled = false;
+  /// Vertices of the coarsest level; 0: `coarse_fraction` of the mesh's if
+  /// that is positive, else 3,000. A mesh with fewer than twice as many
+  /// vertices is edited at full resolution (the report says so).
+  std::size_t coarse_vertices = 0;
+  /// The coarsest level's share of the vertices when `coarse_vertices` is
+  /// 0 (in (0, 0.5]; 0: not used).
+  double coarse_fraction = 0.0;
+  /// Coarser levels in the pyramid (1 to 16); the details of each level
+  /// are encoded against the next coarser one.
+  int levels = 1;
+  /// `progress(done, total)` after each level of the pyramid is built.
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
+/// Where the last edit was solved.
+enum class Solve_level
+{
+  Full_resolution,  ///< on the mesh itself (multiresolution off, or a full-resolution solve asked for)
+  Coarse_level,     ///< on the pyramid's coarsest level, details added back
+  Mesh_too_small    ///< multiresolution on, but the mesh has fewer than twice the coarse size: full resolution
+};
+
+/// \ingroup PkgPoissonMeshEditingDeformation
 /// Settings of a `Poisson_deformation` that apply to every condition.
 struct Deformation_settings
 {
@@ -162,6 +195,8 @@ struct Deformation_settings
   /// The as-rigid-as-possible refinement (our addition; on by default).
   /// `rotation_refinements > 0` replaces it by that many plain passes.
   Refinement_settings refinement;
+  /// Multiresolution editing (off by default).
+  Multiresolution_settings multiresolution;
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation
@@ -190,6 +225,13 @@ struct Deformation_report
   double energy = 0.0;
   /// Faces of the result turned by more than 90 degrees from a neighbour.
   std::size_t folded_faces = 0;
+  /// Where the edit was solved.
+  Solve_level level = Solve_level::Full_resolution;
+  /// Vertices of the mesh the edit was solved on (the coarsest level's in
+  /// multiresolution; the counts above and the energies are of that mesh).
+  std::size_t solve_vertices = 0;
+  /// Pyramids built since construction (one per constrained set).
+  std::size_t pyramids = 0;
   /// One vertex (the lowest index) of every connected component that no
   /// condition touches: such a component has no guidance and stays where it is.
   std::vector<std::size_t> unconstrained_components;
@@ -212,6 +254,15 @@ inline void check_deformation_settings(const Deformation_settings& s)
   if(r.acceleration_depth < 0 || r.acceleration_depth > 50)
     throw Invalid_input("deformation settings: refinement.acceleration_depth must be 0 to 50, got " +
                         std::to_string(r.acceleration_depth));
+  const Multiresolution_settings& m = s.multiresolution;
+  if(m.coarse_vertices != 0 && m.coarse_vertices < 4)
+    throw Invalid_input("deformation settings: multiresolution.coarse_vertices must be 0 (automatic) or at least 4, got " +
+                        std::to_string(m.coarse_vertices));
+  if(!(m.coarse_fraction >= 0.0 && m.coarse_fraction <= 0.5))
+    throw Invalid_input("deformation settings: multiresolution.coarse_fraction must be in [0, 0.5], got " +
+                        internal::number_text(m.coarse_fraction));
+  if(m.levels < 1 || m.levels > 16)
+    throw Invalid_input("deformation settings: multiresolution.levels must be 1 to 16, got " + std::to_string(m.levels));
   if(s.max_distance_sources < 1)
     throw Invalid_input("deformation settings: max_distance_sources must be at least 1");
 }

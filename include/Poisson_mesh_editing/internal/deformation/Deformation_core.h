@@ -9,6 +9,7 @@
 // behind a mesh; merging uses it directly on its parts.
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Mesh_pyramid.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
@@ -53,7 +54,16 @@ public:
   const Point_matrix& original_points() const { return domain_.X0; }
   const std::vector<Triangle>& triangles() const { return domain_.faces; }
   const Deformation_settings& settings() const { return settings_; }
-  void set_settings(const Deformation_settings& s) { settings_ = checked(s); }
+  void set_settings(const Deformation_settings& s)
+  {
+    const Multiresolution_settings& a = settings_.multiresolution;
+    const Multiresolution_settings& b = checked(s).multiresolution;
+    const bool same_pyramid = a.coarse_vertices == b.coarse_vertices && a.coarse_fraction == b.coarse_fraction &&
+                              a.levels == b.levels;
+    settings_ = s;
+    if(!same_pyramid) drop_pyramid();
+    if(coarse_) coarse_->set_settings(coarse_settings());
+  }
   const Deformation_report& report() const { return report_; }
   const std::vector<Eigen::Quaterniond>& vertex_rotations() const { return vertex_q_; }
   const std::vector<double>& vertex_scales() const { return vertex_s_; }
@@ -61,28 +71,57 @@ public:
   // ---- conditions ----
   Condition add(Condition_kind kind, std::vector<int> vertices, Condition_shape shape, const Propagation_settings& p)
   {
+    // Distances are computed when a full-resolution propagation first
+    // needs them (multiresolution computes them on the coarse level only).
     const Condition c = conditions_.add(kind, std::move(vertices), shape, p);
-    propagation_.attach(conditions_.at(c));
-    solver_.reset();
+    constrained_set_changed();
     return c;
   }
-  void remove(Condition c) { conditions_.remove(c); solver_.reset(); }
+  void remove(Condition c) { conditions_.remove(c); constrained_set_changed(); }
   void set_propagation(Condition c, const Propagation_settings& p)
   {
     check_propagation_settings(p);
     Condition_data& d = conditions_.at(c);
     d.propagation = p;
-    propagation_.resolve_propagation(d);
+    if(!d.dmin.empty()) propagation_.resolve_propagation(d);
+    if(coarse_) coarse_->set_propagation(coarse_conditions_[c], p);
   }
   const Condition_data& condition(Condition c) const { return conditions_.at(c); }
+  // The condition with its distances and strengths (computed now if needed).
+  const Condition_data& attached(Condition c)
+  {
+    Condition_data& d = conditions_.at(c);
+    if(d.dmin.empty()) propagation_.attach(d);
+    return d;
+  }
   Condition_set& conditions() { return conditions_; }
   std::size_t slot_in(Condition c, std::size_t i) const { return conditions_.slot_in(c, i); }
 
   // ---- solving ----
 
-  // The deformed positions for the current conditions.
+  // The deformed positions for the current conditions: on the pyramid's
+  // coarsest level when multiresolution is on and the mesh is large enough.
   Point_matrix compute()
   {
+    Point_matrix X;
+    compute_into(X);
+    return X;
+  }
+  void compute_into(Point_matrix& X)
+  {
+    if(settings_.multiresolution.enabled && ensure_pyramid())
+      compute_multiresolution(X);
+    else
+    {
+      X = compute_full_resolution();
+      report_.level = settings_.multiresolution.enabled ? Solve_level::Mesh_too_small : Solve_level::Full_resolution;
+    }
+  }
+
+  // The deformed positions by a solve on the whole mesh.
+  Point_matrix compute_full_resolution()
+  {
+    attach_all();
     std::vector<bool> constrained;
     const Eigen::MatrixXd x = conditions_.constrained_values(constrained);
     ensure_solver(constrained);
@@ -97,7 +136,23 @@ public:
       const Point_matrix Y = solve_with(qc, sc, x, false, false);
       conditions_.refit_moved(Y, qc);
     }
+    report_.level = Solve_level::Full_resolution;
+    report_.solve_vertices = domain_.size();
     return solve_with(qc, sc, x, naive);
+  }
+
+  // Per vertex, the linear map s R of the deformation X of the last solve
+  // (X its result): the rotation nearest to the vertex's faces' gradients
+  // and the propagated scale; what the details of a pyramid follow.
+  void vertex_maps(const Point_matrix& X, std::vector<Eigen::Matrix3d>& A)
+  {
+    if(face_s_.size() != domain_.faces.size()) face_s_.assign(domain_.faces.size(), 1.0);
+    Rigidity_refinement::Rotations& R = rotations_;
+    if(R.vertex.size() != domain_.size()) R.vertex = vertex_q_;
+    refinement_.local_step(X, face_s_, R, false);
+    A.resize(domain_.size());
+    for(std::size_t v = 0; v < domain_.size(); ++v)
+      A[v] = (vertex_s_.size() == domain_.size() ? vertex_s_[v] : 1.0) * R.vertex_matrix[v];
   }
 
   // The propagation alone, into vertex_rotations() / vertex_scales().
@@ -109,16 +164,25 @@ public:
     std::vector<Eigen::Quaterniond> qc;
     std::vector<double> sc;
     conditions_.constrained_changes(qc, sc);
+    attach_all();
     propagation_.propagate(conditions_, qc, sc, vertex_q_, vertex_s_);
   }
 
-  // The factorization for the current constrained set, now.
+  // The factorization for the current constrained set, now (the pyramid
+  // and the coarse level's in multiresolution).
   void prepare()
   {
     std::vector<bool> constrained;
     conditions_.constrained_values(constrained);
-    ensure_solver(constrained);
+    if(settings_.multiresolution.enabled && ensure_pyramid())
+      coarse_->prepare();
+    else
+      ensure_solver(constrained);
   }
+
+  // The pyramid of the current constrained set, or null (none built yet,
+  // or the mesh is too small).
+  const Mesh_pyramid* pyramid() const { return pyramid_.get(); }
 
 private:
   static const Deformation_settings& checked(const Deformation_settings& s)
@@ -127,25 +191,167 @@ private:
     return s;
   }
 
+  void constrained_set_changed()
+  {
+    solver_.reset();
+    drop_pyramid();
+  }
+
+  void drop_pyramid()
+  {
+    if(coarse_) retired_factorizations_ += coarse_->report().factorizations;
+    pyramid_.reset();
+    coarse_.reset();
+    too_small_ = false;
+  }
+
+  Deformation_settings coarse_settings() const
+  {
+    Deformation_settings cs = settings_;
+    cs.multiresolution = Multiresolution_settings();
+    return cs;
+  }
+
+  // Every factorization made, of the mesh and of coarse levels.
+  std::size_t factorizations() const
+  {
+    return fine_factorizations_ + retired_factorizations_ + (coarse_ ? coarse_->report().factorizations : 0);
+  }
+
+  void attach_all()
+  {
+    for(Condition_data& d : conditions_.all())
+      if(d.alive && d.dmin.empty()) propagation_.attach(d);
+  }
+
+  // The coarse size the settings ask for; 0 when the mesh is too small.
+  std::size_t coarse_size() const
+  {
+    const Multiresolution_settings& m = settings_.multiresolution;
+    const std::size_t n = domain_.size();
+    std::size_t target = m.coarse_vertices;
+    if(target == 0) target = m.coarse_fraction > 0.0 ? std::size_t(std::ceil(m.coarse_fraction * double(n))) : 3000;
+    target = std::max<std::size_t>(target, 4);
+    return n >= 2 * target ? target : 0;
+  }
+
+  // Builds the pyramid and the coarse level's conditions for the current
+  // constrained set; false when the mesh is too small for the settings.
+  bool ensure_pyramid()
+  {
+    if(coarse_) return true;
+    if(too_small_) return false;
+    std::vector<bool> constrained;
+    conditions_.constrained_values(constrained); // throws without a condition
+    const std::size_t target = coarse_size();
+    if(target == 0) { too_small_ = true; return false; }
+    // A vertex condition, and a vertex moved on its own, is on every
+    // level; the other conditions' vertices merge only among themselves,
+    // along their outlines where these are straight (Mesh_pyramid), so a
+    // condition is the same connected set of the same shape there.
+    const std::size_t n = domain_.size();
+    std::vector<int> group(n, -1);
+    std::vector<char> pinned(n, 0);
+    const std::vector<Condition_data>& all = conditions_.all();
+    for(std::size_t c = 0; c < all.size(); ++c)
+    {
+      if(!all[c].alive) continue;
+      for(std::size_t k = 0; k < all[c].vertices.size(); ++k)
+      {
+        const std::size_t v = std::size_t(all[c].vertices[k]);
+        group[v] = int(c);
+        pinned[v] = all[c].shape == Condition_shape::Vertex || all[c].moved[k];
+      }
+    }
+    const Multiresolution_settings& m = settings_.multiresolution;
+    auto pyramid = std::make_unique<Mesh_pyramid>(domain_.X0, domain_.faces, target, m.levels, group, pinned, m.progress);
+    const Mesh_pyramid::Level& top = pyramid->coarsest();
+    Point_matrix Xc(Eigen::Index(top.vertices.size()), 3);
+    std::vector<int> coarse_of(n, -1);
+    for(std::size_t i = 0; i < top.vertices.size(); ++i)
+    {
+      Xc.row(Eigen::Index(i)) = domain_.X0.row(top.vertices[i]);
+      coarse_of[std::size_t(top.vertices[i])] = int(i);
+    }
+    auto coarse = std::make_unique<Deformation_core>(std::move(Xc), top.faces, coarse_settings(), traits_);
+    coarse_conditions_.assign(all.size(), 0);
+    coarse_slots_.assign(all.size(), std::vector<std::size_t>());
+    for(std::size_t c = 0; c < all.size(); ++c)
+    {
+      if(!all[c].alive) continue;
+      std::vector<int> vertices;
+      for(std::size_t k = 0; k < all[c].vertices.size(); ++k)
+      {
+        const int i = coarse_of[std::size_t(all[c].vertices[k])];
+        if(i < 0) continue;
+        vertices.push_back(i);
+        coarse_slots_[c].push_back(k);
+      }
+      coarse_conditions_[c] = coarse->add(all[c].kind, std::move(vertices), all[c].shape, all[c].propagation);
+    }
+    pyramid_ = std::move(pyramid);
+    coarse_ = std::move(coarse);
+    ++report_.pyramids;
+    return true;
+  }
+
+  // One edit on the coarsest level, then the details added back; the
+  // constrained vertices end exactly at their conditions' positions.
+  void compute_multiresolution(Point_matrix& X)
+  {
+    const std::vector<Condition_data>& all = conditions_.all();
+    for(std::size_t c = 0; c < all.size(); ++c)
+    {
+      if(!all[c].alive) continue;
+      Condition_data& d = coarse_->conditions().at(coarse_conditions_[c]);
+      const std::vector<std::size_t>& slot = coarse_slots_[c];
+      for(std::size_t k = 0; k < slot.size(); ++k)
+      {
+        d.P[k] = all[c].P[slot[k]];
+        d.R[k] = all[c].R[slot[k]];
+        d.s[k] = all[c].s[slot[k]];
+        d.moved[k] = all[c].moved[slot[k]];
+      }
+    }
+    const Point_matrix Y = coarse_->compute_full_resolution();
+    coarse_->vertex_maps(Y, maps_);
+    pyramid_->collapse(Y, maps_, X);
+    for(const Condition_data& d : all)
+      if(d.alive)
+        for(std::size_t k = 0; k < d.vertices.size(); ++k) X.row(d.vertices[k]) = d.P[k].transpose();
+    const std::size_t pyramids = report_.pyramids, degenerate = report_.degenerate_faces;
+    report_ = coarse_->report();
+    report_.factorizations = factorizations();
+    report_.pyramids = pyramids;
+    report_.degenerate_faces = degenerate;
+    report_.level = Solve_level::Coarse_level;
+  }
+
   void ensure_solver(const std::vector<bool>& constrained)
   {
-    if(solver_) return;
-    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(ops_, constrained, traits_);
-    ++report_.factorizations;
-    const std::size_t n = domain_.size();
-    report_.constrained_vertices = std::size_t(std::count(constrained.begin(), constrained.end(), true));
-    report_.free_vertices = n - report_.constrained_vertices;
-    report_.unconstrained_components.clear();
-    std::vector<char> touched(ops_.number_of_components(), 0);
-    const std::vector<int>& comp = ops_.vertex_components();
-    for(std::size_t i = 0; i < n; ++i)
-      if(constrained[i]) touched[std::size_t(comp[i])] = 1;
-    std::vector<char> listed(touched.size(), 0);
-    for(std::size_t i = 0; i < n; ++i)
+    if(!solver_)
     {
-      const std::size_t c = std::size_t(comp[i]);
-      if(!touched[c] && !listed[c]) { listed[c] = 1; report_.unconstrained_components.push_back(i); }
+      solver_ = std::make_unique<Poisson_solver<SolverTraits>>(ops_, constrained, traits_);
+      ++fine_factorizations_;
+      const std::size_t n = domain_.size();
+      fine_.constrained_vertices = std::size_t(std::count(constrained.begin(), constrained.end(), true));
+      fine_.free_vertices = n - fine_.constrained_vertices;
+      fine_.unconstrained_components.clear();
+      std::vector<char> touched(ops_.number_of_components(), 0);
+      const std::vector<int>& comp = ops_.vertex_components();
+      for(std::size_t i = 0; i < n; ++i)
+        if(constrained[i]) touched[std::size_t(comp[i])] = 1;
+      std::vector<char> listed(touched.size(), 0);
+      for(std::size_t i = 0; i < n; ++i)
+      {
+        const std::size_t c = std::size_t(comp[i]);
+        if(!touched[c] && !listed[c]) { listed[c] = 1; fine_.unconstrained_components.push_back(i); }
+      }
     }
+    report_.factorizations = factorizations();
+    report_.constrained_vertices = fine_.constrained_vertices;
+    report_.free_vertices = fine_.free_vertices;
+    report_.unconstrained_components = fine_.unconstrained_components;
   }
 
   // The per-face maps of the propagated changes: the average of the
@@ -233,6 +439,17 @@ private:
   Rigidity_refinement::Rotations rotations_; // of the result (refined)
   std::vector<double> face_s_;             // per-face scales
   Deformation_report report_;
+  // Multiresolution: the pyramid of the constrained set, the coarse level's
+  // deformation, each condition's coarse counterpart and which of its
+  // slots survive there.
+  std::unique_ptr<Mesh_pyramid> pyramid_;
+  std::unique_ptr<Deformation_core> coarse_;
+  std::vector<Condition> coarse_conditions_;
+  std::vector<std::vector<std::size_t>> coarse_slots_;
+  std::vector<Eigen::Matrix3d> maps_;
+  Deformation_report fine_; // the counts of the full-resolution factorization
+  std::size_t fine_factorizations_ = 0, retired_factorizations_ = 0;
+  bool too_small_ = false;
 };
 
 } // namespace internal
