@@ -499,8 +499,49 @@ def fig_engine(run):
     render("engine_twist", panels, yaw=30, pitch=20, roll=-90, width=860, align="center")
 
 
+def fig_multires(run):
+    """One edit of a bumpy plane (border fixed, a disc lifted and turned) at
+    full resolution and on a mesh pyramid's coarsest level (pme_deform
+    --multires), with the distance between the two coloured."""
+    n, k = 150, 50.0
+    V = [(-1 + 2.0 * i / n, -1 + 2.0 * j / n) for j in range(n + 1) for i in range(n + 1)]
+    V = [(x, y, 0.05 * math.sin(2.2 * x) * math.cos(1.7 * y) + 0.02 * math.sin(k * x) * math.sin(k * y)) for x, y in V]
+    F = []
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+    with open(run.path("plane.off"), "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        f.writelines("%.17g %.17g %.17g\n" % v for v in V)
+        f.writelines("3 %d %d %d\n" % t for t in F)
+    with open(run.path("plane.sel"), "w") as f:
+        for x, y, _ in V:
+            f.write("0\n" if max(abs(x), abs(y)) > 1 - 1e-9 else "2\n" if x * x + y * y < 0.2 ** 2 else "1\n")
+    a = 0.5
+    with open(run.path("lift.def"), "w") as f:  # turn about x, then lift by 0.4
+        f.write("1 0 0 0\n0 %.17g %.17g 0\n0 %.17g %.17g 0.4\n0 0 0 1\n" % (math.cos(a), -math.sin(a), math.sin(a),
+                                                                           math.cos(a)))
+    run.tool("examples/pme_deform", "plane.off", "--sel", "plane.sel", "--def", "lift.def", "-o", "full.off")
+    run.tool("examples/pme_deform", "plane.off", "--sel", "plane.sel", "--def", "lift.def", "-o", "multi.off",
+             "--multires", 2000)
+    Vf, _ = read_mesh(run.path("full.off"))
+    Vm, _ = read_mesh(run.path("multi.off"))
+    diag = 2.0 * math.sqrt(2.0)
+    d = [math.sqrt(sum((p[c] - q[c]) ** 2 for c in range(3))) / diag for p, q in zip(Vf, Vm)]
+    face_d = [(d[t[0]] + d[t[1]] + d[t[2]]) / 3.0 for t in F]
+    print("  distance between the two: mean %.3f%%, max %.3f%% of the diagonal" %
+          (100 * sum(d) / len(d), 100 * max(d)))
+    vmax = 0.005
+    panels = [Panel(V, F, 0, 0, "rest (22,801 vertices)", GREY),
+              Panel(Vf, F, 1, 0, "full resolution", BLUE),
+              Panel(Vm, F, 2, 0, "multiresolution (2,000 coarse)", BLUE),
+              Panel(Vm, F, 3, 0, "distance between them", face_values=face_d, vmax=vmax)]
+    render("deformation_multires", panels, yaw=25, pitch=30, colorbar=("0", "0.5% of the diagonal"), width=1400)
+
+
 FIGURES = [("engine", fig_engine), ("interpolation", fig_interpolation), ("local", fig_local),
-           ("twist", fig_twist), ("deformation", fig_deformation), ("denoising", fig_denoising),
+           ("twist", fig_twist), ("deformation", fig_deformation), ("multires", fig_multires), ("denoising", fig_denoising),
            ("merging", fig_merging)]
 
 
@@ -514,7 +555,7 @@ def main():
     for tool in ("povray", "gnuplot"):
         if shutil.which(tool) is None:
             raise SystemExit("make_figures: %s not found (scripts/install-dependencies.sh installs it)" % tool)
-    needed = ["examples/pme_generate", "examples/pme_compare", "examples/pme_morph", "examples/pme_merge", "examples/local_morph", "examples/engine_reconstruct",
+    needed = ["examples/pme_generate", "examples/pme_compare", "examples/pme_morph", "examples/pme_merge", "examples/local_morph", "examples/engine_reconstruct", "examples/pme_deform",
               "benchmark/deform_benchmark", "benchmark/denoise_benchmark"]
     if not all(os.path.exists(os.path.join(args.build, n)) for n in needed):
         subprocess.run(["cmake", "--preset", "release"], cwd=ROOT, check=True)

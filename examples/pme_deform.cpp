@@ -2,11 +2,16 @@
 // 2004) driven by the Botsch-Sorkine benchmark files CGAL's own
 // deformation example reads.
 //
-//   pme_deform MESH --sel FILE.sel --def FILE.def -o OUT [options]
+//   pme_deform MESH --sel FILE.sel --def FILE.def [--def FILE2.def ...] -o OUT [options]
 //
 // Status 0 vertices become fixed conditions, status 2 vertices editable
 // conditions that receive the .def transformation (rotation and uniform
 // scale included); each connected group of either is one condition.
+// Several --def make a sequence of edits on one factorization (each
+// transformation from the original pose, as the .def files of CGAL's
+// deformation benchmark are); each prints `edit N: S s`, and the output
+// is the mesh after the last. --multires [N] edits on a mesh pyramid's
+// coarsest level of N vertices (0 or none: automatic).
 // Bad input: one line on stderr, exit code 1, no output file.
 #include "tool_options.h"
 
@@ -39,15 +44,18 @@ Enum choose(const std::string& option, const std::string& value, const std::vect
 
 int run(int argc, char** argv)
 {
-  std::string out, sel, def, weighting = "linear", strength = "linear", averaging = "eigen", distances = "dijkstra";
+  std::string out, sel, weighting = "linear", strength = "linear", averaging = "eigen", distances = "dijkstra";
   PME::Propagation_settings prop;
   PME::Deformation_settings settings;
+  std::vector<std::string> defs;
+  std::size_t coarse = 0;
   po::options_description opts("pme_deform: deformation by generalized boundary conditions (Yu et al. 2004)\n\n"
                                "  pme_deform MESH --sel FILE.sel --def FILE.def -o OUT [options]\n\n"
                                "Options");
   opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&out), "output file (.off, .obj, .ply)")(
     "sel", po::value<std::string>(&sel), "vertex statuses: 0 fixed, 1 deformable, 2 handle")(
-    "def", po::value<std::string>(&def), "4x4 handle transformation (rotation, uniform scale, translation)")(
+    "def", po::value<std::vector<std::string>>(&defs)->composing(),
+    "4x4 handle transformation (rotation, uniform scale, translation); several: a sequence of edits")(
     "weighting", po::value<std::string>(&weighting)->default_value(weighting), "nearest, uniform, linear or gaussian")(
     "sigma-d", po::value<double>(&prop.sigma_d)->default_value(prop.sigma_d),
     "Gaussian width in mesh units (0: five mean edge lengths)")(
@@ -65,12 +73,16 @@ int run(int argc, char** argv)
     "acceleration", po::value<int>(&settings.refinement.acceleration_depth)->default_value(settings.refinement.acceleration_depth),
     "past steps combined by Anderson acceleration (0: plain local-global iterations)")(
     "allow-folds", "let the refinement fold faces (by default it stops before the first fold)")(
+    "multires", po::value<std::size_t>(&coarse)->implicit_value(0),
+    "edit on a mesh pyramid's coarsest level of N vertices (0 or no value: 3,000), details added back")(
+    "levels", po::value<int>(&settings.multiresolution.levels)->default_value(settings.multiresolution.levels),
+    "coarser levels of the pyramid (with --multires)")(
     "rigid", "require a rigid transformation (refuse a scale)");
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
   if(inputs.size() != 1) throw Tool_error("expected one input mesh, got " + std::to_string(inputs.size()) + " (see --help)");
-  if(sel.empty() || def.empty()) throw Tool_error("give the vertex statuses with --sel and the transformation with --def");
+  if(sel.empty() || defs.empty()) throw Tool_error("give the vertex statuses with --sel and the transformation with --def");
   if(out.empty()) throw Tool_error("give the output file with -o OUT");
   if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
   using W = PME::Weighting_scheme;
@@ -85,6 +97,11 @@ int run(int argc, char** argv)
   settings.distances = choose<PME::Distance_method>(
     "distances", distances, {{"dijkstra", PME::Distance_method::Dijkstra}, {"heat", PME::Distance_method::Heat_method}});
   if(vm.count("naive")) settings.mode = PME::Editing_mode::Naive;
+  if(vm.count("multires"))
+  {
+    settings.multiresolution.enabled = true;
+    settings.multiresolution.coarse_vertices = coarse;
+  }
   // Options are checked before the mesh is read, so that a bad option is
   // not reported as a fault of the mesh file.
   try
@@ -99,22 +116,26 @@ int run(int argc, char** argv)
 
   Mesh mesh = pme_tool::read_triangle_mesh(inputs[0]);
   std::vector<PME::Selection_status> status;
-  Eigen::Matrix4d T;
+  std::vector<Eigen::Matrix4d> transformations;
   try
   {
     status = PME::read_selection_file(sel, num_vertices(mesh));
-    T = PME::read_transformation_file(def);
+    for(const std::string& def : defs) transformations.push_back(PME::read_transformation_file(def));
   }
   catch(const PME::Invalid_input& e)
   {
     throw Tool_error(e.what());
   }
   if(vm.count("rigid"))
-  {
-    const double det = T.topLeftCorner<3, 3>().determinant();
-    if(!(std::abs(det - 1.0) <= 1e-4))
-      throw Tool_error(def + ": --rigid: the matrix scales volumes by " + pme_tool::number_text(det) + ", it is not rigid");
-  }
+    for(std::size_t k = 0; k < defs.size(); ++k)
+    {
+      const double det = transformations[k].topLeftCorner<3, 3>().determinant();
+      if(!(std::abs(det - 1.0) <= 1e-4))
+        throw Tool_error(defs[k] + ": --rigid: the matrix scales volumes by " + pme_tool::number_text(det) +
+                         ", it is not rigid");
+    }
+  pme_tool::Progress_bar bar("pme_deform: pyramid");
+  settings.multiresolution.progress = [&bar](std::size_t done, std::size_t total) { bar(done, total); };
   std::size_t conditions[2] = {0, 0};
   try
   {
@@ -138,22 +159,46 @@ int run(int argc, char** argv)
       deformation.add_fixed(as_vertices(group), PME::Condition_shape::Region, prop);
       ++conditions[0];
     }
+    std::vector<PME::Poisson_deformation<Mesh>::Condition> editable;
     for(const auto& group : handles)
     {
-      const auto c = deformation.add_editable(as_vertices(group), PME::Condition_shape::Region, prop);
-      try
-      {
-        deformation.transform(c, T);
-      }
-      catch(const PME::Invalid_input& e)
-      {
-        throw Tool_error(def + ": " + e.what());
-      }
+      editable.push_back(deformation.add_editable(as_vertices(group), PME::Condition_shape::Region, prop));
       ++conditions[1];
     }
-    const PME::Deformation_report& report = deformation.deform();
+    // The factorization (and the pyramid) before the first edit, so that
+    // each edit's time is the edit alone.
+    deformation.prepare();
+    std::vector<double> edit_seconds; // printed once the output is written (bad input: one line only)
+    for(std::size_t k = 0; k < transformations.size(); ++k)
+    {
+      const auto e0 = std::chrono::steady_clock::now();
+      for(const auto c : editable)
+      {
+        deformation.reset(c);
+        try
+        {
+          deformation.transform(c, transformations[k]);
+        }
+        catch(const PME::Invalid_input& e)
+        {
+          throw Tool_error(defs[k] + ": " + e.what());
+        }
+      }
+      deformation.deform();
+      edit_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count());
+    }
+    const PME::Deformation_report& report = deformation.report();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pme_tool::write_mesh(out, mesh);
+    for(std::size_t k = 0; k < edit_seconds.size(); ++k)
+      std::cerr << "pme_deform: edit " << k + 1 << ": " << edit_seconds[k] << " s\n";
+    if(report.level == PME::Solve_level::Coarse_level)
+      std::cerr << "pme_deform: multiresolution: solved on " << report.solve_vertices << " of " << num_vertices(mesh)
+                << " vertices (" << settings.multiresolution.levels << " coarser level"
+                << (settings.multiresolution.levels > 1 ? "s" : "") << ")\n";
+    else if(report.level == PME::Solve_level::Mesh_too_small)
+      std::cerr << "pme_deform: multiresolution: the mesh is too small for the coarse size; solved at full "
+                   "resolution\n";
     if(report.refinement_stop != PME::Refinement_stop::Not_run)
     {
       static const char* const why[] = {"not run", "converged", "iteration limit", "stopped before a fold"};

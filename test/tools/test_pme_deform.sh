@@ -80,6 +80,20 @@ expect_true "the refinement changes the shape" awk -v d="$(field max_vertex_dist
 expect_ok "refinement options" "$deform" bar.off --sel bar.sel --def shift.def -o shift_opts.off --refine 5 \
   --refine-tolerance 0 --acceleration 0 --allow-folds
 expect_true "the iteration cap is honoured" grep -q 'refinement: 5 iterations (iteration limit)' "$work/err.txt"
+# A sequence of edits on one factorization, and multiresolution editing.
+expect_ok "two edits" "$deform" bar.off --sel bar.sel --def shift.def --def twist.def -o seq.off
+expect_true "one line per edit" bash -c "grep -Eq '^pme_deform: edit 1: [0-9.e+-]+ s$' '$work/err.txt' && grep -Eq '^pme_deform: edit 2: [0-9.e+-]+ s$' '$work/err.txt'"
+expect_ok "compare the sequence's last edit with the twist alone" "$compare" seq.off ours.off
+expect_true "the output is the last edit's" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 0.01) }'
+expect_ok "multiresolution, 100 coarse vertices" "$deform" bar.off --sel bar.sel --def twist.def -o multi.off --multires 100
+expect_true "solved on the coarse level" grep -Eq '^pme_deform: multiresolution: solved on [0-9]+ of 302 vertices \(1 coarser level\)$' "$work/err.txt"
+expect_ok "compare the multiresolution twist with the analytic one" "$compare" multi.off twisted.off
+expect_true "within 0.1 of the analytic twist" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 0.1) }'
+expect_ok "multiresolution, automatic size" "$deform" bar.off --sel bar.sel --def twist.def -o multi_auto.off --multires
+expect_true "too small: full resolution, said so" grep -q 'multiresolution: the mesh is too small' "$work/err.txt"
+expect_error "multiresolution with 0 levels" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --multires 100 --levels 0
+expect_error "multiresolution coarse size 2" out.off "$deform" bar.off --sel bar.sel --def twist.def -o out.off --multires 2
+expect_error "a bad second edit" out.off "$deform" bar.off --sel bar.sel --def twist.def --def mirror.def -o out.off
 for w in nearest uniform linear; do
   expect_ok "weighting $w" "$deform" bar.off --sel bar.sel --def twist.def -o w_$w.off --weighting $w --strength constant
 done
