@@ -8,7 +8,7 @@
 // relative to the diagonal) and how much of the bumps' size survives near
 // the handle (mean umbrella-vector length, over the original's).
 //
-//   multires_benchmark [--sizes 100000,1000000] [--coarse 10000] [--levels 1]
+//   multires_benchmark [--sizes 100000,1000000] [--coarse 0 (automatic)] [--levels 1]
 //                      [--edits 3] [--refine 30] [--full 0: multiresolution only]
 #include "benchmark_support.h"
 
@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -35,7 +36,7 @@ namespace {
 struct Options
 {
   std::vector<long> sizes{100000, 1000000};
-  std::size_t coarse = 10000;
+  std::size_t coarse = 0; // the library's automatic size
   int levels = 1, edits = 3, refine = 30;
   bool full = true; // --full 0: the multiresolution runs alone (for profiling)
 };
@@ -153,7 +154,7 @@ int main(int argc, char** argv)
     const int n = std::max(2, int(std::lround(std::sqrt(double(size)))) - 1);
     const PME::Triangle_soup soup = bumpy_plane(n);
     const std::size_t nv = soup.points.size();
-    const std::string base = "/tmp/pme_multires_" + std::to_string(getpid());
+    const std::string base = (std::filesystem::temp_directory_path() / ("pme_multires_" + std::to_string(getpid()))).string();
     Run runs[2];
     PME::Point_matrix X[2];
     bool ok = true;
