@@ -25,11 +25,13 @@
 
 #ifdef PME_HAS_TBB
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #endif
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -65,6 +67,10 @@ public:
 
     ops_ = std::make_unique<Discrete_operators>(X0_, F);
     adjacency_ = face_adjacency(F);
+    adj_start_.assign(F.size() + 1, 0);
+    for(std::size_t f = 0; f < F.size(); ++f) adj_start_[f + 1] = adj_start_[f] + std::uint32_t(adjacency_[f].size());
+    adj_items_.reserve(adj_start_.back());
+    for(const std::vector<int>& a : adjacency_) adj_items_.insert(adj_items_.end(), a.begin(), a.end());
     build_patches();
 
     std::vector<char> on_region(n(), 0);
@@ -186,14 +192,13 @@ private:
     const std::size_t nf = F.size();
     std::vector<Eigen::Vector3d> centroid(nf);
     std::vector<double> area(nf);
-    for(std::size_t f = 0; f < nf; ++f)
-    {
+    for_each_face(nf, [&](std::size_t f) {
       const Triangle& t = F[f];
       centroid[f] = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
       area[f] = 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm();
-    }
+    });
     const double sf = settings_.sigma_f * mean_edge_;
-    const std::vector<std::vector<int>> nbhd = neighbourhoods(centroid, 2.0 * sf);
+    const double radius2 = 4.0 * sf * sf; // the neighbourhood: centroids within 2 sigma_f
     const double inv2f = 1.0 / (2.0 * sf * sf);
     const double inv2g = 1.0 / (2.0 * settings_.sigma_g * settings_.sigma_g);
     const bool patch = settings_.bilateral && settings_.guidance == Range_guidance::Patch_normals;
@@ -203,29 +208,76 @@ private:
     // point of the filter. With the faces' own normals the range Gaussian
     // is the paper's, not cut: on strong noise nearly every neighbour is
     // beyond 2 sigma_g, and a cut would leave the noise in place.
-    const double range_cutoff = patch ? 2.0 * settings_.sigma_g : std::numeric_limits<double>::infinity();
+    const double cutoff_angle = patch ? 2.0 * settings_.sigma_g : 4.0;
+    const double min_cosine = cutoff_angle >= 3.14159265358979323846 ? -2.0 : std::cos(cutoff_angle);
+    // The weights by table: exp(-x) for the spatial term (x <= 2 inside the
+    // radius) and exp(-acos(c)^2 / 2 sigma_g^2) for the range term, both
+    // smooth where they matter (acos(c)^2 is analytic at c = 1), linearly
+    // interpolated between 8,192 samples: error below 1e-7 on a filtered normal, in
+    // place of an acos and an exp per pair (about 40 pairs per face).
+    const Weight_table spatial(0.0, 2.0, [](double x) { return std::exp(-x); });
+    // (a dot product of unit vectors may pass 1 or -1 by rounding: it is
+    // clamped, not given a margin, since the weight has a kink there and
+    // an interval across it would be off by 1e-4 for the nearest normals)
+    const Weight_table range(-1.0, 1.0, [inv2g](double c) {
+      const double a = std::acos(std::max(-1.0, std::min(1.0, c)));
+      return std::exp(-a * a * inv2g);
+    });
 
     std::vector<Eigen::Vector3d> next(nf), guide;
     for(int pass = 0; pass < settings_.normal_iterations; ++pass)
     {
       if(patch) guide = patch_guidance(normals, area);
       const std::vector<Eigen::Vector3d>& ref = patch ? guide : normals;
-      for_each_face(nf, [&](std::size_t i) {
+      // Each face gathers its neighbourhood (within `rings` edge-rings, or
+      // the faces whose centroid lies within the radius, grown over shared
+      // edges, so a facing sheet nearby in space but far along the surface
+      // does not count) and sums its neighbours' weighted normals as it
+      // goes; `stamp` marks the faces seen (per thread).
+      const bool bilateral = settings_.bilateral;
+      const int rings = settings_.rings;
+      const std::uint32_t* adj_start = adj_start_.data();
+      const int* adj_items = adj_items_.data();
+      for_each_face_with_scratch(nf, [&](std::size_t i, Face_scratch& scratch) {
         next[i] = normals[i];
         if(normals[i].squaredNorm() == 0.0 || !in_region_[i]) return;
+        const std::uint32_t tag = scratch.next_tag();
+        std::uint32_t* stamp = scratch.stamp.data();
+        std::vector<int>& queue = scratch.queue;
+        queue.clear();
+        queue.push_back(int(i));
+        stamp[i] = tag;
+        const Eigen::Vector3d ci = centroid[i];
+        const Eigen::Vector3d ri = ref[i];
         Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-        for(int jj : nbhd[i])
+        std::size_t ring_begin = 0;
+        for(int ring = 1; ring_begin < queue.size(); ++ring)
         {
-          const std::size_t j = std::size_t(jj);
-          if(normals[j].squaredNorm() == 0.0) continue;
-          double exponent = (centroid[i] - centroid[j]).squaredNorm() * inv2f;
-          if(settings_.bilateral)
+          const std::size_t ring_end = queue.size();
+          const bool grow = rings == 0 || ring <= rings;
+          for(std::size_t q = ring_begin; q < ring_end; ++q)
           {
-            const double a = std::acos(std::max(-1.0, std::min(1.0, ref[i].dot(ref[j]))));
-            if(a > range_cutoff) continue;
-            exponent += a * a * inv2g;
+            const std::size_t j = std::size_t(queue[q]);
+            // the neighbour's own contribution
+            const double d2 = (ci - centroid[j]).squaredNorm() * inv2f;
+            double w = area[j] * (d2 <= 2.0 ? spatial(d2) : std::exp(-d2));
+            if(bilateral)
+            {
+              const double c = ri.dot(ref[j]);
+              w = c < min_cosine ? 0.0 : w * range(std::max(-1.0, std::min(1.0, c)));
+            }
+            acc += w * normals[j];
+            if(!grow) continue;
+            for(std::uint32_t k = adj_start[j]; k < adj_start[j + 1]; ++k)
+            {
+              const std::size_t g = std::size_t(adj_items[k]);
+              if(stamp[g] == tag) continue;
+              stamp[g] = tag;
+              if(rings == 0 && (centroid[g] - ci).squaredNorm() > radius2) continue;
+              queue.push_back(int(g));
+            }
           }
-          acc += area[j] * std::exp(-exponent) * normals[j];
+          ring_begin = ring_end;
         }
         const double l = acc.norm();
         if(l > 0.0) next[i] = acc / l;
@@ -233,6 +285,75 @@ private:
       normals.swap(next);
     }
     return normals;
+  }
+
+  // A function on [lo, hi] sampled at 8,193 points, linearly interpolated.
+  class Weight_table
+  {
+  public:
+    template <class Function>
+    Weight_table(double lo, double hi, const Function& f) : lo_(lo), scale_(double(size) / (hi - lo)), value_(size + 2)
+    {
+      for(std::size_t k = 0; k <= size; ++k) value_[k] = f(lo + double(k) / scale_);
+      value_[size + 1] = value_[size];
+    }
+    // x in [lo, hi] (not checked: the callers' arguments are in range by construction)
+    double operator()(double x) const
+    {
+      const double u = (x - lo_) * scale_;
+      const int k = int(u);
+      const double r = u - double(k);
+      const double* v = value_.data() + k;
+      return v[0] + r * (v[1] - v[0]);
+    }
+
+  private:
+    static constexpr std::size_t size = 8192;
+    double lo_, scale_;
+    std::vector<double> value_;
+  };
+
+  // A thread's scratch space for the neighbourhood search.
+  struct Face_scratch
+  {
+    std::vector<std::uint32_t> stamp;
+    std::vector<int> queue;
+    std::uint32_t tag = 0;
+    std::uint32_t next_tag()
+    {
+      if(++tag == 0)
+      {
+        std::fill(stamp.begin(), stamp.end(), 0u);
+        tag = 1;
+      }
+      return tag;
+    }
+  };
+
+  // body(i, scratch) for every face, in parallel on large meshes, with one
+  // scratch space per thread.
+  template <class Body>
+  void for_each_face_with_scratch(std::size_t nf, const Body& body) const
+  {
+    auto make = [nf] {
+      Face_scratch s;
+      s.stamp.assign(nf, 0u);
+      s.queue.reserve(256);
+      return s;
+    };
+#ifdef PME_HAS_TBB
+    if(nf >= internal::parallel_threshold)
+    {
+      tbb::enumerable_thread_specific<Face_scratch> scratch(make);
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+        Face_scratch& s = scratch.local();
+        for(std::size_t i = r.begin(); i != r.end(); ++i) body(i, s);
+      });
+      return;
+    }
+#endif
+    Face_scratch s = make();
+    for(std::size_t i = 0; i < nf; ++i) body(i, s);
   }
 
   // Patch of face f: the faces sharing a vertex with f (f included).
@@ -299,49 +420,6 @@ private:
     return guide;
   }
 
-  // Faces near each face: within `rings` edge-rings, or whose centroid lies
-  // within `radius`, grown over shared edges (so a facing sheet of the
-  // surface nearby in space but far along it does not count).
-  std::vector<std::vector<int>> neighbourhoods(const std::vector<Eigen::Vector3d>& centroid, double radius) const
-  {
-    const std::size_t nf = centroid.size();
-    std::vector<std::vector<int>> out(nf);
-    // mark[g] == i + 1: face g is already in face i's neighbourhood.
-    auto gather = [&](std::size_t i, std::vector<std::size_t>& mark) {
-      std::vector<int>& N = out[i];
-      N.push_back(int(i));
-      mark[i] = i + 1;
-      std::size_t ring_begin = 0;
-      for(int ring = 1; ring_begin < N.size(); ++ring)
-      {
-        if(settings_.rings > 0 && ring > settings_.rings) break;
-        const std::size_t ring_end = N.size();
-        for(std::size_t q = ring_begin; q < ring_end; ++q)
-          for(int g : adjacency_[std::size_t(N[q])])
-          {
-            if(mark[std::size_t(g)] == i + 1) continue;
-            mark[std::size_t(g)] = i + 1;
-            if(settings_.rings == 0 && (centroid[std::size_t(g)] - centroid[i]).norm() > radius) continue;
-            N.push_back(g);
-          }
-        ring_begin = ring_end;
-      }
-    };
-#ifdef PME_HAS_TBB
-    if(nf >= internal::parallel_threshold)
-    {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1 + nf / 16), [&](const tbb::blocked_range<std::size_t>& r) {
-        std::vector<std::size_t> mark(nf, 0);
-        for(std::size_t i = r.begin(); i != r.end(); ++i) gather(i, mark);
-      });
-      return out;
-    }
-#endif
-    std::vector<std::size_t> mark(nf, 0);
-    for(std::size_t i = 0; i < nf; ++i) gather(i, mark);
-    return out;
-  }
-
   // body(i) for every face, in parallel on large meshes; each body writes
   // only its own face's entries, so results do not depend on the threads.
   template <class Body>
@@ -353,6 +431,8 @@ private:
   Normal_filter_settings settings_;
   std::unique_ptr<Discrete_operators> ops_;
   std::vector<std::vector<int>> adjacency_;
+  std::vector<std::uint32_t> adj_start_; // adjacency_ in one array: face f's at [adj_start_[f], adj_start_[f + 1])
+  std::vector<int> adj_items_;
   std::vector<std::vector<int>> patches_;
   double mean_edge_ = 0.0;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
