@@ -4,6 +4,7 @@
 #include "test_support.h"
 
 #include <Poisson_mesh_editing/compare_meshes.h>
+#include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 
@@ -426,6 +427,66 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
   }
   CHECK(far_changed == 0);
   CHECK(near_changed > 6);
+}
+
+TEST_CASE("the filtered normals are the bilateral formula's (the weight tables agree with acos and exp)", "[denoising]")
+{
+  // The filter takes its spatial and range weights from interpolated
+  // tables; here they are computed with std::acos and std::exp, the
+  // neighbourhood grown over shared edges within 2 sigma_f, for both kinds
+  // of range guidance' reference normals (own normals: exactly the paper's).
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_grid(16, 16, 1.0, 1.0), 0.02, 5);
+  const Surface_mesh m = make_mesh<Surface_mesh>(noisy);
+  const PME::Point_matrix X = PME::soup_points(noisy);
+  const auto& F = noisy.triangles;
+  const auto adj = PME::face_adjacency(F);
+  const auto nrm = PME::face_normals(X, F);
+  PME::Normal_filter_settings st;
+  st.guidance = PME::Range_guidance::Own_normals;
+  const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+  const double sf = st.sigma_f * filter.report().mean_edge_length;
+  std::vector<Eigen::Vector3d> c(F.size());
+  std::vector<double> area(F.size());
+  for(std::size_t f = 0; f < F.size(); ++f)
+  {
+    c[f] = (X.row(F[f][0]) + X.row(F[f][1]) + X.row(F[f][2])).transpose() / 3.0;
+    area[f] = 0.5 * (X.row(F[f][1]) - X.row(F[f][0])).cross(X.row(F[f][2]) - X.row(F[f][0])).norm();
+  }
+  const auto got = filter.filter_normals(X);
+  double worst = 0.0;
+  for(std::size_t i = 0; i < F.size(); ++i)
+  {
+    std::vector<char> seen(F.size(), 0);
+    std::vector<std::size_t> queue{i};
+    seen[i] = 1;
+    Eigen::Vector3d acc = Eigen::Vector3d::Zero();
+    for(std::size_t q = 0; q < queue.size(); ++q)
+    {
+      const std::size_t j = queue[q];
+      const double a = std::acos(std::max(-1.0, std::min(1.0, nrm[i].dot(nrm[j]))));
+      acc += area[j] *
+             std::exp(-(c[i] - c[j]).squaredNorm() / (2 * sf * sf) - a * a / (2 * st.sigma_g * st.sigma_g)) * nrm[j];
+      for(int h : adj[j])
+        if(!seen[std::size_t(h)])
+        {
+          seen[std::size_t(h)] = 1;
+          if((c[std::size_t(h)] - c[i]).norm() <= 2 * sf) queue.push_back(std::size_t(h));
+        }
+    }
+    worst = std::max(worst, (acc.normalized() - got[i]).norm());
+  }
+  CHECK(worst < 1e-7);
+}
+
+TEST_CASE("denoising with the conjugate-gradient model gives the factorization's result", "[denoising][solvers]")
+{
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_cube(8), 0.3 / 8.0, 13);
+  Surface_mesh a = make_mesh<Surface_mesh>(noisy), b = make_mesh<Surface_mesh>(noisy);
+  PME::denoise_by_normals(a);
+  PME::denoise_by_normals(b, CGAL::parameters::sparse_linear_solver(PME::Conjugate_gradient_traits(1e-12)));
+  const PME::Point_matrix A = points_of(a), B = points_of(b);
+  CHECK(max_row_distance(A, B) <= 1e-8 * bbox_diagonal(A));
+  CHECK(max_row_distance(A, PME::soup_points(noisy)) > 1e-3);
 }
 
 TEST_CASE("a solver chosen by named parameter gives the same result", "[denoising]")

@@ -4,6 +4,7 @@
 #include "test_support.h"
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
@@ -417,6 +418,40 @@ TEST_CASE("solver: CGAL's solver traits, adapted, give the default factorization
   plain.solve(rhs, x2);
   CHECK((x1 - x2).norm() < 1e-9 * (1.0 + x2.norm()));
   CHECK((x1.row(5) - X0.row(5)).norm() == 0.0);
+}
+
+TEST_CASE("solver: the conjugate-gradient model reaches the factorization's solution and starts from the values given",
+          "[engine][solvers]")
+{
+  pme_test::Surface_mesh m = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(12, 8, 0.5, 2.0));
+  const PME::Point_matrix X0 = points_of(m);
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  std::vector<bool> fixed(ops.number_of_vertices(), false);
+  fixed[0] = fixed[5] = true;
+  const PME::Poisson_solver<PME::Conjugate_gradient_traits> cg(ops, fixed, PME::Conjugate_gradient_traits(1e-12));
+  const PME::Poisson_solver<> plain(ops, fixed);
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(Eigen::Index(ops.number_of_vertices()), 3);
+  Eigen::MatrixXd x1 = X0, x2 = X0;
+  cg.solve(rhs, x1);
+  plain.solve(rhs, x2);
+  CHECK((x1 - x2).norm() < 1e-8 * (1.0 + x2.norm()));
+  CHECK((x1.row(5) - X0.row(5)).norm() == 0.0);
+  const int cold = cg.factorization().last_iterations();
+  CHECK(cold > 5);
+  // From the solution itself: no iteration.
+  Eigen::MatrixXd x3 = x1;
+  cg.solve(rhs, x3);
+  CHECK(cg.factorization().last_iterations() < cold / 4);
+  CHECK((x3 - x2).norm() < 1e-8 * (1.0 + x2.norm()));
+
+  // Too few iterations: a Solver_failure, x left as it was.
+  const PME::Poisson_solver<PME::Conjugate_gradient_traits> short_cg(ops, fixed, PME::Conjugate_gradient_traits(1e-12, 2));
+  Eigen::MatrixXd x4 = X0;
+  CHECK_THROWS_AS(short_cg.solve(rhs, x4), PME::Solver_failure);
+  CHECK(x4 == X0);
+  // Settings out of range are named.
+  CHECK_THROWS_WITH(PME::Conjugate_gradient_traits(0.0), Catch::Contains("tolerance must be in (0, 1), got 0"));
+  CHECK_THROWS_WITH(PME::Conjugate_gradient_traits(1e-8, 0), Catch::Contains("max_iterations must be at least 1, got 0"));
 }
 
 } // namespace pme_test_engine

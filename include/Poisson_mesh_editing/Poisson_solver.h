@@ -169,7 +169,9 @@ public:
     const Eigen::Index k = rhs.cols();
     const Eigen::MatrixXd target_mean = gauge_component_sums(x);
     const Eigen::MatrixXd b = reduced_rhs(rhs, x);
-    Eigen::MatrixXd xf;
+    // The values passed in, as a starting guess for an iterative model (a
+    // factorization ignores them).
+    Eigen::MatrixXd xf = x(free_list_, Eigen::all);
     if(!free_list_.empty() && (!traits_.solve(b, xf) || !xf.allFinite()))
       throw Solver_failure(std::string("Poisson_solver::solve: the ") + SolverTraits::name() +
                            " back-substitution failed");

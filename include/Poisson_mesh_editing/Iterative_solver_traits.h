@@ -1,0 +1,213 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_ITERATIVE_SOLVER_TRAITS_H
+#define PME_ITERATIVE_SOLVER_TRAITS_H
+
+/// \file Iterative_solver_traits.h
+/// A model of `PoissonFactorizationTraits` that does not factor: conjugate
+/// gradients, Jacobi-preconditioned, warm-started from the values passed in.
+
+#include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#ifdef PME_HAS_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingSolvers
+/// Conjugate gradients with a Jacobi (diagonal) preconditioner, as a model
+/// of `PoissonFactorizationTraits`: `factor()` keeps a reference to the
+/// matrix and its inverse diagonal (memory: one vector; no fill), and each
+/// `solve()` iterates from the values `X` holds on input when its size
+/// matches (the Poisson solver passes the current positions: the previous
+/// frame, edit or iteration), from zero otherwise, until the residual of
+/// every column is below `tolerance` times its right-hand side's norm.
+/// The columns iterate together (one pass over the matrix per iteration
+/// serves the x, y and z of a shape); the products run in parallel (TBB).
+///
+/// It converges in tens of iterations on well-conditioned systems (the
+/// screened systems of denoising, measured in the performance page) and
+/// in thousands on a plain Laplacian with a few constrained vertices
+/// (deformation, interpolation), where a factorization is faster as long
+/// as it fits in memory.
+class Conjugate_gradient_traits
+{
+public:
+  /// `tolerance`: relative residual `|b - A x| / |b|` per column, in `(0, 1)`;
+  /// `max_iterations`: per column, at least 1 (a solve that does not
+  /// converge within it fails: `solve()` returns false, and the Poisson
+  /// solver throws `Solver_failure`). Throws `Invalid_input` naming a
+  /// setting out of range.
+  explicit Conjugate_gradient_traits(double tolerance = 1e-8, int max_iterations = 20000)
+    : tolerance_(tolerance), max_iterations_(max_iterations)
+  {
+    if(!(tolerance > 0.0 && tolerance < 1.0))
+      throw Invalid_input("conjugate gradients: tolerance must be in (0, 1), got " + internal::number_text(tolerance));
+    if(max_iterations < 1)
+      throw Invalid_input("conjugate gradients: max_iterations must be at least 1, got " + std::to_string(max_iterations));
+  }
+
+  /// Keeps a reference to `A` (symmetric positive definite, both triangles
+  /// stored, alive as long as this object) and its inverse diagonal;
+  /// false if a diagonal entry is not positive.
+  bool factor(const Eigen::SparseMatrix<double>& A)
+  {
+    A_ = &A;
+    state_ = std::make_shared<State>();
+    state_->inverse_diagonal.resize(A.rows());
+    for(Eigen::Index i = 0; i < A.rows(); ++i)
+    {
+      const double d = A.coeff(i, i);
+      if(!(d > 0.0 && std::isfinite(d))) return false;
+      state_->inverse_diagonal[i] = 1.0 / d;
+    }
+    return true;
+  }
+
+  /// Solves `A X = B` for all columns at once (one pass over the matrix per
+  /// iteration serves every column) from the values of `X` (if it is
+  /// `B.rows() x B.cols()`) or from zero.
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
+  {
+    if(!A_ || !state_) return false;
+    const Eigen::Index n = A_->rows(), k = B.cols();
+    if(B.rows() != n) return false;
+    if(X.rows() != n || X.cols() != k) X = Eigen::MatrixXd::Zero(n, k);
+    state_->iterations = 0;
+    if(k == 0) return true;
+    const Eigen::VectorXd& Dinv = state_->inverse_diagonal;
+    Eigen::MatrixXd R(n, k), Z(n, k), P(n, k), Q(n, k);
+    multiply(X, Q);
+    R = B - Q;
+    Eigen::VectorXd goal(k), rz(k);
+    std::vector<char> active(std::size_t(k), 0);
+    Eigen::Index running = 0;
+    for(Eigen::Index c = 0; c < k; ++c)
+    {
+      goal[c] = tolerance_ * std::sqrt(dot(B.col(c), B.col(c)));
+      if(std::sqrt(dot(R.col(c), R.col(c))) > goal[c])
+      {
+        active[std::size_t(c)] = 1;
+        ++running;
+      }
+    }
+    Z = Dinv.asDiagonal() * R;
+    P = Z;
+    for(Eigen::Index c = 0; c < k; ++c) rz[c] = dot(R.col(c), Z.col(c));
+    for(int it = 1; running > 0; ++it)
+    {
+      if(it > max_iterations_) return false;
+      multiply(P, Q); // the converged columns ride along: one pass over A either way
+      for(Eigen::Index c = 0; c < k; ++c)
+      {
+        if(!active[std::size_t(c)]) continue;
+        const double pq = dot(P.col(c), Q.col(c));
+        if(!(pq > 0.0)) return false; // not positive definite (or a breakdown)
+        const double alpha = rz[c] / pq;
+        X.col(c) += alpha * P.col(c);
+        R.col(c) -= alpha * Q.col(c);
+        if(std::sqrt(dot(R.col(c), R.col(c))) <= goal[c])
+        {
+          active[std::size_t(c)] = 0;
+          --running;
+          state_->iterations = it;
+          continue;
+        }
+        Z.col(c) = Dinv.cwiseProduct(R.col(c));
+        const double rz_next = dot(R.col(c), Z.col(c));
+        P.col(c) = Z.col(c) + (rz_next / rz[c]) * P.col(c);
+        rz[c] = rz_next;
+      }
+    }
+    return true;
+  }
+
+  /// The largest number of iterations a column took in the last `solve()`.
+  int last_iterations() const { return state_ ? state_->iterations : 0; }
+  /// The tolerance (relative residual).
+  double tolerance() const { return tolerance_; }
+  /// The name in messages.
+  static const char* name() { return "conjugate gradients (Jacobi)"; }
+
+private:
+  struct State
+  {
+    Eigen::VectorXd inverse_diagonal;
+    int iterations = 0;
+  };
+
+  // Y = A X for every column, rows in parallel (A is symmetric: its
+  // column r is its row r).
+  void multiply(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) const
+  {
+    const Eigen::SparseMatrix<double>& A = *A_;
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    const Eigen::Index k = X.cols();
+    if(k == 3)
+    {
+      const double *x0 = X.col(0).data(), *x1 = X.col(1).data(), *x2 = X.col(2).data();
+      double *y0 = Y.col(0).data(), *y1 = Y.col(1).data(), *y2 = Y.col(2).data();
+      internal::for_each_index(std::size_t(A.rows()), [&](std::size_t r) {
+        double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+        for(int p = outer[r]; p < outer[r + 1]; ++p)
+        {
+          const double a = value[p];
+          const int q = inner[p];
+          s0 += a * x0[q];
+          s1 += a * x1[q];
+          s2 += a * x2[q];
+        }
+        y0[r] = s0;
+        y1[r] = s1;
+        y2[r] = s2;
+      });
+      return;
+    }
+    internal::for_each_index(std::size_t(A.rows()), [&](std::size_t r) {
+      for(Eigen::Index c = 0; c < k; ++c)
+      {
+        double s = 0.0;
+        for(int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * X(inner[p], c);
+        Y(Eigen::Index(r), c) = s;
+      }
+    });
+  }
+
+  static double dot(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b)
+  {
+#ifdef PME_HAS_TBB
+    if(std::size_t(a.size()) >= internal::parallel_threshold)
+      return tbb::parallel_reduce(
+        tbb::blocked_range<Eigen::Index>(0, a.size(), 4096), 0.0,
+        [&](const tbb::blocked_range<Eigen::Index>& r, double s) {
+          return s + a.segment(r.begin(), r.size()).dot(b.segment(r.begin(), r.size()));
+        },
+        [](double u, double v) { return u + v; });
+#endif
+    return a.dot(b);
+  }
+
+  double tolerance_;
+  int max_iterations_;
+  const Eigen::SparseMatrix<double>* A_ = nullptr;
+  std::shared_ptr<State> state_;
+};
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_ITERATIVE_SOLVER_TRAITS_H
