@@ -17,8 +17,11 @@
 // For each: mean normal error (degrees), mean vertex distance (mean edge
 // lengths), flipped faces, time; then ratios to ours.
 //
-// Then noisy UV spheres of the sizes given (vertices; default 100000) for
-// the scaling (one run each; smooth_shape at 0.25 edge^2, 1 iteration).
+// Then noisy spheres of the sizes given (vertices; default 100000) for
+// the scaling (one run each; smooth_shape at 0.25 edge^2, 1 iteration):
+// cube spheres (make_cube_sphere: faces of one size), or UV spheres with
+// --mesh uv (their poles' rings of tiny faces put up to thousands of faces
+// in one face's neighbourhood, more as the mesh grows).
 //
 // Beyond --peers-up-to vertices (default 200000) only ours and smooth_shape run.
 //
@@ -27,7 +30,7 @@
 // _sdf_p.off, _sdfo_it.off, _sdfo_p.off, _smooth.off), for the figure
 // script; --sizes "" runs no sphere.
 //
-//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR]
+//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR] [--mesh cube|uv]
 
 #include "benchmark_support.h"
 
@@ -245,6 +248,7 @@ int main(int argc, char** argv)
   int repeats = 1;
   std::vector<long> sizes{100000};
   long peers_up_to = 200000;
+  bool uv = false;
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -253,9 +257,11 @@ int main(int argc, char** argv)
     else if(a == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
     else if(a == "--peers-up-to" && i + 1 < argc) peers_up_to = std::atol(argv[++i]);
     else if(a == "--write" && i + 1 < argc) write_dir = argv[++i];
+    else if(a == "--mesh" && i + 1 < argc && (std::string(argv[i + 1]) == "uv" || std::string(argv[i + 1]) == "cube"))
+      uv = std::string(argv[++i]) == "uv";
     else
     {
-      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR]\n");
+      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR] [--mesh cube|uv]\n");
       return 2;
     }
   }
@@ -305,11 +311,12 @@ int main(int argc, char** argv)
   for(long n : sizes)
   {
     const int lat = std::max(3, int(std::lround(std::sqrt(double(n) / 2.0))));
-    const PME::Triangle_soup clean = PME::make_uv_sphere(lat, 2 * lat);
+    const PME::Triangle_soup clean = uv ? PME::make_uv_sphere(lat, 2 * lat)
+                                        : PME::make_cube_sphere(std::max(1, int(std::lround(std::sqrt(double(n) / 6.0)))));
     const double edge = PME::mean_edge_length(PME::soup_points(clean), clean.triangles);
     const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 * edge, 7);
     // Large: one run each, and smooth_shape at the time step that won on the pairs.
-    run_case("sphere (generated, sigma 0.3 edge)", noisy, PME::soup_points(clean), 1, false,
+    run_case(uv ? "UV sphere (generated, sigma 0.3 edge)" : "cube sphere (generated, sigma 0.3 edge)", noisy, PME::soup_points(clean), 1, false,
              long(noisy.points.size()) <= peers_up_to);
   }
   return 0;

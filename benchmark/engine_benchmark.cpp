@@ -1,13 +1,18 @@
 // The engine's costs on generated closed spheres of about 10K, 100K and 1M
-// vertices, for every available factorization: factor time, time per
+// vertices (cube spheres; --mesh uv: UV spheres, whose poles of valence
+// 2 sqrt(n/2) make the factor and the filters grow faster than the mesh),
+// for every available solver model (--solvers: ldlt, cholmod, cg; cg is the
+// Jacobi-preconditioned conjugate-gradient model at its default tolerance,
+// warm-started from the sphere itself): factor time, time per
 // 3-coordinate solve through Poisson_solver::solve(), the factorization's
 // bare back-substitution of the same right-hand side, their ratio, the
 // guidance assembly, and peak memory (each case in its own process).
 //
-//   engine_benchmark [--sizes 10000,100000,1000000] [--repeats N]
+//   engine_benchmark [--sizes 10000,100000,1000000] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg]
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
+#include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/shape_generators.h>
@@ -21,10 +26,21 @@
 
 namespace PME = Poisson_mesh_editing;
 
-template <class Traits>
-void measure(int n_lat, int repeats)
+// A closed sphere of about n vertices.
+PME::Triangle_soup sphere(long n, bool uv)
 {
-  const PME::Triangle_soup soup = PME::make_uv_sphere(n_lat, 2 * n_lat);
+  if(uv)
+  {
+    const int n_lat = std::max(3, int(std::lround(std::sqrt(double(n) / 2.0))));
+    return PME::make_uv_sphere(n_lat, 2 * n_lat);
+  }
+  return PME::make_cube_sphere(std::max(1, int(std::lround(std::sqrt(double(n) / 6.0)))));
+}
+
+template <class Traits>
+void measure(long n, bool uv, int repeats)
+{
+  const PME::Triangle_soup soup = sphere(n, uv);
   const PME::Point_matrix X = PME::soup_points(soup);
   const PME::Discrete_operators ops(X, soup.triangles);
 
@@ -57,32 +73,39 @@ int main(int argc, char** argv)
 {
   std::vector<long> sizes{10000, 100000, 1000000};
   int repeats = 3;
+  bool uv = false;
+  std::string solvers = "ldlt,cholmod";
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
     if(a == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
     else if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if(a == "--mesh" && i + 1 < argc && (std::string(argv[i + 1]) == "uv" || std::string(argv[i + 1]) == "cube"))
+      uv = std::string(argv[++i]) == "uv";
+    else if(a == "--solvers" && i + 1 < argc) solvers = argv[++i];
     else
     {
-      std::fprintf(stderr, "usage: engine_benchmark [--sizes N,N,...] [--repeats N]\n");
+      std::fprintf(stderr, "usage: engine_benchmark [--sizes N,N,...] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg]\n");
       return a == "--help" ? 0 : 2;
     }
   }
-  std::printf("Poisson engine on UV spheres (no constraint: one gauge vertex). Times in seconds, best of %d.\n"
+  std::printf("Poisson engine on %s spheres (no constraint: one gauge vertex). Times in seconds, best of %d.\n"
               "solve = Poisson_solver::solve for x,y,z; bare = factorization's back-substitution alone;\n"
               "batch = per shape when 10 shapes are solved at once; guidance = right-hand side from face maps.\n\n",
-              repeats);
+              uv ? "UV" : "cube", repeats);
   std::printf("%9s  %-20s  %9s  %9s  %9s  %6s  %9s  %9s  %8s\n", "vertices", "solver", "factor", "solve", "bare",
               "ratio", "batch", "guidance", "peak MiB");
+  auto wanted = [&](const std::string& name) { return ("," + solvers + ",").find("," + name + ",") != std::string::npos; };
   for(long n : sizes)
   {
-    const int n_lat = std::max(3, int(std::lround(std::sqrt(double(n) / 2.0))));
-    double mem = pme_bench::run_isolated([&] { measure<PME::Eigen_simplicial_ldlt_traits>(n_lat, repeats); });
-    std::printf("  %8.0f\n", mem);
+    if(wanted("ldlt"))
+      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Eigen_simplicial_ldlt_traits>(n, uv, repeats); }));
 #ifdef PME_HAS_CHOLMOD
-    mem = pme_bench::run_isolated([&] { measure<PME::Cholmod_supernodal_traits>(n_lat, repeats); });
-    std::printf("  %8.0f\n", mem);
+    if(wanted("cholmod"))
+      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Cholmod_supernodal_traits>(n, uv, repeats); }));
 #endif
+    if(wanted("cg"))
+      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Conjugate_gradient_traits>(n, uv, repeats); }));
   }
   return 0;
 }

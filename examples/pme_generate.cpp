@@ -2,20 +2,27 @@
 // command line, for scripts (the manual's figures) and quick experiments:
 //
 //   pme_generate SHAPE ARGS... [--bend ANGLE,LENGTH] [--twist ANGLE,LENGTH]
-//                [--rotate AXIS,DEGREES] [--translate X,Y,Z] -o OUT
+//                [--rotate AXIS,DEGREES] [--translate X,Y,Z]
+//                [--noise SIGMA [--seed S]] -o OUT
 //
 //   bar N_SIDE N_ALONG WIDTH LENGTH            make_square_bar (closed)
 //   tube N_AROUND N_ALONG RADIUS LENGTH        make_capped_tube (closed)
 //   open-tube N_AROUND N_ALONG RADIUS Z0 LENGTH CAP   make_open_tube (CAP 1: top capped, 0: both ends open)
 //   hemisphere N_LAT N_LON RADIUS upper|lower  make_uv_sphere, the faces above (below) z = 0
 //   bumps N HALF_WIDTH AMPLITUDE               make_height_field, z = A sin(2.2 x) cos(1.7 y)
+//   sphere N RADIUS                            make_cube_sphere (closed, no poles, 6 N^2 + 2 vertices)
 //
 // The options apply in that order (angles of --bend and --twist in
 // radians, as bent_copy and twisted_copy take them; --rotate in degrees
-// about x, y or z). Bad input: one line on stderr, exit code 1, no file.
+// about x, y or z). --noise moves every vertex along its normal by
+// Gaussian noise of standard deviation SIGMA mean edge lengths (of the
+// shape as transformed), seeded by --seed (default 1): with_normal_noise.
+// An output ending in .ply is binary PLY. Bad input: one line on stderr,
+// exit code 1, no file.
 #include "tool_support.h"
 
 #include <Poisson_mesh_editing/shape_generators.h>
+#include <Poisson_mesh_editing/shape_measures.h>
 
 #include <Eigen/Geometry>
 
@@ -111,7 +118,12 @@ PME::Triangle_soup make_shape(const std::vector<std::string>& a)
       return amplitude * std::sin(2.2 * x) * std::cos(1.7 * y);
     });
   }
-  throw Tool_error("unknown shape '" + shape + "' (bar, tube, open-tube, hemisphere, bumps)");
+  if(shape == "sphere")
+  {
+    need(2);
+    return PME::make_cube_sphere(count(a[1], "N"), positive(a[2], "RADIUS"));
+  }
+  throw Tool_error("unknown shape '" + shape + "' (bar, tube, open-tube, hemisphere, bumps, sphere)");
 }
 
 } // namespace
@@ -120,7 +132,7 @@ int main(int argc, char** argv)
 {
   return pme_tool::run_tool("pme_generate", [&]() -> int {
     std::vector<std::string> shape;
-    std::string out, bend, twist, rotate, translate;
+    std::string out, bend, twist, rotate, translate, noise, seed;
     for(int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
@@ -131,9 +143,9 @@ int main(int argc, char** argv)
       if(arg == "-h" || arg == "--help")
       {
         std::cout << "pme_generate SHAPE ARGS... [--bend ANGLE,LENGTH] [--twist ANGLE,LENGTH] [--rotate AXIS,DEGREES]"
-                     " [--translate X,Y,Z] -o OUT\n  shapes: bar N_SIDE N_ALONG WIDTH LENGTH | tube N_AROUND N_ALONG "
+                     " [--translate X,Y,Z] [--noise SIGMA [--seed S]] -o OUT\n  shapes: bar N_SIDE N_ALONG WIDTH LENGTH | tube N_AROUND N_ALONG "
                      "RADIUS LENGTH | open-tube N_AROUND N_ALONG RADIUS Z0 LENGTH CAP | hemisphere N_LAT N_LON RADIUS "
-                     "upper|lower | bumps N HALF_WIDTH AMPLITUDE\n";
+                     "upper|lower | bumps N HALF_WIDTH AMPLITUDE | sphere N RADIUS\n";
         return 0;
       }
       if(arg == "-o" || arg == "--output") value(out);
@@ -141,6 +153,8 @@ int main(int argc, char** argv)
       else if(arg == "--twist") value(twist);
       else if(arg == "--rotate") value(rotate);
       else if(arg == "--translate") value(translate);
+      else if(arg == "--noise") value(noise);
+      else if(arg == "--seed") value(seed);
       else if(arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])))
         throw Tool_error("unknown option " + arg);
       else shape.push_back(arg);
@@ -175,6 +189,17 @@ int main(int argc, char** argv)
     {
       const std::vector<double> v = numbers(translate, 3, "--translate");
       for(Eigen::Vector3d& p : s.points) p += Eigen::Vector3d(v[0], v[1], v[2]);
+    }
+    if(!seed.empty() && noise.empty()) throw Tool_error("--seed: only with --noise");
+    if(!noise.empty())
+    {
+      const double sigma = number(noise, "--noise");
+      if(sigma < 0.0) throw Tool_error("--noise: expected a non-negative number, got '" + noise + "'");
+      const double value = seed.empty() ? 1.0 : number(seed, "--seed");
+      if(value != std::floor(value) || value < 0.0 || value > 4294967295.0)
+        throw Tool_error("--seed: expected an integer from 0 to 4294967295, got '" + seed + "'");
+      const double edge = PME::mean_edge_length(PME::soup_points(s), s.triangles);
+      s = PME::with_normal_noise(s, sigma * edge, unsigned(value));
     }
     pme_tool::Mesh m;
     PME::soup_to_mesh(s, m);

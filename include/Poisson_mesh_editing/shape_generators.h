@@ -20,8 +20,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace Poisson_mesh_editing {
@@ -41,16 +43,17 @@ inline Triangle_soup make_cube(int n, double side = 1.0)
 {
   if(n < 1) throw Invalid_input("make_cube: n must be at least 1");
   Triangle_soup s;
-  // Grid coordinates (i, j, k) in [0, n]^3 of the surface points, numbered once.
-  std::vector<int> id(std::size_t(n + 1) * std::size_t(n + 1) * std::size_t(n + 1), -1);
+  // Grid coordinates (i, j, k) in [0, n]^3 of the surface points, numbered
+  // once (a map of the surface points only: a 1M-vertex cube has 68M grid points).
+  std::unordered_map<std::uint64_t, int> id;
+  id.reserve(6 * std::size_t(n) * std::size_t(n) + 2);
   auto vertex = [&](const std::array<int, 3>& g) {
-    int& slot = id[(std::size_t(g[0]) * std::size_t(n + 1) + std::size_t(g[1])) * std::size_t(n + 1) + std::size_t(g[2])];
-    if(slot < 0)
-    {
-      slot = int(s.points.size());
+    const std::uint64_t key = (std::uint64_t(g[0]) * std::uint64_t(n + 1) + std::uint64_t(g[1])) * std::uint64_t(n + 1) +
+                              std::uint64_t(g[2]);
+    const auto slot = id.emplace(key, int(s.points.size()));
+    if(slot.second)
       s.points.emplace_back(side * (g[0] / double(n) - 0.5), side * (g[1] / double(n) - 0.5), side * (g[2] / double(n) - 0.5));
-    }
-    return slot;
+    return slot.first->second;
   };
   for(int axis = 0; axis < 3; ++axis)
     for(int high = 0; high < 2; ++high)
@@ -168,6 +171,27 @@ inline Triangle_soup make_square_bar(int n_side, int n_along, double width = 1.0
 }
 
 /// \ingroup PkgPoissonMeshEditingGenerators
+/// A closed sphere of radius `radius` centred at the origin, without poles:
+/// `make_cube(n)` with each point `p` (in `[-1, 1]^3`) mapped by
+/// `tan(pi/4 p)` coordinate-wise and then onto the sphere (the equal-angle
+/// cube map). Faces of nearly one size (edge lengths within a factor of
+/// about 1.5), valence at most 6: `6 n^2 + 2` vertices. The UV sphere's
+/// rings of tiny faces around its poles make any per-face neighbourhood
+/// (a filter's, a patch's) grow with the mesh; this one's do not, so the
+/// benchmarks' scaling rows use it.
+inline Triangle_soup make_cube_sphere(int n, double radius = 1.0)
+{
+  if(n < 1) throw Invalid_input("make_cube_sphere: n must be at least 1");
+  Triangle_soup s = make_cube(n, 2.0);
+  for(Eigen::Vector3d& p : s.points)
+  {
+    const Eigen::Vector3d q(std::tan(0.25 * M_PI * p[0]), std::tan(0.25 * M_PI * p[1]), std::tan(0.25 * M_PI * p[2]));
+    p = radius * q.normalized();
+  }
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
 /// A closed UV sphere of radius `radius` centred at the origin: `n_lat`
 /// bands between the poles and `n_lon` vertices per ring (2 + (n_lat-1) n_lon vertices).
 inline Triangle_soup make_uv_sphere(int n_lat, int n_lon, double radius = 1.0)
@@ -220,6 +244,36 @@ inline Triangle_soup with_gaussian_noise(Triangle_soup s, double sigma, unsigned
   std::normal_distribution<double> g(0.0, sigma);
   for(Eigen::Vector3d& p : s.points)
     for(int k = 2; k >= 0; --k) p[k] += g(rng);
+  return s;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
+/// A copy of `s` with each vertex moved along its unit normal (the
+/// area-weighted mean of its faces' normals) by independent Gaussian noise
+/// of standard deviation `sigma`, from `std::mt19937(seed)`, vertex by
+/// vertex in order: the noise of scanned surfaces, which moves points
+/// across the surface rather than along it. A vertex on no face, or whose
+/// faces' normals cancel, is not moved. Throws `Invalid_input` if `sigma`
+/// is negative or not finite.
+inline Triangle_soup with_normal_noise(Triangle_soup s, double sigma, unsigned seed)
+{
+  if(!(sigma >= 0.0 && std::isfinite(sigma)))
+    throw Invalid_input("with_normal_noise: sigma must be non-negative and finite");
+  std::vector<Eigen::Vector3d> normal(s.points.size(), Eigen::Vector3d::Zero());
+  for(const Triangle& t : s.triangles)
+  {
+    const Eigen::Vector3d& a = s.points[std::size_t(t[0])];
+    const Eigen::Vector3d n = (s.points[std::size_t(t[1])] - a).cross(s.points[std::size_t(t[2])] - a);
+    for(int c = 0; c < 3; ++c) normal[std::size_t(t[c])] += n;
+  }
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g(0.0, sigma);
+  for(std::size_t i = 0; i < s.points.size(); ++i)
+  {
+    const double d = g(rng);
+    const double l = normal[i].norm();
+    if(l > 0.0) s.points[i] += d * normal[i] / l;
+  }
   return s;
 }
 

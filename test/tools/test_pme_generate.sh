@@ -42,6 +42,29 @@ expect_ok "bumps" "$gen" bumps 10 1.6 0.12 -o bumps.off
 expect_true "bumps: 11 x 11 vertices, 200 faces" test "$(counts bumps.off)" = "121 200 0"
 expect_true "bumps: heights within the amplitude" test "$(max_abs bumps.off 3 | awk '{ print ($1 <= 0.12 && $1 > 0.05) }')" = 1
 
+expect_ok "cube sphere" "$gen" sphere 6 2 -o sphere.off
+expect_true "sphere: 6 x 36 + 2 vertices, 432 faces" test "$(counts sphere.off)" = "218 432 0"
+expect_true "sphere is closed" closed sphere.off
+expect_true "sphere: every vertex at radius 2" \
+  test "$(vertices sphere.off | awk '{ r = sqrt($1 * $1 + $2 * $2 + $3 * $3); if(r < 1.999999 || r > 2.000001) n++ } END { print n + 0 }')" = 0
+# Noise along the normals: a flat plate (amplitude 0) moves along z only, by about SIGMA mean edge lengths
+# (grid step 0.32, mean edge 0.32 (2 + sqrt 2) / 3 = 0.3642; 121 vertices: the sample deviation within 25%).
+expect_ok "flat plate with normal noise" "$gen" bumps 10 1.6 0 --noise 0.5 --seed 7 -o noisy.off
+expect_ok "the same plate without noise" "$gen" bumps 10 1.6 0 -o flat.off
+expect_true "noise: same counts" test "$(counts noisy.off)" = "121 200 0"
+expect_true "noise: x and y unchanged" test "$(paste <(vertices flat.off) <(vertices noisy.off) | awk '{ if($1 != $4 || $2 != $5) n++ } END { print n + 0 }')" = 0
+expect_true "noise: z deviation 0.5 edge within 25%" \
+  test "$(vertices noisy.off | awk '{ s += $3 * $3 } END { d = sqrt(s / NR) / 0.3642; print (d > 0.375 && d < 0.625) }')" = 1
+expect_ok "the same seed again" "$gen" bumps 10 1.6 0 --noise 0.5 --seed 7 -o again.off
+expect_true "noise: a seed gives the same mesh" cmp -s "$work/noisy.off" "$work/again.off"
+expect_ok "another seed" "$gen" bumps 10 1.6 0 --noise 0.5 --seed 8 -o other.off
+expect_true "noise: another seed, another mesh" bash -c "! cmp -s '$work/noisy.off' '$work/other.off'"
+expect_ok "binary PLY" "$gen" sphere 6 2 --noise 0.1 -o sphere.ply
+expect_true "PLY: binary, 218 vertices" bash -c "head -c 300 '$work/sphere.ply' | grep -a -q 'format binary_little_endian' && head -c 300 '$work/sphere.ply' | grep -a -q 'element vertex 218'"
+expect_error "negative noise" out.off "$gen" bar 3 3 1 1 --noise -1 -o out.off
+expect_error "seed without noise" out.off "$gen" bar 3 3 1 1 --seed 3 -o out.off
+expect_error "fractional seed" out.off "$gen" bar 3 3 1 1 --noise 0.1 --seed 1.5 -o out.off
+
 expect_error "no shape" out.off "$gen" -o out.off
 expect_error "no output" "" "$gen" bar 3 3 1 1
 expect_error "unknown shape" out.off "$gen" cone 3 3 -o out.off
