@@ -15,6 +15,10 @@
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/IO/PLY.h>
 
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <utility>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +63,69 @@ inline bool has_mesh_extension(const std::string& path)
   return ext == "off" || ext == "obj" || ext == "ply";
 }
 
+// Whether triangles over n vertices form an oriented manifold mesh (as
+// CGAL's is_polygon_soup_a_polygon_mesh decides: every oriented edge used
+// once, so an edge has at most two faces, of opposite orientations; the
+// faces around each vertex one fan), by sorting instead of a std::set of
+// edges: a 10M-vertex mesh has 60M oriented edges, 2.9 GB in a set.
+// Returns the first offending vertex, or -1.
+inline long first_non_manifold_vertex(const std::vector<Poisson_mesh_editing::Triangle>& faces, std::size_t n)
+{
+  // Around each vertex v, per face (v, a, b): the pair (a, b). A fan is
+  // walked from face to face: the next face around v has a == this b.
+  std::vector<std::size_t> start(n + 1, 0);
+  for(const auto& t : faces)
+    for(int c = 0; c < 3; ++c) ++start[std::size_t(t[c]) + 1];
+  for(std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<int, int>> around(start[n]);
+  {
+    std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+    for(const auto& t : faces)
+      for(int c = 0; c < 3; ++c) around[fill[std::size_t(t[c])]++] = {t[(c + 1) % 3], t[(c + 2) % 3]};
+  }
+  std::vector<char> seen;
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const auto first = around.begin() + std::ptrdiff_t(start[v]), last = around.begin() + std::ptrdiff_t(start[v + 1]);
+    if(first == last) continue;
+    std::sort(first, last);
+    // the oriented edge (v, a) once: no two faces with the same a
+    for(auto it = first; it + 1 != last; ++it)
+      if(it->first == (it + 1)->first) return long(v);
+    const std::size_t k = std::size_t(last - first);
+    seen.assign(k, 0);
+    auto find = [&](int a) -> std::ptrdiff_t {
+      const auto it = std::lower_bound(first, last, std::make_pair(a, std::numeric_limits<int>::min()));
+      return it != last && it->first == a ? it - first : -1;
+    };
+    // forward from the first face, then backward (the face whose b is this a)
+    std::size_t reached = 0;
+    for(std::ptrdiff_t f = 0; f >= 0 && !seen[std::size_t(f)]; f = find(first[f].second))
+    {
+      seen[std::size_t(f)] = 1;
+      ++reached;
+    }
+    if(reached < k)
+    {
+      std::vector<std::ptrdiff_t> by_b(k);
+      for(std::size_t q = 0; q < k; ++q) by_b[q] = std::ptrdiff_t(q);
+      std::sort(by_b.begin(), by_b.end(), [&](std::ptrdiff_t x, std::ptrdiff_t y) { return first[x].second < first[y].second; });
+      auto find_b = [&](int a) -> std::ptrdiff_t {
+        const auto it = std::lower_bound(by_b.begin(), by_b.end(), a,
+                                         [&](std::ptrdiff_t x, int value) { return first[x].second < value; });
+        return it != by_b.end() && first[*it].second == a ? *it : -1;
+      };
+      for(std::ptrdiff_t f = find_b(first[0].first); f >= 0 && !seen[std::size_t(f)]; f = find_b(first[f].first))
+      {
+        seen[std::size_t(f)] = 1;
+        ++reached;
+      }
+      if(reached < k) return long(v); // two fans (or more) at v
+    }
+  }
+  return -1;
+}
+
 // Reads a triangle mesh, keeping the file's vertex and face order (so two
 // files with the same face lists give compatible meshes), with the
 // library's strict reader: every error names the file, the line or element
@@ -79,15 +146,19 @@ inline Mesh read_triangle_mesh(const std::string& path)
   std::vector<Point> points;
   points.reserve(std::size_t(s.points.rows()));
   for(Eigen::Index i = 0; i < s.points.rows(); ++i) points.emplace_back(s.points(i, 0), s.points(i, 1), s.points(i, 2));
-  std::vector<std::vector<std::size_t>> polygons;
+  s.points.resize(0, 3); // one copy of the positions at a time
+  // Fixed-size polygons: no allocation per face (a 10M-vertex mesh has 20M faces).
+  std::vector<std::array<std::size_t, 3>> polygons;
   polygons.reserve(s.triangles.size());
-  for(const auto& t : s.triangles)
-    polygons.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  for(const auto& t : s.triangles) polygons.push_back({{std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])}});
   for(std::size_t f = 0; f < polygons.size(); ++f)
     if(polygons[f][0] == polygons[f][1] || polygons[f][1] == polygons[f][2] || polygons[f][0] == polygons[f][2])
       throw Tool_error(path + ": face " + std::to_string(f) + " names a vertex twice");
-  if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-    throw Tool_error(path + ": the faces do not form an oriented manifold mesh");
+  const long bad = first_non_manifold_vertex(s.triangles, points.size());
+  if(bad >= 0)
+    throw Tool_error(path + ": the faces do not form an oriented manifold mesh (at vertex " + std::to_string(bad) +
+                     ": an edge used twice in one direction, or two fans of faces)");
+  std::vector<Poisson_mesh_editing::Triangle>().swap(s.triangles);
   Mesh m;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
   return m;

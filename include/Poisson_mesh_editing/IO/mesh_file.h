@@ -265,6 +265,10 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
   struct Property
   {
     std::string name, type, count_type; // count_type set: a list
+    // Resolved once from the header, so that the values are read without
+    // comparing strings: the type codes of type_code(), and what the
+    // property is (0 other, 1 x, 2 y, 3 z, 4 a face's vertex indices).
+    int type_id = -1, count_id = -1, role = 0;
   };
   struct Element
   {
@@ -272,13 +276,20 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
     std::uint64_t count = 0;
     std::vector<Property> properties;
   };
-  auto type_size = [&](const std::string& t) -> std::size_t {
-    if(t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if(t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if(t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
-    if(t == "double" || t == "float64") return 8;
+  // 0 int8, 1 uint8, 2 int16, 3 uint16, 4 int32, 5 uint32, 6 float32, 7 float64
+  auto type_code = [&](const std::string& t) -> int {
+    if(t == "char" || t == "int8") return 0;
+    if(t == "uchar" || t == "uint8") return 1;
+    if(t == "short" || t == "int16") return 2;
+    if(t == "ushort" || t == "uint16") return 3;
+    if(t == "int" || t == "int32") return 4;
+    if(t == "uint" || t == "uint32") return 5;
+    if(t == "float" || t == "float32") return 6;
+    if(t == "double" || t == "float64") return 7;
     r.fail("unknown PLY type '" + Mesh_file_reader::clip(t) + "'");
   };
+  auto code_size = [](int code) -> std::size_t { return code < 2 ? 1 : code < 4 ? 2 : code < 7 ? 4 : 8; };
+  auto type_size = [&](const std::string& t) -> std::size_t { return code_size(type_code(t)); };
   std::istream& in = r.in();
   std::string line;
   std::vector<std::string> w;
@@ -317,10 +328,11 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
     {
       if(elements.empty()) r.fail("a property before any element");
       Property p;
-      if(w.size() == 5 && w[1] == "list") { p.count_type = w[2]; p.type = w[3]; p.name = w[4]; type_size(p.count_type); }
+      if(w.size() == 5 && w[1] == "list") { p.count_type = w[2]; p.type = w[3]; p.name = w[4]; }
       else if(w.size() == 3) { p.type = w[1]; p.name = w[2]; }
       else r.fail("a property line is 'property TYPE NAME' or 'property list TYPE TYPE NAME'");
-      type_size(p.type);
+      if(!p.count_type.empty()) p.count_id = type_code(p.count_type);
+      p.type_id = type_code(p.type);
       elements.back().properties.push_back(p);
     }
     else r.fail("unknown header line '" + Mesh_file_reader::clip(line) + "'");
@@ -337,24 +349,25 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
     r.declared(std::to_string(e.count), std::max<std::uint64_t>(min_bytes, 1), e.name == "vertex" ? "vertice" : "element");
   }
   const bool swap = format == 2;
-  auto read_binary = [&](const std::string& t, const char* what, std::uint64_t index) -> double {
+  const int one = 1;
+  const bool reverse_bytes = swap == (*reinterpret_cast<const char*>(&one) == 1);
+  auto read_binary = [&](int code, const char* what, std::uint64_t index) -> double {
     unsigned char b[8];
-    const std::size_t n = type_size(t);
+    const std::size_t n = code_size(code);
     if(!in.read(reinterpret_cast<char*>(b), std::streamsize(n)))
       r.fail(std::string("the file ends inside ") + what + " " + std::to_string(index));
-    const int one = 1;
-    const bool little_host = *reinterpret_cast<const char*>(&one) == 1;
-    if(swap == little_host) std::reverse(b, b + n);
-    if(t == "char" || t == "int8") { std::int8_t v; std::memcpy(&v, b, 1); return v; }
-    if(t == "uchar" || t == "uint8") return b[0];
-    if(t == "short" || t == "int16") { std::int16_t v; std::memcpy(&v, b, 2); return v; }
-    if(t == "ushort" || t == "uint16") { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
-    if(t == "int" || t == "int32") { std::int32_t v; std::memcpy(&v, b, 4); return v; }
-    if(t == "uint" || t == "uint32") { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
-    if(t == "float" || t == "float32") { float v; std::memcpy(&v, b, 4); return double(v); }
-    double v;
-    std::memcpy(&v, b, 8);
-    return v;
+    if(reverse_bytes) std::reverse(b, b + n);
+    switch(code)
+    {
+    case 0: { std::int8_t v; std::memcpy(&v, b, 1); return v; }
+    case 1: return b[0];
+    case 2: { std::int16_t v; std::memcpy(&v, b, 2); return v; }
+    case 3: { std::uint16_t v; std::memcpy(&v, b, 2); return v; }
+    case 4: { std::int32_t v; std::memcpy(&v, b, 4); return v; }
+    case 5: { std::uint32_t v; std::memcpy(&v, b, 4); return v; }
+    case 6: { float v; std::memcpy(&v, b, 4); return double(v); }
+    default: { double v; std::memcpy(&v, b, 8); return v; }
+    }
   };
   // ASCII values come from a running list of words across lines.
   std::vector<std::string> words;
@@ -377,9 +390,13 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
   };
   std::vector<std::int64_t> corners;
   std::size_t face = 0;
-  for(const Element& e : elements)
+  for(Element& e : elements)
   {
     const bool is_vertex = e.name == "vertex", is_face = e.name == "face";
+    for(Property& p : e.properties)
+      p.role = is_vertex && p.count_type.empty() && (p.name == "x" || p.name == "y" || p.name == "z") ? 1 + (p.name[0] - 'x')
+               : is_face && !p.count_type.empty() && (p.name == "vertex_indices" || p.name == "vertex_index") ? 4
+                                                                                                             : 0;
     const char* what = is_vertex ? "vertex" : is_face ? "face" : "element";
     for(std::uint64_t i = 0; i < e.count; ++i)
     {
@@ -393,20 +410,20 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
         {
           double x = 0.0;
           if(format == 0) x = r.coordinate(read_ascii(what, i), "value");
-          else x = read_binary(p.type, what, i);
+          else x = read_binary(p.type_id, what, i);
           if(!std::isfinite(x)) r.fail(std::string(what) + " " + std::to_string(i) + ": a value is not finite");
-          if(is_vertex && (p.name == "x" || p.name == "y" || p.name == "z")) { xyz[p.name[0] - 'x'] = x; ++seen; }
+          if(p.role >= 1 && p.role <= 3) { xyz[p.role - 1] = x; ++seen; }
           continue;
         }
         const std::int64_t k = format == 0 ? r.signed_integer(read_ascii(what, i), "list length")
-                                           : integer_value(read_binary(p.count_type, what, i), what, i);
+                                           : integer_value(read_binary(p.count_id, what, i), what, i);
         if(k < 0 || k > 1000000) r.fail(std::string(what) + " " + std::to_string(i) + ": a list of " + std::to_string(k) + " values");
-        const bool indices = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
+        const bool indices = p.role == 4;
         for(std::int64_t c = 0; c < k; ++c)
         {
           std::int64_t v = 0;
           if(format == 0) v = r.signed_integer(read_ascii(what, i), "vertex index");
-          else v = integer_value(read_binary(p.type, what, i), what, i);
+          else v = integer_value(read_binary(p.type_id, what, i), what, i);
           if(indices) corners.push_back(v);
         }
         if(indices) has_list = true;
