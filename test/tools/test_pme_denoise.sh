@@ -71,19 +71,6 @@ OFF
 3 0 2 3
 3 0 3 4
 MESH
-# A tetrahedron, outward: every vertex's fan closed.
-cat >"$work/tetra.off" <<'MESH'
-OFF
-4 4 0
-0 0 0
-1 0 0
-0 1 0
-0 0 1
-3 0 2 1
-3 0 1 3
-3 0 3 2
-3 1 2 3
-MESH
 field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
 
 expect_ok "help" "$denoise" --help
@@ -118,7 +105,7 @@ expect_true "bowtie: vertex 0 named" grep -q "at vertex 0:" "$work/err.txt"
 expect_error "an edge used twice in one direction" out.off "$denoise" flipped.off -o out.off
 expect_true "flipped: vertex 0 named" grep -q "at vertex 0:" "$work/err.txt"
 expect_ok "an open fan is a manifold mesh" "$denoise" fan.off -o fan_out.off
-expect_ok "a closed tetrahedron too" "$denoise" tetra.off -o tetra_out.off
+expect_ok "a closed tetrahedron too" "$denoise" tet.off -o tet_out.off
 expect_error "no output" "" "$denoise" bumpy.off
 expect_error "unknown output type" out.xyz "$denoise" bumpy.off -o out.xyz
 expect_error "sigma-f zero" out.off "$denoise" bumpy.off -o out.off --sigma-f 0
