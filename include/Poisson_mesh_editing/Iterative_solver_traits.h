@@ -38,11 +38,11 @@ namespace Poisson_mesh_editing {
 /// The columns iterate together (one pass over the matrix per iteration
 /// serves the x, y and z of a shape); the products run in parallel (TBB).
 ///
-/// It converges in tens of iterations on well-conditioned systems (the
-/// screened systems of denoising, measured in the performance page) and
-/// in thousands on a plain Laplacian with a few constrained vertices
-/// (deformation, interpolation), where a factorization is faster as long
-/// as it fits in memory.
+/// It converges in about a hundred iterations, whatever the mesh size, on
+/// the screened systems of denoising, and in thousands on a plain
+/// Laplacian with a few constrained vertices (deformation, interpolation);
+/// a factorization is faster on both as long as it fits in memory (the
+/// manual's solvers page has the measurements).
 class Conjugate_gradient_traits
 {
 public:
