@@ -107,11 +107,10 @@ int main(int argc, char** argv)
       return s == "--help" ? 0 : 2;
     }
   }
-  std::printf("Poisson shape interpolation, solver %s. Times in seconds.\n"
+  std::printf("Poisson shape interpolation, the default solver (automatic: CHOLMOD where it fits). Times in seconds.\n"
               "setup = polar factors + factorization; frame = interpolate(t): guidance + solve;\n"
               "bare = back-substitution alone (3 columns); CG = per-frame conjugate gradients to 1e-6;\n"
-              "fps = frames per second over 100 frames, batch 1 and batch 4.\n\n",
-              PME::Default_solver_traits::name());
+              "fps = frames per second over 100 frames, batch 1 and batch 4.\n\n");
   std::printf("%-26s %9s  %8s  %9s  %9s  %5s  %9s  %18s  %6s  %6s  %8s\n", "case", "vertices", "setup", "frame", "bare",
               "ratio", "CG", "CG/frame", "fps1", "fps4", "peak MiB");
   const std::string cat = data + "/compatible/sumner_cat/";

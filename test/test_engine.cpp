@@ -3,6 +3,7 @@
 // faces, and real meshes from the shared data folder.
 #include "test_support.h"
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
@@ -420,17 +421,34 @@ TEST_CASE("solver: CGAL's solver traits, adapted, give the default factorization
   CHECK((x1.row(5) - X0.row(5)).norm() == 0.0);
 }
 
+// A closed tube with two constrained vertices: a Dirichlet system for the
+// solver models to agree on.
+struct Tube_system
+{
+  pme_test::Surface_mesh m = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(12, 8, 0.5, 2.0));
+  PME::Point_matrix X0 = points_of(m);
+  PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  std::vector<bool> fixed = constrained(ops.number_of_vertices());
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(Eigen::Index(ops.number_of_vertices()), 3);
+
+  static std::vector<bool> constrained(std::size_t n)
+  {
+    std::vector<bool> f(n, false);
+    f[0] = f[5] = true;
+    return f;
+  }
+};
+
 TEST_CASE("solver: the conjugate-gradient model reaches the factorization's solution and starts from the values given",
           "[engine][solvers]")
 {
-  pme_test::Surface_mesh m = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(12, 8, 0.5, 2.0));
-  const PME::Point_matrix X0 = points_of(m);
-  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
-  std::vector<bool> fixed(ops.number_of_vertices(), false);
-  fixed[0] = fixed[5] = true;
+  Tube_system t;
+  const PME::Point_matrix& X0 = t.X0;
+  const PME::Discrete_operators& ops = t.ops;
+  const std::vector<bool>& fixed = t.fixed;
+  const Eigen::MatrixXd& rhs = t.rhs;
   const PME::Poisson_solver<PME::Conjugate_gradient_traits> cg(ops, fixed, PME::Conjugate_gradient_traits(1e-12));
   const PME::Poisson_solver<> plain(ops, fixed);
-  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(Eigen::Index(ops.number_of_vertices()), 3);
   Eigen::MatrixXd x1 = X0, x2 = X0;
   cg.solve(rhs, x1);
   plain.solve(rhs, x2);
@@ -452,6 +470,87 @@ TEST_CASE("solver: the conjugate-gradient model reaches the factorization's solu
   // Settings out of range are named.
   CHECK_THROWS_WITH(PME::Conjugate_gradient_traits(0.0), Catch::Contains("tolerance must be in (0, 1), got 0"));
   CHECK_THROWS_WITH(PME::Conjugate_gradient_traits(1e-8, 0), Catch::Contains("max_iterations must be at least 1, got 0"));
+}
+
+TEST_CASE("solver: the automatic model factors when the estimate fits the budget, runs conjugate gradients otherwise",
+          "[engine][solvers]")
+{
+  Tube_system t;
+  pme_test::Surface_mesh& m = t.m;
+  const PME::Point_matrix& X0 = t.X0;
+  const PME::Discrete_operators& ops = t.ops;
+  const std::vector<bool>& fixed = t.fixed;
+  const Eigen::MatrixXd& rhs = t.rhs;
+  const PME::Poisson_solver<PME::Eigen_simplicial_ldlt_traits> reference(ops, fixed);
+  Eigen::MatrixXd expected = X0;
+  reference.solve(rhs, expected);
+  const PME::Conjugate_gradient_traits tight(1e-12);
+  auto solution = [&](const PME::Poisson_solver<PME::Automatic_solver_traits>& s) {
+    Eigen::MatrixXd x = X0;
+    s.solve(rhs, x);
+    return x;
+  };
+  // The factor of L_FF has at least the nonzeros of its lower triangle.
+  const Eigen::SparseMatrix<double>& A = reference.reduced_matrix();
+  const double lower = double(A.nonZeros() + A.rows()) / 2.0;
+
+  const PME::Poisson_solver<PME::Automatic_solver_traits> roomy(
+    ops, fixed, PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1e12, tight));
+#ifdef PME_HAS_CHOLMOD
+  CHECK(roomy.factorization().chosen() == PME::Solver_kind::Cholmod);
+  CHECK(roomy.factorization().estimated_factor_bytes() >= 1.6 * 8.0 * lower);
+#else
+  CHECK(roomy.factorization().chosen() == PME::Solver_kind::Simplicial_ldlt);
+  CHECK(roomy.factorization().estimated_factor_bytes() >= 12.0 * lower);
+#endif
+  CHECK(roomy.factorization().memory_budget_bytes() == 1e12);
+  CHECK_THAT(roomy.solver_description(), Catch::StartsWith(roomy.factorization().name() + " (automatic: factor about"));
+  CHECK((solution(roomy) - expected).norm() < 1e-9 * (1.0 + expected.norm()));
+
+  // A budget below the estimate: conjugate gradients, the same solution within their tolerance.
+  const PME::Poisson_solver<PME::Automatic_solver_traits> tight_budget(
+    ops, fixed, PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0, tight));
+  CHECK(tight_budget.factorization().chosen() == PME::Solver_kind::Conjugate_gradient);
+  CHECK_THAT(tight_budget.solver_description(),
+             Catch::StartsWith("conjugate gradients (Jacobi) (automatic: a ") && Catch::Contains("more than the budget of 0.00 GB"));
+  CHECK((solution(tight_budget) - expected).norm() < 1e-8 * (1.0 + expected.norm()));
+  CHECK(tight_budget.factorization().last_iterations() > 5);
+
+  // The default budget is a share of this machine's memory: a small mesh factors.
+  const PME::Poisson_solver<> by_default(ops, fixed);
+  CHECK(by_default.factorization().chosen() != PME::Solver_kind::Conjugate_gradient);
+  CHECK(by_default.factorization().memory_budget_bytes() > by_default.factorization().estimated_factor_bytes());
+  // Held at two vertices only, the rows away from them sum to zero: not screened.
+  CHECK_FALSE(by_default.factorization().screened());
+  const PME::Poisson_solver<> screened(ops, std::vector<bool>(ops.number_of_vertices(), false),
+                                       std::vector<double>(ops.number_of_vertices(), 0.01));
+  CHECK(screened.factorization().screened());
+
+  // Named kinds run what they name, without an estimate for conjugate gradients.
+  for(const std::string& name : PME::Automatic_solver_traits::names())
+  {
+    const PME::Solver_kind kind = PME::Automatic_solver_traits::kind_from_name(name);
+    const PME::Poisson_solver<PME::Automatic_solver_traits> named(ops, fixed, PME::Automatic_solver_traits(kind, 0.0, tight));
+    if(kind != PME::Solver_kind::Automatic)
+    {
+      CHECK(named.factorization().chosen() == kind);
+      CHECK(named.solver_description() == named.factorization().name());
+      CHECK(named.factorization().memory_budget_bytes() < 0.0); // no comparison made
+    }
+    CHECK((solution(named) - expected).norm() < 1e-8 * (1.0 + expected.norm()));
+  }
+  CHECK(PME::Automatic_solver_traits::kind_from_name("cg") == PME::Solver_kind::Conjugate_gradient);
+  CHECK_THROWS_WITH(PME::Automatic_solver_traits::kind_from_name("petsc"),
+                    Catch::StartsWith("unknown solver 'petsc' (the solvers: auto, ") && Catch::Contains("ldlt, cg)"));
+  CHECK_THROWS_WITH(PME::Automatic_solver_traits(PME::Solver_kind::Automatic, -1.0),
+                    Catch::Contains("memory budget must be 0 (automatic) or a positive number of bytes, got -1"));
+
+  // The algorithms copy the description into their reports.
+  auto maps = m.add_property_map<pme_test::Surface_mesh::Face_index, Eigen::Matrix3d>("f:id", Eigen::Matrix3d::Identity()).first;
+  const PME::Reconstruction_report r = PME::reconstruct_from_face_maps(
+    m, maps, CGAL::parameters::sparse_linear_solver(PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0)));
+  CHECK_THAT(r.solver, Catch::StartsWith("conjugate gradients (Jacobi) (automatic:"));
+  CHECK((points_of(m) - X0).norm() < 1e-6 * X0.norm());
 }
 
 } // namespace pme_test_engine

@@ -50,6 +50,9 @@ struct Interpolation_report
   std::size_t faces_beyond_half_turn = 0;   ///< faces rotated by more than 180 degrees (branch chosen)
   double max_rotation_angle = 0.0;          ///< largest rotation angle of a face, radians
   std::size_t components = 0;               ///< connected components of the domain
+  /// The solver that ran (`Poisson_solver::solver_description()`: with the
+  /// default `Automatic_solver_traits`, what it chose and why).
+  std::string solver;
 };
 
 /// \ingroup PkgPoissonMeshEditingInterpolation
@@ -339,6 +342,7 @@ private:
       constrained[std::size_t(it - vs.begin())] = true;
     }
     solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, constrained, internal::solver_traits_from<SolverTraits>(np));
+    report_.solver = solver_->solver_description();
   }
 
   std::size_t n() const { return source_.number_of_vertices(); }

@@ -15,9 +15,29 @@
 
 #include <cmath>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace Poisson_mesh_editing {
+namespace internal {
+
+// A solver model's `description()` (what it chose and why, for reports)
+// when it has one, its `name()` otherwise.
+template <class T, class = void>
+struct Has_description : std::false_type
+{};
+template <class T>
+struct Has_description<T, std::void_t<decltype(std::declval<const T&>().description())>> : std::true_type
+{};
+template <class T>
+std::string solver_description(const T& traits)
+{
+  if constexpr(Has_description<T>::value) return std::string(traits.description());
+  else return std::string(traits.name());
+}
+
+} // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingEngine
 /// Solves `L x = b` for the cotangent Laplacian `L` of a domain, with
@@ -142,7 +162,7 @@ public:
 
     if(!free_list_.empty() && !traits_.factor(A_))
       throw Solver_failure("the Poisson system of " + std::to_string(free_list_.size()) +
-                           " unknowns could not be factored (" + SolverTraits::name() +
+                           " unknowns could not be factored (" + std::string(traits_.name()) +
                            "): is every face of a component degenerate?");
   }
 
@@ -173,7 +193,7 @@ public:
     // factorization ignores them).
     Eigen::MatrixXd xf = x(free_list_, Eigen::all);
     if(!free_list_.empty() && (!traits_.solve(b, xf) || !xf.allFinite()))
-      throw Solver_failure(std::string("Poisson_solver::solve: the ") + SolverTraits::name() +
+      throw Solver_failure(std::string("Poisson_solver::solve: the ") + std::string(traits_.name()) +
                            " back-substitution failed");
     // Nothing can fail from here on: x is written in place.
     if(!free_list_.empty()) x(free_list_, Eigen::all) = xf;
@@ -211,6 +231,10 @@ public:
   const Eigen::SparseMatrix<double>& reduced_matrix() const { return A_; }
   /// The factorization, for callers that want the bare back-substitution.
   const SolverTraits& factorization() const { return traits_; }
+  /// The solver that was used, for reports: the model's `description()`
+  /// when it has one (`Automatic_solver_traits`: what it chose and why),
+  /// its `name()` otherwise.
+  std::string solver_description() const { return internal::solver_description(traits_); }
 
 private:
   // Column sums of x over each gauged component (column by column: x is column-major).

@@ -11,9 +11,11 @@
 // manual's solvers page) is a default-constructible, copyable class with
 //   bool factor(const Eigen::SparseMatrix<double>& A);   // A SPD, both triangles stored
 //   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;  // A X = B, many columns
-//   static const char* name();
+//   static const char* name();   // or a member returning std::string
 // `factor()` may keep a reference to `A`: the Poisson solver owns `A` and
 // keeps it alive, unmoved, as long as the traits object.
+
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -95,15 +97,15 @@ struct Cholmod_supernodal_name
 using Cholmod_supernodal_traits =
   internal::Eigen_direct_traits<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>,
                                 internal::Supernodal_mode, internal::Cholmod_supernodal_name>;
+#endif
 
 /// \ingroup PkgPoissonMeshEditingSolvers
-/// The factorization used when none is given: CHOLMOD when available
-/// (measured 2 to 7 times faster from 100K vertices on, see the performance page),
-/// `Eigen_simplicial_ldlt_traits` otherwise.
-using Default_solver_traits = Cholmod_supernodal_traits;
-#else
-using Default_solver_traits = Eigen_simplicial_ldlt_traits;
-#endif
+/// The solver used when none is given: `Automatic_solver_traits` choosing
+/// by itself, which factors with CHOLMOD when available (measured 2 to 7
+/// times faster than `SimplicialLDLT` from 100K vertices on, see the
+/// performance page) or `SimplicialLDLT` otherwise, and runs conjugate
+/// gradients instead when the factor would not fit in memory.
+using Default_solver_traits = Automatic_solver_traits;
 
 /// \ingroup PkgPoissonMeshEditingSolvers
 /// Makes a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` (for

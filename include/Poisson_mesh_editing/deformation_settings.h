@@ -235,6 +235,9 @@ struct Deformation_report
   /// One vertex (the lowest index) of every connected component that no
   /// condition touches: such a component has no guidance and stays where it is.
   std::vector<std::size_t> unconstrained_components;
+  /// The solver that ran (`Poisson_solver::solver_description()`: with the
+  /// default `Automatic_solver_traits`, what it chose and why).
+  std::string solver;
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation

@@ -101,6 +101,9 @@ struct Filter_report
   /// input's (filled by `Normal_driven_filter::apply()` and the one-call
   /// functions; the tools warn about them). A flip is a fold the filter made.
   std::size_t flipped_faces = 0;
+  /// The solver that ran (`Poisson_solver::solver_description()`: with the
+  /// default `Automatic_solver_traits`, what it chose and why).
+  std::string solver;
 };
 
 /// \ingroup PkgPoissonMeshEditingDenoising

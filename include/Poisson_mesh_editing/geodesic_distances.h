@@ -223,7 +223,7 @@ private:
     for(Eigen::Index i = 0; i < n; ++i) H.heat_matrix.coeffRef(i, i) += mass[i];
     if(!H.heat_flow.factor(H.heat_matrix) || !H.poisson.factor(H.poisson_matrix))
       throw Solver_failure("distances: the heat method's factorization failed (" +
-                           std::string(Default_solver_traits::name()) + ")");
+                           std::string(H.heat_flow.name()) + ")");
   }
 
   std::vector<double> heat(const std::vector<int>& sources) const

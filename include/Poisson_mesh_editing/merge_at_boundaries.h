@@ -282,6 +282,7 @@ private:
     for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
     solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, constrained, traits_);
     ++m_.report.factorizations;
+    m_.report.solver = solver_->solver_description();
   }
 
   // Gaussian normal filtering of the faces near the seam, the rest held.

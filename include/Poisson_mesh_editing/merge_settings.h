@@ -107,6 +107,9 @@ struct Merge_report
   std::size_t flipped_faces = 0;         ///< faces turned against their guidance by the solve
   std::size_t smoothed_faces = 0;        ///< faces filtered by the seam smoothing
   std::size_t factorizations = 0;        ///< factorizations made
+  /// The solver that ran (`Poisson_solver::solver_description()`: with the
+  /// default `Automatic_solver_traits`, what it chose and why).
+  std::string solver;
 };
 
 namespace internal {

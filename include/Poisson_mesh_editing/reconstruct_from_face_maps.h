@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <string>
 
 namespace Poisson_mesh_editing {
 
@@ -30,6 +31,9 @@ struct Reconstruction_report
   std::size_t degenerate_faces = 0;     ///< faces given zero weight
   std::size_t gauge_components = 0;     ///< components with no constrained vertex (barycentre kept)
   std::size_t unknowns = 0;             ///< size of the factored system
+  /// The solver that ran (`Poisson_solver::solver_description()`: with the
+  /// default `Automatic_solver_traits`, what it chose and why).
+  std::string solver;
 };
 
 /// \ingroup PkgPoissonMeshEditingEngine
@@ -90,6 +94,7 @@ Reconstruction_report reconstruct_from_face_maps(TriangleMesh& tm, const FaceMap
   report.degenerate_faces = ops.degenerate_faces().size();
   report.gauge_components = solver.gauge_vertices().size();
   report.unknowns = solver.number_of_unknowns();
+  report.solver = solver.solver_description();
   return report;
 }
 

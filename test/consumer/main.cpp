@@ -18,7 +18,7 @@ int main()
   const Mesh original = m;
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix();
   auto maps = m.add_property_map<Mesh::Face_index, Eigen::Matrix3d>("f:map", R).first;
-  PME::reconstruct_from_face_maps(m, maps);
+  const PME::Reconstruction_report report = PME::reconstruct_from_face_maps(m, maps);
   double err = 0.0; // the sphere's vertex mean is the origin
   for(auto v : vertices(m))
   {
@@ -26,7 +26,7 @@ int main()
     const Eigen::Vector3d q = R * Eigen::Vector3d(p.x(), p.y(), p.z());
     err = std::max(err, (q - Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z())).norm());
   }
-  std::cout << "consumer: installed package works, " << PME::Default_solver_traits::name()
+  std::cout << "consumer: installed package works, " << report.solver
             << ", max error " << err << "\n";
   return err < 1e-9 ? 0 : 1;
 }

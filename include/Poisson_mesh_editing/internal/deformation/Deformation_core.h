@@ -352,6 +352,7 @@ private:
     report_.constrained_vertices = fine_.constrained_vertices;
     report_.free_vertices = fine_.free_vertices;
     report_.unconstrained_components = fine_.unconstrained_components;
+    report_.solver = solver_->solver_description();
   }
 
   // The per-face maps of the propagated changes: the average of the

@@ -1,0 +1,361 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_AUTOMATIC_SOLVER_TRAITS_H
+#define PME_AUTOMATIC_SOLVER_TRAITS_H
+
+/// \file Automatic_solver_traits.h
+/// The default solver: a factorization when its symbolic analysis says it
+/// fits in memory, conjugate gradients otherwise; or one solver named at run time.
+
+#include <Poisson_mesh_editing/Iterative_solver_traits.h>
+#include <Poisson_mesh_editing/exceptions.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#ifdef PME_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
+namespace Poisson_mesh_editing {
+
+/// \ingroup PkgPoissonMeshEditingSolvers
+/// The solvers `Automatic_solver_traits` can run.
+enum class Solver_kind
+{
+  Automatic,         ///< the factorization if it fits in the memory budget, conjugate gradients otherwise
+  Cholmod,           ///< CHOLMOD supernodal (only when built with CHOLMOD, macro `PME_HAS_CHOLMOD`)
+  Simplicial_ldlt,   ///< Eigen's `SimplicialLDLT`
+  Conjugate_gradient ///< `Conjugate_gradient_traits`
+};
+
+namespace internal {
+
+// Bytes of memory the system can still give this process: MemAvailable of
+// /proc/meminfo where there is one, otherwise the physical memory; 0 when
+// neither is known.
+inline double available_memory_bytes()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0.0;
+  std::string unit;
+  while(meminfo >> key >> kib >> unit)
+    if(key == "MemAvailable:") return kib * 1024.0;
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if(pages > 0 && page > 0) return double(pages) * double(page);
+#endif
+  return 0.0;
+}
+
+// Bytes this process holds in memory (resident set, /proc/self/statm); 0
+// where it is not known.
+inline double resident_memory_bytes()
+{
+  std::ifstream statm("/proc/self/statm");
+  double size = 0.0, resident = 0.0;
+  if(!(statm >> size >> resident)) return 0.0;
+#if defined(_SC_PAGESIZE)
+  const long page = sysconf(_SC_PAGESIZE);
+  return page > 0 ? resident * double(page) : 0.0;
+#else
+  return resident * 4096.0;
+#endif
+}
+
+// The default budget of the automatic choice: the factor may take what keeps
+// this process within `share` of the memory it can reach (what it holds
+// plus what the system has available), the rest left for the
+// factorization's transient workspace and the algorithm's later arrays.
+// Negative: unknown.
+inline double default_factor_budget(double share)
+{
+  const double held = resident_memory_bytes(), available = available_memory_bytes();
+  if(!(available > 0.0)) return -1.0; // nothing to compare with: no limit
+  return std::max(0.0, share * (held + available) - held);
+}
+
+// Whether every row of the symmetric matrix A sums to at least 1e-4 of its
+// diagonal: a screened system (denoising), on which Jacobi-preconditioned
+// conjugate gradients converge in about a hundred iterations whatever the
+// size; a Laplacian held only at a few vertices (deformation, interpolation,
+// merging) has rows summing to zero and needs thousands.
+inline bool is_screened(const Eigen::SparseMatrix<double>& A)
+{
+  for(Eigen::Index k = 0; k < A.outerSize(); ++k)
+  {
+    double sum = 0.0, diagonal = 0.0;
+    for(Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
+    {
+      sum += it.value();
+      if(it.row() == k) diagonal = it.value();
+    }
+    if(!(sum >= 1e-4 * diagonal)) return false;
+  }
+  return A.outerSize() > 0;
+}
+
+inline std::string gigabytes_text(double bytes)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GB", bytes / 1e9);
+  return text;
+}
+
+// Eigen's SimplicialLDLT, with the size of its factor after the symbolic
+// analysis (analyzePattern() sizes the factor's storage from the
+// elimination tree's column counts before any value is computed).
+class Counting_simplicial_ldlt : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>
+{
+public:
+  double factor_nonzeros() const { return double(this->m_matrix.nonZeros()); }
+};
+
+#ifdef PME_HAS_CHOLMOD
+using Automatic_cholmod = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
+#endif
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingSolvers
+/// The default model of `PoissonFactorizationTraits`
+/// (`Default_solver_traits`), and the one behind the tools' `--solver NAME`.
+///
+/// With `Solver_kind::Automatic`, `factor()` runs the factorization's
+/// symbolic analysis (CHOLMOD's, or Eigen's `SimplicialLDLT`'s without
+/// CHOLMOD), estimates the memory of the numeric factorization from the
+/// factor's nonzeros it reports, and factors only if the estimate is within
+/// the memory budget; otherwise it keeps the matrix for conjugate gradients
+/// (`Conjugate_gradient_traits`, which needs a vector's memory) and says so
+/// in `description()`, which the algorithms copy into their reports
+/// (`solver`). The estimate: CHOLMOD's supernodal factorization peaked at
+/// 1.55 times 8 bytes per factor nonzero (measured on 1M and 4M vertices;
+/// the model uses 1.6); Eigen's `SimplicialLDLT` stores 12 bytes per
+/// nonzero. With another kind it runs that solver, and `factor()` does no
+/// estimate.
+///
+/// Every solver reaches the same solution within the conjugate-gradient
+/// tolerance (default `1e-8` of the right-hand side); the factorizations
+/// are faster wherever they fit (the manual's solvers page).
+class Automatic_solver_traits
+{
+public:
+  /// `kind`: what to run; `memory_budget`: bytes the factorization may take
+  /// (0, the default: what keeps the process within a share `s` of the
+  /// memory it can reach when `factor()` is called, `s (R + M) - R` for its
+  /// resident memory `R` and the system's available memory `M`, from
+  /// `/proc`; `s` is 0.6 for a screened matrix, where every row sums to at
+  /// least 1e-4 of its diagonal and conjugate gradients converge in about a
+  /// hundred iterations, and 0.9 otherwise, where they need thousands; no
+  /// limit where the figures are not known); `cg`: the conjugate-gradient settings (tolerance,
+  /// iterations). Throws `Invalid_input` for a negative or non-finite
+  /// budget, and for `Solver_kind::Cholmod` in a build without CHOLMOD.
+  explicit Automatic_solver_traits(Solver_kind kind = Solver_kind::Automatic, double memory_budget = 0.0,
+                                   const Conjugate_gradient_traits& cg = Conjugate_gradient_traits())
+    : kind_(kind), budget_(memory_budget), cg_(cg)
+  {
+    if(!(memory_budget >= 0.0 && memory_budget < 1e300))
+      throw Invalid_input("automatic solver: the memory budget must be 0 (automatic) or a positive number of bytes, got " +
+                          internal::number_text(memory_budget));
+#ifndef PME_HAS_CHOLMOD
+    if(kind == Solver_kind::Cholmod)
+      throw Invalid_input("automatic solver: CHOLMOD was asked for, but the library was built without it (use ldlt or cg)");
+#endif
+  }
+
+  /// The names the tools take for `--solver`: `auto`, `cholmod` (when
+  /// built with CHOLMOD), `ldlt`, `cg`.
+  static std::vector<std::string> names()
+  {
+#ifdef PME_HAS_CHOLMOD
+    return {"auto", "cholmod", "ldlt", "cg"};
+#else
+    return {"auto", "ldlt", "cg"};
+#endif
+  }
+
+  /// The kind named `name` (one of `names()`); throws `Invalid_input`
+  /// naming it and listing the names otherwise.
+  static Solver_kind kind_from_name(const std::string& name)
+  {
+    if(name == "auto") return Solver_kind::Automatic;
+#ifdef PME_HAS_CHOLMOD
+    if(name == "cholmod") return Solver_kind::Cholmod;
+#endif
+    if(name == "ldlt") return Solver_kind::Simplicial_ldlt;
+    if(name == "cg") return Solver_kind::Conjugate_gradient;
+    std::string list;
+    for(const std::string& n : names()) list += (list.empty() ? "" : ", ") + n;
+    throw Invalid_input("unknown solver '" + name + "' (the solvers: " + list + ")");
+  }
+
+  /// Factors `A` (symmetric positive definite, both triangles stored; kept
+  /// by reference for conjugate gradients) with the solver chosen as above.
+  bool factor(const Eigen::SparseMatrix<double>& A)
+  {
+    state_ = std::make_shared<State>();
+    State& s = *state_;
+    Solver_kind run = kind_;
+    if(run == Solver_kind::Automatic)
+    {
+      s.screened = internal::is_screened(A);
+      s.budget = budget_ > 0.0 ? budget_ : internal::default_factor_budget(s.screened ? 0.6 : 0.9);
+#ifdef PME_HAS_CHOLMOD
+      run = Solver_kind::Cholmod;
+#else
+      run = Solver_kind::Simplicial_ldlt;
+#endif
+    }
+    bool factored = false;
+#ifdef PME_HAS_CHOLMOD
+    if(run == Solver_kind::Cholmod)
+    {
+      s.cholmod = std::make_shared<internal::Automatic_cholmod>();
+      s.cholmod->setMode(Eigen::CholmodSupernodalLLt);
+      s.cholmod->cholmod().print = 0; // failures are ours to report
+      if(analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return 1.6 * 8.0 * s.cholmod->cholmod().lnz; },
+                            factored))
+        return factored;
+    }
+#endif
+    if(run == Solver_kind::Simplicial_ldlt)
+    {
+      s.ldlt = std::make_shared<internal::Counting_simplicial_ldlt>();
+      if(analyze_and_factor(s.ldlt, A, Solver_kind::Simplicial_ldlt, [&] { return 12.0 * s.ldlt->factor_nonzeros(); },
+                            factored))
+        return factored;
+    }
+    s.chosen = Solver_kind::Conjugate_gradient;
+    s.cg = std::make_shared<Conjugate_gradient_traits>(cg_);
+    return s.cg->factor(A);
+  }
+
+  /// Solves `A X = B`; conjugate gradients start from `X` (see
+  /// `Conjugate_gradient_traits::solve()`), a factorization overwrites it.
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
+  {
+    if(!state_) return false;
+    const State& s = *state_;
+#ifdef PME_HAS_CHOLMOD
+    if(s.cholmod)
+    {
+      X = s.cholmod->solve(B);
+      return s.cholmod->info() == Eigen::Success;
+    }
+#endif
+    if(s.ldlt)
+    {
+      X = s.ldlt->solve(B);
+      return s.ldlt->info() == Eigen::Success;
+    }
+    return s.cg && s.cg->solve(B, X);
+  }
+
+  /// The solver the last `factor()` chose (`Solver_kind::Automatic` before any).
+  Solver_kind chosen() const { return state_ ? state_->chosen : Solver_kind::Automatic; }
+
+  /// The name in messages: the chosen solver's.
+  std::string name() const
+  {
+    switch(chosen())
+    {
+    case Solver_kind::Cholmod: return "CHOLMOD supernodal";
+    case Solver_kind::Simplicial_ldlt: return "Eigen SimplicialLDLT";
+    case Solver_kind::Conjugate_gradient: return Conjugate_gradient_traits::name();
+    default: return "automatic solver";
+    }
+  }
+
+  /// The estimated memory of the factorization, in bytes (0 when no
+  /// symbolic analysis was run: conjugate gradients asked for by name).
+  double estimated_factor_bytes() const { return state_ ? state_->estimate : 0.0; }
+
+  /// The budget the automatic choice compared it with (negative with a
+  /// named kind, or where the memory figures are not known: no limit).
+  double memory_budget_bytes() const { return state_ ? state_->budget : -1.0; }
+
+  /// Whether the automatic choice found the matrix screened (see the constructor).
+  bool screened() const { return state_ && state_->screened; }
+
+  /// Iterations of the last conjugate-gradient solve (0 with a factorization).
+  int last_iterations() const { return state_ && state_->cg ? state_->cg->last_iterations() : 0; }
+
+  /// What was chosen and why, for reports: for example "CHOLMOD supernodal
+  /// (automatic: factor about 0.83 GB, budget 16.10 GB)" or "conjugate
+  /// gradients (Jacobi) (automatic: a CHOLMOD supernodal factor would take
+  /// about 31.02 GB, more than the budget of 16.10 GB)".
+  std::string description() const
+  {
+    if(!state_ || kind_ != Solver_kind::Automatic) return name();
+    const State& s = *state_;
+    const std::string budget = internal::gigabytes_text(s.budget);
+    if(s.chosen != Solver_kind::Conjugate_gradient)
+      return name() + " (automatic: factor about " + internal::gigabytes_text(s.estimate) +
+             (s.budget >= 0.0 ? ", budget " + budget + ")" : ", no memory figure to compare with)");
+#ifdef PME_HAS_CHOLMOD
+    const char* factorization = "CHOLMOD supernodal";
+#else
+    const char* factorization = "Eigen SimplicialLDLT";
+#endif
+    return name() + " (automatic: a " + factorization + " factor would take about " +
+           internal::gigabytes_text(s.estimate) + ", more than the budget of " + budget + ")";
+  }
+
+private:
+  // The symbolic analysis of A by `solver`, the estimate `bytes()` from it,
+  // then the numeric factorization unless the automatic choice finds the
+  // estimate over the budget. Returns false (and releases `solver`) in that
+  // case, for conjugate gradients; true otherwise, with `factored` the outcome.
+  template <class Solver, class Bytes>
+  bool analyze_and_factor(std::shared_ptr<Solver>& solver, const Eigen::SparseMatrix<double>& A, Solver_kind kind,
+                          const Bytes& bytes, bool& factored)
+  {
+    State& s = *state_;
+    solver->analyzePattern(A);
+    factored = solver->info() == Eigen::Success;
+    if(!factored) return true;
+    s.estimate = bytes();
+    if(kind_ == Solver_kind::Automatic && s.budget >= 0.0 && s.estimate > s.budget)
+    {
+      solver.reset();
+      return false;
+    }
+    s.chosen = kind;
+    solver->factorize(A);
+    factored = solver->info() == Eigen::Success;
+    return true;
+  }
+
+  struct State
+  {
+    Solver_kind chosen = Solver_kind::Automatic;
+    double estimate = 0.0, budget = -1.0;
+    bool screened = false;
+#ifdef PME_HAS_CHOLMOD
+    std::shared_ptr<internal::Automatic_cholmod> cholmod;
+#endif
+    std::shared_ptr<internal::Counting_simplicial_ldlt> ldlt;
+    std::shared_ptr<Conjugate_gradient_traits> cg;
+  };
+
+  Solver_kind kind_;
+  double budget_;
+  Conjugate_gradient_traits cg_;
+  std::shared_ptr<State> state_; // a fresh one per factor(): copies made before stay valid
+};
+
+} // namespace Poisson_mesh_editing
+
+#endif // PME_AUTOMATIC_SOLVER_TRAITS_H
