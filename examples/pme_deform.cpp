@@ -44,6 +44,7 @@ Enum choose(const std::string& option, const std::string& value, const std::vect
 
 int run(int argc, char** argv)
 {
+  std::string solver = "auto";
   std::string out, sel, weighting = "linear", strength = "linear", averaging = "eigen", distances = "dijkstra";
   PME::Propagation_settings prop;
   PME::Deformation_settings settings;
@@ -78,9 +79,11 @@ int run(int argc, char** argv)
     "levels", po::value<int>(&settings.multiresolution.levels)->default_value(settings.multiresolution.levels),
     "coarser levels of the pyramid (with --multires)")(
     "rigid", "require a rigid transformation (refuse a scale)");
+  pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
+  const PME::Automatic_solver_traits traits = pme_tool::solver_from_option(solver);
   if(inputs.size() != 1) throw Tool_error("expected one input mesh, got " + std::to_string(inputs.size()) + " (see --help)");
   if(sel.empty() || defs.empty()) throw Tool_error("give the vertex statuses with --sel and the transformation with --def");
   if(out.empty()) throw Tool_error("give the output file with -o OUT");
@@ -140,7 +143,7 @@ int run(int argc, char** argv)
   try
   {
     const auto t0 = std::chrono::steady_clock::now();
-    PME::Poisson_deformation<Mesh> deformation(mesh, settings);
+    PME::Poisson_deformation<Mesh> deformation(mesh, settings, CGAL::parameters::sparse_linear_solver(traits));
     std::vector<bool> is_fixed(status.size()), is_handle(status.size());
     for(std::size_t i = 0; i < status.size(); ++i)
     {
@@ -199,6 +202,7 @@ int run(int argc, char** argv)
     else if(report.level == PME::Solve_level::Mesh_too_small)
       std::cerr << "pme_deform: multiresolution: the mesh is too small for the coarse size; solved at full "
                    "resolution\n";
+    pme_tool::tell_solver("pme_deform", report.solver);
     if(report.refinement_stop != PME::Refinement_stop::Not_run)
     {
       static const char* const why[] = {"not run", "converged", "iteration limit", "stopped before a fold"};

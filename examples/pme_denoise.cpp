@@ -1,7 +1,7 @@
 // pme_denoise: feature-preserving denoising (or smoothing) of a triangle
 // mesh by normal filtering and Poisson reconstruction (Yu et al. 2004, 4.3).
 //
-//   pme_denoise IN -o OUT [--sigma-f X] [--sigma-g Y] [--iterations K] [--smooth]
+//   pme_denoise IN -o OUT [--sigma-f X] [--sigma-g Y] [--iterations K] [--smooth] [--solver NAME]
 //
 // Reads and writes OFF, OBJ and PLY. Bad input: one line on stderr, exit
 // code 1, no output file.
@@ -24,7 +24,7 @@ int run(int argc, char** argv)
 {
   PME::Normal_filter_settings st;
   double sigma_g_pi = st.sigma_g / M_PI;
-  std::string out, anchoring = "screened", guidance = "patch";
+  std::string out, anchoring = "screened", guidance = "patch", solver = "auto";
   po::options_description opts("pme_denoise: normal-driven denoising and smoothing (Yu et al. 2004)\n\n"
                                "  pme_denoise IN -o OUT [options]\n\n"
                                "Options");
@@ -41,6 +41,7 @@ int run(int argc, char** argv)
     "screening-weight", po::value<double>(&st.screening_weight)->default_value(st.screening_weight),
     "pull toward the previous positions (screened anchoring)")(
     "smooth", "Gaussian on distance only (rounds sharp features off)");
+  pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
@@ -71,11 +72,13 @@ int run(int argc, char** argv)
     throw Tool_error(e.what());
   }
 
+  const PME::Automatic_solver_traits traits = pme_tool::solver_from_option(solver);
+
   Mesh mesh = pme_tool::read_triangle_mesh(inputs[0]);
   PME::Filter_report report;
   try
   {
-    const PME::Normal_driven_filter<Mesh> filter(mesh, st);
+    const PME::Normal_driven_filter<Mesh> filter(mesh, st, CGAL::parameters::sparse_linear_solver(traits));
     pme_tool::Progress_bar bar("pme_denoise");
     report = filter.apply(mesh, CGAL::parameters::default_values(), std::ref(bar));
   }
@@ -84,6 +87,7 @@ int run(int argc, char** argv)
     throw Tool_error(inputs[0] + ": " + e.what());
   }
   pme_tool::write_mesh(out, mesh);
+  pme_tool::tell_solver("pme_denoise", report.solver);
   std::cerr << "pme_denoise: wrote " << out << " (" << (st.bilateral ? "denoised" : "smoothed") << ", "
             << report.iterations << " iterations, " << num_vertices(mesh) << " vertices";
   if(report.degenerate_faces) std::cerr << ", " << report.degenerate_faces << " degenerate faces left as they were";

@@ -68,6 +68,7 @@ Mesh::Halfedge_index border_edge(const std::string& option, const std::string& t
 
 int run(int argc, char** argv)
 {
+  std::string solver = "auto";
   std::string out, project, keys, cylinder, border_a, border_b, strength = "linear";
   PME::Merge_settings s;
   po::options_description opts("pme_merge: merging two meshes at open boundaries (Yu et al. 2004)\n\n"
@@ -90,9 +91,11 @@ int run(int argc, char** argv)
     "smooth the faces within this many vertex rings of the seam (0: no)")(
     "naive", "keep both parts' gradients (no propagation): the baseline")(
     "no-reorient", "refuse, instead of reversing B's faces, when the boundaries run the same way");
+  pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
+  const PME::Automatic_solver_traits traits = pme_tool::solver_from_option(solver);
   if(inputs.size() != 2) throw Tool_error("expected two input meshes, got " + std::to_string(inputs.size()) + " (see --help)");
   if(out.empty()) throw Tool_error("give the output file with -o OUT");
   if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
@@ -143,11 +146,12 @@ int run(int argc, char** argv)
   try
   {
     const auto t0 = std::chrono::steady_clock::now();
-    PME::Poisson_merger<> merger(a, ha, b, hb, s);
+    PME::Poisson_merger<> merger(a, ha, b, hb, s, CGAL::parameters::sparse_linear_solver(traits));
     Mesh result;
     const PME::Merge_report r = merger.write(result);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     pme_tool::write_mesh(out, result);
+    pme_tool::tell_solver("pme_merge", r.solver);
     std::cerr << "pme_merge: wrote " << out << " (" << r.vertices << " vertices, " << r.faces << " faces; seam of "
               << r.seam_vertices << " vertices from boundaries of " << r.boundary_a_vertices << " and "
               << r.boundary_b_vertices << ", weight " << r.weight;

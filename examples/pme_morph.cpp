@@ -53,16 +53,18 @@ int run(int argc, char** argv)
   double t = -1.0;
   int frames = 0;
   long anchor = -1;
-  std::string out, out_dir;
+  std::string out, out_dir, solver = "auto";
   opts.add_options()("help,h", "show this help")("time,t", po::value<double>(&t), "one in-between at T in [0, 1]")(
     "output,o", po::value<std::string>(&out), "output file for -t (.off, .obj, .ply)")(
     "frames", po::value<int>(&frames), "write N >= 2 frames at t = i/(N-1)")(
     "out-dir", po::value<std::string>(&out_dir), "folder for --frames (created if missing)")(
     "linear", "linear vertex interpolation instead (for comparison)")(
     "anchor", po::value<long>(&anchor), "vertex index that moves linearly (default: the barycentre does)");
+  pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
+  const PME::Automatic_solver_traits traits = pme_tool::solver_from_option(solver);
   const bool linear = vm.count("linear") > 0;
 
   Mesh source, target;
@@ -114,9 +116,11 @@ int run(int argc, char** argv)
   {
     if(anchor >= 0)
       psi = std::make_unique<PME::Poisson_shape_interpolator<Mesh>>(
-        source, target, PME::parameters::anchor_vertex(Mesh::Vertex_index(Mesh::size_type(anchor))));
+        source, target,
+        PME::parameters::anchor_vertex(Mesh::Vertex_index(Mesh::size_type(anchor))).sparse_linear_solver(traits));
     else
-      psi = std::make_unique<PME::Poisson_shape_interpolator<Mesh>>(source, target);
+      psi = std::make_unique<PME::Poisson_shape_interpolator<Mesh>>(source, target,
+                                                                    CGAL::parameters::sparse_linear_solver(traits));
   }
   catch(const PME::Invalid_input& e)
   {
@@ -131,6 +135,7 @@ int run(int argc, char** argv)
     Mesh result = source;
     set_points(result, shape_at(t));
     pme_tool::write_mesh(out, result);
+    pme_tool::tell_solver("pme_morph", psi->report().solver);
     std::cerr << "pme_morph: wrote " << out << " (t = " << t << (linear ? ", linear" : "") << ")\n";
     return 0;
   }
@@ -174,6 +179,7 @@ int run(int argc, char** argv)
     throw;
   }
   const double vmid = PME::enclosed_volume(shape_at(0.5), psi->triangles());
+  pme_tool::tell_solver("pme_morph", psi->report().solver);
   std::cerr << "pme_morph: wrote " << frames << " frames to " << out_dir << "/ (" << (linear ? "linear" : "Poisson")
             << (builtin ? ", built-in tube pair" : "") << "); mid-frame volume " << vmid / v0
             << " of the source's; " << psi->report().faces_beyond_half_turn << " faces turn by more than 180 degrees\n";

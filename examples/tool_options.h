@@ -5,6 +5,8 @@
 
 #include "tool_support.h"
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
+
 #include <boost/program_options.hpp>
 
 #include <iostream>
@@ -41,6 +43,37 @@ inline bool parse_command_line(int argc, char** argv, const boost::program_optio
     return false;
   }
   return true;
+}
+
+// The option --solver NAME of the tools that solve: the default
+// (automatic) solver or one named.
+inline void add_solver_option(boost::program_options::options_description& opts, std::string& name)
+{
+  std::string list;
+  for(const std::string& n : Poisson_mesh_editing::Automatic_solver_traits::names())
+    list += (list.empty() ? "" : ", ") + n;
+  opts.add_options()("solver", boost::program_options::value<std::string>(&name)->default_value("auto"),
+                     ("linear solver: " + list +
+                      " (auto: a factorization when it fits in memory, conjugate gradients otherwise)").c_str());
+}
+
+inline Poisson_mesh_editing::Automatic_solver_traits solver_from_option(const std::string& name)
+{
+  try
+  {
+    return Poisson_mesh_editing::Automatic_solver_traits(Poisson_mesh_editing::Automatic_solver_traits::kind_from_name(name));
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(std::string("--solver: ") + e.what());
+  }
+}
+
+// A line on stderr saying which solver ran, when it was not a
+// factorization (conjugate gradients are slower: the user should know why).
+inline void tell_solver(const char* tool, const std::string& description)
+{
+  if(description.rfind("conjugate gradients", 0) == 0) std::cerr << tool << ": solver: " << description << "\n";
 }
 
 } // namespace pme_tool

@@ -86,6 +86,19 @@ expect_true "normal error 4 times lower" awk -v a="$(field mean_normal_angle_deg
 expect_ok "smooth, OBJ out" "$denoise" bumpy.off -o smoothed.obj --smooth --iterations 3
 expect_true "smoothed file written" test -s "$work/smoothed.obj"
 expect_ok "every option" "$denoise" bumpy.off -o opts.ply --sigma-f 1.5 --sigma-g 0.1 --iterations 2 --normal-passes 2 --rings 2 --guidance own --anchoring constrained
+# The solvers by name: conjugate gradients say so on stderr, and every
+# solver gives the default's result (to the CG tolerance; the grid is the
+# unit square).
+for solver in ldlt cg; do
+  expect_ok "solver $solver" "$denoise" bumpy.off -o "by_$solver.off" --solver "$solver"
+  if [ "$solver" = cg ]; then
+    expect_true "solver cg: said on stderr" grep -q "^pme_denoise: solver: conjugate gradients (Jacobi)$" "$work/err.txt"
+  fi
+  expect_ok "solver $solver: compared with the default's result" "$compare" "by_$solver.off" denoised.off
+  expect_true "solver $solver: within 1e-6" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d <= 1e-6) }'
+done
+expect_error "unknown solver" out.off "$denoise" bumpy.off -o out.off --solver petsc
+expect_true "unknown solver: the names listed" grep -q "unknown solver 'petsc' (the solvers: auto, .*ldlt, cg)" "$work/err.txt"
 expect_ok "compare a mesh with itself" "$compare" flat.off flat.off
 expect_true "itself: zero" test "$(field mean_normal_angle_deg)" = 0 -a "$(field max_vertex_distance)" = 0
 expect_ok "compare with per-face angles" "$compare" bumpy.off flat.off --face-angles angles.txt
