@@ -42,6 +42,47 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// Lists of face indices, one per face or vertex, in one array: list k is
+// items[start[k] .. start[k + 1]) (one allocation instead of one per list;
+// at 20M faces a vector per face costs a gigabyte of headers and heap blocks).
+struct Flat_lists
+{
+  struct Range
+  {
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+  };
+
+  std::vector<std::uint32_t> start;
+  std::vector<int> items;
+
+  Range operator[](std::size_t k) const { return {items.data() + start[k], items.data() + start[k + 1]}; }
+
+  // Takes lists made one vector each, and frees them.
+  void assign(std::vector<std::vector<int>>&& lists)
+  {
+    start.assign(lists.size() + 1, 0);
+    for(std::size_t k = 0; k < lists.size(); ++k) start[k + 1] = checked_sum(start[k], lists[k].size());
+    items.clear();
+    items.reserve(start.back());
+    for(std::vector<int>& l : lists)
+    {
+      items.insert(items.end(), l.begin(), l.end());
+      std::vector<int>().swap(l);
+    }
+    std::vector<std::vector<int>>().swap(lists);
+  }
+
+  static std::uint32_t checked_sum(std::uint32_t a, std::size_t b)
+  {
+    if(b > std::size_t(0xffffffffu - a))
+      throw Invalid_input("normal filter: the mesh is too large for the filter's neighbour lists (more than 2^32 entries)");
+    return a + std::uint32_t(b);
+  }
+};
+
 // The filter of one triangle domain, with its factorization. `in_region[f]`
 // tells whether face f is filtered; `fixed[v]` whether vertex v may not move
 // (a vertex on no region face never moves).
@@ -66,11 +107,7 @@ public:
     if(!(mean_edge_ > 0.0)) throw Invalid_input("mesh: no edge of positive length");
 
     ops_ = std::make_unique<Discrete_operators>(X0_, F);
-    adjacency_ = face_adjacency(F);
-    adj_start_.assign(F.size() + 1, 0);
-    for(std::size_t f = 0; f < F.size(); ++f) adj_start_[f + 1] = adj_start_[f] + std::uint32_t(adjacency_[f].size());
-    adj_items_.reserve(adj_start_.back());
-    for(const std::vector<int>& a : adjacency_) adj_items_.insert(adj_items_.end(), a.begin(), a.end());
+    adjacency_.assign(face_adjacency(F));
     build_patches();
 
     std::vector<char> on_region(n(), 0);
@@ -93,6 +130,7 @@ public:
     report_.degenerate_faces = ops_->degenerate_faces().size();
     report_.components = ops_->number_of_components();
     report_.mean_edge_length = mean_edge_;
+    report_.solver = solver_->solver_description();
     report_.moved_vertices = std::size_t(std::count(fixed.begin(), fixed.end(), false));
     report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
   }
@@ -236,8 +274,8 @@ private:
       // goes; `stamp` marks the faces seen (per thread).
       const bool bilateral = settings_.bilateral;
       const int rings = settings_.rings;
-      const std::uint32_t* adj_start = adj_start_.data();
-      const int* adj_items = adj_items_.data();
+      const std::uint32_t* adj_start = adjacency_.start.data();
+      const int* adj_items = adjacency_.items.data();
       for_each_face_with_scratch(nf, [&](std::size_t i, Face_scratch& scratch) {
         next[i] = normals[i];
         if(normals[i].squaredNorm() == 0.0 || !in_region_[i]) return;
@@ -356,21 +394,41 @@ private:
     for(std::size_t i = 0; i < nf; ++i) body(i, s);
   }
 
-  // Patch of face f: the faces sharing a vertex with f (f included).
+  // Patch of face f: the faces sharing a vertex with f (f included), in
+  // one array (two passes: the sizes, then the members).
   void build_patches()
   {
     const std::vector<Triangle>& F = F_;
-    std::vector<std::vector<int>> around(n());
-    for(std::size_t f = 0; f < F.size(); ++f)
-      for(int c = 0; c < 3; ++c) around[std::size_t(F[f][c])].push_back(int(f));
-    patches_.assign(F.size(), {});
-    for(std::size_t f = 0; f < F.size(); ++f)
+    Flat_lists around;
+    around.start.assign(n() + 1, 0);
+    for(const Triangle& t : F)
+      for(int v : t) ++around.start[std::size_t(v) + 1];
+    for(std::size_t v = 0; v < n(); ++v) around.start[v + 1] += around.start[v];
+    around.items.resize(around.start.back());
     {
-      std::vector<int>& P = patches_[f];
-      for(int c = 0; c < 3; ++c)
-        P.insert(P.end(), around[std::size_t(F[f][c])].begin(), around[std::size_t(F[f][c])].end());
+      std::vector<std::uint32_t> next(around.start.begin(), around.start.end() - 1);
+      for(std::size_t f = 0; f < F.size(); ++f)
+        for(int v : F[f]) around.items[next[std::size_t(v)]++] = int(f);
+    }
+    std::vector<int> P;
+    auto gather = [&](std::size_t f) {
+      P.clear();
+      for(int v : F[f])
+        for(int g : around[std::size_t(v)]) P.push_back(g);
       std::sort(P.begin(), P.end());
       P.erase(std::unique(P.begin(), P.end()), P.end());
+    };
+    patches_.start.assign(F.size() + 1, 0);
+    for(std::size_t f = 0; f < F.size(); ++f)
+    {
+      gather(f);
+      patches_.start[f + 1] = Flat_lists::checked_sum(patches_.start[f], P.size());
+    }
+    patches_.items.resize(patches_.start.back());
+    for(std::size_t f = 0; f < F.size(); ++f)
+    {
+      gather(f);
+      std::copy(P.begin(), P.end(), patches_.items.begin() + std::ptrdiff_t(patches_.start[f]));
     }
   }
 
@@ -392,7 +450,7 @@ private:
     // Spread of a patch: the largest squared distance of a member's normal
     // from the patch's mean normal (linear in the patch size, so a vertex of
     // high valence costs no more than its faces).
-    auto measure = [&](std::size_t k, const std::vector<int>& P, double& worst, Eigen::Vector3d& m) {
+    auto measure = [&](std::size_t k, const Flat_lists::Range& P, double& worst, Eigen::Vector3d& m) {
       m = area[k] * normals[k];
       for(int q : P)
         if(std::size_t(q) != k) m += area[std::size_t(q)] * normals[std::size_t(q)];
@@ -430,10 +488,8 @@ private:
   std::vector<char> in_region_;
   Normal_filter_settings settings_;
   std::unique_ptr<Discrete_operators> ops_;
-  std::vector<std::vector<int>> adjacency_;
-  std::vector<std::uint32_t> adj_start_; // adjacency_ in one array: face f's at [adj_start_[f], adj_start_[f + 1])
-  std::vector<int> adj_items_;
-  std::vector<std::vector<int>> patches_;
+  Flat_lists adjacency_; // the faces sharing an edge with each face
+  Flat_lists patches_;   // the faces sharing a vertex with each face
   double mean_edge_ = 0.0;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   Filter_report report_;
