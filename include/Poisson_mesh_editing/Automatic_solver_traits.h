@@ -144,7 +144,9 @@ using Automatic_cholmod = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double
 /// 1.55 times 8 bytes per factor nonzero (measured on 1M and 4M vertices;
 /// the model uses 1.6); Eigen's `SimplicialLDLT` stores 12 bytes per
 /// nonzero. With another kind it runs that solver, and `factor()` does no
-/// estimate.
+/// estimate. CHOLMOD runs here with the AMD ordering only (its own
+/// choice, `Cholmod_supernodal_traits`, also tries METIS on large meshes:
+/// slower to analyse than it saves, measured on the manual's solvers page).
 ///
 /// Every solver reaches the same solution within the conjugate-gradient
 /// tolerance (default `1e-8` of the right-hand side); the factorizations
@@ -225,6 +227,12 @@ public:
       s.cholmod = std::make_shared<internal::Automatic_cholmod>();
       s.cholmod->setMode(Eigen::CholmodSupernodalLLt);
       s.cholmod->cholmod().print = 0; // failures are ours to report
+      // AMD only: CHOLMOD's own choice also tries METIS on large meshes,
+      // which cost more in the analysis than it saved (1M-vertex sphere:
+      // 7.9 s against 0.7 s, for a factorization 1.4 s faster and the same
+      // solve; 10M-vertex plane: 143 s against 8.6 s, for the same factor).
+      s.cholmod->cholmod().nmethods = 1;
+      s.cholmod->cholmod().method[0].ordering = CHOLMOD_AMD;
       if(analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return 1.6 * 8.0 * s.cholmod->cholmod().lnz; },
                             factored))
         return factored;
