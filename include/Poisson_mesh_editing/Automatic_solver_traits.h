@@ -230,7 +230,7 @@ public:
       // AMD only: CHOLMOD's own choice also tries METIS on large meshes,
       // which cost more in the analysis than it saved (1M-vertex sphere:
       // 7.9 s against 0.7 s, for a factorization 1.4 s faster and the same
-      // solve; 10M-vertex plane: 143 s against 8.6 s, for the same factor).
+      // solve; a 10M-vertex grid: 143 s against 8.6 s, for the same factor).
       s.cholmod->cholmod().nmethods = 1;
       s.cholmod->cholmod().method[0].ordering = CHOLMOD_AMD;
       if(analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return 1.6 * 8.0 * s.cholmod->cholmod().lnz; },
