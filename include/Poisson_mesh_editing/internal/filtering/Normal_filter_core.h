@@ -53,6 +53,7 @@ struct Flat_lists
     const int* last;
     const int* begin() const { return first; }
     const int* end() const { return last; }
+    std::size_t size() const { return std::size_t(last - first); }
   };
 
   std::vector<std::uint32_t> start;
@@ -395,40 +396,29 @@ private:
   }
 
   // Patch of face f: the faces sharing a vertex with f (f included), in
-  // one array (two passes: the sizes, then the members).
+  // one array.
   void build_patches()
   {
     const std::vector<Triangle>& F = F_;
     Flat_lists around;
-    around.start.assign(n() + 1, 0);
+    around.assign(vertex_faces(n(), F));
+    // The sum of a face's corner valences bounds its patch: reserved once,
+    // the pages past the patches' end are never touched.
+    std::size_t bound = 0;
     for(const Triangle& t : F)
-      for(int v : t) ++around.start[std::size_t(v) + 1];
-    for(std::size_t v = 0; v < n(); ++v) around.start[v + 1] += around.start[v];
-    around.items.resize(around.start.back());
+      for(int v : t) bound += around[std::size_t(v)].size();
+    patches_.items.clear();
+    patches_.items.reserve(bound);
+    patches_.start.assign(1, 0);
+    patches_.start.reserve(F.size() + 1);
+    for(const Triangle& t : F)
     {
-      std::vector<std::uint32_t> next(around.start.begin(), around.start.end() - 1);
-      for(std::size_t f = 0; f < F.size(); ++f)
-        for(int v : F[f]) around.items[next[std::size_t(v)]++] = int(f);
-    }
-    std::vector<int> P;
-    auto gather = [&](std::size_t f) {
-      P.clear();
-      for(int v : F[f])
-        for(int g : around[std::size_t(v)]) P.push_back(g);
-      std::sort(P.begin(), P.end());
-      P.erase(std::unique(P.begin(), P.end()), P.end());
-    };
-    patches_.start.assign(F.size() + 1, 0);
-    for(std::size_t f = 0; f < F.size(); ++f)
-    {
-      gather(f);
-      patches_.start[f + 1] = Flat_lists::checked_sum(patches_.start[f], P.size());
-    }
-    patches_.items.resize(patches_.start.back());
-    for(std::size_t f = 0; f < F.size(); ++f)
-    {
-      gather(f);
-      std::copy(P.begin(), P.end(), patches_.items.begin() + std::ptrdiff_t(patches_.start[f]));
+      const auto first = patches_.items.end() - patches_.items.begin();
+      for(int v : t)
+        for(int g : around[std::size_t(v)]) patches_.items.push_back(g);
+      std::sort(patches_.items.begin() + first, patches_.items.end());
+      patches_.items.erase(std::unique(patches_.items.begin() + first, patches_.items.end()), patches_.items.end());
+      patches_.start.push_back(Flat_lists::checked_sum(patches_.start.back(), patches_.items.size() - std::size_t(first)));
     }
   }
 
