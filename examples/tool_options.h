@@ -49,11 +49,8 @@ inline bool parse_command_line(int argc, char** argv, const boost::program_optio
 // (automatic) solver or one named.
 inline void add_solver_option(boost::program_options::options_description& opts, std::string& name)
 {
-  std::string list;
-  for(const std::string& n : Poisson_mesh_editing::Automatic_solver_traits::names())
-    list += (list.empty() ? "" : ", ") + n;
   opts.add_options()("solver", boost::program_options::value<std::string>(&name)->default_value("auto"),
-                     ("linear solver: " + list +
+                     ("linear solver: " + Poisson_mesh_editing::Automatic_solver_traits::name_list() +
                       " (auto: a factorization when it fits in memory, conjugate gradients otherwise)").c_str());
 }
 
@@ -73,7 +70,7 @@ inline Poisson_mesh_editing::Automatic_solver_traits solver_from_option(const st
 // factorization (conjugate gradients are slower: the user should know why).
 inline void tell_solver(const char* tool, const std::string& description)
 {
-  if(description.rfind("conjugate gradients", 0) == 0) std::cerr << tool << ": solver: " << description << "\n";
+  if(description.rfind(Poisson_mesh_editing::Conjugate_gradient_traits::name(), 0) == 0) std::cerr << tool << ": solver: " << description << "\n";
 }
 
 } // namespace pme_tool

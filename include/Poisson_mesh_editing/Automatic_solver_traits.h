@@ -22,6 +22,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 #if defined(__unix__) || defined(__APPLE__)
@@ -198,9 +199,15 @@ public:
 #endif
     if(name == "ldlt") return Solver_kind::Simplicial_ldlt;
     if(name == "cg") return Solver_kind::Conjugate_gradient;
+    throw Invalid_input("unknown solver '" + name + "' (the solvers: " + name_list() + ")");
+  }
+
+  /// `names()` separated by commas, for messages and help texts.
+  static std::string name_list()
+  {
     std::string list;
     for(const std::string& n : names()) list += (list.empty() ? "" : ", ") + n;
-    throw Invalid_input("unknown solver '" + name + "' (the solvers: " + list + ")");
+    return list;
   }
 
   /// Factors `A` (symmetric positive definite, both triangles stored; kept
@@ -220,7 +227,6 @@ public:
       run = Solver_kind::Simplicial_ldlt;
 #endif
     }
-    bool factored = false;
 #ifdef PME_HAS_CHOLMOD
     if(run == Solver_kind::Cholmod)
     {
@@ -233,17 +239,17 @@ public:
       // solve; a 10M-vertex grid: 143 s against 8.6 s, for the same factor).
       s.cholmod->cholmod().nmethods = 1;
       s.cholmod->cholmod().method[0].ordering = CHOLMOD_AMD;
-      if(analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return 1.6 * 8.0 * s.cholmod->cholmod().lnz; },
-                            factored))
-        return factored;
+      if(const std::optional<bool> factored =
+           analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return 1.6 * 8.0 * s.cholmod->cholmod().lnz; }))
+        return *factored;
     }
 #endif
     if(run == Solver_kind::Simplicial_ldlt)
     {
       s.ldlt = std::make_shared<internal::Counting_simplicial_ldlt>();
-      if(analyze_and_factor(s.ldlt, A, Solver_kind::Simplicial_ldlt, [&] { return 12.0 * s.ldlt->factor_nonzeros(); },
-                            factored))
-        return factored;
+      if(const std::optional<bool> factored =
+           analyze_and_factor(s.ldlt, A, Solver_kind::Simplicial_ldlt, [&] { return 12.0 * s.ldlt->factor_nonzeros(); }))
+        return *factored;
     }
     s.chosen = Solver_kind::Conjugate_gradient;
     s.cg = std::make_shared<Conjugate_gradient_traits>(cg_);
@@ -324,26 +330,24 @@ public:
 private:
   // The symbolic analysis of A by `solver`, the estimate `bytes()` from it,
   // then the numeric factorization unless the automatic choice finds the
-  // estimate over the budget. Returns false (and releases `solver`) in that
-  // case, for conjugate gradients; true otherwise, with `factored` the outcome.
+  // estimate over the budget: then nothing (and `solver` released), for
+  // conjugate gradients; otherwise whether the factorization succeeded.
   template <class Solver, class Bytes>
-  bool analyze_and_factor(std::shared_ptr<Solver>& solver, const Eigen::SparseMatrix<double>& A, Solver_kind kind,
-                          const Bytes& bytes, bool& factored)
+  std::optional<bool> analyze_and_factor(std::shared_ptr<Solver>& solver, const Eigen::SparseMatrix<double>& A,
+                                         Solver_kind kind, const Bytes& bytes)
   {
     State& s = *state_;
     solver->analyzePattern(A);
-    factored = solver->info() == Eigen::Success;
-    if(!factored) return true;
+    if(solver->info() != Eigen::Success) return false;
     s.estimate = bytes();
     if(kind_ == Solver_kind::Automatic && s.budget >= 0.0 && s.estimate > s.budget)
     {
       solver.reset();
-      return false;
+      return std::nullopt;
     }
     s.chosen = kind;
     solver->factorize(A);
-    factored = solver->info() == Eigen::Success;
-    return true;
+    return solver->info() == Eigen::Success;
   }
 
   struct State
