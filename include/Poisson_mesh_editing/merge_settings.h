@@ -30,8 +30,10 @@ enum class Seam_correspondence
   /// The user's key vertex pairs, interpolated by arc length in between.
   Key_pairs,
   /// Each vertex of boundary A cast along a direction onto mesh B (tool i):
-  /// the nearest vertex of the face hit, joined by shortest edge paths, is
-  /// boundary B, and the part of B it encloses is cut out.
+  /// B's faces are split along the curve where the boundary lands
+  /// (`Merge_settings::exact_cut`; else the nearest vertices of the faces
+  /// hit, joined by shortest edge paths), that curve is boundary B, and the
+  /// part of B it encloses is cut out.
   Projection,
   /// Boundary A flattened onto its mean plane and wrapped around a cylinder
   /// axis onto mesh B (tool ii), then as `Projection`.
@@ -67,6 +69,27 @@ struct Merge_settings
   /// parameter) than this fraction of the denser boundary's mean spacing become one
   /// seam vertex; others are inserted into the other boundary's edges.
   double snap_tolerance = 0.3;
+  /// `Projection`, `Cylindrical_mapping`: split mesh B's faces along the
+  /// curve where boundary A lands (CGAL's corefinement with the band of the
+  /// cast lines), so that B's new border is that curve. `false`: cut along
+  /// B's existing edges (the landing points snapped to vertices), the
+  /// behaviour before; also what happens when the corefinement cannot run.
+  bool exact_cut = true;
+  /// Exact cut: a vertex of B closer to the landing curve than this
+  /// fraction of its mean edge length, or a crossing of the curve this
+  /// close to the next curve vertex, is merged into the curve vertex (no
+  /// slivers), when that folds no face; 0 keeps every vertex.
+  double cut_snap = 0.3;
+  /// Edges within this many vertex rings of the seam are flipped, in each
+  /// part's rest shape, where that improves the smallest angle of the two
+  /// faces and they are nearly coplanar (within 30 degrees): the fans of
+  /// split boundary faces and the faces of a cut are re-triangulated for
+  /// shape. 0: the stitched faces as they are. Negative (the default):
+  /// 2 after a cut (`Projection`, `Cylindrical_mapping`), where the seam's
+  /// rest place on B is its place in the result, else 0 (measured: on two
+  /// jagged borders that both move, flips chosen in the rest shapes fold as
+  /// many faces as they save).
+  int seam_flip_rings = -1;
   /// Seam tangents and scale ratios are chords over this fraction of the
   /// seam's vertices on each side (at least one vertex), which keeps jagged
   /// boundaries from giving noisy rotations.
@@ -101,6 +124,9 @@ struct Merge_report
   std::size_t centre_vertices = 0;       ///< vertices added inside faces with several split edges
   std::size_t pockets_removed = 0;       ///< face pairs of A and B on the same three seam vertices, removed
   std::size_t cut_faces = 0;             ///< faces of B removed by the cut
+  bool exact_cut = false;                ///< B's faces were split along the landing curve
+  std::size_t cut_snapped = 0;           ///< exact cut: vertices merged into the curve (slivers, band diagonals)
+  std::size_t seam_flips = 0;            ///< edges flipped near the seam for shape
   bool reoriented_b = false;             ///< mesh B's faces were reversed
   double weight = 0.5;                   ///< the seam weight used
   double max_seam_gap = 0.0;             ///< largest distance between corresponding points of the boundaries
@@ -121,6 +147,8 @@ inline void check_merge_settings(const Merge_settings& s)
                         internal::number_text(s.weight));
   if(!(s.snap_tolerance >= 0.0 && s.snap_tolerance <= 0.5))
     throw Invalid_input("merge: snap_tolerance must be in [0, 0.5], got " + internal::number_text(s.snap_tolerance));
+  if(!(s.cut_snap >= 0.0 && s.cut_snap <= 0.5))
+    throw Invalid_input("merge: cut_snap must be in [0, 0.5], got " + internal::number_text(s.cut_snap));
   if(!(s.tangent_window >= 0.0 && s.tangent_window <= 0.25))
     throw Invalid_input("merge: tangent_window must be in [0, 0.25], got " + internal::number_text(s.tangent_window));
   if(s.seam_smoothing_rings < 0 || s.seam_smoothing_iterations < 1)

@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -97,6 +98,23 @@ inline double enclosed_volume(const Point_matrix& X, const std::vector<Triangle>
   for(const Triangle& t : faces)
     v += X.row(t[0]).dot(X.row(t[1]).cross(X.row(t[2])));
   return v / 6.0;
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// The smallest angle, in radians, of the triangle (a, b, c); 0 for a
+/// degenerate one (a zero-length edge).
+inline double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const Eigen::Vector3d p[3] = {a, b, c};
+  double m = M_PI;
+  for(int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+    const double nu = u.norm(), nv = v.norm();
+    if(!(nu > 0.0 && nv > 0.0)) return 0.0;
+    m = std::min(m, std::acos(std::clamp(u.dot(v) / (nu * nv), -1.0, 1.0)));
+  }
+  return m;
 }
 
 /// \ingroup PkgPoissonMeshEditingMeasures

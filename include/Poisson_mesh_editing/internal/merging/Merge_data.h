@@ -27,8 +27,8 @@ struct Seam_vertex
 {
   int pos[2] = {-1, -1};      // position in loop A / aligned loop B, -1 if inserted
   double t = 0.0;             // seam parameter
-  Eigen::Vector3d rest[2];    // on boundary A / B
-  Eigen::Vector3d on_b;       // where weight 1 puts it: rest[1], or on the landing curve of a cut
+  Eigen::Vector3d rest[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()}; // on boundary A / B
+  Eigen::Vector3d on_b = Eigen::Vector3d::Zero();     // where weight 1 puts it: rest[1], or on the landing curve of a cut
 };
 
 // A vertex added at the centre of a seam polygon, and the part it belongs to.

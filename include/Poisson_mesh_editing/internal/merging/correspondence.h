@@ -10,6 +10,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/exact_cut.h>
 #include <Poisson_mesh_editing/internal/merging/line_casting.h>
 #include <Poisson_mesh_editing/internal/seam_tools.h>
 #include <Poisson_mesh_editing/topology.h>
@@ -83,16 +84,53 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
     centre_d = er;
     centre_prefer = r0;
   }
-  std::vector<int> snapped;
-  std::vector<int> source;
   mg.landing = Point_matrix::Zero(mg.A.X.rows(), 3);
+  std::vector<Line_hit> hits(m);
   for(std::size_t i = 0; i < m; ++i)
   {
-    const Line_hit h = caster.cast(origin[i], dir[i], prefer[i], min_s);
-    if(h.face < 0)
+    hits[i] = caster.cast(origin[i], dir[i], prefer[i], min_s);
+    if(hits[i].face < 0)
       throw Invalid_input("merge: the line from boundary vertex " + std::to_string(mg.LA[i]) +
                           " of mesh A misses mesh B");
-    mg.landing.row(mg.LA[i]) = h.point.transpose();
+    mg.landing.row(mg.LA[i]) = hits[i].point.transpose();
+  }
+  if(mg.settings.exact_cut)
+  {
+    // B's faces split along the landing curve; B's border is then that curve.
+    Refined_part r;
+    if(Exact_cutter::refine(mg.B, origin, dir, hits, mg.settings.cut_snap, r))
+    {
+      const Line_hit hc = Line_caster(r.part).cast(centre_o, centre_d, centre_prefer, min_s);
+      if(hc.face >= 0)
+      {
+        mg.B = std::move(r.part);
+        std::vector<int> cut_index;
+        mg.report.cut_faces = cut_along(mg.B, r.cycle, hc.face, cut_index);
+        mg.b_cut_index.assign(r.old_to_new.size(), -1);
+        for(std::size_t v = 0; v < r.old_to_new.size(); ++v) mg.b_cut_index[v] = cut_index[std::size_t(r.old_to_new[v])];
+        std::vector<std::pair<int, int>> keys;
+        std::vector<char> used(std::size_t(mg.B.X.rows()), 0);
+        for(std::size_t i = 0; i < m; ++i)
+        {
+          const int w = cut_index[std::size_t(r.landing[i])];
+          if(w < 0 || used[std::size_t(w)]) continue;
+          used[std::size_t(w)] = 1;
+          keys.emplace_back(mg.LA[i], w);
+        }
+        mg.landing.resize(0, 3);
+        mg.report.exact_cut = true;
+        mg.report.cut_snapped = r.snapped;
+        if(keys.empty()) throw Invalid_input("merge: no vertex of boundary A lands on the cut's border");
+        return keys;
+      }
+    }
+  }
+  // Along B's edges: each landing snapped to the nearest corner of the face hit.
+  std::vector<int> snapped;
+  std::vector<int> source;
+  for(std::size_t i = 0; i < m; ++i)
+  {
+    const Line_hit& h = hits[i];
     int best = mg.B.F[std::size_t(h.face)][0];
     for(int k = 1; k < 3; ++k)
     {

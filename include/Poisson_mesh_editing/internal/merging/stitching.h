@@ -10,6 +10,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
 
 #include <Eigen/Core>
@@ -120,6 +121,100 @@ inline void remove_pockets(Merge_data& mg, std::size_t S)
   mg.corners.resize(k);
 }
 
+// Edge flips near the seam (ours): the split and fanned faces of both
+// boundaries, and the faces of a cut, are re-triangulated for shape. An
+// edge shared by two faces of one part, within `rings` vertex rings of the
+// seam, not joining two seam vertices (nor becoming such an edge in A), is flipped when that raises the
+// smaller of the two faces' smallest angles, in that part's rest geometry,
+// and the two faces are nearly coplanar there (normals within 30 degrees:
+// the flip must not change the part's shape), until no flip helps. The
+// seam and every vertex stay; the flipped faces get their rest corners anew.
+inline void flip_near_seam(Merge_data& mg, int rings)
+{
+  const std::size_t S = mg.seam.size();
+  auto rest = [&](int side, int v) -> Eigen::Vector3d {
+    return std::size_t(v) < S ? mg.seam[std::size_t(v)].rest[side] : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
+  };
+  // vertex depth from the seam, over face edges
+  std::vector<std::vector<int>> ring(mg.n);
+  for(const Triangle& t : mg.faces)
+    for(int c = 0; c < 3; ++c) ring[std::size_t(t[c])].push_back(t[(c + 1) % 3]);
+  std::vector<int> depth(mg.n, -1), frontier;
+  for(std::size_t s = 0; s < S; ++s) { depth[s] = 0; frontier.push_back(int(s)); }
+  for(int d = 1; d <= rings && !frontier.empty(); ++d)
+  {
+    std::vector<int> next;
+    for(int v : frontier)
+      for(int w : ring[std::size_t(v)])
+        if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
+    frontier = std::move(next);
+  }
+  auto key = [](int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); };
+  std::unordered_map<std::uint64_t, std::array<int, 2>> at; // edge -> its (up to) two faces
+  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+    {
+      auto it = at.emplace(key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), std::array<int, 2>{{-1, -1}}).first;
+      it->second[it->second[0] < 0 ? 0 : 1] = int(f);
+    }
+  auto normal = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    return Eigen::Vector3d((b - a).cross(c - a));
+  };
+  auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
+  std::vector<std::uint64_t> queue;
+  for(const auto& e : at) queue.push_back(e.first);
+  std::sort(queue.begin(), queue.end()); // a deterministic order
+  const double coplanar = std::cos(30.0 * M_PI / 180.0);
+  std::size_t budget = 20 * queue.size() + 100;
+  while(!queue.empty() && budget-- > 0)
+  {
+    const std::uint64_t k = queue.back();
+    queue.pop_back();
+    const auto it = at.find(k);
+    if(it == at.end() || it->second[1] < 0) continue;
+    const int f1 = it->second[0], f2 = it->second[1];
+    const int side = mg.face_part[std::size_t(f1)];
+    if(mg.face_part[std::size_t(f2)] != side) continue;
+    // f1 = (a, b, c) with a -> b, f2 = (b, a, d)
+    const Triangle t1 = mg.faces[std::size_t(f1)], t2 = mg.faces[std::size_t(f2)];
+    int a = -1, b = -1, c = -1, d = -1;
+    for(int i = 0; i < 3; ++i)
+      if(key(t1[i], t1[(i + 1) % 3]) == k) { a = t1[i]; b = t1[(i + 1) % 3]; c = t1[(i + 2) % 3]; }
+    for(int i = 0; i < 3; ++i)
+      if(t2[i] == b && t2[(i + 1) % 3] == a) d = t2[(i + 2) % 3];
+    if(a < 0 || d < 0 || c == d) continue;
+    if(std::size_t(a) < S && std::size_t(b) < S) continue; // the seam stays
+    // nor may a face of A get three seam corners (pressed flat onto B after a cut)
+    if(side == 0 && std::size_t(c) < S && std::size_t(d) < S) continue;
+    if(!(near(a) && near(b) && near(c) && near(d))) continue;
+    if(at.count(key(c, d))) continue;
+    const Eigen::Vector3d pa = rest(side, a), pb = rest(side, b), pc = rest(side, c), pd = rest(side, d);
+    const Eigen::Vector3d n1 = normal(pa, pb, pc), n2 = normal(pb, pa, pd);
+    if(!(n1.norm() > 0.0 && n2.norm() > 0.0) || n1.normalized().dot(n2.normalized()) < coplanar) continue;
+    const Eigen::Vector3d m1 = normal(pa, pd, pc), m2 = normal(pd, pb, pc), avg = n1.normalized() + n2.normalized();
+    if(!(m1.dot(avg) > 0.0 && m2.dot(avg) > 0.0) || !(m1.norm() > 0.0 && m2.norm() > 0.0)) continue;
+    const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
+    const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
+    if(!(after > before + 1e-9)) continue;
+    mg.faces[std::size_t(f1)] = Triangle{{a, d, c}};
+    mg.faces[std::size_t(f2)] = Triangle{{d, b, c}};
+    for(int f : {f1, f2})
+      for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = rest(side, mg.faces[std::size_t(f)][r]).transpose();
+    at.erase(it);
+    at[key(c, d)] = {{f1, f2}};
+    auto move = [&](int u, int v, int from, int to) {
+      std::array<int, 2>& fs = at[key(u, v)];
+      for(int& g : fs)
+        if(g == from) g = to;
+    };
+    move(a, d, f2, f1);
+    move(b, c, f1, f2);
+    for(const auto& e : {std::make_pair(a, d), std::make_pair(d, b), std::make_pair(b, c), std::make_pair(c, a)})
+      queue.push_back(key(e.first, e.second));
+    ++mg.report.seam_flips;
+  }
+}
+
 // The merged faces: each part's faces with its border edges split at the
 // seam vertices inserted into them.
 inline void stitch(Merge_data& mg)
@@ -197,7 +292,12 @@ inline void stitch(Merge_data& mg)
           which = c;
         }
       }
-      if(split == 0) { emit(m[0], m[1], m[2], {rest_of(m[0]), rest_of(m[1]), rest_of(m[2])}); continue; }
+      // After an exact cut the seam is held on B's surface, so a face of A
+      // with its three corners on the seam (an ear of A's border) would be
+      // pressed flat onto B, either way up: it gets a free centre vertex.
+      const bool ear = mg.report.exact_cut && side == 0 && std::size_t(m[0]) < S && std::size_t(m[1]) < S &&
+                       std::size_t(m[2]) < S;
+      if(split == 0 && !ear) { emit(m[0], m[1], m[2], {rest_of(m[0]), rest_of(m[1]), rest_of(m[2])}); continue; }
       std::vector<int> poly;
       const int first = split == 1 ? which : 0;
       for(int k = 0; k < 3; ++k)
@@ -235,6 +335,8 @@ inline void stitch(Merge_data& mg)
     for(int c = 0; c < 3; ++c) used[std::size_t(t[c])] = 1;
   mg.report.vertices = std::size_t(std::count(used.begin(), used.end(), 1));
   mg.report.faces = mg.faces.size();
+  const int flips = mg.settings.seam_flip_rings >= 0 ? mg.settings.seam_flip_rings : (mg.b_cut_index.empty() ? 0 : 2);
+  if(flips > 0) flip_near_seam(mg, flips);
 }
 
 } // namespace internal
