@@ -24,6 +24,7 @@
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -145,22 +146,128 @@ void run_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_setting
               times[0][0] / times[1][0], times[0][1] / times[1][1], times[0][2] / times[1][2]);
 }
 
+// Shape of the merged faces: the smallest angle at the seam (faces with a
+// seam vertex) and overall, and how many faces have an angle under 10 degrees.
+struct Face_shapes
+{
+  double seam_min = 180.0, all_min = 180.0;
+  double part_min[2] = {180.0, 180.0}; // at the seam, faces of A / of B
+  std::size_t under_10 = 0;
+};
+
+Face_shapes face_shapes(const PME::Poisson_merger<>& m, const Point_matrix& X)
+{
+  Face_shapes q;
+  const std::size_t S = m.report().seam_vertices;
+  for(const Triangle& t : m.triangles())
+  {
+    const double smallest = PME::smallest_angle(X.row(t[0]), X.row(t[1]), X.row(t[2])) * 180.0 / M_PI;
+    q.all_min = std::min(q.all_min, smallest);
+    if(std::size_t(t[0]) < S || std::size_t(t[1]) < S || std::size_t(t[2]) < S)
+    {
+      q.seam_min = std::min(q.seam_min, smallest);
+      double& pm = q.part_min[m.face_parts()[std::size_t(&t - m.triangles().data())] != 0];
+      pm = std::min(pm, smallest);
+    }
+    q.under_10 += smallest < 10.0;
+  }
+  return q;
+}
+
+// Seam quality of one case at the given weights (negative: the automatic weight), propagated mode.
+void quality_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_settings s, const std::vector<double>& weights)
+{
+  PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  for(double w : weights)
+  {
+    if(w >= 0.0) m.set_weight(w);
+    const Point_matrix X = m.compute();
+    const Face_shapes q = face_shapes(m, X);
+    std::printf("%-9s %6.2f %8zu %7zu | %9.2f %7.2f %7.2f %9.2f %8zu %8zu  %s\n", name, m.weight(), m.report().vertices,
+                m.report().seam_vertices, q.seam_min, q.part_min[0], q.part_min[1], q.all_min, q.under_10, m.report().flipped_faces,
+                m.report().exact_cut ? "exact cut" : (s.correspondence == PME::Seam_correspondence::Projection ||
+                                                      s.correspondence == PME::Seam_correspondence::Cylindrical_mapping
+                                                        ? "edges" : ""));
+  }
+}
+
+// The settings before the exact cut and the seam flips (the rows marked "edges").
+PME::Merge_settings before(PME::Merge_settings s)
+{
+  s.exact_cut = false;
+  s.seam_flip_rings = 0;
+  return s;
+}
+
+// A projection case (along -z), with the exact cut and without.
+void projection_quality(const char* name, const Mesh& a, const Mesh& b, double radius)
+{
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Projection;
+  s.propagation.influence_radius = radius;
+  quality_case(name, a, b, s, {-1.0});
+  quality_case(name, a, b, before(s), {-1.0});
+}
+
+// The seam-quality cases, with and without the exact cut and flips: seconds in all.
+void quality_table()
+{
+  std::printf("\n%-9s %6s %8s %7s | %9s %7s %7s %9s %8s %8s\n", "case", "weight", "vertices", "seam", "seam min", "of A",
+              "of B", "all min", "< 10 deg", "folded");
+  // a 24-gon tube of radius 0.27 cast down onto an 80 x 80 bumpy plane
+  projection_quality("tube24", to_mesh(PME::make_open_tube(24, 8, 0.27, 0.15, 0.6)),
+                     to_mesh(PME::make_height_field(80, 1.0, [](double x, double y) { return 0.05 * std::sin(2.2 * x) * std::cos(1.7 * y); })),
+                     0.5);
+  {
+    // the chapter's figure: a dome of radius 0.6 facing +x wrapped onto an open cylinder of radius 1
+    Triangle_soup dome = PME::select_faces(PME::make_uv_sphere(16, 24, 0.6), [](const Eigen::Vector3d& c) { return c.z() > 0.0; });
+    for(Eigen::Vector3d& p : dome.points) p = Eigen::Vector3d(1.4 + p.z(), p.y(), -p.x());
+    PME::Merge_settings s;
+    s.correspondence = PME::Seam_correspondence::Cylindrical_mapping;
+    const Mesh a = to_mesh(dome), b = to_mesh(PME::make_open_tube(40, 16, 1.0, -1.2, 2.4, false));
+    quality_case("cylinder", a, b, s, {-1.0});
+    quality_case("cylinder", a, b, before(s), {-1.0});
+  }
+  // the main table's tube on the 300 x 300 field
+  projection_quality("tube300", to_mesh(PME::make_open_tube(96, 96, 0.5, 0.2, 1.5)),
+                     to_mesh(PME::make_height_field(300, 2.0, [](double x, double y) { return 0.06 * std::sin(2 * x) * std::cos(1.5 * y); })),
+                     1.0);
+  {
+    // jagged: two spheres of different resolution cut along different zigzags
+    // (amplitudes 0.12 and 0.08, ring spacings about 0.10 and 0.14), the lower one 1.2 times larger
+    const Triangle_soup fine = PME::make_uv_sphere(30, 48), coarse = PME::make_uv_sphere(22, 31);
+    auto zig = [](const Eigen::Vector3d& c, double amp, double freq) { return c.z() - amp * std::sin(freq * std::atan2(c.y(), c.x())); };
+    const Triangle_soup top = PME::select_faces(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.12, 7.0) > 0.0; });
+    Triangle_soup bottom = PME::select_faces(coarse, [&](const Eigen::Vector3d& c) { return zig(c, 0.08, 5.0) < 0.0; });
+    for(Eigen::Vector3d& p : bottom.points) p *= 1.2;
+    quality_case("jagged", to_mesh(top), to_mesh(bottom), PME::Merge_settings(), {0.0, 0.25, 0.5, 0.75, 1.0});
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   int repeats = 3;
+  bool quality_only = false;
   std::string data = "../shared/data";
   for(int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
     if(arg == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
+    else if(arg == "--quality") quality_only = true;
     else if(arg == "--data" && i + 1 < argc) data = argv[++i];
     else
     {
-      std::fprintf(stderr, "usage: merge_benchmark [--repeats K] [--data DIR]\n");
+      std::fprintf(stderr, "usage: merge_benchmark [--repeats K] [--data DIR] [--quality]\n");
       return 1;
     }
+  }
+  if(quality_only)
+  {
+    try { quality_table(); }
+    catch(const PME::Error& e) { std::fprintf(stderr, "merge_benchmark: %s\n", e.what()); return 1; }
+    return 0;
   }
   std::printf("%-7s %-10s %8s %6s %7s | %8s %8s %8s | %7s %9s %8s %8s %10s\n", "case", "method", "vertices", "bd A",
               "bd B", "build s", "first s", "next s", "flipped", "min ang", "crease", "crease", "profile");
@@ -200,6 +307,7 @@ int main(int argc, char** argv)
       for(Eigen::Vector3d& p : low.points) p = centre + 1.3 * (p - centre);
       run_case("bunny", to_mesh(up), to_mesh(low), PME::Merge_settings(), repeats);
     }
+    std::function<void()> camel_quality;
     const Triangle_soup camel = pme_bench::read_soup(data + "/standard/camelhead.off");
     if(camel.points.empty()) std::printf("camel: %s/standard/camelhead.off not found, skipped\n", data.c_str());
     else
@@ -236,7 +344,13 @@ int main(int argc, char** argv)
       s.direction = n;
       s.propagation.influence_radius = 0.5 * size;
       run_case("camel", head, to_mesh(ground), s, repeats);
+      camel_quality = [=] {
+        quality_case("camel", head, to_mesh(ground), s, {-1.0});
+        quality_case("camel", head, to_mesh(ground), before(s), {-1.0});
+      };
     }
+    quality_table();
+    if(camel_quality) camel_quality();
   }
   catch(const PME::Error& e)
   {

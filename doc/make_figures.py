@@ -488,6 +488,26 @@ def fig_merging(run):
               Panel(*read_mesh(run.path("attached.off")), 1, 0, "projected and merged", BLUE, edges=True),
               Panel(*read_mesh(run.path("smoothed.off")), 2, 0, "seam smoothed (3 rings)", BLUE, edges=True)]
     render("merging_projection", panels, yaw=30, pitch=30, width=1150)
+    # The seam close up: a 24-gon tube of radius 0.27 cast down onto a bumpy
+    # plane four times denser, B cut along its own edges and split exactly.
+    run.generate("tube24.off", "open-tube", 24, 8, 0.27, 0.15, 0.6, 1)
+    run.generate("field80.off", "bumps", 80, 1, 0.05)
+    for out, extra in (("edge_cut.off", ["--edge-cut"]), ("exact_cut.off", [])):
+        run.tool("examples/pme_merge", run.path("tube24.off"), run.path("field80.off"), "-o", run.path(out),
+                 "--project", "0,0,-1", "--radius", 0.5, *extra)
+
+    def close_up(path):
+        """The faces of a merged mesh within a quarter of the seam, near the plane."""
+        V, F = read_mesh(path)
+        keep = [f for f in F if all(V[i][0] > -0.05 and V[i][1] > -0.05 and V[i][0] < 0.42 and V[i][1] < 0.42
+                                    and V[i][2] < 0.12 for i in f)]
+        used = sorted({i for f in keep for i in f})
+        at = {v: k for k, v in enumerate(used)}
+        return [V[i] for i in used], [tuple(at[i] for i in f) for f in keep]
+
+    render("merging_seam", [Panel(*close_up(run.path("edge_cut.off")), 0, 0, "cut along B's edges", ORANGE, edges=True),
+                            Panel(*close_up(run.path("exact_cut.off")), 1, 0, "exact cut", BLUE, edges=True)],
+           yaw=-135, pitch=55, width=1150)
 
 
 def fig_engine(run):

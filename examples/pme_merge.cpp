@@ -90,6 +90,8 @@ int run(int argc, char** argv)
     "smooth-seam", po::value<int>(&s.seam_smoothing_rings)->default_value(0),
     "smooth the faces within this many vertex rings of the seam (0: no)")(
     "naive", "keep both parts' gradients (no propagation): the baseline")(
+    "edge-cut", "--project / --cylinder: cut B along its own edges (the landing points snapped to vertices) "
+                "instead of splitting its faces along the landing curve, and flip no seam edge")(
     "no-reorient", "refuse, instead of reversing B's faces, when the boundaries run the same way");
   pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
@@ -111,6 +113,11 @@ int run(int argc, char** argv)
   else if(strength == "cosine") s.propagation.strength = S::Cosine;
   else throw Tool_error("--strength must be one of 'constant', 'linear', 'cosine', got '" + strength + "'");
   if(vm.count("naive")) s.mode = PME::Editing_mode::Naive;
+  if(vm.count("edge-cut"))
+  {
+    s.exact_cut = false;
+    s.seam_flip_rings = 0;
+  }
   if(vm.count("no-reorient")) s.reorient = false;
   if(!project.empty())
   {
@@ -155,7 +162,9 @@ int run(int argc, char** argv)
     std::cerr << "pme_merge: wrote " << out << " (" << r.vertices << " vertices, " << r.faces << " faces; seam of "
               << r.seam_vertices << " vertices from boundaries of " << r.boundary_a_vertices << " and "
               << r.boundary_b_vertices << ", weight " << r.weight;
-    if(r.cut_faces) std::cerr << ", " << r.cut_faces << " faces of B cut out";
+    if(r.cut_faces)
+      std::cerr << ", " << r.cut_faces << " faces of B cut out"
+                << (r.exact_cut ? " along the landing curve" : " along its edges");
     if(r.reoriented_b) std::cerr << ", B's faces reversed";
     if(r.flipped_faces) std::cerr << ", WARNING: " << r.flipped_faces << " faces flipped";
     if(r.smoothed_faces) std::cerr << ", " << r.smoothed_faces << " seam faces smoothed";

@@ -96,14 +96,7 @@ std::vector<Triangle> triangles_of(const Mesh& m)
 
 double min_angle(const Point_matrix& X, const Triangle& t)
 {
-  double best = M_PI;
-  for(int c = 0; c < 3; ++c)
-  {
-    const Eigen::Vector3d a = X.row(t[c]), b = X.row(t[(c + 1) % 3]), d = X.row(t[(c + 2) % 3]);
-    const double cosv = (b - a).normalized().dot((d - a).normalized());
-    best = std::min(best, std::acos(std::clamp(cosv, -1.0, 1.0)));
-  }
-  return best;
+  return PME::smallest_angle(X.row(t[0]), X.row(t[1]), X.row(t[2]));
 }
 
 } // namespace
@@ -235,7 +228,8 @@ TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
     CHECK(r >= 0.5 * std::cos(M_PI / 24) - 1e-9);
     worst_radius = std::max(worst_radius, std::abs(std::hypot(seam_b(i, 0), seam_b(i, 1)) - 0.5));
   }
-  CHECK(worst_radius > 0.01); // the cut itself is a staircase off the circle
+  CHECK(merger.report().exact_cut);
+  CHECK(worst_radius < 0.5 * (1.0 - std::cos(M_PI / 24)) + 1e-9); // B was cut along the landing curve itself
   // The plane keeps its place (its faces' normals point up) and the
   // tube's wall points outward.
   const int cap_centre = merger.merged_vertex(0, tube.points.size() - 1);
@@ -278,6 +272,78 @@ TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
     const Eigen::Vector3d p = X.row(i);
     CHECK(std::abs(p.z() - 0.05 * std::sin(2.0 * p.x()) * std::cos(1.5 * p.y())) < 0.02);
   }
+}
+
+namespace {
+
+// Smallest angles of the merged faces with a seam vertex, of A and of B.
+std::array<double, 2> seam_angles(const PME::Poisson_merger<>& m, const Point_matrix& X)
+{
+  std::array<double, 2> worst = {{M_PI, M_PI}};
+  const int S = int(m.report().seam_vertices);
+  for(std::size_t f = 0; f < m.triangles().size(); ++f)
+  {
+    const Triangle& t = m.triangles()[f];
+    if(std::min({t[0], t[1], t[2]}) >= S) continue;
+    double& w = worst[std::size_t(m.face_parts()[f] != 0)];
+    w = std::min(w, min_angle(X, t));
+  }
+  return worst;
+}
+
+} // namespace
+
+TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped faces on B's side, "
+          "independent of memory layout",
+          "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // a 24-gon tube of radius 0.27 cast down onto an 80 x 80 bumpy plane (B 4 times denser than A's rim)
+  const Triangle_soup tube = PME::make_open_tube(24, 8, 0.27, 0.15, 0.6);
+  auto height = [](double x, double y) { return 0.05 * std::sin(2.2 * x) * std::cos(1.7 * y); };
+  const Triangle_soup field = PME::make_height_field(80, 1.0, height);
+  const Mesh a = pme_test::make_mesh<Mesh>(tube), b = pme_test::make_mesh<Mesh>(field);
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Projection;
+  s.propagation.influence_radius = 0.5;
+  PME::Merge_settings edges = s;
+  edges.exact_cut = false;
+  edges.seam_flip_rings = 0;
+  PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), edges);
+  CHECK(exact.report().exact_cut);
+  CHECK_FALSE(old.report().exact_cut);
+  CHECK(exact.report().cut_snapped > 0);
+  CHECK(exact.report().seam_flips > 0);
+  const Point_matrix X = exact.compute(), Y = old.compute();
+  const Topology top = topology(std::size_t(X.rows()), exact.triangles());
+  CHECK(top.manifold);
+  CHECK(top.borders == 1);
+  CHECK(exact.report().flipped_faces == 0);
+  // every seam vertex lies on the field's (piecewise linear) surface and on the
+  // vertical prism over the 24-gon, where the rim landed
+  for(std::size_t i = 0; i < exact.report().seam_vertices; ++i)
+  {
+    const Eigen::Vector3d p = X.row(Eigen::Index(i));
+    CHECK(std::abs(p.z() - height(p.x(), p.y())) < 2e-3);
+    const double r = std::hypot(p.x(), p.y());
+    CHECK(r <= 0.27 + 1e-9);
+    CHECK(r >= 0.27 * std::cos(M_PI / 24) - 1e-9);
+  }
+  // B's side of the seam: no sliver (measured 15.4 degrees; 3.7 cut along B's edges);
+  // A's side: fans of the coarse rim, better than before (6.1 against 2.7 degrees)
+  const std::array<double, 2> now = seam_angles(exact, X), before = seam_angles(old, Y);
+  CHECK(now[1] > 12.0 * M_PI / 180.0);
+  CHECK(now[1] > 3.0 * before[1]);
+  CHECK(now[0] > 1.5 * before[0]);
+  // CGAL's corefinement numbers its new vertices by memory address: the result must not depend on it
+  std::vector<std::vector<double>> noise;
+  for(int k = 0; k < 100; ++k) noise.emplace_back(std::size_t(17 * k + 1), 1.0);
+  PME::Poisson_merger<> again(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  const Point_matrix Z = again.compute();
+  REQUIRE(Z.rows() == X.rows());
+  CHECK((Z - X).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(again.triangles() == exact.triangles());
 }
 
 TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")
@@ -496,6 +562,9 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
   s = PME::Merge_settings();
   s.weight = std::nan("");
   fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "weight must be in [0, 1]");
+  s = PME::Merge_settings();
+  s.cut_snap = 0.7;
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "cut_snap must be in [0, 0.5], got 0.7");
   s = PME::Merge_settings();
   s.correspondence = PME::Seam_correspondence::Key_pairs;
   fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "without key pairs");

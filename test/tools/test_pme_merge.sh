@@ -76,7 +76,10 @@ expect_ok "inward lower half is reversed" "$merge" upper.off lower_inward.off -o
 expect_true "reported" grep -q "B's faces reversed" "$work/err.txt"
 expect_true "closed (reversed)" closed reversed.off
 expect_ok "tube onto the plane by projection" "$merge" tube.off plane.off -o attached.off --project 0,0,-1
-expect_true "B was cut" grep -q "faces of B cut out" "$work/err.txt"
+expect_true "B was cut along the landing curve" grep -q "faces of B cut out along the landing curve" "$work/err.txt"
+expect_ok "projection, cut along B's edges" "$merge" tube.off plane.off -o edge_cut.off --project 0,0,-1 --edge-cut
+expect_true "B was cut along its edges" grep -q "faces of B cut out along its edges" "$work/err.txt"
+expect_true "the two cuts differ" bash -c "! cmp -s attached.off edge_cut.off"
 expect_true "no face flipped (projection)" bash -c "! grep -q WARNING '$work/err.txt'"
 expect_ok "explicit borders" "$merge" upper.off lower.off -o borders.off --border-a 0,1 --border-b 1,0
 
