@@ -89,6 +89,7 @@ private:
     std::size_t edges = 0;
     for(V v : mesh_.vertices())
     {
+      if(mesh_.halfedge(v) == Mesh::null_halfedge()) continue; // a vertex on no face
       double sum = 0.0;
       int k = 0;
       for(H h : CGAL::halfedges_around_target(v, mesh_)) { sum += length(h); ++k; }
@@ -104,6 +105,7 @@ private:
   double length(H h) const { return (pos(mesh_.target(h)) - pos(mesh_.source(h))).norm(); }
   bool on_curve(V v) const
   {
+    if(mesh_.halfedge(v) == Mesh::null_halfedge()) return false;
     for(H h : CGAL::halfedges_around_target(v, mesh_))
       if(curve_[mesh_.edge(h)]) return true;
     return false;
@@ -279,7 +281,7 @@ private:
         const Eigen::Vector3d u = d.second - d.first;
         const double t = (p - d.first).dot(u) / u.squaredNorm();
         if(t < 0.0 || t > 1.0) continue;
-        if((d.first + t * u - p).norm() <= 1e-9 * std::max(1.0, u.norm())) { doomed.push_back(v); break; }
+        if((d.first + t * u - p).norm() <= 1e-9 * u.norm()) { doomed.push_back(v); break; }
       }
     }
     sort_by_position(doomed);
