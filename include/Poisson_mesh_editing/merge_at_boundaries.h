@@ -288,18 +288,7 @@ private:
   // Gaussian normal filtering of the faces near the seam, the rest held.
   Point_matrix smooth_seam(const Point_matrix& X)
   {
-    const std::vector<std::vector<int>> ring = vertex_rings(m_.n, m_.faces);
-    std::vector<int> depth(m_.n, -1);
-    std::vector<int> frontier;
-    for(std::size_t s = 0; s < m_.seam.size(); ++s) { depth[s] = 0; frontier.push_back(int(s)); }
-    for(int d = 1; d < m_.settings.seam_smoothing_rings; ++d)
-    {
-      std::vector<int> next;
-      for(int v : frontier)
-        for(int w : ring[std::size_t(v)])
-          if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
-      frontier = std::move(next);
-    }
+    const std::vector<int> depth = internal::seam_depths(m_, m_.settings.seam_smoothing_rings - 1);
     std::vector<char> region(m_.faces.size(), 0);
     for(std::size_t f = 0; f < m_.faces.size(); ++f)
     {

@@ -121,6 +121,24 @@ inline void remove_pockets(Merge_data& mg, std::size_t S)
   mg.corners.resize(k);
 }
 
+// Each merged vertex's distance in vertex rings from the seam (0 on it),
+// up to `rings`; -1 beyond.
+inline std::vector<int> seam_depths(const Merge_data& mg, int rings)
+{
+  const std::vector<std::vector<int>> ring = vertex_rings(mg.n, mg.faces);
+  std::vector<int> depth(mg.n, -1), frontier;
+  for(std::size_t s = 0; s < mg.seam.size(); ++s) { depth[s] = 0; frontier.push_back(int(s)); }
+  for(int d = 1; d <= rings && !frontier.empty(); ++d)
+  {
+    std::vector<int> next;
+    for(int v : frontier)
+      for(int w : ring[std::size_t(v)])
+        if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
+    frontier = std::move(next);
+  }
+  return depth;
+}
+
 // Edge flips near the seam (ours): the split and fanned faces of both
 // boundaries, and the faces of a cut, are re-triangulated for shape. An
 // edge shared by two faces of one part, within `rings` vertex rings of the
@@ -135,20 +153,7 @@ inline void flip_near_seam(Merge_data& mg, int rings)
   auto rest = [&](int side, int v) -> Eigen::Vector3d {
     return std::size_t(v) < S ? mg.seam[std::size_t(v)].rest[side] : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
   };
-  // vertex depth from the seam, over face edges
-  std::vector<std::vector<int>> ring(mg.n);
-  for(const Triangle& t : mg.faces)
-    for(int c = 0; c < 3; ++c) ring[std::size_t(t[c])].push_back(t[(c + 1) % 3]);
-  std::vector<int> depth(mg.n, -1), frontier;
-  for(std::size_t s = 0; s < S; ++s) { depth[s] = 0; frontier.push_back(int(s)); }
-  for(int d = 1; d <= rings && !frontier.empty(); ++d)
-  {
-    std::vector<int> next;
-    for(int v : frontier)
-      for(int w : ring[std::size_t(v)])
-        if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
-    frontier = std::move(next);
-  }
+  const std::vector<int> depth = seam_depths(mg, rings);
   auto key = [](int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); };
   std::unordered_map<std::uint64_t, std::array<int, 2>> at; // edge -> its (up to) two faces
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
