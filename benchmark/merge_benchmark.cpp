@@ -20,7 +20,13 @@
 // (the crease), and for the spheres the radius profile's largest step over
 // its median step (1 = evenly spread; large = piled up at the seam).
 //
-//   merge_benchmark [--repeats K] [--data DIR]
+// Then the seam-quality table (smallest angles at the seam and overall,
+// faces under 10 degrees, folded faces; with the exact cut and without) and
+// the seam-frames table (a tube cast onto saddles: the crease's spread along
+// the seam with frames that follow the surfaces and with curve frames).
+// --quality prints these two tables alone.
+//
+//   merge_benchmark [--repeats K] [--data DIR] [--quality]
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/merge_at_boundaries.h>
@@ -30,6 +36,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -45,7 +52,7 @@ namespace {
 
 struct Seam_quality
 {
-  double min_angle = 180.0, crease_mean = 0.0, crease_max = 0.0;
+  double min_angle = 180.0, crease_mean = 0.0, crease_max = 0.0, crease_min = 180.0, crease_sd = 0.0;
 };
 
 Seam_quality seam_quality(const PME::Poisson_merger<>& m, const Point_matrix& X)
@@ -75,10 +82,13 @@ Seam_quality seam_quality(const PME::Poisson_merger<>& m, const Point_matrix& X)
     {
       const double a = std::acos(std::clamp(e.second[0].dot(e.second[1]), -1.0, 1.0)) * 180.0 / M_PI;
       q.crease_mean += a;
+      q.crease_sd += a * a;
       q.crease_max = std::max(q.crease_max, a);
+      q.crease_min = std::min(q.crease_min, a);
       ++count;
     }
   if(count) q.crease_mean /= count;
+  if(count) q.crease_sd = std::sqrt(std::max(0.0, q.crease_sd / count - q.crease_mean * q.crease_mean));
   return q;
 }
 
@@ -244,6 +254,43 @@ void quality_table()
   }
 }
 
+// Seam frames on non-planar seams, from the surfaces' normals against from
+// the curves' mean planes only: a tube (32-gon, radius 0.4) cast down onto
+// saddles z = c (x^2 - y^2) (the seam is a saddle-shaped curve: the surface
+// leans by up to atan(0.8 c) about it), and the chapter's dome wrapped onto a
+// cylinder. A tube upright on a plane meets it at 90 degrees all around; the
+// spread of the crease (its standard deviation along the seam) is how far
+// the tube failed to lean with the saddle.
+void frames_table()
+{
+  std::printf("\n%-12s %-13s | %8s %8s %8s %8s | %7s %9s\n", "case", "frames", "crease", "min", "max", "sd", "flipped",
+              "seam min");
+  auto row = [](const char* name, const Mesh& a, const Mesh& b, PME::Merge_settings s) {
+    for(int surface = 1; surface >= 0; --surface)
+    {
+      s.surface_frames = surface != 0;
+      PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+      const Point_matrix X = m.compute();
+      const Seam_quality q = seam_quality(m, X);
+      std::printf("%-12s %-13s | %8.1f %8.1f %8.1f %8.2f | %7zu %9.2f\n", name, surface ? "surfaces" : "curve planes",
+                  q.crease_mean, q.crease_min, q.crease_max, q.crease_sd, m.report().flipped_faces, q.min_angle);
+    }
+  };
+  const Mesh tube = to_mesh(PME::make_open_tube(32, 12, 0.4, 0.3, 1.2, true));
+  for(double c : {0.0, 0.25, 0.5, 1.0})
+  {
+    PME::Merge_settings s;
+    s.correspondence = PME::Seam_correspondence::Projection;
+    const std::string name = "saddle " + std::to_string(c).substr(0, 4);
+    row(name.c_str(), tube, to_mesh(PME::make_height_field(60, 1.0, [&](double x, double y) { return c * (x * x - y * y); })), s);
+  }
+  Triangle_soup dome = PME::select_faces(PME::make_uv_sphere(16, 24, 0.6), [](const Eigen::Vector3d& c) { return c.z() > 0.0; });
+  for(Eigen::Vector3d& p : dome.points) p = Eigen::Vector3d(1.4 + p.z(), p.y(), -p.x());
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Cylindrical_mapping;
+  row("cylinder", to_mesh(dome), to_mesh(PME::make_open_tube(40, 16, 1.0, -1.2, 2.4, false)), s);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -265,7 +312,7 @@ int main(int argc, char** argv)
   }
   if(quality_only)
   {
-    try { quality_table(); }
+    try { quality_table(); frames_table(); }
     catch(const PME::Error& e) { std::fprintf(stderr, "merge_benchmark: %s\n", e.what()); return 1; }
     return 0;
   }
@@ -351,6 +398,7 @@ int main(int argc, char** argv)
     }
     quality_table();
     if(camel_quality) camel_quality();
+    frames_table();
   }
   catch(const PME::Error& e)
   {

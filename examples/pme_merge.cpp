@@ -92,6 +92,8 @@ int run(int argc, char** argv)
     "naive", "keep both parts' gradients (no propagation): the baseline")(
     "edge-cut", "--project / --cylinder: cut B along its own edges (the landing points snapped to vertices) "
                 "instead of splitting its faces along the landing curve, and flip no seam edge")(
+    "plane-frames", "seam frames from the curves' tangents and mean planes only, not following how the "
+                    "surfaces lean along a non-planar seam")(
     "no-reorient", "refuse, instead of reversing B's faces, when the boundaries run the same way");
   pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
@@ -118,6 +120,7 @@ int run(int argc, char** argv)
     s.exact_cut = false;
     s.seam_flip_rings = 0;
   }
+  if(vm.count("plane-frames")) s.surface_frames = false;
   if(vm.count("no-reorient")) s.reorient = false;
   if(!project.empty())
   {

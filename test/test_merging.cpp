@@ -346,6 +346,80 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   CHECK(again.triangles() == exact.triangles());
 }
 
+namespace {
+
+// Mean and standard deviation along the seam of the angle between the
+// normals of the two faces of each seam edge (the crease), in degrees.
+std::array<double, 2> crease_spread(const PME::Poisson_merger<>& m, const Point_matrix& X)
+{
+  const int S = int(m.report().seam_vertices);
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector3d>> at;
+  for(const Triangle& t : m.triangles())
+  {
+    const Eigen::Vector3d p0 = X.row(t[0]), p1 = X.row(t[1]), p2 = X.row(t[2]);
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0).normalized();
+    for(int c = 0; c < 3; ++c)
+      if(t[c] < S && t[(c + 1) % 3] < S) at[{std::min(t[c], t[(c + 1) % 3]), std::max(t[c], t[(c + 1) % 3])}].push_back(n);
+  }
+  double sum = 0.0, sq = 0.0;
+  int count = 0;
+  for(const auto& e : at)
+    if(e.second.size() == 2)
+    {
+      const double a = std::acos(std::clamp(e.second[0].dot(e.second[1]), -1.0, 1.0)) * 180.0 / M_PI;
+      sum += a;
+      sq += a * a;
+      ++count;
+    }
+  REQUIRE(count > 0);
+  const double mean = sum / count;
+  return {{mean, std::sqrt(std::max(0.0, sq / count - mean * mean))}};
+}
+
+} // namespace
+
+TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle-shaped seam", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // a 32-gon tube of radius 0.4 cast down onto the saddle z = 0.5 (x^2 - y^2):
+  // the landing curve rises and falls twice, and the saddle leans by up to
+  // atan(0.4) = 22 degrees about it, inward and outward in turn
+  const Mesh tube = pme_test::make_mesh<Mesh>(PME::make_open_tube(32, 12, 0.4, 0.3, 1.2, true));
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Projection;
+  PME::Merge_settings flat = s;
+  flat.surface_frames = false;
+  for(double c : {0.0, 0.5})
+  {
+    const Mesh saddle =
+      pme_test::make_mesh<Mesh>(PME::make_height_field(60, 1.0, [&](double x, double y) { return c * (x * x - y * y); }));
+    PME::Poisson_merger<> leaning(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), s);
+    PME::Poisson_merger<> upright(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), flat);
+    const Point_matrix X = leaning.compute(), Y = upright.compute();
+    CHECK(leaning.report().flipped_faces == 0);
+    const Topology top = topology(std::size_t(X.rows()), leaning.triangles());
+    CHECK(top.manifold);
+    CHECK(top.borders == 1);
+    REQUIRE(X.rows() == Y.rows());
+    const std::array<double, 2> lean = crease_spread(leaning, X), stiff = crease_spread(upright, Y);
+    CHECK(lean[0] == Approx(90.0).margin(2.0)); // the tube still stands at a right angle on average
+    if(c == 0.0)
+    {
+      // on a plane the surfaces meet the same way all around: nothing to follow, the same result
+      CHECK(pme_test::max_row_distance(X, Y) < 1e-9);
+      CHECK(lean[1] < 0.1);
+    }
+    else
+    {
+      // curve-plane frames turn the tube about the seam's tangent only where the
+      // curve tilts: its wall stays upright while the saddle leans (measured
+      // spread 14.2 degrees); following the surfaces takes a third of it away (9.6)
+      CHECK(stiff[1] > 10.0);
+      CHECK(lean[1] < 0.8 * stiff[1]);
+    }
+  }
+}
+
 TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")
 {
   using Mesh = pme_test::Polyhedron;

@@ -94,6 +94,15 @@ struct Merge_settings
   /// seam's vertices on each side (at least one vertex), which keeps jagged
   /// boundaries from giving noisy rotations.
   double tangent_window = 0.05;
+  /// Seam frames that follow how the surfaces lean along a non-planar seam:
+  /// the placed seam's frame at each vertex is also turned about the seam's
+  /// tangent by the change in how the parts' surfaces lean there (each
+  /// part's rest surface normal against its mean along the seam, weighted
+  /// like the seam's position), so that a saddle-shaped seam propagates
+  /// full rotations, not tangent turns only. The angle at which the two
+  /// surfaces meet is kept, not matched (a tube stays upright on a plane).
+  /// `false`: frames from each curve's tangent and mean-plane normal only.
+  bool surface_frames = true;
   /// How each part receives its seam's frame changes (weighting, strength,
   /// radius; see the deformation chapter). Beyond its strength a vertex
   /// keeps its shape: the change is blended with the identity by strength.

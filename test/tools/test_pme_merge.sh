@@ -43,6 +43,9 @@ awk 'NR == 2 { $1 -= 1; $2 -= 16; nv = $1; nf = $2 } NR == 3 + nv { next } NR > 
 awk 'BEGIN { n = 20; print "OFF"; print (n + 1) * (n + 1), 2 * n * n, 0
   for (j = 0; j <= n; j++) for (i = 0; i <= n; i++) printf "%.12f %.12f 0\n", -2 + 4 * i / n, -2 + 4 * j / n
   for (j = 0; j < n; j++) for (i = 0; i < n; i++) { a = j * (n + 1) + i; print 3, a, a + 1, a + n + 2; print 3, a, a + n + 2, a + n + 1 } }' >"$work/plane.off"
+# the same grid bent into the saddle z = 0.25 (x^2 - y^2)
+awk 'NR > 2 && NF == 3 { x = $1; y = $2; printf "%.12f %.12f %.12f\n", x, y, 0.25 * (x * x - y * y); next } { print }' \
+  "$work/plane.off" >"$work/saddle.off"
 
 printf '# vertex of A, vertex of B\n0 0\n4 12\n8 8\n12 4\n' >"$work/keys.txt"
 printf '0 0\n4 4\n8 12\n12 8\n' >"$work/disorder.txt"
@@ -81,6 +84,10 @@ expect_ok "projection, cut along B's edges" "$merge" tube.off plane.off -o edge_
 expect_true "B was cut along its edges" grep -q "faces of B cut out along its edges" "$work/err.txt"
 expect_true "the two cuts differ" bash -c "! cmp -s attached.off edge_cut.off"
 expect_true "no face flipped (projection)" bash -c "! grep -q WARNING '$work/err.txt'"
+expect_ok "tube onto a saddle, frames following the surfaces" "$merge" tube.off saddle.off -o leaning.off --project 0,0,-1
+expect_ok "tube onto a saddle, curve-plane frames" "$merge" tube.off saddle.off -o upright.off --project 0,0,-1 --plane-frames
+expect_true "the frames differ on a saddle" bash -c "! cmp -s leaning.off upright.off"
+expect_ok "curve-plane frames on a plane" "$merge" tube.off plane.off -o plane_frames.off --project 0,0,-1 --plane-frames
 expect_ok "explicit borders" "$merge" upper.off lower.off -o borders.off --border-a 0,1 --border-b 1,0
 
 expect_error "one input" merged.off "$merge" upper.off -o merged.off

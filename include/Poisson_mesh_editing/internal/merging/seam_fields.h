@@ -49,44 +49,30 @@ public:
       const Condition_data& d = pf.deformation->condition(pf.condition);
       for(std::size_t k = 0; k < d.vertices.size(); ++k) pf.frames.push_back(d.R[k] * d.F0[k]);
     }
+    surface_normals(mg);
   }
 
   // Rotation and scale of each seam vertex, from the frames of side `side`'s
-  // seam to those of the placed seam x (rows 0 .. S-1).
+  // seam to those of the placed seam x (rows 0 .. S-1). A frame is the
+  // curve's tangent (a chord over the window), its mean-plane normal made
+  // orthogonal to it, and their cross product; with `surface_frames`, the
+  // placed seam's frame is also turned about its tangent by how the
+  // surfaces lean there (twists()).
   void seam_changes(const Merge_data& mg, int side, const Eigen::MatrixXd& x, std::vector<Eigen::Quaterniond>& q, std::vector<double>& s) const
   {
     const std::size_t S = mg.seam.size();
-    const int k = std::max(1, int(std::lround(mg.settings.tangent_window * double(S))));
-    auto curve = [&](int which, std::size_t i) -> Eigen::Vector3d {
-      return which == 2 ? Eigen::Vector3d(x.row(Eigen::Index(i)).transpose()) : mg.seam[i].rest[which];
-    };
-    auto newell = [&](int which) {
-      Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-      for(std::size_t i = 0; i < S; ++i) c += curve(which, i);
-      c /= double(S);
-      for(std::size_t i = 0; i < S; ++i) n += (curve(which, i) - c).cross(curve(which, (i + 1) % S) - c);
-      return n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
-    };
-    const Eigen::Vector3d n_side = newell(side), n_seam = newell(2);
-    auto frame = [&](int which, std::size_t i, const Eigen::Vector3d& nrm, double& chord) {
-      const Eigen::Vector3d d = curve(which, (i + std::size_t(k)) % S) - curve(which, (i + S - std::size_t(k) % S) % S);
-      chord = d.norm();
-      Eigen::Vector3d tg = d, nn = nrm - nrm.dot(d.normalized()) * d.normalized();
-      Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
-      if(!(chord > 0.0) || !(nn.norm() > 1e-9)) { chord = 0.0; return F; }
-      F.col(0) = nn.normalized();
-      F.col(1) = tg.normalized();
-      F.col(2) = F.col(0).cross(F.col(1));
-      return F;
-    };
+    const Curve_frames side_frames = curve_frames(mg, side, x), seam_frames = curve_frames(mg, 2, x);
+    std::vector<double> twist;
+    if(mg.settings.surface_frames) twist = twists(mg, side, x, side_frames);
     q.assign(S, Eigen::Quaterniond::Identity());
     s.assign(S, 1.0);
     for(std::size_t i = 0; i < S; ++i)
     {
-      double c0 = 0.0, c1 = 0.0;
-      const Eigen::Matrix3d F0 = frame(side, i, n_side, c0), F1 = frame(2, i, n_seam, c1);
+      const double c0 = side_frames.chord[i], c1 = seam_frames.chord[i];
       if(!(c0 > 0.0) || !(c1 > 0.0)) continue;
-      q[i] = Eigen::Quaterniond(F1 * F0.transpose()).normalized();
+      Eigen::Matrix3d F1 = seam_frames.F[i];
+      if(!twist.empty()) F1 = Eigen::AngleAxisd(twist[i], F1.col(1)).toRotationMatrix() * F1;
+      q[i] = Eigen::Quaterniond(F1 * side_frames.F[i].transpose()).normalized();
       s[i] = c1 / c0;
     }
   }
@@ -159,6 +145,113 @@ public:
   }
 
 private:
+  // The frames of one curve (0: border A, 1: border B, 2: the placed seam x)
+  // at the seam vertices, and the chord lengths (0 where degenerate).
+  struct Curve_frames
+  {
+    std::vector<Eigen::Matrix3d> F;
+    std::vector<double> chord;
+  };
+
+  static Curve_frames curve_frames(const Merge_data& mg, int which, const Eigen::MatrixXd& x)
+  {
+    const std::size_t S = mg.seam.size();
+    const std::size_t k = std::size_t(std::max(1, int(std::lround(mg.settings.tangent_window * double(S))))) % S;
+    auto curve = [&](std::size_t i) -> Eigen::Vector3d {
+      return which == 2 ? Eigen::Vector3d(x.row(Eigen::Index(i)).transpose()) : mg.seam[i].rest[which];
+    };
+    Eigen::Vector3d c = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+    for(std::size_t i = 0; i < S; ++i) c += curve(i);
+    c /= double(S);
+    for(std::size_t i = 0; i < S; ++i) n += (curve(i) - c).cross(curve((i + 1) % S) - c);
+    const Eigen::Vector3d nrm = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+    Curve_frames cf;
+    cf.F.assign(S, Eigen::Matrix3d::Identity());
+    cf.chord.assign(S, 0.0);
+    for(std::size_t i = 0; i < S; ++i)
+    {
+      const Eigen::Vector3d d = curve((i + k) % S) - curve((i + S - k) % S);
+      if(!(d.norm() > 0.0)) continue;
+      const Eigen::Vector3d tg = d.normalized(), nn = nrm - nrm.dot(tg) * tg;
+      if(!(nn.norm() > 1e-9)) continue;
+      cf.chord[i] = d.norm();
+      cf.F[i].col(0) = nn.normalized();
+      cf.F[i].col(1) = tg;
+      cf.F[i].col(2) = cf.F[i].col(0).cross(tg);
+    }
+    return cf;
+  }
+
+  // Each part's rest surface normal at every seam vertex: the area-weighted
+  // normals of its stitched faces there (inserted seam points included).
+  void surface_normals(const Merge_data& mg)
+  {
+    const std::size_t S = mg.seam.size();
+    for(int side = 0; side < 2; ++side) normals_[side].assign(S, Eigen::Vector3d::Zero());
+    for(std::size_t f = 0; f < mg.faces.size(); ++f)
+    {
+      const Eigen::Matrix3d& C = mg.corners[f];
+      const Eigen::Vector3d n = (C.row(1) - C.row(0)).cross(C.row(2) - C.row(0)).transpose();
+      for(int c = 0; c < 3; ++c)
+        if(std::size_t(mg.faces[f][c]) < S) normals_[mg.face_part[f]][std::size_t(mg.faces[f][c])] += n;
+    }
+  }
+
+  // How far each part's surface leans about the seam tangent at each seam
+  // vertex, against its mean lean along the whole seam (the angle from the
+  // frame's normal to the surface normal, both orthogonal to the tangent,
+  // minus its circular mean; averaged over the tangent window). A surface
+  // meeting the seam the same way all along (a tube's wall on a plane)
+  // leans 0 everywhere; a saddle-shaped border leans back and forth. The
+  // placed seam leans (1 - w) times A's lean plus w times B's; side `side`
+  // turns about the seam's tangent by the difference from its own. The
+  // angle between the two surfaces is thus never matched, only how it
+  // varies along the seam.
+  std::vector<double> twists(const Merge_data& mg, int side, const Eigen::MatrixXd& x, const Curve_frames& own) const
+  {
+    const std::size_t S = mg.seam.size();
+    const std::size_t k = std::size_t(std::max(1, int(std::lround(mg.settings.tangent_window * double(S)))));
+    std::vector<double> lean[2];
+    for(int p = 0; p < 2; ++p)
+    {
+      const Curve_frames cf = p == side ? own : curve_frames(mg, p, x);
+      std::vector<double> phi(S, 0.0);
+      std::vector<char> valid(S, 0);
+      double sc = 0.0, ss = 0.0;
+      for(std::size_t i = 0; i < S; ++i)
+      {
+        if(!(cf.chord[i] > 0.0)) continue;
+        const Eigen::Vector3d u = cf.F[i].col(0), t = cf.F[i].col(1), n = normals_[p][i];
+        const Eigen::Vector3d np = n - n.dot(t) * t;
+        if(!(np.norm() > 0.1 * n.norm())) continue; // the surface normal nearly along the seam
+        phi[i] = std::atan2(t.dot(u.cross(np)), u.dot(np));
+        valid[i] = 1;
+        sc += std::cos(phi[i]);
+        ss += std::sin(phi[i]);
+      }
+      const double mean = std::atan2(ss, sc);
+      std::vector<double> dev(S, 0.0);
+      for(std::size_t i = 0; i < S; ++i)
+        if(valid[i]) dev[i] = std::remainder(phi[i] - mean, 2.0 * M_PI);
+      lean[p].assign(S, 0.0);
+      for(std::size_t i = 0; i < S; ++i)
+      {
+        double sum = 0.0;
+        std::size_t count = 0;
+        for(std::size_t j = 0; j <= 2 * k && j < S; ++j)
+        {
+          const std::size_t m = (i + S - k % S + j) % S;
+          if(valid[m]) { sum += dev[m]; ++count; }
+        }
+        lean[p][i] = count ? sum / double(count) : 0.0;
+      }
+    }
+    std::vector<double> twist(S, 0.0);
+    for(std::size_t i = 0; i < S; ++i)
+      twist[i] = (1.0 - mg.weight) * lean[0][i] + mg.weight * lean[1][i] - lean[side][i];
+    return twist;
+  }
+
   using Part_deformation = Deformation_core<SolverTraits>;
   struct Part_field
   {
@@ -167,6 +260,7 @@ private:
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
   };
   Part_field field_[2];
+  std::vector<Eigen::Vector3d> normals_[2]; // each part's surface normal at the seam vertices
 };
 
 } // namespace internal
