@@ -114,13 +114,15 @@ public:
   static std::string clip(const std::string& w) { return printable(w); }
 
   // A count declared by a header, refused if the rest of the file cannot
-  // hold that many records of at least `min_bytes` bytes each.
+  // hold that many records of at least `min_bytes` bytes each; `what` is
+  // the records' name in the plural ("vertices").
   std::uint64_t declared(const std::string& w, std::uint64_t min_bytes, const char* what)
   {
-    const std::uint64_t n = count(w, std::uint64_t(std::numeric_limits<std::int32_t>::max()), what);
+    const std::string number = std::string("number of ") + what;
+    const std::uint64_t n = count(w, std::uint64_t(std::numeric_limits<std::int32_t>::max()), number.c_str());
     const std::uint64_t left = size_ > position() ? size_ - position() : 0;
     if(min_bytes > 0 && n > left / min_bytes)
-      fail("the header declares " + std::to_string(n) + " " + what + "s, more than the " + std::to_string(left) +
+      fail("the header declares " + std::to_string(n) + " " + what + ", more than the " + std::to_string(left) +
            " bytes left in the file can hold");
     return n;
   }
@@ -205,7 +207,7 @@ inline Indexed_shape read_off(Mesh_file_reader& r)
   }
   if(w.size() < first + 2) r.fail("the header needs the vertex and face counts");
   // a vertex line holds at least "0 0 0\n" (6 bytes), a face line "3 0 0 0\n" (8)
-  const std::uint64_t nv = r.declared(w[first], 6, "vertice"), nf = r.declared(w[first + 1], 8, "face");
+  const std::uint64_t nv = r.declared(w[first], 6, "vertices"), nf = r.declared(w[first + 1], 8, "faces");
   for(std::uint64_t i = 0; i < nv; ++i)
   {
     if(!r.next_words(w)) r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(nv) + " vertices");
@@ -346,7 +348,8 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
     std::uint64_t min_bytes = 0;
     for(const Property& p : e.properties)
       min_bytes += format == 0 ? 2 : (p.count_type.empty() ? type_size(p.type) : type_size(p.count_type));
-    r.declared(std::to_string(e.count), std::max<std::uint64_t>(min_bytes, 1), e.name == "vertex" ? "vertice" : "element");
+    r.declared(std::to_string(e.count), std::max<std::uint64_t>(min_bytes, 1),
+               (e.name == "vertex" ? std::string("vertices") : "'" + Mesh_file_reader::clip(e.name) + "' elements").c_str());
   }
   const bool swap = format == 2;
   const int one = 1;
