@@ -420,6 +420,38 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
   }
 }
 
+TEST_CASE("very different jagged borders: no face with three seam corners folds, at any weight", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // the merge benchmark's jagged case: zigzags of amplitude 0.12 and 0.08 (7 and
+  // 5 periods) on spheres of ring spacing about 0.10 and 0.14, the lower one 1.2 times larger
+  const Triangle_soup fine = PME::make_uv_sphere(30, 48), coarse = PME::make_uv_sphere(22, 31);
+  auto zig = [](const Eigen::Vector3d& c, double amp, double freq) { return c.z() - amp * std::sin(freq * std::atan2(c.y(), c.x())); };
+  Triangle_soup bottom = PME::select_faces(coarse, [&](const Eigen::Vector3d& c) { return zig(c, 0.08, 5.0) < 0.0; });
+  for(Eigen::Vector3d& p : bottom.points) p *= 1.2;
+  const Mesh a = pme_test::make_mesh<Mesh>(PME::select_faces(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.12, 7.0) > 0.0; }));
+  const Mesh b = pme_test::make_mesh<Mesh>(bottom);
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge());
+  CHECK(merger.report().seam_flips > 0); // the ears that the seam turns over were flipped away
+  const int S = int(merger.report().seam_vertices);
+  std::size_t folded = 0;
+  for(double w : {0.0, 0.25, 0.5, 0.75, 1.0})
+  {
+    merger.set_weight(w);
+    const Point_matrix X = merger.compute();
+    std::size_t ears_inward = 0;
+    for(const Triangle& t : merger.triangles())
+    {
+      const Eigen::Vector3d p0 = X.row(t[0]), p1 = X.row(t[1]), p2 = X.row(t[2]);
+      if(t[0] < S && t[1] < S && t[2] < S && (p1 - p0).cross(p2 - p0).dot(p0 + p1 + p2) <= 0.0) ++ears_inward;
+    }
+    CHECK(ears_inward == 0); // before: 14, 9, 5, 6 and 4 at these weights
+    folded += merger.report().flipped_faces;
+  }
+  // what is left folds on faces with a free corner: 72 in all (99 before the ears were flipped)
+  CHECK(folded <= 80);
+}
+
 TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")
 {
   using Mesh = pme_test::Polyhedron;

@@ -135,7 +135,7 @@ struct Merge_report
   std::size_t cut_faces = 0;             ///< faces of B removed by the cut
   bool exact_cut = false;                ///< B's faces were split along the landing curve
   std::size_t cut_snapped = 0;           ///< exact cut: vertices merged into the curve (slivers, band diagonals)
-  std::size_t seam_flips = 0;            ///< edges flipped near the seam for shape
+  std::size_t seam_flips = 0;            ///< edges flipped near the seam: for shape, and away from ears the seam would fold
   bool reoriented_b = false;             ///< mesh B's faces were reversed
   double weight = 0.5;                   ///< the seam weight used
   double max_seam_gap = 0.0;             ///< largest distance between corresponding points of the boundaries

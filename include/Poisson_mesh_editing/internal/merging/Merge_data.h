@@ -59,6 +59,23 @@ struct Merge_data
   Merge_report report;
 };
 
+// Each part's rest surface normal at every seam vertex: the area-weighted
+// normals of its stitched faces there (inserted seam points included).
+inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const Merge_data& mg)
+{
+  const std::size_t S = mg.seam.size();
+  std::array<std::vector<Eigen::Vector3d>, 2> normals;
+  for(std::vector<Eigen::Vector3d>& n : normals) n.assign(S, Eigen::Vector3d::Zero());
+  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+  {
+    const Eigen::Matrix3d& C = mg.corners[f];
+    const Eigen::Vector3d n = (C.row(1) - C.row(0)).cross(C.row(2) - C.row(0)).transpose();
+    for(int c = 0; c < 3; ++c)
+      if(std::size_t(mg.faces[f][c]) < S) normals[std::size_t(mg.face_part[f])][std::size_t(mg.faces[f][c])] += n;
+  }
+  return normals;
+}
+
 // The border cycle of B through vertex v.
 inline std::vector<int> border_through(const internal::Merge_part& p, int v)
 {

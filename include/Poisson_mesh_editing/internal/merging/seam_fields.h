@@ -19,6 +19,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -49,7 +50,7 @@ public:
       const Condition_data& d = pf.deformation->condition(pf.condition);
       for(std::size_t k = 0; k < d.vertices.size(); ++k) pf.frames.push_back(d.R[k] * d.F0[k]);
     }
-    surface_normals(mg);
+    normals_ = seam_surface_normals(mg);
   }
 
   // Rotation and scale of each seam vertex, from the frames of side `side`'s
@@ -182,21 +183,6 @@ private:
     return cf;
   }
 
-  // Each part's rest surface normal at every seam vertex: the area-weighted
-  // normals of its stitched faces there (inserted seam points included).
-  void surface_normals(const Merge_data& mg)
-  {
-    const std::size_t S = mg.seam.size();
-    for(int side = 0; side < 2; ++side) normals_[side].assign(S, Eigen::Vector3d::Zero());
-    for(std::size_t f = 0; f < mg.faces.size(); ++f)
-    {
-      const Eigen::Matrix3d& C = mg.corners[f];
-      const Eigen::Vector3d n = (C.row(1) - C.row(0)).cross(C.row(2) - C.row(0)).transpose();
-      for(int c = 0; c < 3; ++c)
-        if(std::size_t(mg.faces[f][c]) < S) normals_[mg.face_part[f]][std::size_t(mg.faces[f][c])] += n;
-    }
-  }
-
   // How far each part's surface leans about the seam tangent at each seam
   // vertex, against its mean lean along the whole seam (the angle from the
   // frame's normal to the surface normal, both orthogonal to the tangent,
@@ -260,7 +246,7 @@ private:
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
   };
   Part_field field_[2];
-  std::vector<Eigen::Vector3d> normals_[2]; // each part's surface normal at the seam vertices
+  std::array<std::vector<Eigen::Vector3d>, 2> normals_; // each part's rest surface normal at the seam vertices
 };
 
 } // namespace internal

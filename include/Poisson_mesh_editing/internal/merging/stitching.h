@@ -139,6 +139,43 @@ inline std::vector<int> seam_depths(const Merge_data& mg, int rings)
   return depth;
 }
 
+// The merged faces' edges (undirected) and the up to two faces at each.
+using Edge_faces = std::unordered_map<std::uint64_t, std::array<int, 2>>;
+
+inline std::uint64_t undirected_key(int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); }
+
+inline Edge_faces edge_faces(const Merge_data& mg)
+{
+  Edge_faces at;
+  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+    for(int c = 0; c < 3; ++c)
+    {
+      auto it = at.emplace(undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), std::array<int, 2>{{-1, -1}}).first;
+      it->second[it->second[0] < 0 ? 0 : 1] = int(f);
+    }
+  return at;
+}
+
+// Flips edge a -> b of f1 = (a, b, c), shared with f2 = (b, a, d), into
+// f1 = (a, d, c) and f2 = (d, b, c); their rest corners from `rest(v)`.
+template <class Rest>
+void flip_edge(Merge_data& mg, Edge_faces& at, int f1, int f2, int a, int b, int c, int d, const Rest& rest)
+{
+  mg.faces[std::size_t(f1)] = Triangle{{a, d, c}};
+  mg.faces[std::size_t(f2)] = Triangle{{d, b, c}};
+  for(int f : {f1, f2})
+    for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = rest(mg.faces[std::size_t(f)][r]).transpose();
+  at.erase(undirected_key(a, b));
+  at[undirected_key(c, d)] = {{f1, f2}};
+  auto move = [&](int u, int v, int from, int to) {
+    for(int& g : at[undirected_key(u, v)])
+      if(g == from) g = to;
+  };
+  move(a, d, f2, f1);
+  move(b, c, f1, f2);
+  ++mg.report.seam_flips;
+}
+
 // Edge flips near the seam (ours): the split and fanned faces of both
 // boundaries, and the faces of a cut, are re-triangulated for shape. An
 // edge shared by two faces of one part, within `rings` vertex rings of the
@@ -154,14 +191,8 @@ inline void flip_near_seam(Merge_data& mg, int rings)
     return std::size_t(v) < S ? mg.seam[std::size_t(v)].rest[side] : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
   };
   const std::vector<int> depth = seam_depths(mg, rings);
-  auto key = [](int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); };
-  std::unordered_map<std::uint64_t, std::array<int, 2>> at; // edge -> its (up to) two faces
-  for(std::size_t f = 0; f < mg.faces.size(); ++f)
-    for(int c = 0; c < 3; ++c)
-    {
-      auto it = at.emplace(key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), std::array<int, 2>{{-1, -1}}).first;
-      it->second[it->second[0] < 0 ? 0 : 1] = int(f);
-    }
+  const auto key = undirected_key;
+  Edge_faces at = edge_faces(mg);
   auto normal = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
     return Eigen::Vector3d((b - a).cross(c - a));
   };
@@ -201,22 +232,91 @@ inline void flip_near_seam(Merge_data& mg, int rings)
     const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
     const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
     if(!(after > before + 1e-9)) continue;
-    mg.faces[std::size_t(f1)] = Triangle{{a, d, c}};
-    mg.faces[std::size_t(f2)] = Triangle{{d, b, c}};
-    for(int f : {f1, f2})
-      for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = rest(side, mg.faces[std::size_t(f)][r]).transpose();
-    at.erase(it);
-    at[key(c, d)] = {{f1, f2}};
-    auto move = [&](int u, int v, int from, int to) {
-      std::array<int, 2>& fs = at[key(u, v)];
-      for(int& g : fs)
-        if(g == from) g = to;
-    };
-    move(a, d, f2, f1);
-    move(b, c, f1, f2);
+    flip_edge(mg, at, f1, f2, a, b, c, d, [&](int v) { return rest(side, v); });
     for(const auto& e : {std::make_pair(a, d), std::make_pair(d, b), std::make_pair(b, c), std::make_pair(c, a)})
       queue.push_back(key(e.first, e.second));
-    ++mg.report.seam_flips;
+  }
+}
+
+// Ears (ours): a face with its three corners on the seam has no free vertex:
+// the placed seam alone decides which way it faces. Where the other part's
+// border turns the other way there (the same three seam points face against
+// the other part's surface in its rest shape), the seam folds the ear at some
+// weight. Such an ear's edge to a face of its own part with a free opposite
+// corner is flipped (when the two new faces face the part's way in its rest
+// shape), which leaves two faces with a free corner each. Ears that face the
+// same way on both borders stay (a part cut and merged back keeps its faces).
+inline void remove_seam_ears(Merge_data& mg)
+{
+  const std::size_t S = mg.seam.size();
+  auto rest = [&](int side, int v) -> Eigen::Vector3d {
+    return std::size_t(v) < S ? mg.seam[std::size_t(v)].rest[side] : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
+  };
+  const auto key = undirected_key;
+  Edge_faces at = edge_faces(mg);
+  auto normal = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    return Eigen::Vector3d((b - a).cross(c - a));
+  };
+  const std::array<std::vector<Eigen::Vector3d>, 2> surface = seam_surface_normals(mg);
+  auto folding_ear = [&](std::size_t f) {
+    const Triangle& t = mg.faces[f];
+    const int other = 1 - mg.face_part[f];
+    const Eigen::Vector3d n = normal(rest(other, t[0]), rest(other, t[1]), rest(other, t[2]));
+    const Eigen::Vector3d N = surface[std::size_t(other)][std::size_t(t[0])] + surface[std::size_t(other)][std::size_t(t[1])] +
+                              surface[std::size_t(other)][std::size_t(t[2])];
+    return !(n.dot(N) > 0.0);
+  };
+  // the folding ears and the ears joined to them (a chain of ears along the
+  // border is flipped from its end where a free corner is)
+  auto is_ear = [&](std::size_t f) {
+    const Triangle& t = mg.faces[f];
+    return std::size_t(t[0]) < S && std::size_t(t[1]) < S && std::size_t(t[2]) < S;
+  };
+  std::vector<char> marked(mg.faces.size(), 0);
+  std::vector<std::size_t> stack;
+  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+    if(is_ear(f) && folding_ear(f)) { marked[f] = 1; stack.push_back(f); }
+  while(!stack.empty())
+  {
+    const std::size_t f = stack.back();
+    stack.pop_back();
+    for(int i = 0; i < 3; ++i)
+      for(int g : at[key(mg.faces[f][i], mg.faces[f][(i + 1) % 3])])
+        if(g >= 0 && !marked[std::size_t(g)] && mg.face_part[std::size_t(g)] == mg.face_part[f] && is_ear(std::size_t(g)))
+        {
+          marked[std::size_t(g)] = 1;
+          stack.push_back(std::size_t(g));
+        }
+  }
+  for(bool changed = true; changed;)
+  {
+    changed = false;
+    for(std::size_t f1 = 0; f1 < mg.faces.size(); ++f1)
+    {
+      if(!marked[f1] || !is_ear(f1)) continue;
+      const int side = mg.face_part[f1];
+      for(int i = 0; i < 3; ++i)
+      {
+        const Triangle t1 = mg.faces[f1];
+        const int a = t1[i], b = t1[(i + 1) % 3], c = t1[(i + 2) % 3];
+        const auto it = at.find(key(a, b));
+        if(it == at.end() || it->second[1] < 0) continue;
+        const int f2 = it->second[0] == int(f1) ? it->second[1] : it->second[0];
+        if(mg.face_part[std::size_t(f2)] != side) continue;
+        int d = -1;
+        const Triangle t2 = mg.faces[std::size_t(f2)];
+        for(int j = 0; j < 3; ++j)
+          if(t2[j] == b && t2[(j + 1) % 3] == a) d = t2[(j + 2) % 3];
+        if(d < 0 || std::size_t(d) < S || at.count(key(c, d))) continue;
+        const Eigen::Vector3d pa = rest(side, a), pb = rest(side, b), pc = rest(side, c), pd = rest(side, d);
+        const Eigen::Vector3d avg = normal(pa, pb, pc).normalized() + normal(pb, pa, pd).normalized();
+        const Eigen::Vector3d m1 = normal(pa, pd, pc), m2 = normal(pd, pb, pc);
+        if(!(m1.dot(avg) > 0.0 && m2.dot(avg) > 0.0)) continue;
+        flip_edge(mg, at, int(f1), f2, a, b, c, d, [&](int v) { return rest(side, v); });
+        changed = true;
+        break;
+      }
+    }
   }
 }
 
@@ -342,6 +442,7 @@ inline void stitch(Merge_data& mg)
   mg.report.faces = mg.faces.size();
   const int flips = mg.settings.seam_flip_rings >= 0 ? mg.settings.seam_flip_rings : (mg.b_cut_index.empty() ? 0 : 2);
   if(flips > 0) flip_near_seam(mg, flips);
+  remove_seam_ears(mg);
 }
 
 } // namespace internal
