@@ -508,6 +508,29 @@ def fig_merging(run):
     render("merging_seam", [Panel(*close_up(run.path("edge_cut.off")), 0, 0, "cut along B's edges", ORANGE, edges=True),
                             Panel(*close_up(run.path("exact_cut.off")), 1, 0, "exact cut", BLUE, edges=True)],
            yaw=-135, pitch=55, width=1150)
+    # Seam frames on a saddle: a 32-gon tube cast down onto z = 0.5 (x^2 - y^2),
+    # with curve-plane frames and with frames following the surfaces.
+    n = 60
+    V = [(-1 + 2.0 * i / n, -1 + 2.0 * j / n) for j in range(n + 1) for i in range(n + 1)]
+    V = [(x, y, 0.5 * (x * x - y * y)) for x, y in V]
+    F = []
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+    with open(run.path("saddle.off"), "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        f.writelines("%.17g %.17g %.17g\n" % v for v in V)
+        f.writelines("3 %d %d %d\n" % t for t in F)
+    run.generate("tube32.off", "open-tube", 32, 12, 0.4, 0.3, 1.2, 1)
+    for out, extra in (("upright.off", ["--plane-frames"]), ("leaning.off", [])):
+        run.tool("examples/pme_merge", run.path("tube32.off"), run.path("saddle.off"), "-o", run.path(out),
+                 "--project", "0,0,-1", *extra)
+    render("merging_saddle", [Panel(*read_mesh(run.path("upright.off")), 0, 0, "curve-plane frames (--plane-frames)",
+                                    ORANGE, edges=True),
+                              Panel(*read_mesh(run.path("leaning.off")), 1, 0, "frames following the surfaces", BLUE,
+                                    edges=True)],
+           yaw=40, pitch=12, width=820)
 
 
 def fig_engine(run):
