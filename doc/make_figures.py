@@ -444,6 +444,23 @@ def fig_denoising(run):
     render("denoising_cube", panels, yaw=35, pitch=28, colorbar=("0 deg", "20+ deg"))
 
 
+def write_height_field(path, n, height):
+    """An n x n grid on [-1, 1]^2 lifted to z = height(x, y), two triangles
+    per cell, written as OFF; returns its vertices and faces."""
+    V = [(-1 + 2.0 * i / n, -1 + 2.0 * j / n) for j in range(n + 1) for i in range(n + 1)]
+    V = [(x, y, height(x, y)) for x, y in V]
+    F = []
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+    with open(path, "w") as f:
+        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
+        f.writelines("%.17g %.17g %.17g\n" % v for v in V)
+        f.writelines("3 %d %d %d\n" % t for t in F)
+    return V, F
+
+
 def fig_merging(run):
     run.generate("upper.off", "hemisphere", 32, 40, 1, "upper")
     run.generate("lower.off", "hemisphere", 32, 40, 1.5, "lower")
@@ -510,18 +527,7 @@ def fig_merging(run):
            yaw=-135, pitch=55, width=1150)
     # Seam frames on a saddle: a 32-gon tube cast down onto z = 0.5 (x^2 - y^2),
     # with curve-plane frames and with frames following the surfaces.
-    n = 60
-    V = [(-1 + 2.0 * i / n, -1 + 2.0 * j / n) for j in range(n + 1) for i in range(n + 1)]
-    V = [(x, y, 0.5 * (x * x - y * y)) for x, y in V]
-    F = []
-    for j in range(n):
-        for i in range(n):
-            a = j * (n + 1) + i
-            F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
-    with open(run.path("saddle.off"), "w") as f:
-        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
-        f.writelines("%.17g %.17g %.17g\n" % v for v in V)
-        f.writelines("3 %d %d %d\n" % t for t in F)
+    write_height_field(run.path("saddle.off"), 60, lambda x, y: 0.5 * (x * x - y * y))
     run.generate("tube32.off", "open-tube", 32, 12, 0.4, 0.3, 1.2, 1)
     for out, extra in (("upright.off", ["--plane-frames"]), ("leaning.off", [])):
         run.tool("examples/pme_merge", run.path("tube32.off"), run.path("saddle.off"), "-o", run.path(out),
@@ -546,18 +552,9 @@ def fig_multires(run):
     """One edit of a bumpy plane (border fixed, a disc lifted and turned) at
     full resolution and on a mesh pyramid's coarsest level (pme_deform
     --multires), with the distance between the two coloured."""
-    n, k = 150, 50.0
-    V = [(-1 + 2.0 * i / n, -1 + 2.0 * j / n) for j in range(n + 1) for i in range(n + 1)]
-    V = [(x, y, 0.05 * math.sin(2.2 * x) * math.cos(1.7 * y) + 0.02 * math.sin(k * x) * math.sin(k * y)) for x, y in V]
-    F = []
-    for j in range(n):
-        for i in range(n):
-            a = j * (n + 1) + i
-            F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
-    with open(run.path("plane.off"), "w") as f:
-        f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
-        f.writelines("%.17g %.17g %.17g\n" % v for v in V)
-        f.writelines("3 %d %d %d\n" % t for t in F)
+    k = 50.0
+    V, F = write_height_field(run.path("plane.off"), 150, lambda x, y: 0.05 * math.sin(2.2 * x) * math.cos(1.7 * y) +
+                           0.02 * math.sin(k * x) * math.sin(k * y))
     with open(run.path("plane.sel"), "w") as f:
         for x, y, _ in V:
             f.write("0\n" if max(abs(x), abs(y)) > 1 - 1e-9 else "2\n" if x * x + y * y < 0.2 ** 2 else "1\n")
