@@ -50,30 +50,40 @@ public:
       const Condition_data& d = pf.deformation->condition(pf.condition);
       for(std::size_t k = 0; k < d.vertices.size(); ++k) pf.frames.push_back(d.R[k] * d.F0[k]);
     }
-    normals_ = seam_surface_normals(mg);
+    // the borders' frames and leans depend on the rest shapes only
+    const std::array<std::vector<Eigen::Vector3d>, 2> normals = seam_surface_normals(mg);
+    for(int side = 0; side < 2; ++side)
+    {
+      border_frames_[side] = curve_frames(mg, side, Eigen::MatrixXd());
+      lean_[side] = leans(mg, border_frames_[side], normals[std::size_t(side)]);
+    }
   }
 
   // Rotation and scale of each seam vertex, from the frames of side `side`'s
   // seam to those of the placed seam x (rows 0 .. S-1). A frame is the
   // curve's tangent (a chord over the window), its mean-plane normal made
   // orthogonal to it, and their cross product; with `surface_frames`, the
-  // placed seam's frame is also turned about its tangent by how the
-  // surfaces lean there (twists()).
+  // placed seam's frame is also turned about its tangent: the placed seam
+  // leans (1 - w) times A's lean plus w times B's (leans()), and the side
+  // turns by the difference from its own lean.
   void seam_changes(const Merge_data& mg, int side, const Eigen::MatrixXd& x, std::vector<Eigen::Quaterniond>& q, std::vector<double>& s) const
   {
     const std::size_t S = mg.seam.size();
-    const Curve_frames side_frames = curve_frames(mg, side, x), seam_frames = curve_frames(mg, 2, x);
-    std::vector<double> twist;
-    if(mg.settings.surface_frames) twist = twists(mg, side, x, side_frames);
+    const Curve_frames& own = border_frames_[side];
+    const Curve_frames seam = curve_frames(mg, 2, x);
     q.assign(S, Eigen::Quaterniond::Identity());
     s.assign(S, 1.0);
     for(std::size_t i = 0; i < S; ++i)
     {
-      const double c0 = side_frames.chord[i], c1 = seam_frames.chord[i];
+      const double c0 = own.chord[i], c1 = seam.chord[i];
       if(!(c0 > 0.0) || !(c1 > 0.0)) continue;
-      Eigen::Matrix3d F1 = seam_frames.F[i];
-      if(!twist.empty()) F1 = Eigen::AngleAxisd(twist[i], F1.col(1)).toRotationMatrix() * F1;
-      q[i] = Eigen::Quaterniond(F1 * side_frames.F[i].transpose()).normalized();
+      Eigen::Matrix3d F1 = seam.F[i];
+      if(mg.settings.surface_frames)
+      {
+        const double twist = (1.0 - mg.weight) * lean_[0][i] + mg.weight * lean_[1][i] - lean_[side][i];
+        F1 = Eigen::AngleAxisd(twist, F1.col(1)).toRotationMatrix() * F1;
+      }
+      q[i] = Eigen::Quaterniond(F1 * own.F[i].transpose()).normalized();
       s[i] = c1 / c0;
     }
   }
@@ -146,8 +156,9 @@ public:
   }
 
 private:
-  // The frames of one curve (0: border A, 1: border B, 2: the placed seam x)
-  // at the seam vertices, and the chord lengths (0 where degenerate).
+  // The frames of one curve (0: border A, 1: border B, 2: the placed seam x,
+  // unused for the borders) at the seam vertices, and the chord lengths (0
+  // where degenerate).
   struct Curve_frames
   {
     std::vector<Eigen::Matrix3d> F;
@@ -157,7 +168,7 @@ private:
   static Curve_frames curve_frames(const Merge_data& mg, int which, const Eigen::MatrixXd& x)
   {
     const std::size_t S = mg.seam.size();
-    const std::size_t k = std::size_t(std::max(1, int(std::lround(mg.settings.tangent_window * double(S))))) % S;
+    const std::size_t k = window(mg) % S;
     auto curve = [&](std::size_t i) -> Eigen::Vector3d {
       return which == 2 ? Eigen::Vector3d(x.row(Eigen::Index(i)).transpose()) : mg.seam[i].rest[which];
     };
@@ -183,59 +194,53 @@ private:
     return cf;
   }
 
-  // How far each part's surface leans about the seam tangent at each seam
-  // vertex, against its mean lean along the whole seam (the angle from the
-  // frame's normal to the surface normal, both orthogonal to the tangent,
-  // minus its circular mean; averaged over the tangent window). A surface
-  // meeting the seam the same way all along (a tube's wall on a plane)
-  // leans 0 everywhere; a saddle-shaped border leans back and forth. The
-  // placed seam leans (1 - w) times A's lean plus w times B's; side `side`
-  // turns about the seam's tangent by the difference from its own. The
-  // angle between the two surfaces is thus never matched, only how it
-  // varies along the seam.
-  std::vector<double> twists(const Merge_data& mg, int side, const Eigen::MatrixXd& x, const Curve_frames& own) const
+  // Seam vertices on each side of a tangent chord.
+  static std::size_t window(const Merge_data& mg)
   {
-    const std::size_t S = mg.seam.size();
-    const std::size_t k = std::size_t(std::max(1, int(std::lround(mg.settings.tangent_window * double(S)))));
-    std::vector<double> lean[2];
-    for(int p = 0; p < 2; ++p)
-    {
-      const Curve_frames cf = p == side ? own : curve_frames(mg, p, x);
-      std::vector<double> phi(S, 0.0);
-      std::vector<char> valid(S, 0);
-      double sc = 0.0, ss = 0.0;
-      for(std::size_t i = 0; i < S; ++i)
-      {
-        if(!(cf.chord[i] > 0.0)) continue;
-        const Eigen::Vector3d u = cf.F[i].col(0), t = cf.F[i].col(1), n = normals_[p][i];
-        const Eigen::Vector3d np = n - n.dot(t) * t;
-        if(!(np.norm() > 0.1 * n.norm())) continue; // the surface normal nearly along the seam
-        phi[i] = std::atan2(t.dot(u.cross(np)), u.dot(np));
-        valid[i] = 1;
-        sc += std::cos(phi[i]);
-        ss += std::sin(phi[i]);
-      }
-      const double mean = std::atan2(ss, sc);
-      std::vector<double> dev(S, 0.0);
-      for(std::size_t i = 0; i < S; ++i)
-        if(valid[i]) dev[i] = std::remainder(phi[i] - mean, 2.0 * M_PI);
-      lean[p].assign(S, 0.0);
-      for(std::size_t i = 0; i < S; ++i)
-      {
-        double sum = 0.0;
-        std::size_t count = 0;
-        for(std::size_t j = 0; j <= 2 * k && j < S; ++j)
-        {
-          const std::size_t m = (i + S - k % S + j) % S;
-          if(valid[m]) { sum += dev[m]; ++count; }
-        }
-        lean[p][i] = count ? sum / double(count) : 0.0;
-      }
-    }
-    std::vector<double> twist(S, 0.0);
+    return std::size_t(std::max(1, int(std::lround(mg.settings.tangent_window * double(mg.seam.size())))));
+  }
+
+  // How far a part's surface leans about the seam tangent at each seam
+  // vertex, against its mean lean along the whole seam (the angle from the
+  // border frame's normal to the surface normal, both orthogonal to the
+  // tangent, minus its circular mean; averaged over the tangent window). A
+  // surface meeting the seam the same way all along (a tube's wall on a
+  // plane) leans 0 everywhere; a saddle-shaped border leans back and forth.
+  // Only how the angle between the two surfaces varies along the seam is
+  // followed, never the angle itself.
+  static std::vector<double> leans(const Merge_data& mg, const Curve_frames& border, const std::vector<Eigen::Vector3d>& normals)
+  {
+    const std::size_t S = mg.seam.size(), k = window(mg);
+    std::vector<double> phi(S, 0.0);
+    std::vector<char> valid(S, 0);
+    double sc = 0.0, ss = 0.0;
     for(std::size_t i = 0; i < S; ++i)
-      twist[i] = (1.0 - mg.weight) * lean[0][i] + mg.weight * lean[1][i] - lean[side][i];
-    return twist;
+    {
+      if(!(border.chord[i] > 0.0)) continue;
+      const Eigen::Vector3d u = border.F[i].col(0), t = border.F[i].col(1), n = normals[i];
+      const Eigen::Vector3d np = n - n.dot(t) * t;
+      if(!(np.norm() > 0.1 * n.norm())) continue; // the surface normal nearly along the seam
+      phi[i] = std::atan2(t.dot(u.cross(np)), u.dot(np));
+      valid[i] = 1;
+      sc += std::cos(phi[i]);
+      ss += std::sin(phi[i]);
+    }
+    const double mean = std::atan2(ss, sc);
+    std::vector<double> dev(S, 0.0), lean(S, 0.0);
+    for(std::size_t i = 0; i < S; ++i)
+      if(valid[i]) dev[i] = std::remainder(phi[i] - mean, 2.0 * M_PI);
+    for(std::size_t i = 0; i < S; ++i)
+    {
+      double sum = 0.0;
+      std::size_t count = 0;
+      for(std::size_t j = 0; j <= 2 * k && j < S; ++j)
+      {
+        const std::size_t m = (i + S - k % S + j) % S;
+        if(valid[m]) { sum += dev[m]; ++count; }
+      }
+      lean[i] = count ? sum / double(count) : 0.0;
+    }
+    return lean;
   }
 
   using Part_deformation = Deformation_core<SolverTraits>;
@@ -246,7 +251,8 @@ private:
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
   };
   Part_field field_[2];
-  std::array<std::vector<Eigen::Vector3d>, 2> normals_; // each part's rest surface normal at the seam vertices
+  Curve_frames border_frames_[2];     // of border A and border B, at the seam vertices
+  std::array<std::vector<double>, 2> lean_; // each part's lean at the seam vertices (leans())
 };
 
 } // namespace internal

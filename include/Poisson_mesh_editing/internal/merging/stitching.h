@@ -156,15 +156,45 @@ inline Edge_faces edge_faces(const Merge_data& mg)
   return at;
 }
 
+// A merged vertex's rest position in part `side` (seam vertices have one per part).
+inline Eigen::Vector3d rest_in(const Merge_data& mg, int side, int v)
+{
+  return std::size_t(v) < mg.seam.size() ? mg.seam[std::size_t(v)].rest[side]
+                                         : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
+}
+
+inline Eigen::Vector3d triangle_normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  return (b - a).cross(c - a);
+}
+
+// The corner of face f opposite its edge b -> a (-1 if it has no such edge).
+inline int opposite_corner(const Merge_data& mg, int f, int a, int b)
+{
+  const Triangle& t = mg.faces[std::size_t(f)];
+  for(int j = 0; j < 3; ++j)
+    if(t[j] == b && t[(j + 1) % 3] == a) return t[(j + 2) % 3];
+  return -1;
+}
+
+// Whether flipping edge a -> b of (a, b, c) and (b, a, d) gives two faces that
+// both face the way the two old faces do on average (the quad is convex).
+inline bool flip_keeps_facing(const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& pc,
+                              const Eigen::Vector3d& pd)
+{
+  const Eigen::Vector3d avg = triangle_normal(pa, pb, pc).normalized() + triangle_normal(pb, pa, pd).normalized();
+  const Eigen::Vector3d m1 = triangle_normal(pa, pd, pc), m2 = triangle_normal(pd, pb, pc);
+  return m1.dot(avg) > 0.0 && m2.dot(avg) > 0.0 && m1.norm() > 0.0 && m2.norm() > 0.0;
+}
+
 // Flips edge a -> b of f1 = (a, b, c), shared with f2 = (b, a, d), into
-// f1 = (a, d, c) and f2 = (d, b, c); their rest corners from `rest(v)`.
-template <class Rest>
-void flip_edge(Merge_data& mg, Edge_faces& at, int f1, int f2, int a, int b, int c, int d, const Rest& rest)
+// f1 = (a, d, c) and f2 = (d, b, c), both of part `side`, with their rest corners anew.
+inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, int a, int b, int c, int d)
 {
   mg.faces[std::size_t(f1)] = Triangle{{a, d, c}};
   mg.faces[std::size_t(f2)] = Triangle{{d, b, c}};
   for(int f : {f1, f2})
-    for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = rest(mg.faces[std::size_t(f)][r]).transpose();
+    for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = rest_in(mg, side, mg.faces[std::size_t(f)][r]).transpose();
   at.erase(undirected_key(a, b));
   at[undirected_key(c, d)] = {{f1, f2}};
   auto move = [&](int u, int v, int from, int to) {
@@ -187,15 +217,9 @@ void flip_edge(Merge_data& mg, Edge_faces& at, int f1, int f2, int a, int b, int
 inline void flip_near_seam(Merge_data& mg, int rings)
 {
   const std::size_t S = mg.seam.size();
-  auto rest = [&](int side, int v) -> Eigen::Vector3d {
-    return std::size_t(v) < S ? mg.seam[std::size_t(v)].rest[side] : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
-  };
   const std::vector<int> depth = seam_depths(mg, rings);
   const auto key = undirected_key;
   Edge_faces at = edge_faces(mg);
-  auto normal = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    return Eigen::Vector3d((b - a).cross(c - a));
-  };
   auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
   std::vector<std::uint64_t> queue;
   for(const auto& e : at) queue.push_back(e.first);
@@ -212,27 +236,26 @@ inline void flip_near_seam(Merge_data& mg, int rings)
     const int side = mg.face_part[std::size_t(f1)];
     if(mg.face_part[std::size_t(f2)] != side) continue;
     // f1 = (a, b, c) with a -> b, f2 = (b, a, d)
-    const Triangle t1 = mg.faces[std::size_t(f1)], t2 = mg.faces[std::size_t(f2)];
-    int a = -1, b = -1, c = -1, d = -1;
+    const Triangle t1 = mg.faces[std::size_t(f1)];
+    int a = -1, b = -1, c = -1;
     for(int i = 0; i < 3; ++i)
       if(key(t1[i], t1[(i + 1) % 3]) == k) { a = t1[i]; b = t1[(i + 1) % 3]; c = t1[(i + 2) % 3]; }
-    for(int i = 0; i < 3; ++i)
-      if(t2[i] == b && t2[(i + 1) % 3] == a) d = t2[(i + 2) % 3];
-    if(a < 0 || d < 0 || c == d) continue;
+    const int d = a < 0 ? -1 : opposite_corner(mg, f2, a, b);
+    if(d < 0 || c == d) continue;
     if(std::size_t(a) < S && std::size_t(b) < S) continue; // the seam stays
     // nor may a face of A get three seam corners (pressed flat onto B after a cut)
     if(side == 0 && std::size_t(c) < S && std::size_t(d) < S) continue;
     if(!(near(a) && near(b) && near(c) && near(d))) continue;
     if(at.count(key(c, d))) continue;
-    const Eigen::Vector3d pa = rest(side, a), pb = rest(side, b), pc = rest(side, c), pd = rest(side, d);
-    const Eigen::Vector3d n1 = normal(pa, pb, pc), n2 = normal(pb, pa, pd);
+    const Eigen::Vector3d pa = rest_in(mg, side, a), pb = rest_in(mg, side, b), pc = rest_in(mg, side, c),
+                          pd = rest_in(mg, side, d);
+    const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
     if(!(n1.norm() > 0.0 && n2.norm() > 0.0) || n1.normalized().dot(n2.normalized()) < coplanar) continue;
-    const Eigen::Vector3d m1 = normal(pa, pd, pc), m2 = normal(pd, pb, pc), avg = n1.normalized() + n2.normalized();
-    if(!(m1.dot(avg) > 0.0 && m2.dot(avg) > 0.0) || !(m1.norm() > 0.0 && m2.norm() > 0.0)) continue;
+    if(!flip_keeps_facing(pa, pb, pc, pd)) continue;
     const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
     const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
     if(!(after > before + 1e-9)) continue;
-    flip_edge(mg, at, f1, f2, a, b, c, d, [&](int v) { return rest(side, v); });
+    flip_edge(mg, at, side, f1, f2, a, b, c, d);
     for(const auto& e : {std::make_pair(a, d), std::make_pair(d, b), std::make_pair(b, c), std::make_pair(c, a)})
       queue.push_back(key(e.first, e.second));
   }
@@ -249,19 +272,13 @@ inline void flip_near_seam(Merge_data& mg, int rings)
 inline void remove_seam_ears(Merge_data& mg)
 {
   const std::size_t S = mg.seam.size();
-  auto rest = [&](int side, int v) -> Eigen::Vector3d {
-    return std::size_t(v) < S ? mg.seam[std::size_t(v)].rest[side] : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
-  };
   const auto key = undirected_key;
   Edge_faces at = edge_faces(mg);
-  auto normal = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    return Eigen::Vector3d((b - a).cross(c - a));
-  };
   const std::array<std::vector<Eigen::Vector3d>, 2> surface = seam_surface_normals(mg);
   auto folding_ear = [&](std::size_t f) {
     const Triangle& t = mg.faces[f];
     const int other = 1 - mg.face_part[f];
-    const Eigen::Vector3d n = normal(rest(other, t[0]), rest(other, t[1]), rest(other, t[2]));
+    const Eigen::Vector3d n = triangle_normal(rest_in(mg, other, t[0]), rest_in(mg, other, t[1]), rest_in(mg, other, t[2]));
     const Eigen::Vector3d N = surface[std::size_t(other)][std::size_t(t[0])] + surface[std::size_t(other)][std::size_t(t[1])] +
                               surface[std::size_t(other)][std::size_t(t[2])];
     return !(n.dot(N) > 0.0);
@@ -303,16 +320,11 @@ inline void remove_seam_ears(Merge_data& mg)
         if(it == at.end() || it->second[1] < 0) continue;
         const int f2 = it->second[0] == int(f1) ? it->second[1] : it->second[0];
         if(mg.face_part[std::size_t(f2)] != side) continue;
-        int d = -1;
-        const Triangle t2 = mg.faces[std::size_t(f2)];
-        for(int j = 0; j < 3; ++j)
-          if(t2[j] == b && t2[(j + 1) % 3] == a) d = t2[(j + 2) % 3];
+        const int d = opposite_corner(mg, f2, a, b);
         if(d < 0 || std::size_t(d) < S || at.count(key(c, d))) continue;
-        const Eigen::Vector3d pa = rest(side, a), pb = rest(side, b), pc = rest(side, c), pd = rest(side, d);
-        const Eigen::Vector3d avg = normal(pa, pb, pc).normalized() + normal(pb, pa, pd).normalized();
-        const Eigen::Vector3d m1 = normal(pa, pd, pc), m2 = normal(pd, pb, pc);
-        if(!(m1.dot(avg) > 0.0 && m2.dot(avg) > 0.0)) continue;
-        flip_edge(mg, at, int(f1), f2, a, b, c, d, [&](int v) { return rest(side, v); });
+        if(!flip_keeps_facing(rest_in(mg, side, a), rest_in(mg, side, b), rest_in(mg, side, c), rest_in(mg, side, d)))
+          continue;
+        flip_edge(mg, at, side, int(f1), f2, a, b, c, d);
         changed = true;
         break;
       }
