@@ -169,6 +169,9 @@ int run(int argc, char** argv)
       std::cerr << ", " << r.cut_faces << " faces of B cut out"
                 << (r.exact_cut ? " along the landing curve" : " along its edges");
     if(r.reoriented_b) std::cerr << ", B's faces reversed";
+    if(r.folded_before_unfolding)
+      std::cerr << ", " << r.folded_before_unfolding << " folded faces unfolded (" << r.unfolded_vertices
+                << " vertices moved" << (r.seam_ears ? ", " + std::to_string(r.seam_ears) + " seam ears" : std::string()) << ")";
     if(r.flipped_faces) std::cerr << ", WARNING: " << r.flipped_faces << " faces flipped";
     if(r.smoothed_faces) std::cerr << ", " << r.smoothed_faces << " seam faces smoothed";
     std::cerr << ", " << seconds << " s)\n";

@@ -420,7 +420,7 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
   }
 }
 
-TEST_CASE("very different jagged borders: no face with three seam corners folds, at any weight", "[merging]")
+TEST_CASE("very different jagged borders: no face folds, at any weight", "[merging]")
 {
   using Mesh = pme_test::Surface_mesh;
   // the merge benchmark's jagged case: zigzags of amplitude 0.12 and 0.08 (7 and
@@ -431,25 +431,52 @@ TEST_CASE("very different jagged borders: no face with three seam corners folds,
   for(Eigen::Vector3d& p : bottom.points) p *= 1.2;
   const Mesh a = pme_test::make_mesh<Mesh>(PME::select_faces(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.12, 7.0) > 0.0; }));
   const Mesh b = pme_test::make_mesh<Mesh>(bottom);
-  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge());
+  PME::Merge_settings kept;
+  kept.unfold = false;
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge()), plain(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), kept);
   CHECK(merger.report().seam_flips > 0); // the ears that the seam turns over were flipped away
   const int S = int(merger.report().seam_vertices);
-  std::size_t folded = 0;
+  const std::size_t faces = merger.triangles().size();
+  std::size_t solve_folds = 0, ears = 0;
   for(double w : {0.0, 0.25, 0.5, 0.75, 1.0})
   {
+    INFO("weight " << w);
     merger.set_weight(w);
-    const Point_matrix X = merger.compute();
-    std::size_t ears_inward = 0;
+    plain.set_weight(w);
+    const Point_matrix X = merger.compute(), Y = plain.compute();
+    // the merged surface is two spheres joined: faces face away from the
+    // centre, but for two the placed seam's frames turn by about 90 degrees
+    // (their maps turn them alike) at weights 0, 0.5 and 1
+    std::size_t inward = 0;
     for(const Triangle& t : merger.triangles())
     {
       const Eigen::Vector3d p0 = X.row(t[0]), p1 = X.row(t[1]), p2 = X.row(t[2]);
-      if(t[0] < S && t[1] < S && t[2] < S && (p1 - p0).cross(p2 - p0).dot(p0 + p1 + p2) <= 0.0) ++ears_inward;
+      inward += (p1 - p0).cross(p2 - p0).dot(p0 + p1 + p2) <= 0.0;
     }
-    CHECK(ears_inward == 0); // before: 14, 9, 5, 6 and 4 at these weights
-    folded += merger.report().flipped_faces;
+    CHECK(inward <= 2);
+    CHECK(merger.report().flipped_faces == 0);
+    CHECK(merger.report().folded_before_unfolding == plain.report().flipped_faces);
+    CHECK(merger.triangles().size() == faces); // ears are flips: as many faces
+    solve_folds += plain.report().flipped_faces;
+    ears += merger.report().seam_ears;
+    // the seam stays where the weight puts it; without new ears, only the
+    // unfolded vertices move
+    CHECK((X.topRows(S) - Y.topRows(S)).cwiseAbs().maxCoeff() == 0.0);
+    if(merger.report().seam_ears == 0)
+    {
+      std::size_t moved = 0;
+      for(Eigen::Index v = S; v < X.rows(); ++v) moved += (X.row(v) - Y.row(v)).norm() > 0.0;
+      CHECK(moved == merger.report().unfolded_vertices);
+      CHECK(moved <= 4 * plain.report().flipped_faces);
+    }
   }
-  // what is left folds on faces with a free corner: 72 in all (99 before the ears were flipped)
-  CHECK(folded <= 80);
+  // without the unfolding the solve leaves 13, 9, 10, 14 and 26 folded faces
+  CHECK(solve_folds >= 50);
+  CHECK(ears > 0); // the seam turns back on itself at some weights
+  merger.set_weight(0.0);
+  Mesh out;
+  merger.write(out); // a manifold mesh with the weight's ears
+  CHECK(CGAL::is_valid_polygon_mesh(out));
 }
 
 TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")

@@ -19,6 +19,7 @@
 #include <Poisson_mesh_editing/internal/merging/seam_fields.h>
 #include <Poisson_mesh_editing/internal/merging/stitching.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/internal/unfolding.h>
 #include <Poisson_mesh_editing/merge_settings.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
@@ -49,9 +50,12 @@ namespace Poisson_mesh_editing {
 /// the correspondence and the stitched connectivity are made once by the
 /// constructor; `compute()` places the seam (by the weight), turns each
 /// part's seam frames to the seam's, propagates the changes into both
-/// parts, and solves one Poisson system over the whole. The factorization
-/// depends only on the connectivity, so trying other weights costs a
-/// propagation and a back-substitution each.
+/// parts, and solves one Poisson system over the whole, then unfolds any
+/// face the solve left facing against its map. The factorization depends
+/// only on the connectivity, so trying other weights costs a propagation
+/// and a back-substitution each; only a weight at which the placed seam
+/// turns back on itself (very different jagged borders) changes the
+/// stitching near the turn and costs a factorization of its own.
 ///
 /// The result is one manifold mesh: A's faces, B's faces, and along the
 /// seam the faces of the two boundaries split at the other boundary's
@@ -121,30 +125,43 @@ public:
   double weight() const { return m_.weight; }
 
   /// The merged positions (one row per vertex of `triangles()`), writing
-  /// nothing; updates `report()` (flipped and smoothed faces, the weight).
-  /// The factorization was made by the constructor: a call costs the
-  /// propagation and one back-substitution (plus the seam smoothing).
+  /// nothing; updates `report()` (folded, unfolded and smoothed faces,
+  /// seam ears, the weight). The factorization was made by the
+  /// constructor: a call costs the propagation and one back-substitution
+  /// (plus the unfolding and the seam smoothing), and a factorization
+  /// where the placed seam turns back (`Merge_report::seam_ears`).
   /// \throws Solver_failure if a solve fails
   Point_matrix compute()
   {
-    Eigen::MatrixXd x = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
+    Eigen::MatrixXd x0 = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
     const std::size_t S = m_.seam.size();
     for(std::size_t s = 0; s < S; ++s)
-      x.row(Eigen::Index(s)) = ((1.0 - m_.weight) * m_.seam[s].rest[0] + m_.weight * m_.seam[s].on_b).transpose();
-    for(std::size_t v = S; v < m_.n; ++v) x.row(Eigen::Index(v)) = m_.rest_guess.row(Eigen::Index(v));
-    const std::vector<Eigen::Matrix3d> maps = fields_.face_maps(m_, x);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
-    guidance_->add_divergence([&](std::size_t f) -> const Eigen::Matrix3d& { return maps[f]; }, rhs);
-    solver_->solve(rhs, x);
-    Point_matrix X = x;
-    m_.report.flipped_faces = 0;
-    for(std::size_t f = 0; f < m_.faces.size(); ++f)
+      x0.row(Eigen::Index(s)) = ((1.0 - m_.weight) * m_.seam[s].rest[0] + m_.weight * m_.seam[s].on_b).transpose();
+    for(std::size_t v = S; v < m_.n; ++v) x0.row(Eigen::Index(v)) = m_.rest_guess.row(Eigen::Index(v));
+    use(base_);
+    Eigen::MatrixXd x = x0;
+    internal::Unfolding_outcome u = solve(base_, x);
+    m_.report.seam_ears = 0;
+    // Where the placed seam turns back on itself (very different jagged
+    // borders), a face on it folds whatever its free corner does: ears of
+    // that part take the turn, for this weight (a factorization of its own).
+    for(int round = 0; round < 3 && m_.settings.unfold && u.folded_after > 0; ++round)
     {
-      if(ops_->area(f) == 0.0) continue;
-      const Triangle& t = m_.faces[f];
-      const Eigen::Vector3d p0 = X.row(t[0]).transpose(), p1 = X.row(t[1]).transpose(), p2 = X.row(t[2]).transpose();
-      if((p1 - p0).cross(p2 - p0).dot(maps[f] * ops_->normal(f)) <= 0.0) ++m_.report.flipped_faces;
+      const std::size_t ears = internal::add_turn_ears(m_, x, u.folded, facing_);
+      if(ears == 0) break;
+      m_.report.seam_ears += ears;
+      variant_ = std::make_unique<System>();
+      make_system(*variant_);
+      use(*variant_);
+      x = x0;
+      const std::size_t before = u.folded_before;
+      u = solve(*variant_, x);
+      u.folded_before = before;
     }
+    m_.report.folded_before_unfolding = u.folded_before;
+    m_.report.flipped_faces = u.folded_after;
+    m_.report.unfolded_vertices = u.moved;
+    Point_matrix X = x;
     if(m_.settings.seam_smoothing_rings > 0) X = smooth_seam(X);
     m_.report.weight = m_.weight;
     return X;
@@ -195,6 +212,8 @@ public:
   /// The merged triangles (seam vertices first: `0 .. seam_vertices - 1`).
   /// A seam vertex may be on no face (see `Merge_report::pockets_removed`);
   /// `write()` leaves such vertices out, so its vertex numbering can differ.
+  /// The stitching of the last `compute()` (its seam ears; the same
+  /// vertices and number of faces at every weight).
   const std::vector<Triangle>& triangles() const { return m_.faces; }
   /// 0 for a face from mesh A, 1 from mesh B.
   const std::vector<int>& face_parts() const { return m_.face_part; }
@@ -274,15 +293,78 @@ private:
     if(m_.faces.empty())
       throw Invalid_input("merge: the stitched mesh has no face (each mesh is no more than its boundary); "
                           "nothing to merge");
-    ops_ = std::make_unique<Discrete_operators>(m_.n, m_.faces, m_.corners);
-    guidance_ = std::make_unique<Face_map_guidance>(*ops_, m_.corners);
     fields_.build(m_);
     // The matrix depends only on the connectivity: factored once, here.
+    make_system(base_);
+    m_.report.solver = base_.solver->solver_description();
+  }
+
+  // One connectivity of the merged mesh and what is built on it.
+  struct System
+  {
+    std::vector<Triangle> faces;
+    std::vector<int> face_part;
+    std::vector<Eigen::Matrix3d> corners;
+    std::unique_ptr<Discrete_operators> ops;
+    std::unique_ptr<Face_map_guidance> guidance;
+    std::unique_ptr<Poisson_solver<SolverTraits>> solver;
+    std::unique_ptr<internal::Unfolding> unfolding;
+    std::vector<std::vector<int>> neighbours; // faces across each face's edges
+  };
+
+  // The system of the current faces of m_ (factored).
+  void make_system(System& sys)
+  {
+    sys.faces = m_.faces;
+    sys.face_part = m_.face_part;
+    sys.corners = m_.corners;
+    sys.ops = std::make_unique<Discrete_operators>(m_.n, m_.faces, m_.corners);
+    sys.guidance = std::make_unique<Face_map_guidance>(*sys.ops, m_.corners);
     std::vector<bool> constrained(m_.n, false);
     for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
-    solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, constrained, traits_);
+    sys.solver = std::make_unique<Poisson_solver<SolverTraits>>(*sys.ops, constrained, traits_);
+    sys.unfolding = std::make_unique<internal::Unfolding>(m_.n, m_.faces, constrained);
+    sys.neighbours = face_adjacency(m_.faces);
     ++m_.report.factorizations;
-    m_.report.solver = solver_->solver_description();
+  }
+
+  // The faces of `sys` become the merged mesh's.
+  void use(const System& sys)
+  {
+    if(m_.faces == sys.faces && m_.face_part == sys.face_part) return;
+    m_.faces = sys.faces;
+    m_.face_part = sys.face_part;
+    m_.corners = sys.corners;
+  }
+
+  // The Poisson solve on `sys` from the placed seam in `x` (the result in
+  // `x`), then the unfolding. Each face should face the way its map turns
+  // its rest normal; a face with its three corners on the seam, the way its
+  // neighbours do (its rest shape is a sliver of its part's border).
+  internal::Unfolding_outcome solve(const System& sys, Eigen::MatrixXd& x)
+  {
+    const std::vector<Eigen::Matrix3d> maps = fields_.face_maps(m_, x);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
+    sys.guidance->add_divergence([&](std::size_t f) -> const Eigen::Matrix3d& { return maps[f]; }, rhs);
+    sys.solver->solve(rhs, x);
+    const std::size_t S = m_.seam.size(), nf = sys.faces.size();
+    std::vector<Eigen::Vector3d>& facing = facing_;
+    facing.assign(nf, Eigen::Vector3d::Zero());
+    auto on_seam = [&](std::size_t f) {
+      const Triangle& t = sys.faces[f];
+      return std::size_t(t[0]) < S && std::size_t(t[1]) < S && std::size_t(t[2]) < S;
+    };
+    for(std::size_t f = 0; f < nf; ++f)
+      if(sys.ops->area(f) > 0.0 && !on_seam(f)) facing[f] = (maps[f] * sys.ops->normal(f)).normalized();
+    for(std::size_t f = 0; f < nf; ++f)
+      if(on_seam(f))
+        for(int g : sys.neighbours[f])
+          if(!on_seam(std::size_t(g))) facing[f] += facing[std::size_t(g)];
+    if(m_.settings.unfold) return sys.unfolding->run(x, facing);
+    internal::Unfolding_outcome u;
+    u.folded = sys.unfolding->folded_faces(x, facing);
+    u.folded_before = u.folded_after = u.folded.size();
+    return u;
   }
 
   // Gaussian normal filtering of the faces near the seam, the rest held.
@@ -307,10 +389,10 @@ private:
 
   internal::Merge_data m_;
   SolverTraits traits_;
-  std::unique_ptr<Discrete_operators> ops_;
-  std::unique_ptr<Face_map_guidance> guidance_;
   internal::Seam_fields<SolverTraits> fields_;
-  std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
+  System base_;                     // the stitching of the construction
+  std::unique_ptr<System> variant_; // with the last weight's turn ears
+  std::vector<Eigen::Vector3d> facing_; // of the last solve, per face
 };
 
 /// \ingroup PkgPoissonMeshEditingMerging

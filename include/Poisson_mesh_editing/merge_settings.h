@@ -118,6 +118,12 @@ struct Merge_settings
   int seam_smoothing_rings = 0;
   /// Poisson solves of the seam smoothing.
   int seam_smoothing_iterations = 2;
+  /// Unfolding after the solve (ours): a free vertex of a face left facing
+  /// against its map's way is moved, as little as possible, to where all
+  /// its faces face their way; where the placed seam turns back on itself,
+  /// ears are made for that weight (see the manual). `false`: the solve's
+  /// result as it is (`Merge_report::flipped_faces` counts its folds).
+  bool unfold = true;
 };
 
 /// \ingroup PkgPoissonMeshEditingMerging
@@ -139,7 +145,10 @@ struct Merge_report
   bool reoriented_b = false;             ///< mesh B's faces were reversed
   double weight = 0.5;                   ///< the seam weight used
   double max_seam_gap = 0.0;             ///< largest distance between corresponding points of the boundaries
-  std::size_t flipped_faces = 0;         ///< faces turned against their guidance by the solve
+  std::size_t flipped_faces = 0;         ///< faces of the result turned against their guidance
+  std::size_t folded_before_unfolding = 0; ///< faces the solve left turned against their guidance
+  std::size_t unfolded_vertices = 0;     ///< vertices the unfolding moved
+  std::size_t seam_ears = 0;             ///< faces made for the last weight where the placed seam turns back
   std::size_t smoothed_faces = 0;        ///< faces filtered by the seam smoothing
   std::size_t factorizations = 0;        ///< factorizations made
   /// The solver that ran (`Poisson_solver::solver_description()`: with the

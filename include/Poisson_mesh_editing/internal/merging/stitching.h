@@ -189,7 +189,8 @@ inline bool flip_keeps_facing(const Eigen::Vector3d& pa, const Eigen::Vector3d& 
 
 // Flips edge a -> b of f1 = (a, b, c), shared with f2 = (b, a, d), into
 // f1 = (a, d, c) and f2 = (d, b, c), both of part `side`, with their rest corners anew.
-inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, int a, int b, int c, int d)
+inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, int a, int b, int c, int d,
+                      bool count = true)
 {
   mg.faces[std::size_t(f1)] = Triangle{{a, d, c}};
   mg.faces[std::size_t(f2)] = Triangle{{d, b, c}};
@@ -203,7 +204,7 @@ inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, 
   };
   move(a, d, f2, f1);
   move(b, c, f1, f2);
-  ++mg.report.seam_flips;
+  if(count) ++mg.report.seam_flips;
 }
 
 // Edge flips near the seam (ours): the split and fanned faces of both
@@ -330,6 +331,56 @@ inline void remove_seam_ears(Merge_data& mg)
       }
     }
   }
+}
+
+// Ears for one weight (ours): where the placed seam x turns back on itself
+// (very different jagged borders: the seam edge of a face runs against its
+// part's border there), a face over that edge folds wherever its free corner
+// goes. Such a folded face, with two seam corners and a free one v, has its
+// edge from v to a seam corner flipped when the face of its part across
+// that edge has its third corner on the seam too: the flip leaves an ear
+// (three seam corners, which takes the turn) and a face from v over the
+// chord. Of the two edges, the one whose ear faces the old faces' way most
+// in x is flipped (none if neither faces that way). Returns the flips.
+inline std::size_t add_turn_ears(Merge_data& mg, const Eigen::MatrixXd& x, const std::vector<int>& folded,
+                                 const std::vector<Eigen::Vector3d>& facing)
+{
+  const std::size_t S = mg.seam.size();
+  Edge_faces at = edge_faces(mg);
+  std::vector<char> touched(mg.faces.size(), 0);
+  auto X = [&](int v) { return Eigen::Vector3d(x.row(v).transpose()); };
+  auto seam = [&](int v) { return std::size_t(v) < S; };
+  std::size_t flips = 0;
+  for(int f : folded)
+  {
+    const Triangle t = mg.faces[std::size_t(f)];
+    if(touched[std::size_t(f)] || int(seam(t[0])) + int(seam(t[1])) + int(seam(t[2])) != 2) continue;
+    const int side = mg.face_part[std::size_t(f)];
+    double best = 0.0;
+    std::array<int, 5> choice = {{-1, -1, -1, -1, -1}}; // f2, a, b, c, d
+    for(int k = 0; k < 3; ++k)
+    {
+      const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
+      if(seam(a) && seam(b)) continue; // the seam edge stays
+      const auto it = at.find(undirected_key(a, b));
+      if(it == at.end() || it->second[1] < 0) continue;
+      const int f2 = it->second[0] == f ? it->second[1] : it->second[0];
+      if(touched[std::size_t(f2)] || mg.face_part[std::size_t(f2)] != side) continue;
+      const int d = opposite_corner(mg, f2, a, b);
+      if(d < 0 || !seam(d) || d == c || at.count(undirected_key(c, d))) continue;
+      const Eigen::Vector3d N = facing[std::size_t(f)] + facing[std::size_t(f2)];
+      // the new faces are (a, d, c) and (d, b, c); the one without v is the ear
+      const Eigen::Vector3d ear = seam(a) ? triangle_normal(X(a), X(d), X(c)) : triangle_normal(X(d), X(b), X(c));
+      if(!(ear.norm() > 0.0 && N.norm() > 0.0)) continue;
+      const double facing_way = ear.normalized().dot(N.normalized());
+      if(facing_way > best) { best = facing_way; choice = {{f2, a, b, c, d}}; }
+    }
+    if(choice[0] < 0) continue;
+    flip_edge(mg, at, side, f, choice[0], choice[1], choice[2], choice[3], choice[4], false);
+    touched[std::size_t(f)] = touched[std::size_t(choice[0])] = 1;
+    ++flips;
+  }
+  return flips;
 }
 
 // The merged faces: each part's faces with its border edges split at the
