@@ -331,11 +331,15 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
     CHECK(r >= 0.27 * std::cos(M_PI / 24) - 1e-9);
   }
   // B's side of the seam: no sliver (measured 15.4 degrees; 3.7 cut along B's edges);
-  // A's side: fans of the coarse rim, better than before (6.1 against 2.7 degrees)
+  // A's side: the coarse rim's faces split by several crossings get a centre
+  // vertex where a fan would be thin (measured 7.9 degrees; 6.1 with fans
+  // only, 2.6 cut along B's edges)
   const std::array<double, 2> now = seam_angles(exact, X), before = seam_angles(old, Y);
   CHECK(now[1] > 12.0 * M_PI / 180.0);
   CHECK(now[1] > 3.0 * before[1]);
-  CHECK(now[0] > 1.5 * before[0]);
+  CHECK(now[0] > 7.0 * M_PI / 180.0);
+  CHECK(now[0] > 2.5 * before[0]);
+  CHECK(exact.report().centre_vertices > 0);
   // CGAL's corefinement numbers its new vertices by memory address: the result must not depend on it
   std::vector<std::vector<double>> noise;
   for(int k = 0; k < 100; ++k) noise.emplace_back(std::size_t(17 * k + 1), 1.0);

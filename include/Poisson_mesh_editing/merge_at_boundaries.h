@@ -309,7 +309,7 @@ private:
     std::unique_ptr<Face_map_guidance> guidance;
     std::unique_ptr<Poisson_solver<SolverTraits>> solver;
     std::unique_ptr<internal::Unfolding> unfolding;
-    std::vector<std::vector<int>> neighbours; // faces across each face's edges
+    std::vector<std::vector<int>> neighbours; // faces across each face's edges (built on first need)
   };
 
   // The system of the current faces of m_ (factored).
@@ -324,7 +324,6 @@ private:
     for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
     sys.solver = std::make_unique<Poisson_solver<SolverTraits>>(*sys.ops, constrained, traits_);
     sys.unfolding = std::make_unique<internal::Unfolding>(m_.n, m_.faces, constrained);
-    sys.neighbours = face_adjacency(m_.faces);
     ++m_.report.factorizations;
   }
 
@@ -341,7 +340,7 @@ private:
   // `x`), then the unfolding. Each face should face the way its map turns
   // its rest normal; a face with its three corners on the seam, the way its
   // neighbours do (its rest shape is a sliver of its part's border).
-  internal::Unfolding_outcome solve(const System& sys, Eigen::MatrixXd& x)
+  internal::Unfolding_outcome solve(System& sys, Eigen::MatrixXd& x)
   {
     const std::vector<Eigen::Matrix3d> maps = fields_.face_maps(m_, x);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
@@ -358,8 +357,11 @@ private:
       if(sys.ops->area(f) > 0.0 && !on_seam(f)) facing[f] = (maps[f] * sys.ops->normal(f)).normalized();
     for(std::size_t f = 0; f < nf; ++f)
       if(on_seam(f))
+      {
+        if(sys.neighbours.empty()) sys.neighbours = face_adjacency(sys.faces); // on first need
         for(int g : sys.neighbours[f])
           if(!on_seam(std::size_t(g))) facing[f] += facing[std::size_t(g)];
+      }
     if(m_.settings.unfold) return sys.unfolding->run(x, facing);
     internal::Unfolding_outcome u;
     u.folded = sys.unfolding->folded_faces(x, facing);

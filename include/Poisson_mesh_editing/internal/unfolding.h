@@ -47,17 +47,22 @@ public:
   /// `fixed[v]`: vertex v may not move. `margin`: the height each face
   /// around a moved vertex keeps, over its opposite edge's length.
   Unfolding(std::size_t n, const std::vector<Triangle>& faces, std::vector<bool> fixed, double margin = 0.1)
-    : faces_(faces), fixed_(std::move(fixed)), incident_(vertex_faces(n, faces)), rings_(vertex_rings(n, faces)),
-      margin_(margin)
+    : n_(n), faces_(faces), fixed_(std::move(fixed)), margin_(margin)
   {}
 
   /// Moves free vertices of `x` (one row per vertex) until no face with a
   /// non-zero normal faces against it, or `rounds` rounds have passed.
-  Unfolding_outcome run(Eigen::MatrixXd& x, const std::vector<Eigen::Vector3d>& normals, int rounds = 30) const
+  Unfolding_outcome run(Eigen::MatrixXd& x, const std::vector<Eigen::Vector3d>& normals, int rounds = 30)
   {
     Unfolding_outcome out;
     std::vector<int> folded = folded_faces(x, normals);
     out.folded_before = folded.size();
+    if(!folded.empty() && incident_.empty())
+    {
+      // built on the first fold: most solves have none
+      incident_ = vertex_faces(n_, faces_);
+      rings_ = vertex_rings(n_, faces_);
+    }
     std::vector<char> moved(fixed_.size(), 0);
     std::vector<char> widen(fixed_.size(), 0); // vertices that could not unfold their faces alone
     for(int round = 0; round < rounds && !folded.empty(); ++round)
@@ -247,6 +252,7 @@ private:
     return q;
   }
 
+  std::size_t n_;
   std::vector<Triangle> faces_;
   std::vector<bool> fixed_;
   std::vector<std::vector<int>> incident_, rings_;

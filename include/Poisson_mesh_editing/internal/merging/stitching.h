@@ -212,8 +212,8 @@ inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, 
 // edge shared by two faces of one part, within `rings` vertex rings of the
 // seam, not joining two seam vertices (nor becoming such an edge in A), is flipped when that raises the
 // smaller of the two faces' smallest angles, in that part's rest geometry,
-// and the two faces are nearly coplanar there (normals within 30 degrees:
-// the flip must not change the part's shape), until no flip helps. The
+// and the two faces are nearly coplanar there (normals within 30 degrees,
+// 5 at a centre vertex: the flip must not change the part's shape), until no flip helps. The
 // seam and every vertex stay; the flipped faces get their rest corners anew.
 inline void flip_near_seam(Merge_data& mg, int rings)
 {
@@ -222,10 +222,14 @@ inline void flip_near_seam(Merge_data& mg, int rings)
   const auto key = undirected_key;
   Edge_faces at = edge_faces(mg);
   auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
+  std::vector<char> centre(mg.n, 0);
+  for(const Centre& c : mg.centres) centre[std::size_t(c.vertex)] = 1;
   std::vector<std::uint64_t> queue;
   for(const auto& e : at) queue.push_back(e.first);
   std::sort(queue.begin(), queue.end()); // a deterministic order
-  const double coplanar = std::cos(30.0 * M_PI / 180.0);
+  // (5 degrees at a centre vertex: its faces may not reach across a crease
+  // of the part, a tube's facets, which would tilt them off both facets)
+  const double coplanar = std::cos(30.0 * M_PI / 180.0), centre_coplanar = std::cos(5.0 * M_PI / 180.0);
   std::size_t budget = 20 * queue.size() + 100;
   while(!queue.empty() && budget-- > 0)
   {
@@ -247,11 +251,12 @@ inline void flip_near_seam(Merge_data& mg, int rings)
     // nor may a face of A get three seam corners (pressed flat onto B after a cut)
     if(side == 0 && std::size_t(c) < S && std::size_t(d) < S) continue;
     if(!(near(a) && near(b) && near(c) && near(d))) continue;
+    const bool at_centre = centre[std::size_t(a)] || centre[std::size_t(b)] || centre[std::size_t(c)] || centre[std::size_t(d)];
     if(at.count(key(c, d))) continue;
     const Eigen::Vector3d pa = rest_in(mg, side, a), pb = rest_in(mg, side, b), pc = rest_in(mg, side, c),
                           pd = rest_in(mg, side, d);
     const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
-    if(!(n1.norm() > 0.0 && n2.norm() > 0.0) || n1.normalized().dot(n2.normalized()) < coplanar) continue;
+    if(!(n1.norm() > 0.0 && n2.norm() > 0.0) || n1.normalized().dot(n2.normalized()) < (at_centre ? centre_coplanar : coplanar)) continue;
     if(!flip_keeps_facing(pa, pb, pc, pd)) continue;
     const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
     const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
@@ -474,7 +479,23 @@ inline void stitch(Merge_data& mg)
         poly.push_back(m[std::size_t(c)]);
         if(E[std::size_t(c)]) poly.insert(poly.end(), E[std::size_t(c)]->begin(), E[std::size_t(c)]->end());
       }
-      if(split == 1)
+      const Eigen::Vector3d rc = (rest_of(m[0]) + rest_of(m[1]) + rest_of(m[2])) / 3.0;
+      bool fan = split == 1;
+      if(fan && mg.report.exact_cut && side == 0 && poly.size() > 4)
+      {
+        // After a cut, A's border edges receive the crossings of a denser B:
+        // a face with one edge split more than once is fanned from its apex
+        // or, where that fan has an angle under 10 degrees, gets a centre
+        // vertex if that is better shaped (in A's rest).
+        double fan_min = M_PI, centre_min = M_PI;
+        const int apex = poly.back();
+        for(std::size_t i = 0; i + 2 < poly.size(); ++i)
+          fan_min = std::min(fan_min, smallest_angle(rest_of(apex), rest_of(poly[i]), rest_of(poly[i + 1])));
+        for(std::size_t i = 0; i < poly.size(); ++i)
+          centre_min = std::min(centre_min, smallest_angle(rc, rest_of(poly[i]), rest_of(poly[(i + 1) % poly.size()])));
+        fan = !(fan_min < 10.0 * M_PI / 180.0 && centre_min > fan_min);
+      }
+      if(fan)
       {
         // fan from the corner opposite the split edge (the polygon's last vertex)
         const int apex = poly.back();
@@ -483,7 +504,6 @@ inline void stitch(Merge_data& mg)
         continue;
       }
       const int centre = int(next++);
-      const Eigen::Vector3d rc = (rest_of(m[0]) + rest_of(m[1]) + rest_of(m[2])) / 3.0;
       rest.push_back(rc);
       mg.centres.push_back({centre, side, m});
       ++mg.report.centre_vertices;
