@@ -152,7 +152,7 @@ public:
       m_.report.seam_ears += ears;
       variant_ = std::make_unique<System>();
       make_system(*variant_);
-      use(*variant_);
+      current_ = variant_.get(); // m_ holds its faces already
       x = x0;
       const std::size_t before = u.folded_before;
       u = solve(*variant_, x);
@@ -302,8 +302,7 @@ private:
   // One connectivity of the merged mesh and what is built on it.
   struct System
   {
-    std::vector<Triangle> faces;
-    std::vector<int> face_part;
+    std::vector<int> face_part; // (the faces are ops->faces())
     std::vector<Eigen::Matrix3d> corners;
     std::unique_ptr<Discrete_operators> ops;
     std::unique_ptr<Face_map_guidance> guidance;
@@ -315,7 +314,6 @@ private:
   // The system of the current faces of m_ (factored).
   void make_system(System& sys)
   {
-    sys.faces = m_.faces;
     sys.face_part = m_.face_part;
     sys.corners = m_.corners;
     sys.ops = std::make_unique<Discrete_operators>(m_.n, m_.faces, m_.corners);
@@ -323,17 +321,18 @@ private:
     std::vector<bool> constrained(m_.n, false);
     for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
     sys.solver = std::make_unique<Poisson_solver<SolverTraits>>(*sys.ops, constrained, traits_);
-    sys.unfolding = std::make_unique<internal::Unfolding>(m_.n, m_.faces, constrained);
+    sys.unfolding = std::make_unique<internal::Unfolding>(m_.n, sys.ops->faces(), constrained);
     ++m_.report.factorizations;
   }
 
   // The faces of `sys` become the merged mesh's.
   void use(const System& sys)
   {
-    if(m_.faces == sys.faces && m_.face_part == sys.face_part) return;
-    m_.faces = sys.faces;
+    if(current_ == &sys) return;
+    m_.faces = sys.ops->faces();
     m_.face_part = sys.face_part;
     m_.corners = sys.corners;
+    current_ = &sys;
   }
 
   // The Poisson solve on `sys` from the placed seam in `x` (the result in
@@ -346,11 +345,12 @@ private:
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
     sys.guidance->add_divergence([&](std::size_t f) -> const Eigen::Matrix3d& { return maps[f]; }, rhs);
     sys.solver->solve(rhs, x);
-    const std::size_t S = m_.seam.size(), nf = sys.faces.size();
+    const std::vector<Triangle>& faces = sys.ops->faces();
+    const std::size_t S = m_.seam.size(), nf = faces.size();
     std::vector<Eigen::Vector3d>& facing = facing_;
     facing.assign(nf, Eigen::Vector3d::Zero());
     auto on_seam = [&](std::size_t f) {
-      const Triangle& t = sys.faces[f];
+      const Triangle& t = faces[f];
       return std::size_t(t[0]) < S && std::size_t(t[1]) < S && std::size_t(t[2]) < S;
     };
     for(std::size_t f = 0; f < nf; ++f)
@@ -358,7 +358,7 @@ private:
     for(std::size_t f = 0; f < nf; ++f)
       if(on_seam(f))
       {
-        if(sys.neighbours.empty()) sys.neighbours = face_adjacency(sys.faces); // on first need
+        if(sys.neighbours.empty()) sys.neighbours = face_adjacency(faces); // on first need
         for(int g : sys.neighbours[f])
           if(!on_seam(std::size_t(g))) facing[f] += facing[std::size_t(g)];
       }
@@ -394,6 +394,7 @@ private:
   internal::Seam_fields<SolverTraits> fields_;
   System base_;                     // the stitching of the construction
   std::unique_ptr<System> variant_; // with the last weight's turn ears
+  const System* current_ = &base_;  // whose faces m_ holds
   std::vector<Eigen::Vector3d> facing_; // of the last solve, per face
 };
 

@@ -46,8 +46,9 @@ public:
   /// `normals[f]`: the way face f should face (zero: no condition);
   /// `fixed[v]`: vertex v may not move. `margin`: the height each face
   /// around a moved vertex keeps, over its opposite edge's length.
+  /// `faces` must outlive the object.
   Unfolding(std::size_t n, const std::vector<Triangle>& faces, std::vector<bool> fixed, double margin = 0.1)
-    : n_(n), faces_(faces), fixed_(std::move(fixed)), margin_(margin)
+    : n_(n), faces_(&faces), fixed_(std::move(fixed)), margin_(margin)
   {}
 
   /// Moves free vertices of `x` (one row per vertex) until no face with a
@@ -60,8 +61,8 @@ public:
     if(!folded.empty() && incident_.empty())
     {
       // built on the first fold: most solves have none
-      incident_ = vertex_faces(n_, faces_);
-      rings_ = vertex_rings(n_, faces_);
+      incident_ = vertex_faces(n_, *faces_);
+      rings_ = vertex_rings(n_, *faces_);
     }
     std::vector<char> moved(fixed_.size(), 0);
     std::vector<char> widen(fixed_.size(), 0); // vertices that could not unfold their faces alone
@@ -75,7 +76,7 @@ public:
       for(int f : folded)
         for(int c = 0; c < 3; ++c)
         {
-          const int v = faces_[std::size_t(f)][c];
+          const int v = (*faces_)[std::size_t(f)][c];
           add(v);
           if(widen[std::size_t(v)] || fixed_[std::size_t(v)])
             for(int w : rings_[std::size_t(v)]) add(w);
@@ -113,10 +114,10 @@ public:
   std::vector<int> folded_faces(const Eigen::MatrixXd& x, const std::vector<Eigen::Vector3d>& normals) const
   {
     std::vector<int> f_out;
-    for(std::size_t f = 0; f < faces_.size(); ++f)
+    for(std::size_t f = 0; f < faces_->size(); ++f)
     {
       if(normals[f].isZero()) continue;
-      const Triangle& t = faces_[f];
+      const Triangle& t = (*faces_)[f];
       const Eigen::Vector3d p0 = x.row(t[0]).transpose(), p1 = x.row(t[1]).transpose(), p2 = x.row(t[2]).transpose();
       if(!((p1 - p0).cross(p2 - p0).dot(normals[f]) > 0.0)) f_out.push_back(int(f));
     }
@@ -127,7 +128,7 @@ private:
   // Face f with corner v first: the other two corners in the face's order.
   void others(std::size_t f, int v, int& a, int& b) const
   {
-    const Triangle& t = faces_[f];
+    const Triangle& t = (*faces_)[f];
     const int c = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
     a = t[(c + 1) % 3];
     b = t[(c + 2) % 3];
@@ -253,7 +254,7 @@ private:
   }
 
   std::size_t n_;
-  std::vector<Triangle> faces_;
+  const std::vector<Triangle>* faces_;
   std::vector<bool> fixed_;
   std::vector<std::vector<int>> incident_, rings_;
   double margin_;
