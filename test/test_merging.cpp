@@ -330,16 +330,42 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
     CHECK(r <= 0.27 + 1e-9);
     CHECK(r >= 0.27 * std::cos(M_PI / 24) - 1e-9);
   }
-  // B's side of the seam: no sliver (measured 15.4 degrees; 3.7 cut along B's edges);
-  // A's side: the coarse rim's faces split by several crossings get a centre
-  // vertex where a fan would be thin (measured 7.9 degrees; 6.1 with fans
-  // only, 2.6 cut along B's edges)
+  // B's side of the seam: no sliver (measured 18.7 degrees; 3.7 cut along B's edges);
+  // A's side: the coarse rim's faces, split by several crossings each, are
+  // refined towards the seam's spacing (measured 25.2 degrees; 7.9 with
+  // centre vertices only, 2.6 cut along B's edges)
   const std::array<double, 2> now = seam_angles(exact, X), before = seam_angles(old, Y);
-  CHECK(now[1] > 12.0 * M_PI / 180.0);
+  CHECK(now[1] > 15.0 * M_PI / 180.0);
   CHECK(now[1] > 3.0 * before[1]);
-  CHECK(now[0] > 7.0 * M_PI / 180.0);
-  CHECK(now[0] > 2.5 * before[0]);
-  CHECK(exact.report().centre_vertices > 0);
+  CHECK(now[0] > 15.0 * M_PI / 180.0);
+  CHECK(now[0] > 5.0 * before[0]);
+  CHECK(exact.report().refined_vertices > 0);
+  // no face under 10 degrees anywhere (the tube's own cap fan has 15)
+  double smallest = M_PI;
+  for(const Triangle& t : exact.triangles()) smallest = std::min(smallest, PME::smallest_angle(X.row(t[0]), X.row(t[1]), X.row(t[2])));
+  CHECK(smallest > 14.9 * M_PI / 180.0);
+  // the vertices added in A's faces (refinement, centres) lie on A's rest
+  // surface, the 24-gon prism: the refinement keeps A's shape
+  std::vector<char> from_input(std::size_t(X.rows()), 0);
+  for(std::size_t v = 0; v < tube.points.size(); ++v) from_input[std::size_t(exact.merged_vertex(0, v))] = 1;
+  for(std::size_t v = 0; v < field.points.size(); ++v)
+    if(exact.merged_vertex(1, v) >= 0) from_input[std::size_t(exact.merged_vertex(1, v))] = 1;
+  std::size_t added = 0;
+  for(std::size_t v = exact.report().seam_vertices; v < from_input.size(); ++v)
+  {
+    if(from_input[v]) continue;
+    ++added;
+    const Eigen::Vector3d p = exact.rest_points().row(Eigen::Index(v));
+    const double r = std::hypot(p.x(), p.y());
+    CHECK(r <= 0.27 + 1e-9);
+    CHECK(r >= 0.27 * std::cos(M_PI / 24) - 1e-9);
+    // on its facet's plane (facet k between the vertices at angles k and k + 1 times 15 degrees)
+    const double step = 2.0 * M_PI / 24, k = std::floor(std::atan2(p.y(), p.x()) / step);
+    const Eigen::Vector3d n(std::cos((k + 0.5) * step), std::sin((k + 0.5) * step), 0.0);
+    CHECK(p.dot(n) == Approx(0.27 * std::cos(M_PI / 24)).margin(1e-9));
+    CHECK(p.z() >= 0.15 - 1e-9);
+  }
+  CHECK(added == exact.report().refined_vertices + exact.report().centre_vertices);
   // CGAL's corefinement numbers its new vertices by memory address: the result must not depend on it
   std::vector<std::vector<double>> noise;
   for(int k = 0; k < 100; ++k) noise.emplace_back(std::size_t(17 * k + 1), 1.0);
@@ -595,6 +621,32 @@ TEST_CASE("cylindrical mapping wraps a patch's boundary around a cylinder", "[me
   // the dome's top stays above the cylinder, facing +x
   const Eigen::Vector3d apex = X.row(merger.merged_vertex(0, dome.points.size() - 1));
   CHECK(apex.x() > 1.3);
+}
+
+TEST_CASE("the chapter's dome wrapped onto a coarse cylinder: no seam face under 15 degrees", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  // a dome of radius 0.6 facing +x onto an open cylinder of radius 1 as coarse as its rim (the chapter's figure)
+  Triangle_soup dome = PME::select_faces(PME::make_uv_sphere(16, 24, 0.6), [](const Eigen::Vector3d& c) { return c.z() > 0.0; });
+  for(Eigen::Vector3d& p : dome.points) p = Eigen::Vector3d(1.4 + p.z(), p.y(), -p.x());
+  const Mesh a = pme_test::make_mesh<Mesh>(dome), b = pme_test::make_mesh<Mesh>(PME::make_open_tube(40, 16, 1.0, -1.2, 2.4, false));
+  PME::Merge_settings s;
+  s.correspondence = PME::Seam_correspondence::Cylindrical_mapping;
+  PME::Merge_settings edges = s;
+  edges.exact_cut = false;
+  edges.seam_flip_rings = 0;
+  PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), edges);
+  const Point_matrix X = exact.compute(), Y = old.compute();
+  REQUIRE(exact.report().exact_cut);
+  CHECK(exact.report().flipped_faces == 0);
+  CHECK(topology(std::size_t(X.rows()), exact.triangles()).borders == 2);
+  // measured: A's side 24.2, B's 15.4 degrees (cut along B's edges: 10.6 and 15.4); a
+  // crossing next to a landing, the base of a thin face of B, is merged into it
+  const std::array<double, 2> now = seam_angles(exact, X), before = seam_angles(old, Y);
+  CHECK(now[0] > 15.0 * M_PI / 180.0);
+  CHECK(now[1] > 15.0 * M_PI / 180.0);
+  CHECK(now[0] > 1.5 * before[0]);
 }
 
 TEST_CASE("the class: weights 0 and 1 put the seam on A or B with one factorization; reversed B is reoriented",

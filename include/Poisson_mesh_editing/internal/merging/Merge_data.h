@@ -31,12 +31,14 @@ struct Seam_vertex
   Eigen::Vector3d on_b = Eigen::Vector3d::Zero();     // where weight 1 puts it: rest[1], or on the landing curve of a cut
 };
 
-// A vertex added at the centre of a seam polygon, and the part it belongs to.
+// A vertex added inside a part's faces at the seam (the centre of a seam
+// polygon, or a refinement's edge midpoint), the part it belongs to, and the
+// vertices whose rotations it takes the mean of.
 struct Centre
 {
   int vertex;
   int side;
-  std::array<int, 3> corners;
+  std::vector<int> corners;
 };
 
 struct Merge_data

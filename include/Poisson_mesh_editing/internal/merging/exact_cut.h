@@ -231,6 +231,21 @@ private:
     return false;
   }
 
+  // The smallest angle of the faces around v with v at q: all of them, or
+  // (`with_edge` false) those not on the edge to `keep`.
+  double worst_angle(V v, V keep, const Eigen::Vector3d& q, bool with_edge) const
+  {
+    double w = M_PI;
+    for(H h : CGAL::halfedges_around_target(v, mesh_))
+    {
+      if(mesh_.is_border(h)) continue;
+      const V a = mesh_.target(mesh_.next(h)), b = mesh_.source(h);
+      if(!with_edge && (a == keep || b == keep)) continue;
+      w = std::min(w, smallest_angle(q, pos(a), pos(b)));
+    }
+    return w;
+  }
+
   // Collapses v into `keep` (which keeps its position) when the result
   // stays manifold and unfolded; curve flags follow the kept edges.
   bool collapse_into(V v, V keep)
@@ -339,6 +354,24 @@ private:
         if(mesh_.is_removed(c) || land_[c] >= 0 || mesh_.is_border(c)) continue;
         for(V w : curve_neighbours(c))
           if((pos(w) - pos(c)).norm() < snap * local_h(c) && collapse_into(c, w)) { changed = true; break; }
+      }
+      // a crossing whose short curve edge is the base of a thin face
+      // (under 15 degrees) merged into that neighbour, when its faces are
+      // better shaped after and the curve edge it leaves is no longer than
+      // the local edge length
+      for(V c : curve)
+      {
+        if(mesh_.is_removed(c) || land_[c] >= 0 || mesh_.is_border(c)) continue;
+        const std::vector<V> along = curve_neighbours(c);
+        if(along.size() != 2) continue;
+        for(int k = 0; k < 2; ++k)
+        {
+          const V w = along[std::size_t(k)], n = along[std::size_t(1 - k)];
+          if(!((pos(w) - pos(c)).norm() < 0.5 * local_h(c)) || !((pos(n) - pos(w)).norm() <= local_h(c))) continue;
+          const double now = worst_angle(c, w, pos(c), true);
+          if(!(now < 15.0 * M_PI / 180.0) || !(worst_angle(c, w, pos(w), false) > now)) continue;
+          if(collapse_into(c, w)) { changed = true; break; }
+        }
       }
       // a crossing that makes a thin face with its two curve neighbours
       // (the curve nearly straight through it) merged into the nearer one

@@ -134,7 +134,7 @@ public:
       {
         const Eigen::Quaterniond& qq = vq[c.side][std::size_t(m)];
         M += qq.coeffs() * qq.coeffs().transpose();
-        l += std::log(vs[c.side][std::size_t(m)]) / 3.0;
+        l += std::log(vs[c.side][std::size_t(m)]) / double(c.corners.size());
       }
       vq[c.side][std::size_t(c.vertex)] = quaternion_average_from_moment(M, vq[c.side][std::size_t(c.corners[0])]);
       vs[c.side][std::size_t(c.vertex)] = std::exp(l);

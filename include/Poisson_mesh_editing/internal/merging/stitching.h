@@ -10,6 +10,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/seam_refinement.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
 
@@ -505,7 +506,7 @@ inline void stitch(Merge_data& mg)
       }
       const int centre = int(next++);
       rest.push_back(rc);
-      mg.centres.push_back({centre, side, m});
+      mg.centres.push_back({centre, side, {m[0], m[1], m[2]}});
       ++mg.report.centre_vertices;
       for(std::size_t i = 0; i < poly.size(); ++i)
       {
@@ -515,6 +516,9 @@ inline void stitch(Merge_data& mg)
     }
   }
   remove_pockets(mg, S);
+  if(mg.report.exact_cut)
+    mg.report.refined_vertices = Seam_refiner(mg, rest, 0).run();
+  next = rest.size();
   mg.n = next;
   mg.rest_guess.resize(Eigen::Index(mg.n), 3);
   for(std::size_t v = 0; v < mg.n; ++v) mg.rest_guess.row(Eigen::Index(v)) = rest[v].transpose();
