@@ -10,6 +10,7 @@ option(PME_BUILD_EXAMPLES "Build the examples and command-line tools" ${PROJECT_
 option(PME_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(PME_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
 option(PME_WITH_TBB "Use oneTBB for per-face loops when found" ON)
+option(PME_WITH_PETSC "Offer the PETSc solver (MPI) in the tools when PETSc is found" ON)
 option(PME_WARNINGS_AS_ERRORS "Fail the build of the project's own programs on a compiler warning" OFF)
 
 # Our own programs (tests, examples, benchmarks) compile with these warnings;

@@ -38,7 +38,33 @@ if(PME_WITH_TBB)
     set(PME_HAS_TBB ON)
   endif()
 endif()
-message(STATUS "Poisson_mesh_editing: CHOLMOD ${PME_HAS_CHOLMOD}, TBB ${PME_HAS_TBB}")
+# PETSc (optional, Debian's petsc-dev): the PME::PETSc target, for the
+# programs that offer the PETSc solver (the tools); it defines PME_HAS_PETSC
+# and brings PETSc and MPI. The library target does not link it: a program
+# that includes Petsc_solver_traits.h links PME::PETSc (or PETSc and MPI) itself.
+if(NOT DEFINED PME_WITH_PETSC)
+  set(PME_WITH_PETSC ON)
+endif()
+set(PME_HAS_PETSC OFF)
+if(PME_WITH_PETSC)
+  find_package(PkgConfig QUIET)
+  if(PkgConfig_FOUND)
+    pkg_check_modules(PME_PETSC QUIET IMPORTED_TARGET petsc)
+  endif()
+  if(PME_PETSC_FOUND)
+    find_package(MPI QUIET COMPONENTS CXX)
+  endif()
+  if(PME_PETSC_FOUND AND TARGET MPI::MPI_CXX)
+    set(PME_HAS_PETSC ON)
+    if(NOT TARGET PME::PETSc)
+      add_library(PME::PETSc INTERFACE IMPORTED)
+      set_target_properties(PME::PETSc PROPERTIES
+        INTERFACE_LINK_LIBRARIES "PkgConfig::PME_PETSC;MPI::MPI_CXX"
+        INTERFACE_COMPILE_DEFINITIONS "PME_HAS_PETSC")
+    endif()
+  endif()
+endif()
+message(STATUS "Poisson_mesh_editing: CHOLMOD ${PME_HAS_CHOLMOD}, TBB ${PME_HAS_TBB}, PETSc ${PME_HAS_PETSC}")
 
 function(pme_link_dependencies target)
   target_link_libraries(${target} INTERFACE CGAL::CGAL CGAL::Eigen3_support)

@@ -192,6 +192,7 @@ int run(int argc, char** argv)
     }
     const PME::Deformation_report& report = deformation.report();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if(!pme_tool::output_process()) return 0;
     pme_tool::write_mesh(out, mesh);
     for(std::size_t k = 0; k < edit_seconds.size(); ++k)
       std::cerr << "pme_deform: edit " << k + 1 << ": " << edit_seconds[k] << " s\n";

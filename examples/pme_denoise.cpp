@@ -86,6 +86,7 @@ int run(int argc, char** argv)
   {
     throw Tool_error(inputs[0] + ": " + e.what());
   }
+  if(!pme_tool::output_process()) return 0;
   pme_tool::write_mesh(out, mesh);
   pme_tool::tell_solver("pme_denoise", report.solver);
   std::cerr << "pme_denoise: wrote " << out << " (" << (st.bilateral ? "denoised" : "smoothed") << ", "

@@ -160,6 +160,7 @@ int run(int argc, char** argv)
     Mesh result;
     const PME::Merge_report r = merger.write(result);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if(!pme_tool::output_process()) return 0;
     pme_tool::write_mesh(out, result);
     pme_tool::tell_solver("pme_merge", r.solver);
     std::cerr << "pme_merge: wrote " << out << " (" << r.vertices << " vertices, " << r.faces << " faces; seam of "

@@ -134,6 +134,7 @@ int run(int argc, char** argv)
   {
     Mesh result = source;
     set_points(result, shape_at(t));
+    if(!pme_tool::output_process()) return 0;
     pme_tool::write_mesh(out, result);
     pme_tool::tell_solver("pme_morph", psi->report().solver);
     std::cerr << "pme_morph: wrote " << out << " (t = " << t << (linear ? ", linear" : "") << ")\n";
@@ -161,7 +162,7 @@ int run(int argc, char** argv)
     Mesh result = source;
     auto write_frame = [&](std::size_t i, const PME::Point_matrix& X) {
       set_points(result, X);
-      staged.add((fs::path(out_dir) / frame_name(i, times.size())).string(), result);
+      if(pme_tool::output_process()) staged.add((fs::path(out_dir) / frame_name(i, times.size())).string(), result);
     };
     if(linear)
       for(std::size_t i = 0; i < times.size(); ++i)
@@ -171,6 +172,7 @@ int run(int argc, char** argv)
       }
     else
       psi->interpolate_sequence(times, write_frame, std::ref(bar));
+    if(!pme_tool::output_process()) return 0;
     staged.publish();
   }
   catch(...)

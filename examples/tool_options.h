@@ -67,10 +67,24 @@ inline Poisson_mesh_editing::Automatic_solver_traits solver_from_option(const st
 }
 
 // A line on stderr saying which solver ran, when it was not a
-// factorization (conjugate gradients are slower: the user should know why).
+// factorization (conjugate gradients are slower: the user should know why;
+// PETSc: how many processes).
 inline void tell_solver(const char* tool, const std::string& description)
 {
-  if(description.rfind(Poisson_mesh_editing::Conjugate_gradient_traits::name(), 0) == 0) std::cerr << tool << ": solver: " << description << "\n";
+  if(description.rfind(Poisson_mesh_editing::Conjugate_gradient_traits::name(), 0) == 0 || description.rfind("PETSc", 0) == 0)
+    std::cerr << tool << ": solver: " << description << "\n";
+}
+
+// Under MPI (`mpirun -np P TOOL ... --solver petsc`) every process runs the
+// tool on the same input and gets the same result: only rank 0 writes the
+// output and reports; the others end quietly before writing.
+inline bool output_process()
+{
+#ifdef PME_HAS_PETSC
+  return Poisson_mesh_editing::Petsc_solver_traits::process_rank() == 0;
+#else
+  return true;
+#endif
 }
 
 } // namespace pme_tool

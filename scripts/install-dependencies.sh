@@ -14,6 +14,7 @@ packages=(
   libopenblas0-pthread # optional: a fast BLAS for CHOLMOD (2-3 times faster factor and solve)
   libopenmesh-dev      # optional: OpenMesh in the tests and for MeshSDFilter
   libmeshsdfilter-dev  # optional: the denoising peer in denoise_benchmark (headers)
+  petsc-dev            # optional: the PETSc solver (--solver petsc, MPI; brings Open MPI's mpiexec)
   python3 povray povray-includes gnuplot-nox  # the manual's figures: python3 doc/make_figures.py
   time                 # /usr/bin/time: benchmark/compile_time.sh (seconds and peak memory of a compile)
   clang libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes: scripts/fuzz.sh

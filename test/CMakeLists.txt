@@ -49,6 +49,11 @@ if(PME_BUILD_EXAMPLES)
   add_test(NAME tool_pme_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_merge.sh $<TARGET_FILE:pme_merge>)
   add_test(NAME tool_pme_deform COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_deform.sh
            $<TARGET_FILE:pme_deform> $<TARGET_FILE:pme_compare>)
+  # the PETSc solver, on one process and under MPI on two
+  if(PME_HAS_PETSC AND MPIEXEC_EXECUTABLE)
+    add_test(NAME tool_petsc_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_petsc_mpi.sh
+             $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_compare> $<TARGET_FILE:pme_generate> ${MPIEXEC_EXECUTABLE})
+  endif()
   add_test(NAME tool_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_hostile_inputs.sh
            $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_morph> $<TARGET_FILE:pme_compare> $<TARGET_FILE:pme_generate>
            $<TARGET_FILE:pme_merge> $<TARGET_FILE:pme_deform>)

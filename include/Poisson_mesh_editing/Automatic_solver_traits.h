@@ -16,6 +16,9 @@
 #ifdef PME_HAS_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
+#ifdef PME_HAS_PETSC
+#include <Poisson_mesh_editing/Petsc_solver_traits.h>
+#endif
 
 #include <algorithm>
 #include <cstddef>
@@ -38,7 +41,8 @@ enum class Solver_kind
   Automatic,         ///< the factorization if it fits in the memory budget, conjugate gradients otherwise
   Cholmod,           ///< CHOLMOD supernodal (only when built with CHOLMOD, macro `PME_HAS_CHOLMOD`)
   Simplicial_ldlt,   ///< Eigen's `SimplicialLDLT`
-  Conjugate_gradient ///< `Conjugate_gradient_traits`
+  Conjugate_gradient, ///< `Conjugate_gradient_traits`
+  Petsc               ///< `Petsc_solver_traits` (only when built with PETSc, macro `PME_HAS_PETSC`)
 };
 
 namespace internal {
@@ -176,17 +180,26 @@ public:
     if(kind == Solver_kind::Cholmod)
       throw Invalid_input("automatic solver: CHOLMOD was asked for, but the library was built without it (use ldlt or cg)");
 #endif
+#ifndef PME_HAS_PETSC
+    if(kind == Solver_kind::Petsc)
+      throw Invalid_input("automatic solver: PETSc was asked for, but this program was built without it (use ldlt or cg)");
+#endif
   }
 
   /// The names the tools take for `--solver`: `auto`, `cholmod` (when
-  /// built with CHOLMOD), `ldlt`, `cg`.
+  /// built with CHOLMOD), `ldlt`, `cg`, `petsc` (when built with PETSc).
   static std::vector<std::string> names()
   {
+    std::vector<std::string> n = {"auto"};
 #ifdef PME_HAS_CHOLMOD
-    return {"auto", "cholmod", "ldlt", "cg"};
-#else
-    return {"auto", "ldlt", "cg"};
+    n.push_back("cholmod");
 #endif
+    n.push_back("ldlt");
+    n.push_back("cg");
+#ifdef PME_HAS_PETSC
+    n.push_back("petsc");
+#endif
+    return n;
   }
 
   /// The kind named `name` (one of `names()`); throws `Invalid_input`
@@ -199,6 +212,9 @@ public:
 #endif
     if(name == "ldlt") return Solver_kind::Simplicial_ldlt;
     if(name == "cg") return Solver_kind::Conjugate_gradient;
+#ifdef PME_HAS_PETSC
+    if(name == "petsc") return Solver_kind::Petsc;
+#endif
     throw Invalid_input("unknown solver '" + name + "' (the solvers: " + name_list() + ")");
   }
 
@@ -244,6 +260,14 @@ public:
         return *factored;
     }
 #endif
+#ifdef PME_HAS_PETSC
+    if(run == Solver_kind::Petsc)
+    {
+      s.chosen = Solver_kind::Petsc;
+      s.petsc = std::make_shared<Petsc_solver_traits>();
+      return s.petsc->factor(A);
+    }
+#endif
     if(run == Solver_kind::Simplicial_ldlt)
     {
       s.ldlt = std::make_shared<internal::Counting_simplicial_ldlt>();
@@ -274,6 +298,9 @@ public:
       X = s.ldlt->solve(B);
       return s.ldlt->info() == Eigen::Success;
     }
+#ifdef PME_HAS_PETSC
+    if(s.petsc) return s.petsc->solve(B, X);
+#endif
     return s.cg && s.cg->solve(B, X);
   }
 
@@ -288,6 +315,9 @@ public:
     case Solver_kind::Cholmod: return "CHOLMOD supernodal";
     case Solver_kind::Simplicial_ldlt: return "Eigen SimplicialLDLT";
     case Solver_kind::Conjugate_gradient: return Conjugate_gradient_traits::name();
+#ifdef PME_HAS_PETSC
+    case Solver_kind::Petsc: return state_->petsc->name();
+#endif
     default: return "automatic solver";
     }
   }
@@ -304,7 +334,13 @@ public:
   bool screened() const { return state_ && state_->screened; }
 
   /// Iterations of the last conjugate-gradient solve (0 with a factorization).
-  int last_iterations() const { return state_ && state_->cg ? state_->cg->last_iterations() : 0; }
+  int last_iterations() const
+  {
+#ifdef PME_HAS_PETSC
+    if(state_ && state_->petsc) return state_->petsc->last_iterations();
+#endif
+    return state_ && state_->cg ? state_->cg->last_iterations() : 0;
+  }
 
   /// What was chosen and why, for reports: for example "CHOLMOD supernodal
   /// (automatic: factor about 0.83 GB, budget 16.10 GB)" or "conjugate
@@ -360,6 +396,9 @@ private:
 #endif
     std::shared_ptr<internal::Counting_simplicial_ldlt> ldlt;
     std::shared_ptr<Conjugate_gradient_traits> cg;
+#ifdef PME_HAS_PETSC
+    std::shared_ptr<Petsc_solver_traits> petsc;
+#endif
   };
 
   Solver_kind kind_;

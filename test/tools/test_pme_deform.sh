@@ -50,7 +50,6 @@ printf '1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 1 1\n' >"$work/lastrow.def"
 printf '1 0 0 0\n0 1 x 0\n0 0 1 0\n0 0 0 1\n' >"$work/word.def"
 printf '2 0 0 0\n0 2 0 0\n0 0 2 0\n0 0 0 1\n' >"$work/scale.def"
 printf '0\n0\n0\n2\n2\n' >"$work/quad.sel"
-field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
 
 expect_ok "help" "$deform" --help
 expect_ok "twist the bar" "$deform" bar.off --sel bar.sel --def twist.def -o ours.off

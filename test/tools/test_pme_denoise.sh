@@ -71,7 +71,6 @@ OFF
 3 0 2 3
 3 0 3 4
 MESH
-field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
 
 expect_ok "help" "$denoise" --help
 expect_ok "compare help" "$compare" --help
@@ -97,8 +96,8 @@ for solver in ldlt cg; do
   expect_ok "solver $solver: compared with the default's result" "$compare" "by_$solver.off" denoised.off
   expect_true "solver $solver: within 1e-6" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d <= 1e-6) }'
 done
-expect_error "unknown solver" out.off "$denoise" bumpy.off -o out.off --solver petsc
-expect_true "unknown solver: the names listed" grep -q "unknown solver 'petsc' (the solvers: auto, .*ldlt, cg)" "$work/err.txt"
+expect_error "unknown solver" out.off "$denoise" bumpy.off -o out.off --solver superlu
+expect_true "unknown solver: the names listed" grep -q "unknown solver 'superlu' (the solvers: auto, .*ldlt, cg" "$work/err.txt"
 expect_ok "compare a mesh with itself" "$compare" flat.off flat.off
 expect_true "itself: zero" test "$(field mean_normal_angle_deg)" = 0 -a "$(field max_vertex_distance)" = 0
 expect_ok "compare with per-face angles" "$compare" bumpy.off flat.off --face-angles angles.txt

@@ -24,6 +24,9 @@ expect_error() {
   echo "ok: $name -> $(cat "$work/err.txt")"
 }
 
+# field KEY: the value after KEY on the last command's stdout (pme_compare's "key value" pairs).
+field() { awk -v k="$1" '{ for (i = 1; i < NF; i += 2) if ($i == k) print $(i + 1) }' "$work/out.txt"; }
+
 # expect_ok NAME CMD...: exit code 0.
 expect_ok() {
   local name=$1; shift
