@@ -1,14 +1,15 @@
 // The engine's costs on generated closed spheres of about 10K, 100K and 1M
 // vertices (cube spheres; --mesh uv: UV spheres, whose poles of valence
 // 2 sqrt(n/2) make the factor and the filters grow faster than the mesh),
-// for every available solver model (--solvers: ldlt, cholmod, cg; cg is the
-// Jacobi-preconditioned conjugate-gradient model at its default tolerance,
+// for every available solver model (--solvers: ldlt, cholmod, cg, amg; cg
+// is the Jacobi-preconditioned conjugate-gradient model at its default
+// tolerance, amg the same with the multigrid preconditioner, both
 // warm-started from the sphere itself): factor time, time per
 // 3-coordinate solve through Poisson_solver::solve(), the factorization's
 // bare back-substitution of the same right-hand side, their ratio, the
 // guidance assembly, and peak memory (each case in its own process).
 //
-//   engine_benchmark [--sizes 10000,100000,1000000] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg]
+//   engine_benchmark [--sizes 10000,100000,1000000] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg,amg]
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
@@ -36,6 +37,12 @@ PME::Triangle_soup sphere(long n, bool uv)
   }
   return PME::make_cube_sphere(std::max(1, int(std::lround(std::sqrt(double(n) / 6.0)))));
 }
+
+// The conjugate-gradient model with the multigrid preconditioner, default-constructible.
+struct Multigrid_cg_traits : PME::Conjugate_gradient_traits
+{
+  Multigrid_cg_traits() : PME::Conjugate_gradient_traits(1e-8, 20000, PME::Cg_preconditioner::Multigrid) {}
+};
 
 template <class Traits>
 void measure(long n, bool uv, int repeats)
@@ -65,7 +72,7 @@ void measure(long n, bool uv, int repeats)
   Eigen::MatrixXd rhs10 = rhs.replicate(1, 10), x10;
   const double t_batch = pme_bench::best_time(repeats, [&] { x10 = X.replicate(1, 10); solver.solve(rhs10, x10); }) / 10.0;
 
-  std::printf("%9zu  %-20s  %9.3f  %9.4f  %9.4f  %6.2f  %9.4f  %9.4f", ops.number_of_vertices(), Traits::name(),
+  std::printf("%9zu  %-31s  %9.3f  %9.4f  %9.4f  %6.2f  %9.4f  %9.4f", ops.number_of_vertices(), std::string(solver.factorization().name()).c_str(),
               t_factor, t_solve, t_bare, t_solve / t_bare, t_batch, t_guidance);
 }
 
@@ -85,7 +92,7 @@ int main(int argc, char** argv)
     else if(a == "--solvers" && i + 1 < argc) solvers = argv[++i];
     else
     {
-      std::fprintf(stderr, "usage: engine_benchmark [--sizes N,N,...] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg]\n");
+      std::fprintf(stderr, "usage: engine_benchmark [--sizes N,N,...] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg,amg]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -93,7 +100,7 @@ int main(int argc, char** argv)
               "solve = Poisson_solver::solve for x,y,z; bare = factorization's back-substitution alone;\n"
               "batch = per shape when 10 shapes are solved at once; guidance = right-hand side from face maps.\n\n",
               uv ? "UV" : "cube", repeats);
-  std::printf("%9s  %-20s  %9s  %9s  %9s  %6s  %9s  %9s  %8s\n", "vertices", "solver", "factor", "solve", "bare",
+  std::printf("%9s  %-31s  %9s  %9s  %9s  %6s  %9s  %9s  %8s\n", "vertices", "solver", "factor", "solve", "bare",
               "ratio", "batch", "guidance", "peak MiB");
   auto wanted = [&](const std::string& name) { return ("," + solvers + ",").find("," + name + ",") != std::string::npos; };
   for(long n : sizes)
@@ -106,6 +113,8 @@ int main(int argc, char** argv)
 #endif
     if(wanted("cg"))
       std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Conjugate_gradient_traits>(n, uv, repeats); }));
+    if(wanted("amg"))
+      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<Multigrid_cg_traits>(n, uv, repeats); }));
   }
   return 0;
 }

@@ -71,7 +71,7 @@ inline Poisson_mesh_editing::Automatic_solver_traits solver_from_option(const st
 // PETSc: how many processes).
 inline void tell_solver(const char* tool, const std::string& description)
 {
-  if(description.rfind(Poisson_mesh_editing::Conjugate_gradient_traits::name(), 0) == 0 || description.rfind("PETSc", 0) == 0)
+  if(description.rfind("conjugate gradients", 0) == 0 || description.rfind("PETSc", 0) == 0)
     std::cerr << tool << ": solver: " << description << "\n";
 }
 

@@ -472,6 +472,36 @@ TEST_CASE("solver: the conjugate-gradient model reaches the factorization's solu
   CHECK_THROWS_WITH(PME::Conjugate_gradient_traits(1e-8, 0), Catch::Contains("max_iterations must be at least 1, got 0"));
 }
 
+TEST_CASE("solver: multigrid-preconditioned conjugate gradients reach the factorization's solution in tens of iterations",
+          "[engine][solvers]")
+{
+  // a 64 x 96 tube held at two vertices: a Dirichlet system, where the diagonal needs hundreds of iterations
+  const pme_test::Surface_mesh m = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(64, 96, 0.5, 3.0));
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  std::vector<bool> fixed(ops.number_of_vertices(), false);
+  fixed[0] = fixed[ops.number_of_vertices() / 2] = true;
+  const Eigen::MatrixXd rhs = Eigen::MatrixXd::Random(Eigen::Index(ops.number_of_vertices()), 3);
+  const PME::Point_matrix X0 = points_of(m);
+  const PME::Poisson_solver<> exact(ops, fixed);
+  const PME::Poisson_solver<PME::Conjugate_gradient_traits> jacobi(ops, fixed, PME::Conjugate_gradient_traits(1e-10));
+  const PME::Poisson_solver<PME::Conjugate_gradient_traits> multigrid(
+    ops, fixed, PME::Conjugate_gradient_traits(1e-10, 20000, PME::Cg_preconditioner::Multigrid));
+  Eigen::MatrixXd x_exact = X0, x_jacobi = X0, x_multigrid = X0;
+  exact.solve(rhs, x_exact);
+  jacobi.solve(rhs, x_jacobi);
+  multigrid.solve(rhs, x_multigrid);
+  CHECK((x_multigrid - x_exact).norm() < 1e-7 * (1.0 + x_exact.norm()));
+  CHECK((x_jacobi - x_exact).norm() < 1e-7 * (1.0 + x_exact.norm()));
+  CHECK(multigrid.factorization().multigrid_levels() >= 2);
+  CHECK(multigrid.factorization().last_iterations() <= 30);
+  CHECK(jacobi.factorization().last_iterations() > 5 * multigrid.factorization().last_iterations());
+  CHECK(std::string(multigrid.factorization().name()) == "conjugate gradients (multigrid)");
+  // from the solution: at most one iteration
+  Eigen::MatrixXd again = x_multigrid;
+  multigrid.solve(rhs, again);
+  CHECK(multigrid.factorization().last_iterations() <= 1);
+}
+
 TEST_CASE("solver: the automatic model factors when the estimate fits the budget, runs conjugate gradients otherwise",
           "[engine][solvers]")
 {
@@ -510,11 +540,18 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
   // A budget below the estimate: conjugate gradients, the same solution within their tolerance.
   const PME::Poisson_solver<PME::Automatic_solver_traits> tight_budget(
     ops, fixed, PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0, tight));
-  CHECK(tight_budget.factorization().chosen() == PME::Solver_kind::Conjugate_gradient);
+  // (held at two vertices: not screened, so multigrid-preconditioned)
+  CHECK(tight_budget.factorization().chosen() == PME::Solver_kind::Multigrid);
   CHECK_THAT(tight_budget.solver_description(),
-             Catch::StartsWith("conjugate gradients (Jacobi) (automatic: a ") && Catch::Contains("more than the budget of 0.00 GB"));
+             Catch::StartsWith("conjugate gradients (multigrid) (automatic: a ") && Catch::Contains("more than the budget of 0.00 GB"));
   CHECK((solution(tight_budget) - expected).norm() < 1e-8 * (1.0 + expected.norm()));
-  CHECK(tight_budget.factorization().last_iterations() > 5);
+  CHECK(tight_budget.factorization().last_iterations() >= 1); // (this small, the hierarchy is its factored coarsest level)
+  // screened and over the budget: Jacobi
+  const PME::Poisson_solver<PME::Automatic_solver_traits> screened_tight(
+    ops, std::vector<bool>(ops.number_of_vertices(), false), std::vector<double>(ops.number_of_vertices(), 0.01),
+    PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0, tight));
+  CHECK(screened_tight.factorization().chosen() == PME::Solver_kind::Conjugate_gradient);
+  CHECK_THAT(screened_tight.solver_description(), Catch::StartsWith("conjugate gradients (Jacobi) (automatic: a "));
 
   // The default budget is a share of this machine's memory: a small mesh factors.
   const PME::Poisson_solver<> by_default(ops, fixed);
@@ -540,8 +577,9 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
     CHECK((solution(named) - expected).norm() < 1e-8 * (1.0 + expected.norm()));
   }
   CHECK(PME::Automatic_solver_traits::kind_from_name("cg") == PME::Solver_kind::Conjugate_gradient);
-  CHECK_THROWS_WITH(PME::Automatic_solver_traits::kind_from_name("petsc"),
-                    Catch::StartsWith("unknown solver 'petsc' (the solvers: auto, ") && Catch::Contains("ldlt, cg)"));
+  CHECK(PME::Automatic_solver_traits::kind_from_name("amg") == PME::Solver_kind::Multigrid);
+  CHECK_THROWS_WITH(PME::Automatic_solver_traits::kind_from_name("superlu"),
+                    Catch::StartsWith("unknown solver 'superlu' (the solvers: auto, ") && Catch::Contains("ldlt, cg, amg"));
   CHECK_THROWS_WITH(PME::Automatic_solver_traits(PME::Solver_kind::Automatic, -1.0),
                     Catch::Contains("memory budget must be 0 (automatic) or a positive number of bytes, got -1"));
 
@@ -549,7 +587,7 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
   auto maps = m.add_property_map<pme_test::Surface_mesh::Face_index, Eigen::Matrix3d>("f:id", Eigen::Matrix3d::Identity()).first;
   const PME::Reconstruction_report r = PME::reconstruct_from_face_maps(
     m, maps, CGAL::parameters::sparse_linear_solver(PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0)));
-  CHECK_THAT(r.solver, Catch::StartsWith("conjugate gradients (Jacobi) (automatic:"));
+  CHECK_THAT(r.solver, Catch::StartsWith("conjugate gradients (multigrid) (automatic:"));
   CHECK((points_of(m) - X0).norm() < 1e-6 * X0.norm());
 }
 

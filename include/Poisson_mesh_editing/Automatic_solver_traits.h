@@ -41,7 +41,8 @@ enum class Solver_kind
   Automatic,         ///< the factorization if it fits in the memory budget, conjugate gradients otherwise
   Cholmod,           ///< CHOLMOD supernodal (only when built with CHOLMOD, macro `PME_HAS_CHOLMOD`)
   Simplicial_ldlt,   ///< Eigen's `SimplicialLDLT`
-  Conjugate_gradient, ///< `Conjugate_gradient_traits`
+  Conjugate_gradient, ///< `Conjugate_gradient_traits` with the given settings (Jacobi by default)
+  Multigrid,          ///< `Conjugate_gradient_traits` with `Cg_preconditioner::Multigrid` (the given tolerance and iterations)
   Petsc               ///< `Petsc_solver_traits` (only when built with PETSc, macro `PME_HAS_PETSC`)
 };
 
@@ -143,9 +144,12 @@ using Automatic_cholmod = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double
 /// CHOLMOD), estimates the memory of the numeric factorization from the
 /// factor's nonzeros it reports, and factors only if the estimate is within
 /// the memory budget; otherwise it keeps the matrix for conjugate gradients
-/// (`Conjugate_gradient_traits`, which needs a vector's memory) and says so
-/// in `description()`, which the algorithms copy into their reports
-/// (`solver`). The estimate: CHOLMOD's supernodal factorization peaked at
+/// (`Conjugate_gradient_traits`): preconditioned by multigrid
+/// (`Solver_kind::Multigrid`) where the matrix is not screened (Dirichlet
+/// systems, where the diagonal needs thousands of iterations), by the given
+/// settings' preconditioner (the diagonal by default: a vector's memory)
+/// where it is, and says so in `description()`, which the algorithms copy
+/// into their reports (`solver`). The estimate: CHOLMOD's supernodal factorization peaked at
 /// 1.55 times 8 bytes per factor nonzero (measured on 1M and 4M vertices;
 /// the model uses 1.6); Eigen's `SimplicialLDLT` stores 12 bytes per
 /// nonzero. With another kind it runs that solver, and `factor()` does no
@@ -187,7 +191,8 @@ public:
   }
 
   /// The names the tools take for `--solver`: `auto`, `cholmod` (when
-  /// built with CHOLMOD), `ldlt`, `cg`, `petsc` (when built with PETSc).
+  /// built with CHOLMOD), `ldlt`, `cg` (Jacobi), `amg` (conjugate gradients
+  /// with multigrid), `petsc` (when built with PETSc).
   static std::vector<std::string> names()
   {
     std::vector<std::string> n = {"auto"};
@@ -196,6 +201,7 @@ public:
 #endif
     n.push_back("ldlt");
     n.push_back("cg");
+    n.push_back("amg");
 #ifdef PME_HAS_PETSC
     n.push_back("petsc");
 #endif
@@ -212,6 +218,7 @@ public:
 #endif
     if(name == "ldlt") return Solver_kind::Simplicial_ldlt;
     if(name == "cg") return Solver_kind::Conjugate_gradient;
+    if(name == "amg") return Solver_kind::Multigrid;
 #ifdef PME_HAS_PETSC
     if(name == "petsc") return Solver_kind::Petsc;
 #endif
@@ -275,8 +282,14 @@ public:
            analyze_and_factor(s.ldlt, A, Solver_kind::Simplicial_ldlt, [&] { return 12.0 * s.ldlt->factor_nonzeros(); }))
         return *factored;
     }
-    s.chosen = Solver_kind::Conjugate_gradient;
-    s.cg = std::make_shared<Conjugate_gradient_traits>(cg_);
+    // Not factored: conjugate gradients, with multigrid where the matrix is
+    // not screened (Dirichlet systems: tens of iterations, not thousands)
+    // or where it was named; the diagonal on screened systems (about a
+    // hundred iterations without any set-up, and no hierarchy in memory).
+    const bool multigrid = run == Solver_kind::Multigrid || (kind_ == Solver_kind::Automatic && !s.screened);
+    s.chosen = multigrid ? Solver_kind::Multigrid : Solver_kind::Conjugate_gradient;
+    s.cg = std::make_shared<Conjugate_gradient_traits>(
+      multigrid ? Conjugate_gradient_traits(cg_.tolerance(), cg_.max_iterations(), Cg_preconditioner::Multigrid) : cg_);
     return s.cg->factor(A);
   }
 
@@ -314,7 +327,8 @@ public:
     {
     case Solver_kind::Cholmod: return "CHOLMOD supernodal";
     case Solver_kind::Simplicial_ldlt: return "Eigen SimplicialLDLT";
-    case Solver_kind::Conjugate_gradient: return Conjugate_gradient_traits::name();
+    case Solver_kind::Conjugate_gradient:
+    case Solver_kind::Multigrid: return state_->cg->name();
 #ifdef PME_HAS_PETSC
     case Solver_kind::Petsc: return state_->petsc->name();
 #endif
@@ -351,7 +365,7 @@ public:
     if(!state_ || kind_ != Solver_kind::Automatic) return name();
     const State& s = *state_;
     const std::string budget = internal::gigabytes_text(s.budget);
-    if(s.chosen != Solver_kind::Conjugate_gradient)
+    if(s.chosen != Solver_kind::Conjugate_gradient && s.chosen != Solver_kind::Multigrid)
       return name() + " (automatic: factor about " + internal::gigabytes_text(s.estimate) +
              (s.budget >= 0.0 ? ", budget " + budget + ")" : ", no memory figure to compare with)");
 #ifdef PME_HAS_CHOLMOD

@@ -5,9 +5,11 @@
 
 /// \file Iterative_solver_traits.h
 /// A model of `PoissonFactorizationTraits` that does not factor: conjugate
-/// gradients, Jacobi-preconditioned, warm-started from the values passed in.
+/// gradients, preconditioned by the diagonal or by algebraic multigrid,
+/// warm-started from the values passed in.
 
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/Aggregation_multigrid.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
@@ -28,7 +30,15 @@
 namespace Poisson_mesh_editing {
 
 /// \ingroup PkgPoissonMeshEditingSolvers
-/// Conjugate gradients with a Jacobi (diagonal) preconditioner, as a model
+/// The preconditioners of `Conjugate_gradient_traits`.
+enum class Cg_preconditioner
+{
+  Jacobi,   ///< the inverse diagonal: no set-up, one vector of memory
+  Multigrid ///< a smoothed-aggregation algebraic multigrid V-cycle (set-up in `factor()`; about the matrix's memory again)
+};
+
+/// \ingroup PkgPoissonMeshEditingSolvers
+/// Conjugate gradients with a Jacobi (diagonal) or multigrid preconditioner, as a model
 /// of `PoissonFactorizationTraits`: `factor()` keeps a reference to the
 /// matrix and its inverse diagonal (memory: one vector; no fill), and each
 /// `solve()` iterates from the values `X` holds on input when its size
@@ -49,10 +59,13 @@ public:
   /// `tolerance`: relative residual `|b - A x| / |b|` per column, in `(0, 1)`;
   /// `max_iterations`: per column, at least 1 (a solve that does not
   /// converge within it fails: `solve()` returns false, and the Poisson
-  /// solver throws `Solver_failure`). Throws `Invalid_input` naming a
+  /// solver throws `Solver_failure`); `preconditioner`: the diagonal, or
+  /// smoothed-aggregation multigrid (tens of iterations where the diagonal
+  /// needs thousands: Dirichlet systems). Throws `Invalid_input` naming a
   /// setting out of range.
-  explicit Conjugate_gradient_traits(double tolerance = 1e-8, int max_iterations = 20000)
-    : tolerance_(tolerance), max_iterations_(max_iterations)
+  explicit Conjugate_gradient_traits(double tolerance = 1e-8, int max_iterations = 20000,
+                                     Cg_preconditioner preconditioner = Cg_preconditioner::Jacobi)
+    : tolerance_(tolerance), max_iterations_(max_iterations), preconditioner_(preconditioner)
   {
     if(!(tolerance > 0.0 && tolerance < 1.0))
       throw Invalid_input("conjugate gradients: tolerance must be in (0, 1), got " + internal::number_text(tolerance));
@@ -74,6 +87,11 @@ public:
       if(!(d > 0.0 && std::isfinite(d))) return false;
       state_->inverse_diagonal[i] = 1.0 / d;
     }
+    if(preconditioner_ == Cg_preconditioner::Multigrid)
+    {
+      state_->multigrid = std::make_shared<internal::Aggregation_multigrid>();
+      return state_->multigrid->setup(A);
+    }
     return true;
   }
 
@@ -88,7 +106,6 @@ public:
     if(X.rows() != n || X.cols() != k) X = Eigen::MatrixXd::Zero(n, k);
     state_->iterations = 0;
     if(k == 0) return true;
-    const Eigen::VectorXd& Dinv = state_->inverse_diagonal;
     Eigen::MatrixXd R(n, k), Z(n, k), P(n, k), Q(n, k);
     multiply(X, Q);
     R = B - Q;
@@ -104,7 +121,7 @@ public:
         ++running;
       }
     }
-    Z = Dinv.asDiagonal() * R;
+    precondition(R, Z);
     P = Z;
     for(Eigen::Index c = 0; c < k; ++c) rz[c] = dot(R.col(c), Z.col(c));
     for(int it = 1; running > 0; ++it)
@@ -124,9 +141,13 @@ public:
           active[std::size_t(c)] = 0;
           --running;
           state_->iterations = it;
-          continue;
         }
-        Z.col(c) = Dinv.cwiseProduct(R.col(c));
+      }
+      if(running == 0) break;
+      precondition(R, Z); // every column: the multigrid cycle serves them together
+      for(Eigen::Index c = 0; c < k; ++c)
+      {
+        if(!active[std::size_t(c)]) continue;
         const double rz_next = dot(R.col(c), Z.col(c));
         P.col(c) = Z.col(c) + (rz_next / rz[c]) * P.col(c);
         rz[c] = rz_next;
@@ -139,15 +160,32 @@ public:
   int last_iterations() const { return state_ ? state_->iterations : 0; }
   /// The tolerance (relative residual).
   double tolerance() const { return tolerance_; }
-  /// The name in messages.
-  static const char* name() { return "conjugate gradients (Jacobi)"; }
+  /// The largest number of iterations per column.
+  int max_iterations() const { return max_iterations_; }
+  /// The name in messages: "conjugate gradients (Jacobi)" or "conjugate
+  /// gradients (multigrid)".
+  const char* name() const
+  {
+    return preconditioner_ == Cg_preconditioner::Multigrid ? "conjugate gradients (multigrid)" : "conjugate gradients (Jacobi)";
+  }
+  /// The preconditioner.
+  Cg_preconditioner preconditioner() const { return preconditioner_; }
+  /// Levels of the multigrid hierarchy above its factored coarsest level (0 with Jacobi).
+  std::size_t multigrid_levels() const { return state_ && state_->multigrid ? state_->multigrid->levels() : 0; }
 
 private:
   struct State
   {
     Eigen::VectorXd inverse_diagonal;
+    std::shared_ptr<internal::Aggregation_multigrid> multigrid;
     int iterations = 0;
   };
+
+  void precondition(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z) const
+  {
+    if(state_->multigrid) state_->multigrid->apply(R, Z);
+    else Z = state_->inverse_diagonal.asDiagonal() * R;
+  }
 
   // Y = A X for every column, rows in parallel (A is symmetric: its
   // column r is its row r).
@@ -204,6 +242,7 @@ private:
 
   double tolerance_;
   int max_iterations_;
+  Cg_preconditioner preconditioner_;
   const Eigen::SparseMatrix<double>* A_ = nullptr;
   std::shared_ptr<State> state_;
 };

@@ -88,7 +88,7 @@ expect_ok "every option" "$denoise" bumpy.off -o opts.ply --sigma-f 1.5 --sigma-
 # The solvers by name: conjugate gradients say so on stderr, and every
 # solver gives the default's result (to the CG tolerance; the grid is the
 # unit square).
-for solver in ldlt cg; do
+for solver in ldlt cg amg; do
   expect_ok "solver $solver" "$denoise" bumpy.off -o "by_$solver.off" --solver "$solver"
   if [ "$solver" = cg ]; then
     expect_true "solver cg: said on stderr" grep -q "^pme_denoise: solver: conjugate gradients (Jacobi)$" "$work/err.txt"

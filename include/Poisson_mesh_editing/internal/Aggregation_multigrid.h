@@ -1,0 +1,243 @@
+// Copyright (c) 2026 The Poisson_mesh_editing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef PME_INTERNAL_AGGREGATION_MULTIGRID_H
+#define PME_INTERNAL_AGGREGATION_MULTIGRID_H
+
+// A smoothed-aggregation algebraic multigrid V-cycle (Vanek, Mandel and
+// Brezina 1996), the preconditioner of Conjugate_gradient_traits with
+// Cg_preconditioner::Multigrid. Setup, per level: the strong connections
+// (|a_ij| >= theta sqrt(a_ii a_jj)); aggregates grown greedily from nodes
+// whose strong neighbours are all free, the rest joined to a neighbouring
+// aggregate or grouped among themselves (nodes with no strong connection,
+// such as strongly screened rows, stay on their level: the smoother treats
+// them); the tentative prolongator, constant per aggregate (the Laplacian's
+// near null space); smoothed once by damped Jacobi, P = (I - w D^-1 A) P0
+// with w = 4 / (3 rho(D^-1 A)); the coarse matrix P^T A P. Until a few
+// hundred unknowns, factored by SimplicialLDLT (or, where the coarsening
+// stalls above that, smoothed). The cycle: two damped
+// Jacobi sweeps before and after the coarse correction, the same on the
+// way down and up, so that the preconditioner is symmetric positive
+// definite as conjugate gradients need.
+
+#include <Poisson_mesh_editing/internal/parallel.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+namespace Poisson_mesh_editing {
+namespace internal {
+
+class Aggregation_multigrid
+{
+public:
+  using Matrix = Eigen::SparseMatrix<double>;
+
+  // Builds the hierarchy of A (symmetric positive definite, both triangles
+  // stored); false if a diagonal entry is not positive or the coarsest
+  // level does not factor.
+  bool setup(const Matrix& A)
+  {
+    levels_.clear();
+    coarse_.reset();
+    const Matrix* current = &A;
+    top_ = &A;
+    for(int depth = 0; depth < 20; ++depth)
+    {
+      Level level;
+      if(!diagonal(*current, level.inverse_diagonal)) return false;
+      level.omega = 4.0 / (3.0 * spectral_radius(*current, level.inverse_diagonal));
+      const Eigen::Index n = current->rows();
+      last_ = level;
+      if(n <= coarsest_size) break;
+      std::vector<int> aggregate;
+      const int count = aggregates(*current, aggregate);
+      if(count == 0 || double(count) > 0.8 * double(n)) break; // coarsening stalled (or a diagonal matrix)
+      level.P = smoothed_prolongator(*current, level, aggregate, count);
+      level.R = level.P.transpose();
+      auto coarse = std::make_shared<Matrix>(level.R * (*current * level.P));
+      coarse->makeCompressed();
+      level.coarse = std::move(coarse);
+      levels_.push_back(std::move(level));
+      current = levels_.back().coarse.get();
+    }
+    // the last level factored when small; else (the coarsening stalled on a
+    // diagonally dominant matrix, where the smoother alone is a good inverse) smoothed
+    if(current->rows() > 4 * coarsest_size) return true;
+    coarse_ = std::make_unique<Eigen::SimplicialLDLT<Matrix>>(*current);
+    return coarse_->info() == Eigen::Success;
+  }
+
+  // Z = M^-1 R for every column: one V-cycle from zero.
+  void apply(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z) const { cycle(0, R, Z); }
+
+  // Levels above the factored one, and the unknowns of that one.
+  std::size_t levels() const { return levels_.size(); }
+  Eigen::Index coarsest_unknowns() const
+  {
+    return levels_.empty() ? (top_ ? top_->rows() : 0) : levels_.back().coarse->rows();
+  }
+
+private:
+  static constexpr Eigen::Index coarsest_size = 400;
+  static constexpr double strength = 0.08;
+
+  struct Level
+  {
+    Eigen::VectorXd inverse_diagonal;
+    double omega = 0.0;                 // Jacobi damping, 4 / (3 rho(D^-1 A))
+    Matrix P, R;                        // to and from the next level
+    std::shared_ptr<Matrix> coarse;     // the next level's matrix
+  };
+
+  const Matrix& matrix(std::size_t l) const { return l == 0 ? *top_ : *levels_[l - 1].coarse; }
+
+  static bool diagonal(const Matrix& A, Eigen::VectorXd& inverse)
+  {
+    inverse.resize(A.rows());
+    for(Eigen::Index i = 0; i < A.rows(); ++i)
+    {
+      const double d = A.coeff(i, i);
+      if(!(d > 0.0 && std::isfinite(d))) return false;
+      inverse[i] = 1.0 / d;
+    }
+    return true;
+  }
+
+  // rho(D^-1 A) by power iteration (15 steps from a fixed start), a little
+  // over-estimated so that the damping stays safe.
+  static double spectral_radius(const Matrix& A, const Eigen::VectorXd& inverse_diagonal)
+  {
+    Eigen::VectorXd v(A.rows());
+    for(Eigen::Index i = 0; i < v.size(); ++i) v[i] = 1.0 + 0.5 * std::sin(double(i) * 12.9898);
+    double rho = 1.0;
+    for(int k = 0; k < 15; ++k)
+    {
+      const Eigen::VectorXd w = inverse_diagonal.cwiseProduct(A * v);
+      const double norm = w.norm(), vn = v.norm();
+      if(!(norm > 0.0 && vn > 0.0)) break;
+      rho = norm / vn;
+      v = w / norm;
+    }
+    return 1.05 * rho;
+  }
+
+  // Greedy aggregation on the strong connections; returns the aggregates
+  // (-1: a node with no strong connection, left out of the coarse level).
+  static int aggregates(const Matrix& A, std::vector<int>& agg)
+  {
+    const Eigen::Index n = A.rows();
+    std::vector<double> d(static_cast<std::size_t>(n));
+    for(Eigen::Index i = 0; i < n; ++i) d[std::size_t(i)] = A.coeff(i, i);
+    // strong neighbours, column by column (A is symmetric)
+    std::vector<std::vector<int>> strong(static_cast<std::size_t>(n));
+    for(Eigen::Index j = 0; j < n; ++j)
+      for(Matrix::InnerIterator it(A, j); it; ++it)
+        if(it.row() != j && std::abs(it.value()) >= strength * std::sqrt(d[std::size_t(it.row())] * d[std::size_t(j)]))
+          strong[std::size_t(j)].push_back(int(it.row()));
+    agg.assign(std::size_t(n), -2); // -2: free
+    int count = 0;
+    for(std::size_t i = 0; i < std::size_t(n); ++i)
+    {
+      if(strong[i].empty()) { agg[i] = -1; continue; }
+      if(agg[i] != -2) continue;
+      bool free = true;
+      for(int j : strong[i]) free = free && agg[std::size_t(j)] == -2;
+      if(!free) continue;
+      agg[i] = count;
+      for(int j : strong[i]) agg[std::size_t(j)] = count;
+      ++count;
+    }
+    // the rest joins the aggregate of its strongest aggregated neighbour
+    const std::vector<int> first = agg;
+    for(std::size_t i = 0; i < std::size_t(n); ++i)
+    {
+      if(agg[i] != -2) continue;
+      double best = 0.0;
+      for(Matrix::InnerIterator it(A, Eigen::Index(i)); it; ++it)
+      {
+        const int k = first[std::size_t(it.row())];
+        if(std::size_t(it.row()) == i || k < 0) continue;
+        if(std::abs(it.value()) > best) { best = std::abs(it.value()); agg[i] = k; }
+      }
+    }
+    // still free (all strong neighbours free after the first pass): grouped
+    for(std::size_t i = 0; i < std::size_t(n); ++i)
+    {
+      if(agg[i] != -2) continue;
+      agg[i] = count;
+      for(int j : strong[i])
+        if(agg[std::size_t(j)] == -2) agg[std::size_t(j)] = count;
+      ++count;
+    }
+    return count;
+  }
+
+  static Matrix smoothed_prolongator(const Matrix& A, const Level& level, const std::vector<int>& agg, int count)
+  {
+    const Eigen::Index n = A.rows();
+    Matrix P0(n, count);
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(std::size_t(n));
+    for(Eigen::Index i = 0; i < n; ++i)
+      if(agg[std::size_t(i)] >= 0) t.emplace_back(int(i), agg[std::size_t(i)], 1.0);
+    P0.setFromTriplets(t.begin(), t.end());
+    Matrix AP = A * P0;
+    // P = P0 - w D^-1 A P0
+    for(Eigen::Index c = 0; c < AP.outerSize(); ++c)
+      for(Matrix::InnerIterator it(AP, c); it; ++it) it.valueRef() *= -level.omega * level.inverse_diagonal[it.row()];
+    Matrix P = P0 + AP;
+    P.prune(0.0);
+    P.makeCompressed();
+    return P;
+  }
+
+  // x += w D^-1 (b - A x), `sweeps` times.
+  static void smooth(const Matrix& A, const Level& level, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, int sweeps)
+  {
+    for(int s = 0; s < sweeps; ++s)
+    {
+      const Eigen::MatrixXd r = b - A * x;
+      x += level.omega * (level.inverse_diagonal.asDiagonal() * r);
+    }
+  }
+
+  void cycle(std::size_t l, const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const
+  {
+    if(l == levels_.size())
+    {
+      if(coarse_) x = coarse_->solve(b);
+      else
+      {
+        x = last_.omega * (last_.inverse_diagonal.asDiagonal() * b);
+        smooth(matrix(l), last_, b, x, 3);
+      }
+      return;
+    }
+    const Level& level = levels_[l];
+    const Matrix& A = matrix(l);
+    x = level.omega * (level.inverse_diagonal.asDiagonal() * b); // the first sweep, from zero
+    smooth(A, level, b, x, 1);
+    const Eigen::MatrixXd r = b - A * x;
+    Eigen::MatrixXd e;
+    cycle(l + 1, level.R * r, e);
+    x += level.P * e;
+    smooth(A, level, b, x, 2);
+  }
+
+  const Matrix* top_ = nullptr;
+  std::vector<Level> levels_;
+  Level last_; // the coarsest matrix's diagonal and damping (its P, R unused)
+  std::unique_ptr<Eigen::SimplicialLDLT<Matrix>> coarse_;
+};
+
+} // namespace internal
+} // namespace Poisson_mesh_editing
+
+#endif // PME_INTERNAL_AGGREGATION_MULTIGRID_H
