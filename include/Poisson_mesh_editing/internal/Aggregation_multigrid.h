@@ -77,12 +77,8 @@ public:
   // Z = M^-1 R for every column: one V-cycle from zero.
   void apply(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z) const { cycle(0, R, Z); }
 
-  // Levels above the factored one, and the unknowns of that one.
+  // Levels above the coarsest (factored or smoothed) one.
   std::size_t levels() const { return levels_.size(); }
-  Eigen::Index coarsest_unknowns() const
-  {
-    return levels_.empty() ? (top_ ? top_->rows() : 0) : levels_.back().coarse->rows();
-  }
 
 private:
   static constexpr Eigen::Index coarsest_size = 400;
