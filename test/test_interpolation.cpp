@@ -229,6 +229,51 @@ TEMPLATE_TEST_CASE("interpolation: local morphing through the transition functio
   CHECK_THROWS_WITH(psi.interpolate(0.75), Contains("not in [0, 1]"));
 }
 
+TEMPLATE_TEST_CASE("interpolation: region_transition morphs a vertex region with a smooth ramp", "[interpolation]",
+                   pme_test::Surface_mesh, pme_test::Polyhedron)
+{
+  const TestType a = make_mesh<TestType>(straight_tube());
+  const TestType b = make_mesh<TestType>(PME::bent_copy(straight_tube(), M_PI, kLength));
+  using vd = typename boost::graph_traits<TestType>::vertex_descriptor;
+  std::vector<vd> top;
+  std::map<vd, double> height;
+  for(vd v : vertices(a))
+  {
+    height[v] = get(CGAL::vertex_point, a, v).z();
+    if(height[v] > 0.75 * kLength) top.push_back(v);
+  }
+  const auto h = PME::region_transition(a, top, 0.5);
+  for(vd v : vertices(a))
+  {
+    const double d = 0.75 * kLength - height[v];  // at least the distance to the region along the tube
+    if(height[v] > 0.75 * kLength) CHECK(h(v, 0.6) == Approx(0.6));
+    else if(d > 0.5 + 1e-9) CHECK(h(v, 1.0) == 0.0);
+    CHECK(h(v, 0.0) == 0.0);
+    CHECK(h(v, 1.0) >= 0.0);
+    CHECK(h(v, 1.0) <= 1.0);
+  }
+  PME::Poisson_shape_interpolator<TestType> psi(a, b, PME::parameters::anchor_vertex(*vertices(a).begin()));
+  psi.set_transition_function(h);
+  const PME::Point_matrix X = psi.interpolate(1.0);
+  const PME::Point_matrix& A = psi.key_shapes()[0];
+  const double diag = PME::bounding_box_diagonal(A);
+  // The half away from the region stays within 1% of the diagonal (the
+  // solve spreads the ramp's residual); the region turns over.
+  double lower_motion = 0.0, top_motion = 0.0;
+  for(Eigen::Index i = 0; i < A.rows(); ++i)
+  {
+    const double d = (X.row(i) - A.row(i)).norm();
+    if(A(i, 2) < 0.5 * kLength) lower_motion = std::max(lower_motion, d);
+    if(A(i, 2) > 0.9 * kLength) top_motion = std::max(top_motion, d);
+  }
+  INFO("lower half moved " << lower_motion / diag << ", top " << top_motion / diag << " of the diagonal");
+  CHECK(lower_motion < 1e-2 * diag);
+  CHECK(top_motion > 0.1 * diag);
+  CHECK(psi.count_flipped_faces(X, 1.0) == 0);
+  CHECK_THROWS_WITH(PME::region_transition(a, std::vector<vd>(), 0.5), Contains("no vertex"));
+  CHECK_THROWS_WITH(PME::region_transition(a, top, 0.0), Contains("not positive"));
+}
+
 TEMPLATE_TEST_CASE("interpolation: a deformation blended into the morph", "[interpolation]", pme_test::Surface_mesh,
                    pme_test::Polyhedron)
 {

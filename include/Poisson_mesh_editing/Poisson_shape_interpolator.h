@@ -20,6 +20,7 @@
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/face_rotations.h>
+#include <Poisson_mesh_editing/geodesic_distances.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
@@ -471,6 +472,38 @@ Interpolation_report interpolate_shapes(const TriangleMesh& source, const Triang
     source, target, np1, np2);
   interpolator.interpolate(t, output, np_out);
   return interpolator.report();
+}
+
+
+/// \ingroup PkgPoissonMeshEditingInterpolation
+/// A transition function for local morphing from a region of the source
+/// (the tools' and the CGAL Lab plugin's "region" morph): `h(v, t) = t` on
+/// the vertices of `region`, `t * (1 + cos(pi d / width)) / 2` at distance
+/// `d < width` from it along the source's edges, 0 beyond, so the region
+/// reaches the target's shape at `t = 1`, the rest keeps the source's and
+/// the seam between them does not crease. Give it to
+/// `Poisson_shape_interpolator::set_transition_function()`.
+/// `np`: the source's `vertex_point_map`, `vertex_index_map`, `face_index_map`.
+/// \throws Invalid_input if `region` is empty or names a vertex that is not
+///   the source's, or `width` is not positive and finite
+template <class TriangleMesh, class VertexRange, class NP = CGAL::parameters::Default_named_parameters>
+std::function<double(typename boost::graph_traits<TriangleMesh>::vertex_descriptor, double)>
+region_transition(const TriangleMesh& source, const VertexRange& region, double width,
+                  const NP& np = CGAL::parameters::default_values())
+{
+  if(!(width > 0.0 && std::isfinite(width)))
+    throw Invalid_input("region_transition: the width " + internal::number_text(width) + " is not positive");
+  auto mesh = std::make_shared<const Indexed_mesh<TriangleMesh>>(source, np, "source");
+  std::vector<int> sources;
+  for(const auto v : region) sources.push_back(int(mesh->index(v)));
+  if(sources.empty()) throw Invalid_input("region_transition: the region has no vertex");
+  const Vertex_distances distances(
+mesh->read_points(const_vertex_point_map_of(source, np)), mesh->triangles());
+  std::vector<double> d = distances.from(sources);
+  for(double& x : d) x = x >= width ? 0.0 : 0.5 + 0.5 * std::cos(M_PI * x / width);  // also infinity -> 0
+  return [mesh, ramp = std::move(d)](typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, double t) {
+    return t * ramp[mesh->index(v)];
+  };
 }
 
 } // namespace Poisson_mesh_editing
