@@ -697,6 +697,14 @@ TEST_CASE("the rigidity refinement turns the faces of a moved handle and lowers 
   CHECK(paper.report.refinement_stop == PME::Refinement_stop::Not_run);
   CHECK(paper.report.solves == 1);
   CHECK(paper.report.energy == paper.report.initial_energy);
+  CHECK(paper.report.energy > 0.0);
+  // Without the measurement (an interactive preview): the same positions, no energy.
+  PME::Refinement_settings preview = off;
+  preview.measure = false;
+  const Shifted_bar_result unmeasured = shift_bar(preview);
+  CHECK((unmeasured.X - paper.X).cwiseAbs().maxCoeff() == 0.0);
+  CHECK(unmeasured.report.energy == 0.0);
+  CHECK(unmeasured.report.solves == 1);
 
   const Shifted_bar_result ours = shift_bar(PME::Refinement_settings());
   INFO("stretch: paper " << paper.mean_stretch << ", refined " << ours.mean_stretch << " in "

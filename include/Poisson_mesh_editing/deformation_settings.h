@@ -129,6 +129,12 @@ struct Refinement_settings
   bool stop_before_folding = true;
   /// The solve the iterations start from.
   Refinement_start start = Refinement_start::Lower_energy;
+  /// Measure the result's rigidity energy and folded faces (one local step
+  /// over every face and vertex) also when no iteration runs. Off, an edit
+  /// with `max_iterations = 0` is one propagation and one solve, and the
+  /// report's `initial_energy`, `energy` and `folded_faces` are 0: what an
+  /// interactive preview wants (the CGAL Lab plugin's drags).
+  bool measure = true;
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation

@@ -141,6 +141,7 @@ public:
                       bool exact_count = false)
   {
     out = Outcome();
+    if(s.max_iterations == 0 && !s.measure) return x;  // out.stop: Not_run
     double E = local_step(x, scales, R);
     out.initial_energy = E;
     const bool watch_folds = s.stop_before_folding && !exact_count && s.max_iterations > 0 && folded_faces(R) == 0;
