@@ -11,6 +11,18 @@ option(PME_BUILD_BENCHMARKS "Build the benchmark programs" ${PROJECT_IS_TOP_LEVE
 option(PME_WITH_CHOLMOD "Use SuiteSparse CHOLMOD when found" ON)
 option(PME_WITH_TBB "Use oneTBB for per-face loops when found" ON)
 option(PME_WITH_PETSC "Offer the PETSc solver (MPI) in the tools when PETSc is found" ON)
+# CGAL Lab with the Poisson editing plugin (cgal_lab/): on when Debian's
+# libcgal-demo archive and Qt5 are here.
+set(PME_CGAL_LAB_ARCHIVE "/usr/share/doc/libcgal-dev/demo.tar.gz" CACHE FILEPATH
+    "The CGAL demo sources archive (Debian's libcgal-demo)")
+set(pme_lab_default OFF)
+if(PROJECT_IS_TOP_LEVEL AND EXISTS "${PME_CGAL_LAB_ARCHIVE}")
+  find_package(Qt5 QUIET COMPONENTS OpenGL Script Widgets Svg)
+  if(Qt5_FOUND)
+    set(pme_lab_default ON)
+  endif()
+endif()
+option(PME_CGAL_LAB "Build CGAL Lab with the Poisson editing plugin, and its headless check" ${pme_lab_default})
 option(PME_WARNINGS_AS_ERRORS "Fail the build of the project's own programs on a compiler warning" OFF)
 
 # Our own programs (tests, examples, benchmarks) compile with these warnings;
@@ -67,4 +79,7 @@ if(PME_BUILD_EXAMPLES)
 endif()
 if(PME_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
+endif()
+if(PME_CGAL_LAB)
+  add_subdirectory(cgal_lab)
 endif()

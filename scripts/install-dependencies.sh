@@ -18,6 +18,11 @@ packages=(
   python3 povray povray-includes gnuplot-nox  # the manual's figures: python3 doc/make_figures.py
   time                 # /usr/bin/time: benchmark/compile_time.sh (seconds and peak memory of a compile)
   clang libclang-rt-14-dev  # libFuzzer and the sanitizers' runtimes: scripts/fuzz.sh
+  # CGAL Lab with the Poisson editing plugin (cgal_lab/, scripts/cgal-lab.sh)
+  # and its headless check (Xvfb, Mesa's software OpenGL, ImageMagick)
+  libcgal-demo libcgal-qt5-dev qtbase5-dev libqt5opengl5-dev qtscript5-dev libqt5svg5-dev
+  qttools5-dev libqt5websockets5-dev
+  xvfb xauth libgl1-mesa-dri imagemagick
 )
 
 missing=()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then builds and runs
-# the whole test suite in the release preset and the library's tests in the
+# the whole test suite in the release preset (with CGAL Lab, the Poisson
+# editing plugin and its headless check under Xvfb) and the library's tests in the
 # debug AddressSanitizer/UBSan preset, then installs the library to a temporary
 # prefix and builds an outside project against it with find_package, and
 # fuzzes the readers and the one-call functions for a bounded time
@@ -25,7 +26,7 @@ for preset in "${presets[@]}"; do
   # tools (their tests run in release; the readers and algorithms they call
   # are fuzzed under ASan below).
   extra=()
-  [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark")
+  [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_SELECTION=OFF)
   cmake --preset "$preset" "${extra[@]}" >/dev/null
   cmake --build --preset "$preset" -j"$jobs"
   ctest --preset "$preset" -j"$jobs"

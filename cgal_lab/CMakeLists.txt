@@ -1,0 +1,74 @@
+# CGAL Lab (CGAL 5.5's Polyhedron demo) with the Poisson editing plugin.
+#
+# Debian's libcgal-demo ships the demo's sources as an archive. At configure
+# time its demo/Polyhedron folder is unpacked into the build tree (nothing
+# of it is in this repository) and a Plugins/Poisson_editing folder that
+# adds cgal_lab/plugin is written into it. The target `cgal_lab` then
+# configures and builds, as an external project, only what the plugin and a
+# session need: the application, the OFF reader, ours, and CGAL Lab's
+# selection plugin (PME_CGAL_LAB_SELECTION). `pme_lab_check` (the headless check's comparison program) is ours.
+include(ExternalProject)
+
+set(lab_src "${CMAKE_CURRENT_BINARY_DIR}/src")
+set(lab_demo "${lab_src}/demo/Polyhedron")
+if(NOT EXISTS "${lab_demo}/CMakeLists.txt")
+  file(MAKE_DIRECTORY "${lab_src}")
+  execute_process(COMMAND tar -xzf "${PME_CGAL_LAB_ARCHIVE}" demo/Polyhedron
+                  WORKING_DIRECTORY "${lab_src}" RESULT_VARIABLE untar)
+  if(NOT untar EQUAL 0)
+    message(FATAL_ERROR "cannot unpack demo/Polyhedron from ${PME_CGAL_LAB_ARCHIVE}")
+  endif()
+endif()
+file(MAKE_DIRECTORY "${lab_demo}/Plugins/Poisson_editing")
+file(WRITE "${lab_demo}/Plugins/Poisson_editing/CMakeLists.txt"
+     "# Written by Poisson_mesh_editing's cgal_lab/CMakeLists.txt.\n"
+     "add_subdirectory(\"${CMAKE_CURRENT_SOURCE_DIR}/plugin\" poisson_editing_plugin)\n")
+
+# With make, $(MAKE): the sub-build shares the outer build's -j.
+if(CMAKE_GENERATOR MATCHES "Make")
+  set(lab_build $(MAKE))
+else()
+  set(lab_build ${CMAKE_COMMAND} --build . --target)
+endif()
+# CGAL Lab's selection plugin makes selections with the mouse; the headless
+# check makes them through our plugin and the test command leaves it out
+# (a minute and a half of compiling).
+option(PME_CGAL_LAB_SELECTION "Build CGAL Lab's selection plugin (selecting with the mouse)" ON)
+set(lab_selection "")
+if(PME_CGAL_LAB_SELECTION)
+  set(lab_selection selection_plugin)
+endif()
+set(PME_CGAL_LAB_DIR "${CMAKE_CURRENT_BINARY_DIR}/build" CACHE INTERNAL "CGAL Lab's build folder")
+ExternalProject_Add(cgal_lab
+  SOURCE_DIR "${lab_demo}"
+  BINARY_DIR "${PME_CGAL_LAB_DIR}"
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DPME_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+             -DPME_WITH_CHOLMOD=${PME_WITH_CHOLMOD} -DPME_WITH_TBB=${PME_WITH_TBB}
+  BUILD_COMMAND ${lab_build} Polyhedron_3 off_plugin poisson_editing_plugin ${lab_selection}
+  INSTALL_COMMAND ""
+  # Our headers and the plugin change: let the sub-build decide what is new.
+  BUILD_ALWAYS ON)
+
+add_executable(pme_lab_check check/pme_lab_check.cpp)
+target_link_libraries(pme_lab_check PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
+pme_warnings(pme_lab_check)
+# Four algorithms' templates in one file: -O1 compiles it in less time, and
+# the check's meshes are small.
+target_compile_options(pme_lab_check PRIVATE -O1)
+
+if(PME_BUILD_TESTS AND BUILD_TESTING)
+  find_program(PME_XVFB_RUN xvfb-run)
+  find_program(PME_CONVERT convert)
+  # Beside build/fig-check, where the test command renders the figures.
+  set(PME_CGAL_LAB_CHECK_DIR "${PROJECT_SOURCE_DIR}/build/cgal-lab-check" CACHE PATH
+      "Where cgal_lab_check leaves its results, screenshots and drag timing")
+  if(PME_XVFB_RUN AND PME_CONVERT)
+    add_test(NAME cgal_lab_check
+             COMMAND bash ${PROJECT_SOURCE_DIR}/test/tools/test_cgal_lab.sh "${PME_CGAL_LAB_DIR}/Polyhedron_3"
+                     $<TARGET_FILE:pme_lab_check> ${CMAKE_CURRENT_SOURCE_DIR}/check/session.js
+                     ${PME_CGAL_LAB_CHECK_DIR})
+    set_tests_properties(cgal_lab_check PROPERTIES TIMEOUT 900 RUN_SERIAL ON)
+  else()
+    message(WARNING "cgal_lab_check needs xvfb-run and ImageMagick's convert: not added")
+  endif()
+endif()

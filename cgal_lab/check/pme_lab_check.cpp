@@ -1,0 +1,251 @@
+// The CGAL Lab plugin's headless check, outside the application:
+//
+//   pme_lab_check inputs DIR    writes the generated input meshes and
+//                               DIR/inputs.js (the selections, as vertex and
+//                               face index arrays, for cgal_lab/check/session.js)
+//   pme_lab_check compare DIR   runs the library's one-call functions on the
+//                               same inputs with the session's settings, and
+//                               compares with what the plugin saved in DIR:
+//                               every result must agree to 1e-9 of the
+//                               bounding-box diagonal. Exit 1 otherwise.
+//
+// Keep the settings here and in session.js the same.
+#include <Poisson_mesh_editing/Poisson_deformation.h>
+#include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
+#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/shape_generators.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace PME = Poisson_mesh_editing;
+using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+using Vertex = Mesh::Vertex_index;
+using Face = Mesh::Face_index;
+
+namespace {
+
+constexpr double kLength = 4.0;
+
+// The session's inputs, generated the same way each time.
+Mesh tube_source()
+{
+  Mesh m;
+  PME::soup_to_mesh(PME::make_capped_tube(32, 60, 0.3, kLength), m);
+  return m;
+}
+Mesh tube_target()
+{
+  Mesh m;
+  PME::soup_to_mesh(PME::bent_copy(PME::make_capped_tube(32, 60, 0.3, kLength), M_PI, kLength), m);
+  return m;
+}
+Mesh noisy_cube()
+{
+  Mesh m;
+  PME::soup_to_mesh(PME::with_gaussian_noise(PME::make_cube(20), 0.3 / 20.0, 42), m);
+  return m;
+}
+Mesh hemisphere(bool upper)
+{
+  PME::Triangle_soup s = PME::select_faces(PME::make_uv_sphere(32, 48), [upper](const Eigen::Vector3d& c) {
+    return upper ? c.z() > 0.0 : c.z() < 0.0;
+  });
+  if(!upper)
+    for(Eigen::Vector3d& p : s.points) p *= 1.5;
+  Mesh m;
+  PME::soup_to_mesh(s, m);
+  return m;
+}
+// 100,800 vertices: the drag timing.
+Mesh big_tube()
+{
+  Mesh m;
+  PME::soup_to_mesh(PME::make_capped_tube(160, 629, 0.3, kLength), m);
+  return m;
+}
+
+template <class Pred>
+std::vector<Vertex> vertices_where(const Mesh& m, Pred p)
+{
+  std::vector<Vertex> r;
+  for(Vertex v : vertices(m))
+    if(p(m.point(v))) r.push_back(v);
+  return r;
+}
+std::vector<Vertex> bottom(const Mesh& m) { return vertices_where(m, [](const auto& p) { return p.z() < 0.4; }); }
+std::vector<Vertex> top(const Mesh& m) { return vertices_where(m, [](const auto& p) { return p.z() > kLength - 0.4; }); }
+std::vector<Vertex> region(const Mesh& m) { return vertices_where(m, [](const auto& p) { return p.z() > 0.75 * kLength; }); }
+std::vector<Face> left_faces(const Mesh& m)
+{
+  std::vector<Face> r;
+  for(Face f : faces(m))
+  {
+    double x = 0.0;
+    for(Vertex v : vertices_around_face(halfedge(f, m), m)) x += m.point(v).x() / 3.0;
+    if(x < 0.0) r.push_back(f);
+  }
+  return r;
+}
+
+template <class Range>
+std::string js_array(const Range& r)
+{
+  std::ostringstream s;
+  s << "[";
+  bool first = true;
+  for(auto x : r)
+  {
+    s << (first ? "" : ",") << std::size_t(x);
+    first = false;
+  }
+  s << "]";
+  return s.str();
+}
+
+void write(const std::string& path, const Mesh& m)
+{
+  if(!CGAL::IO::write_OFF(path, m, CGAL::parameters::stream_precision(17)))
+    throw std::runtime_error("cannot write " + path);
+}
+
+Mesh read(const std::string& path)
+{
+  Mesh m;
+  if(!CGAL::IO::read_OFF(path, m)) throw std::runtime_error("cannot read " + path + " (did the session save it?)");
+  return m;
+}
+
+// The session's handle motion: 60 degrees about y through the handle's
+// centroid c, then moved by (1, 0, -0.5): x -> c + t + R (x - c).
+Eigen::Matrix4d handle_motion(const Mesh& m, const std::vector<Vertex>& handle)
+{
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for(Vertex v : handle) c += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z());
+  c /= double(handle.size());
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(60.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+  T.topLeftCorner<3, 3>() = R;
+  T.topRightCorner<3, 1>() = c + Eigen::Vector3d(1.0, 0.0, -0.5) - R * c;
+  return T;
+}
+
+int failures = 0;
+
+void compare(const std::string& what, const Mesh& expected, const std::string& path)
+{
+  const Mesh got = read(path);
+  const PME::Point_matrix E = PME::read_indexed_mesh(expected).points, G = PME::read_indexed_mesh(got).points;
+  if(E.rows() != G.rows() || num_faces(expected) != num_faces(got))
+  {
+    std::cout << what << ": " << num_vertices(got) << " vertices, " << num_faces(got) << " faces; expected "
+              << num_vertices(expected) << ", " << num_faces(expected) << "  FAIL\n";
+    ++failures;
+    return;
+  }
+  const double diag = PME::bounding_box_diagonal(E);
+  const double d = PME::max_vertex_distance(E, G) / diag;
+  const bool ok = d <= 1e-9;
+  std::cout << what << ": largest distance " << d << " of the diagonal" << (ok ? "" : "  FAIL") << "\n";
+  if(!ok) ++failures;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc != 3 || (std::string(argv[1]) != "inputs" && std::string(argv[1]) != "compare"))
+  {
+    std::cerr << "usage: pme_lab_check inputs|compare DIR\n";
+    return 2;
+  }
+  const std::string dir = std::string(argv[2]) + "/";
+  try
+  {
+    const Mesh source = tube_source(), target = tube_target(), noisy = noisy_cube();
+    const Mesh part = hemisphere(true), base = hemisphere(false);
+    if(std::string(argv[1]) == "inputs")
+    {
+      const Mesh big = big_tube();
+      write(dir + "source.off", source);
+      write(dir + "target.off", target);
+      write(dir + "noisy.off", noisy);
+      write(dir + "part.off", part);
+      write(dir + "base.off", base);
+      write(dir + "big.off", big);
+      std::ofstream js(dir + "inputs.js");
+      js << "var input_dir = \"" << argv[2] << "\";\n"
+         << "var region = " << js_array(region(source)) << ";\n"
+         << "var fixed = " << js_array(bottom(source)) << ";\n"
+         << "var handle = " << js_array(top(source)) << ";\n"
+         << "var left_faces = " << js_array(left_faces(noisy)) << ";\n"
+         << "var big_fixed = " << js_array(bottom(big)) << ";\n"
+         << "var big_handle = " << js_array(top(big)) << ";\n";
+      if(!js) throw std::runtime_error("cannot write " + dir + "inputs.js");
+      std::cout << "inputs written; the big tube has " << num_vertices(big) << " vertices\n";
+      return 0;
+    }
+
+    // Interpolation: the one-call function at t = 0.5; frames 0 and 5 of 11;
+    // the local morph (the class with region_transition) at t = 1.
+    Mesh middle = source;
+    PME::interpolate_shapes(source, target, 0.5, middle);
+    compare("interpolation t = 0.5", middle, dir + "interpolation.off");
+    compare("exported frame 0 (t = 0)", source, dir + "frames/frame_000.off");
+    compare("exported frame 5 (t = 0.5)", middle, dir + "frames/frame_005.off");
+    compare("exported frame 10 (t = 1)", target, dir + "frames/frame_010.off");
+    {
+      PME::Poisson_shape_interpolator<Mesh> psi(source, target);
+      psi.set_transition_function(
+        PME::region_transition(source, region(source), 0.1 * PME::bounding_box_diagonal(PME::read_indexed_mesh(source).points)));
+      Mesh local = source;
+      psi.interpolate(1.0, local);
+      compare("local morph t = 1", local, dir + "local.off");
+    }
+
+    // Deformation: the drag (no refinement) and its release (refined).
+    const Eigen::Matrix4d T = handle_motion(source, top(source));
+    for(int refined = 0; refined < 2; ++refined)
+    {
+      Mesh deformed = source;
+      PME::Deformation_settings s;
+      if(!refined) s.refinement.max_iterations = 0;
+      PME::deform_by_boundary_conditions(deformed, bottom(source), top(source), T,
+                                         PME::parameters::deformation_settings(s));
+      compare(refined ? "deformation, at the release (refined)" : "deformation, while dragging", deformed,
+              dir + (refined ? "deformed.off" : "deformed_drag.off"));
+    }
+
+    // Filtering: denoising the whole cube, smoothing its left half.
+    const auto np = PME::parameters::sigma_g(25.0 * M_PI / 180.0,
+                                             PME::parameters::sigma_f(1.5, CGAL::parameters::number_of_iterations(8)));
+    Mesh denoised = noisy;
+    PME::denoise_by_normals(denoised, np);
+    compare("denoising", denoised, dir + "denoised.off");
+    Mesh smoothed = noisy;
+    PME::smooth_by_normals(left_faces(noisy), smoothed, np);
+    compare("smoothing of the selected faces", smoothed, dir + "smoothed.off");
+
+    // Merging the two hemispheres by arc length.
+    Mesh merged;
+    PME::merge_at_boundaries(part, base, merged);
+    compare("merging", merged, dir + "merged.off");
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "pme_lab_check: " << e.what() << "\n";
+    return 1;
+  }
+  if(failures) std::cout << failures << " results differ from the one-call functions\n";
+  return failures ? 1 : 0;
+}
