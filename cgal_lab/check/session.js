@@ -111,6 +111,8 @@ actionPoissonMerge.trigger();
 var e2 = P.takeLastError();
 expect(e2 != "" && P.itemCount() == count, "merging closed meshes: no error or an item was added");
 expect(P.saveItem(region_selection, out + "/not_a_mesh.off") == false, "saving a selection as a mesh");
+expect(P.makeSelection(source, [0, 999999], []) == -1 && P.itemCount() == count &&
+       P.takeLastError().indexOf("vertex 999999") >= 0, "a selection of a vertex out of range");
 
 // ---- the drag timing on a 100K-vertex tube ----
 var big = open("big.off");

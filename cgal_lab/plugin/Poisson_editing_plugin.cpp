@@ -131,7 +131,7 @@ public:
       return a;
     };
     interpolate_action_ = action("actionPoissonInterpolation", "Shape interpolation", &Poisson_editing_plugin::start_interpolation);
-    deform_action_ = action("actionPoissonDeformation", "Deformation by boundary conditions",
+    action("actionPoissonDeformation", "Deformation by boundary conditions",
                             &Poisson_editing_plugin::start_deformation);
     filter_action_ = action("actionPoissonFilter", "Denoise or smooth by normals", &Poisson_editing_plugin::run_filter);
     merge_action_ = action("actionPoissonMerge", "Merge at borders", &Poisson_editing_plugin::run_merge);
@@ -177,7 +177,6 @@ public Q_SLOTS:
           PME::region_transition(*src->face_graph(), vs, ramp_width_->value() * diagonal(*src->face_graph())));
       }
       psi_ = std::move(psi);
-      psi_source_ = src;
       auto* frame = new Scene_surface_mesh_item(*src->face_graph());
       frame->setName(src->name() + " to " + tgt->name());
       frame->setColor(QColor(120, 170, 230));
@@ -319,17 +318,33 @@ public Q_SLOTS:
     QMetaObject::invokeMethod(mw, "selectSceneItems", Q_ARG(QList<int>, l));
   }
   /// Makes a selection item on mesh item `index` with the given vertex and
-  /// face indices; returns its index (-1 if `index` is not a surface mesh).
+  /// face indices; returns its index, or -1 with an error line (nothing
+  /// added) if `index` is not a surface mesh or an index is out of range.
   int makeSelection(int index, const QVariantList& vertex_indices, const QVariantList& face_indices)
   {
     Scene_surface_mesh_item* item = mesh_item(index);
-    if(!item) return -1;
-    auto* sel = new Scene_polyhedron_selection_item(item, mw);
+    if(!item)
+    {
+      fail(QString("selection: item %1 is not a surface mesh").arg(index));
+      return -1;
+    }
     const SMesh& m = *item->face_graph();
+    // Checked first: on a bad index nothing is added.
     for(const QVariant& v : vertex_indices)
-      if(v.toUInt() < num_vertices(m)) sel->selected_vertices.insert(Vertex(v.toUInt()));
+      if(!(v.toDouble() >= 0 && v.toDouble() < double(num_vertices(m))))
+      {
+        fail(QString("selection: vertex %1 is not a vertex of %2").arg(v.toString(), item->name()));
+        return -1;
+      }
     for(const QVariant& f : face_indices)
-      if(f.toUInt() < num_faces(m)) sel->selected_facets.insert(Face(f.toUInt()));
+      if(!(f.toDouble() >= 0 && f.toDouble() < double(num_faces(m))))
+      {
+        fail(QString("selection: face %1 is not a face of %2").arg(f.toString(), item->name()));
+        return -1;
+      }
+    auto* sel = new Scene_polyhedron_selection_item(item, mw);
+    for(const QVariant& v : vertex_indices) sel->selected_vertices.insert(Vertex(v.toUInt()));
+    for(const QVariant& f : face_indices) sel->selected_facets.insert(Face(f.toUInt()));
     sel->invalidateOpenGLBuffers();
     sel->setName(item->name() + " selection");
     // CGAL Lab's selection plugin keeps a new selection item only while its
@@ -337,8 +352,6 @@ public Q_SLOTS:
     scene->setSelectedItem(index);
     return scene->addItem(sel);
   }
-  /// The main selected item's index.
-  int mainSelection() const { return scene->mainSelectionIndex(); }
   /// The index of the item the last operation made or changed.
   int lastItem() const { return last_item_; }
   /// The number of items in the scene.
@@ -468,9 +481,9 @@ public Q_SLOTS:
     out << text.toStdString();
     return bool(out << std::flush);
   }
-  /// The time of the last deformation update, in milliseconds: in all,
-  /// in the library (propagation and solve), and in the item's update
-  /// before the redraw (the rest is the redraw).
+  /// The time of the last deformation update, in milliseconds: in all
+  /// (before the redraw, which `lastFrameMs()` includes), in the library
+  /// (propagation and solve), and in the items' update.
   double lastUpdateMs() const { return last_update_ms_; }
   /// \copydoc lastUpdateMs
   double lastSolveMs() const { return last_solve_ms_; }
@@ -707,7 +720,6 @@ private:
       deformed_->setVisible(false);
     }
     last_buffers_ms_ = double(timer.nsecsElapsed()) * 1e-6 - last_solve_ms_;
-    Three::mainViewer()->repaint();
     last_update_ms_ = double(timer.nsecsElapsed()) * 1e-6;
     deform_status_->setText(tr("update: %1 ms%2").arg(last_update_ms_, 0, 'f', 1).arg(refined ? " (refined)" : ""));
   }
@@ -918,7 +930,7 @@ private:
   }
 
   QList<QAction*> actions_;
-  QAction *interpolate_action_ = nullptr, *deform_action_ = nullptr, *filter_action_ = nullptr,
+  QAction *interpolate_action_ = nullptr, *filter_action_ = nullptr,
           *merge_action_ = nullptr;
   QDockWidget* dock_ = nullptr;
   QTabWidget* tabs_ = nullptr;
@@ -932,7 +944,6 @@ private:
   QLabel* deform_status_ = nullptr;
 
   std::unique_ptr<PME::Poisson_shape_interpolator<SMesh>> psi_;
-  Scene_surface_mesh_item* psi_source_ = nullptr;
   Scene_surface_mesh_item* psi_frame_ = nullptr;
   std::unique_ptr<PME::Poisson_deformation<SMesh>> deformation_;
   Scene_surface_mesh_item* deform_source_ = nullptr;

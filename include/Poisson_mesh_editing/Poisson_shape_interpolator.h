@@ -474,10 +474,9 @@ Interpolation_report interpolate_shapes(const TriangleMesh& source, const Triang
   return interpolator.report();
 }
 
-
 /// \ingroup PkgPoissonMeshEditingInterpolation
 /// A transition function for local morphing from a region of the source
-/// (the tools' and the CGAL Lab plugin's "region" morph): `h(v, t) = t` on
+/// (the CGAL Lab plugin's "region only" morph): `h(v, t) = t` on
 /// the vertices of `region`, `t * (1 + cos(pi d / width)) / 2` at distance
 /// `d < width` from it along the source's edges, 0 beyond, so the region
 /// reaches the target's shape at `t = 1`, the rest keeps the source's and
@@ -497,8 +496,7 @@ region_transition(const TriangleMesh& source, const VertexRange& region, double 
   std::vector<int> sources;
   for(const auto v : region) sources.push_back(int(mesh->index(v)));
   if(sources.empty()) throw Invalid_input("region_transition: the region has no vertex");
-  const Vertex_distances distances(
-mesh->read_points(const_vertex_point_map_of(source, np)), mesh->triangles());
+  const Vertex_distances distances(mesh->read_points(const_vertex_point_map_of(source, np)), mesh->triangles());
   std::vector<double> d = distances.from(sources);
   for(double& x : d) x = x >= width ? 0.0 : 0.5 + 0.5 * std::cos(M_PI * x / width);  // also infinity -> 0
   return [mesh, ramp = std::move(d)](typename boost::graph_traits<TriangleMesh>::vertex_descriptor v, double t) {

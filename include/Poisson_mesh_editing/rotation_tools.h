@@ -321,8 +321,7 @@ namespace internal {
 // The one weighted rotation average behind the public averages, the
 // deformation's propagation and merging: `k` unit quaternions `q` with
 // weights `w` (non-negative; zero weights are skipped). One input of
-// positive weight, or several all equal, is returned as it is (a rigid
-// handle's field: every sample the same rotation).
+// positive weight is returned as it is.
 inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const double* w, std::size_t k,
                                             Quaternion_averaging how)
 {
@@ -330,9 +329,6 @@ inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const d
   for(std::size_t i = 0; i < k; ++i)
     if(w[i] > 0.0) { ++used; if(w[i] > w[best] || w[best] == 0.0) best = i; }
   if(used == 1) return q[best];
-  bool all_equal = true;
-  for(std::size_t i = 0; i < k && all_equal; ++i) all_equal = !(w[i] > 0.0) || q[i].coeffs() == q[best].coeffs();
-  if(all_equal) return q[best];
   if(how == Quaternion_averaging::Sequential_slerp)
   {
     Eigen::Quaterniond acc = q[best];

@@ -33,6 +33,7 @@ fi
 # The error lines the plugin printed for the session's bad inputs.
 grep -a "Poisson editing:" "$out/lab.log" | sed 's/<[^>]*>//g' | head -5 || true
 failures=0
+if [ -e "$out/not_a_mesh.off" ]; then echo "FAILED: a failed save wrote not_a_mesh.off" >&2; failures=$((failures + 1)); fi
 for shot in interpolation local_morph deformation denoising smoothing merging drag_100k; do
   f="$out/$shot.png"
   if [ ! -s "$f" ]; then echo "FAILED: no screenshot $shot.png" >&2; failures=$((failures + 1)); continue; fi
