@@ -126,19 +126,36 @@ Mesh read(const std::string& path)
   return m;
 }
 
-// The session's handle motion: 60 degrees about y through the handle's
-// centroid c, then moved by (1, 0, -0.5): x -> c + t + R (x - c).
-Eigen::Matrix4d handle_motion(const Mesh& m, const std::vector<Vertex>& handle)
+// A handle motion of the session: `degrees` about y through the handle's
+// centroid c, then moved by t: x -> c + t + R (x - c).
+Eigen::Matrix4d handle_motion(const Mesh& m, const std::vector<Vertex>& handle, double degrees, const Eigen::Vector3d& t)
 {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for(Vertex v : handle) c += Eigen::Vector3d(m.point(v).x(), m.point(v).y(), m.point(v).z());
   c /= double(handle.size());
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(60.0 * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
   Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
   T.topLeftCorner<3, 3>() = R;
-  T.topRightCorner<3, 1>() = c + Eigen::Vector3d(1.0, 0.0, -0.5) - R * c;
+  T.topRightCorner<3, 1>() = c + t - R * c;
   return T;
 }
+
+// The plugin's settings for a drag on a coarse level of `level` vertices
+// (multiresolution editing, no refinement) or for the release (the whole
+// mesh, refined): as deformation_settings() and update_deformation() in
+// the plugin.
+PME::Deformation_settings drag_settings(std::size_t level)
+{
+  PME::Deformation_settings s;
+  s.refinement.max_iterations = 0;
+  s.multiresolution.enabled = true;
+  s.multiresolution.coarse_vertices = level;
+  return s;
+}
+
+// The session's coarse levels: 400 vertices for the 1,954-vertex tube, the
+// plugin's default (10,000) for the 100K tube.
+constexpr std::size_t small_drag_level = 400, big_drag_level = 10000;
 
 int failures = 0;
 
@@ -213,17 +230,30 @@ int main(int argc, char** argv)
       compare("local morph t = 1", local, dir + "local.off");
     }
 
-    // Deformation: the drag (no refinement) and its release (refined).
-    const Eigen::Matrix4d T = handle_motion(source, top(source));
+    // Deformation: the drag (on a coarse level, no refinement) and its
+    // release (the whole mesh, refined); the last drag of the 100K tube.
+    const Eigen::Matrix4d T = handle_motion(source, top(source), 60.0, Eigen::Vector3d(1.0, 0.0, -0.5));
     for(int refined = 0; refined < 2; ++refined)
     {
       Mesh deformed = source;
-      PME::Deformation_settings s;
-      if(!refined) s.refinement.max_iterations = 0;
-      PME::deform_by_boundary_conditions(deformed, bottom(source), top(source), T,
-                                         PME::parameters::deformation_settings(s));
-      compare(refined ? "deformation, at the release (refined)" : "deformation, while dragging", deformed,
-              dir + (refined ? "deformed.off" : "deformed_drag.off"));
+      const PME::Deformation_settings s = refined ? PME::Deformation_settings() : drag_settings(small_drag_level);
+      const PME::Deformation_report r = PME::deform_by_boundary_conditions(
+        deformed, bottom(source), top(source), T, PME::parameters::deformation_settings(s));
+      if(r.level != (refined ? PME::Solve_level::Full_resolution : PME::Solve_level::Coarse_level))
+      {
+        std::cout << "deformation: solved on the wrong level  FAIL\n";
+        ++failures;
+      }
+      compare(refined ? "deformation, at the release (refined)" : "deformation, while dragging (coarse level)",
+              deformed, dir + (refined ? "deformed.off" : "deformed_drag.off"));
+    }
+    {
+      Mesh big = big_tube();
+      const std::vector<Vertex> handle = top(big);
+      PME::deform_by_boundary_conditions(big, bottom(big), handle,
+                                         handle_motion(big, handle, 60.0, Eigen::Vector3d(1.0, 0.0, 0.0)),
+                                         PME::parameters::deformation_settings(drag_settings(big_drag_level)));
+      compare("100K tube, the last drag (coarse level)", big, dir + "big_drag.off");
     }
 
     // Filtering: denoising the whole cube, smoothing its left half.

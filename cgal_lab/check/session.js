@@ -10,8 +10,9 @@ var out = input_dir;
 var problems = [];
 
 function open(name) {
-  main_window.open(out + "/" + name);
-  return P.itemCount() - 1;
+  var index = P.loadMesh(out + "/" + name);
+  expect(index >= 0, "load " + name);
+  return index;
 }
 function expect(ok, what) {
   if(!ok) problems.push(what);
@@ -65,6 +66,7 @@ P.setRegionOnly(false, 0.1);
 
 // ---- deformation: fixed bottom, the top dragged (turned 60 degrees about
 // y and moved), then released (the refined update) ----
+P.setDragLevel(400);  // the tube has 1,954 vertices: drags on a coarse level of 400
 var deformed = start_deformation(source, fixed, handle);
 expect(P.moveHandle(0, 0, 1, 0, 60, 1, 0, -0.5) >= 0, "drag the handle");
 save(deformed, "deformed_drag.off");
@@ -111,17 +113,24 @@ actionPoissonMerge.trigger();
 var e2 = P.takeLastError();
 expect(e2 != "" && P.itemCount() == count, "merging closed meshes: no error or an item was added");
 expect(P.saveItem(region_selection, out + "/not_a_mesh.off") == false, "saving a selection as a mesh");
+expect(P.loadMesh(out + "/missing.off") == -1 && P.itemCount() == count &&
+       P.takeLastError().indexOf("missing.off") >= 0, "loading a missing file");
 expect(P.makeSelection(source, [0, 999999], []) == -1 && P.itemCount() == count &&
        P.takeLastError().indexOf("vertex 999999") >= 0, "a selection of a vertex out of range");
 
 // ---- the drag timing on a 100K-vertex tube ----
 var big = open("big.off");
+P.setDragLevel(10000);  // the plugin's default
 var big_deformed = start_deformation(big, big_fixed, big_handle);
 P.setRenderingMode(big_deformed, "flat");  // at 100K vertices the edges are a black mass
 P.showOnly([big_deformed]);
 var times = [];
 for(var i = 1; i <= 20; ++i)
   times.push(P.moveHandle(0, 0, 1, 0, 3 * i, 0.05 * i, 0, 0));
+save(big_deformed, "big_drag.off");
+// The last drag's frame: the library, the items, and the rest (redraw and composition).
+var drag_frame = P.lastFrameMs(), drag_solve = P.lastSolveMs(), drag_buffers = P.lastBuffersMs();
+shot("drag_100k_preview", [P.itemCount() - 1, P.itemCount() - 2, P.itemCount() - 4], [0, 1, 0]);
 P.releaseHandle();
 var release = P.lastUpdateMs();
 times.sort(function(a, b) { return a - b; });
@@ -129,6 +138,10 @@ var report = "vertices " + P.deformedVertices() + "\n" +
              "drag updates " + times.length + "\n" +
              "median_ms " + times[10].toFixed(1) + "\n" +
              "max_ms " + times[times.length - 1].toFixed(1) + "\n" +
+             "last_drag_library_ms " + drag_solve.toFixed(1) + "\n" +
+             "last_drag_items_ms " + drag_buffers.toFixed(1) + "\n" +
+             "last_drag_frame_ms " + drag_frame.toFixed(1) + "\n" +
+             "last_drag_redraw_ms " + (drag_frame - drag_solve - drag_buffers).toFixed(1) + "\n" +
              "release_refined_ms " + release.toFixed(1) + "\n";
 shot("drag_100k", [big_deformed, P.itemCount() - 2, P.itemCount() - 4], [0, 1, 0]);
 expect(P.writeText(out + "/drag_timing.txt", report), "write the timing");

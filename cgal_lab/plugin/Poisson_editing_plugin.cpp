@@ -44,6 +44,7 @@
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -100,6 +101,23 @@ void write_points(const PME::Point_matrix& X, SMesh& m)
     m.point(v) = Point_3(X(i, 0), X(i, 1), X(i, 2));
     ++i;
   }
+}
+
+// Drags solve on a coarse level of this many vertices by default: at 100K
+// vertices a drag then costs about a tenth of the library's time at full
+// resolution; the release solves on the whole mesh.
+constexpr int default_drag_level = 10000;
+
+// A deformation session's settings on a mesh of `n` vertices with drags on
+// a coarse level of `drag_level` vertices (0: at full resolution). The
+// pyramid is kept for the session; multiresolution is switched on for
+// drags only. A mesh smaller than twice the level drags at full resolution.
+// (cgal_lab/check/pme_lab_check.cpp gives the one-call function the same.)
+Poisson_mesh_editing::Deformation_settings deformation_settings(std::size_t n, int drag_level)
+{
+  Poisson_mesh_editing::Deformation_settings s;
+  if(drag_level > 0 && n >= 2 * std::size_t(drag_level)) s.multiresolution.coarse_vertices = std::size_t(drag_level);
+  return s;
 }
 
 double diagonal(const SMesh& m)
@@ -200,7 +218,7 @@ public Q_SLOTS:
     attempt([&] {
       end_deformation();
       auto* copy = new Scene_surface_mesh_item(*item->face_graph());
-      PME::Deformation_settings s;
+      const PME::Deformation_settings s = deformation_settings(num_vertices(*item->face_graph()), drag_level_->value());
       std::unique_ptr<PME::Poisson_deformation<SMesh>> d;
       try
       {
@@ -212,6 +230,7 @@ public Q_SLOTS:
         throw;
       }
       deformation_ = std::move(d);
+      drag_multiresolution_ = s.multiresolution.coarse_vertices != 0;
       deform_source_ = item;
       copy->setName(item->name() + " (Poisson deformed)");
       copy->setColor(QColor(230, 170, 110));
@@ -352,6 +371,21 @@ public Q_SLOTS:
     scene->setSelectedItem(index);
     return scene->addItem(sel);
   }
+  /// Reads the OFF file `path` into a new surface mesh item; returns its
+  /// index, or -1 with an error line (nothing added). Scripts load their
+  /// meshes with it, so that a session needs no IO plugin of CGAL Lab.
+  int loadMesh(const QString& path)
+  {
+    auto m = std::make_unique<SMesh>();
+    if(!CGAL::IO::read_OFF(path.toStdString(), *m) || num_faces(*m) == 0)
+    {
+      fail("load: cannot read " + path + " as a surface mesh (OFF)");
+      return -1;
+    }
+    auto* item = new Scene_surface_mesh_item(m.release());
+    item->setName(QFileInfo(path).completeBaseName());
+    return last_item_ = scene->addItem(item);
+  }
   /// The index of the item the last operation made or changed.
   int lastItem() const { return last_item_; }
   /// The number of items in the scene.
@@ -400,6 +434,9 @@ public Q_SLOTS:
     refine_->setChecked(refine);
     refine_dragging_->setChecked(refine_while_dragging);
   }
+  /// Sets the coarse level drags solve on (read when a session starts):
+  /// its number of vertices, or 0 for drags at full resolution.
+  void setDragLevel(int vertices) { drag_level_->setValue(vertices); }
   /// Moves editable condition `k` as a drag does: its frame turned by
   /// `angle` degrees about (ax, ay, az) and translated by (tx, ty, tz).
   /// Returns the update's time in milliseconds (-1 if `k` is not a handle).
@@ -622,7 +659,18 @@ private:
       scene->addItem(h.item);
       QElapsedTimer timer;
       timer.start();
-      deformation_->prepare();  // the factorization now, not at the first drag
+      // The factorizations now, not at the first drag: the whole mesh's
+      // (the release) and, for drags on a coarse level, the pyramid's.
+      deformation_->prepare();
+      if(drag_multiresolution_)
+      {
+        PME::Deformation_settings s = deformation_->settings();
+        s.multiresolution.enabled = true;
+        deformation_->set_settings(s);
+        deformation_->prepare();
+        s.multiresolution.enabled = false;
+        deformation_->set_settings(s);
+      }
       deform_status_->setText(tr("%1 conditions; factored in %2 ms").arg(handles_.size()).arg(timer.elapsed()));
     });
   }
@@ -674,6 +722,7 @@ private:
       PME::Deformation_settings s = deformation_->settings();
       s.refinement.max_iterations = refined && refine_->isChecked() ? PME::Refinement_settings().max_iterations : 0;
       s.refinement.measure = refined;  // a drag's preview skips the energy and fold count
+      s.multiresolution.enabled = drag_multiresolution_ && !refined;
       deformation_->set_settings(s);
       deformation_->deform();
       last_solve_ms_ = double(timer.nsecsElapsed()) * 1e-6;
@@ -822,6 +871,14 @@ private:
     refine_dragging_ = new QCheckBox(tr("... while dragging (else at release)"));
     ld->addRow(refine_);
     ld->addRow(refine_dragging_);
+    drag_level_ = new QSpinBox;
+    drag_level_->setRange(0, 10000000);
+    drag_level_->setSingleStep(1000);
+    drag_level_->setValue(default_drag_level);
+    drag_level_->setSpecialValueText(tr("full resolution"));
+    drag_level_->setToolTip(tr("Drags solve on a coarse level of this many vertices (multiresolution editing), "
+                               "the release on the whole mesh; read when a session starts"));
+    ld->addRow(tr("Drag on a coarse level of (vertices)"), drag_level_);
     auto* start_d = new QPushButton(tr("Start on the selected mesh"));
     connect(start_d, &QPushButton::clicked, this, &Poisson_editing_plugin::start_deformation);
     ld->addRow(start_d);
@@ -951,6 +1008,8 @@ private:
   std::vector<Handle> handles_;
   Scene_poisson_preview_item* preview_ = nullptr;
   bool dragged_ = false;  // the last update skipped the refinement
+  QSpinBox* drag_level_ = nullptr;
+  bool drag_multiresolution_ = false;  // this session's drags solve on a coarse level
   double last_frame_ms_ = -1.0, last_update_ms_ = -1.0, last_solve_ms_ = -1.0, last_buffers_ms_ = -1.0;
   int last_item_ = -1;
   QString last_error_;
