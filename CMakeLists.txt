@@ -71,6 +71,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Poisson_mesh_editingConfig.cmake
               cmake/PoissonMeshEditingDependencies.cmake
         DESTINATION ${PME_CMAKE_DIR})
 
+# CGAL Lab first: its build is a chain of libraries, the application and
+# the plugin; started first, the rest of the build fills the other cores
+# around it instead of waiting at the end for its last file.
+if(PME_CGAL_LAB)
+  add_subdirectory(cgal_lab)
+endif()
 if(PME_BUILD_TESTS AND BUILD_TESTING)
   add_subdirectory(test)
 endif()
@@ -79,7 +85,4 @@ if(PME_BUILD_EXAMPLES)
 endif()
 if(PME_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
-endif()
-if(PME_CGAL_LAB)
-  add_subdirectory(cgal_lab)
 endif()

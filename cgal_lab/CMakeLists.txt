@@ -5,8 +5,9 @@
 # of it is in this repository) and a Plugins/Poisson_editing folder that
 # adds cgal_lab/plugin is written into it. The target `cgal_lab` then
 # configures and builds, as an external project, only what the plugin and a
-# session need: the application, the OFF reader, ours, and CGAL Lab's
-# selection plugin (PME_CGAL_LAB_SELECTION). `pme_lab_check` (the headless check's comparison program) is ours.
+# session need: the application and ours, and for use with a mouse CGAL
+# Lab's OFF reader and selection plugin (PME_CGAL_LAB_USER_PLUGINS).
+# `pme_lab_check` (the headless check's comparison program) is ours.
 include(ExternalProject)
 
 set(lab_src "${CMAKE_CURRENT_BINARY_DIR}/src")
@@ -30,21 +31,26 @@ if(CMAKE_GENERATOR MATCHES "Make")
 else()
   set(lab_build ${CMAKE_COMMAND} --build . --target)
 endif()
-# CGAL Lab's selection plugin makes selections with the mouse; the headless
-# check makes them through our plugin and the test command leaves it out
-# (a minute and a half of compiling).
-option(PME_CGAL_LAB_SELECTION "Build CGAL Lab's selection plugin (selecting with the mouse)" ON)
-set(lab_selection "")
-if(PME_CGAL_LAB_SELECTION)
-  set(lab_selection selection_plugin)
+# What a person with a mouse needs besides our plugin: CGAL Lab's OFF reader
+# (File > Open) and its selection plugin. The headless check loads its
+# meshes and makes its selections through our plugin's script slots, and
+# the test command leaves these out (with the items they need, about
+# 4 minutes of compiling).
+option(PME_CGAL_LAB_USER_PLUGINS "Also build CGAL Lab's OFF reader and selection plugin (for use with a mouse)" ON)
+set(lab_user_plugins "")
+if(PME_CGAL_LAB_USER_PLUGINS)
+  set(lab_user_plugins off_plugin selection_plugin)
 endif()
 set(PME_CGAL_LAB_DIR "${CMAKE_CURRENT_BINARY_DIR}/build" CACHE INTERNAL "CGAL Lab's build folder")
 ExternalProject_Add(cgal_lab
   SOURCE_DIR "${lab_demo}"
   BINARY_DIR "${PME_CGAL_LAB_DIR}"
-  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DPME_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-             -DPME_WITH_CHOLMOD=${PME_WITH_CHOLMOD} -DPME_WITH_TBB=${PME_WITH_TBB}
-  BUILD_COMMAND ${lab_build} Polyhedron_3 off_plugin poisson_editing_plugin ${lab_selection}
+  # CGAL Lab's own code at -O1: about a fifth less compiling than its -O3,
+  # and its time is in OpenGL. Our plugin, which runs the library, keeps -O3
+  # (cgal_lab/plugin/CMakeLists.txt).
+  CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DBUILD_TESTING=OFF
+             -DPME_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DPME_WITH_CHOLMOD=${PME_WITH_CHOLMOD} -DPME_WITH_TBB=${PME_WITH_TBB}
+  BUILD_COMMAND ${lab_build} Polyhedron_3 poisson_editing_plugin ${lab_user_plugins}
   INSTALL_COMMAND ""
   # Our headers and the plugin change: let the sub-build decide what is new.
   BUILD_ALWAYS ON)

@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-dependencies.sh
-cmake --preset release -DPME_CGAL_LAB=ON -DPME_CGAL_LAB_SELECTION=ON >/dev/null
+cmake --preset release -DPME_CGAL_LAB=ON -DPME_CGAL_LAB_USER_PLUGINS=ON >/dev/null
 cmake --build --preset release -j"$(nproc)" --target cgal_lab
 files=()
 for f in "$@"; do files+=("$(realpath "$f")"); done

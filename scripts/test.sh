@@ -26,7 +26,7 @@ for preset in "${presets[@]}"; do
   # tools (their tests run in release; the readers and algorithms they call
   # are fuzzed under ASan below).
   extra=()
-  [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_SELECTION=OFF)
+  [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_USER_PLUGINS=OFF)
   cmake --preset "$preset" "${extra[@]}" >/dev/null
   cmake --build --preset "$preset" -j"$jobs"
   ctest --preset "$preset" -j"$jobs"

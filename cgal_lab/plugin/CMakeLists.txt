@@ -11,7 +11,9 @@ polyhedron_demo_plugin(poisson_editing_plugin Poisson_editing_plugin Scene_poiss
                        KEYWORDS PoissonEditing)
 target_link_libraries(poisson_editing_plugin PUBLIC scene_surface_mesh_item scene_selection_item
                                                     Poisson_mesh_editing::Poisson_mesh_editing)
-target_compile_options(poisson_editing_plugin PRIVATE -Wall -Wextra -Wno-maybe-uninitialized)
+# CGAL Lab's own code is built at -O1 (cgal_lab/CMakeLists.txt); the plugin
+# runs the library's solves and keeps -O3 (the last -O on the line wins).
+target_compile_options(poisson_editing_plugin PRIVATE -O3 -Wall -Wextra -Wno-maybe-uninitialized)
 # CGAL Lab loads plugins from the folders of Plugins/ next to its executable.
 set_target_properties(poisson_editing_plugin PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Plugins/Poisson_editing")
