@@ -21,8 +21,10 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -96,6 +98,36 @@ std::vector<Face> left_faces(const Mesh& m)
     if(x < 0.0) r.push_back(f);
   }
   return r;
+}
+
+// The equator vertex (a border vertex of both hemispheres) nearest to the
+// angle `degrees` about z.
+Vertex equator_vertex(const Mesh& m, double degrees)
+{
+  Vertex best;
+  double d = std::numeric_limits<double>::infinity();
+  for(Vertex v : vertices(m))
+  {
+    const auto& p = m.point(v);
+    if(!is_border(v, m)) continue;
+    const double e = std::abs(std::remainder(std::atan2(p.y(), p.x()) - degrees * M_PI / 180.0, 2.0 * M_PI));
+    if(e < d)
+    {
+      d = e;
+      best = v;
+    }
+  }
+  return best;
+}
+// The key pairs of the session's second merge: the part's border at 0, 90,
+// 180 and 270 degrees with the base's 30 degrees further (a twist that arc
+// length would not give).
+std::vector<std::pair<std::size_t, std::size_t>> key_pairs(const Mesh& part, const Mesh& base)
+{
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for(double a : {0.0, 90.0, 180.0, 270.0})
+    pairs.emplace_back(std::size_t(equator_vertex(part, a)), std::size_t(equator_vertex(base, a + 30.0)));
+  return pairs;
 }
 
 template <class Range>
@@ -208,6 +240,20 @@ int main(int argc, char** argv)
          << "var left_faces = " << js_array(left_faces(noisy)) << ";\n"
          << "var big_fixed = " << js_array(bottom(big)) << ";\n"
          << "var big_handle = " << js_array(top(big)) << ";\n";
+      // The key pairs' vertices in no particular order: the part's reversed,
+      // the base's rotated by one.
+      std::vector<std::size_t> pk, bk;
+      for(const auto& p : key_pairs(part, base))
+      {
+        pk.insert(pk.begin(), p.first);
+        bk.push_back(p.second);
+      }
+      std::rotate(bk.begin(), bk.begin() + 1, bk.end());
+      js << "var part_keys = " << js_array(pk) << ";\n"
+         << "var base_keys = " << js_array(bk) << ";\n"
+         << "var part_interior = " << std::size_t(*std::find_if(vertices(part).begin(), vertices(part).end(), [&](Vertex v) {
+              return !is_border(v, part);
+            })) << ";\n";
       if(!js) throw std::runtime_error("cannot write " + dir + "inputs.js");
       std::cout << "inputs written; the big tube has " << num_vertices(big) << " vertices\n";
       return 0;
@@ -248,6 +294,20 @@ int main(int argc, char** argv)
               deformed, dir + (refined ? "deformed.off" : "deformed_drag.off"));
     }
     {
+      // The mouse drags: the handle's final motion, read from the session.
+      std::ifstream in(dir + "mouse_motion.txt");
+      Eigen::Matrix4d M;
+      for(int i = 0; i < 16; ++i) in >> M(i / 4, i % 4);
+      if(!in) throw std::runtime_error("cannot read " + dir + "mouse_motion.txt");
+      const double from_script = (M - T).norm();
+      std::cout << "mouse drags: the handle's motion differs from the scripted one by " << from_script
+                << (from_script > 1e-3 ? "" : "  FAIL (the mouse did not move it)") << "\n";
+      if(!(from_script > 1e-3)) ++failures;
+      Mesh deformed = source;
+      PME::deform_by_boundary_conditions(deformed, bottom(source), top(source), M);
+      compare("deformation by mouse drags, after the release (refined)", deformed, dir + "deformed_mouse.off");
+    }
+    {
       Mesh big = big_tube();
       const std::vector<Vertex> handle = top(big);
       PME::deform_by_boundary_conditions(big, bottom(big), handle,
@@ -270,6 +330,12 @@ int main(int argc, char** argv)
     Mesh merged;
     PME::merge_at_boundaries(part, base, merged);
     compare("merging", merged, dir + "merged.off");
+    PME::Merge_settings keyed;
+    keyed.correspondence = PME::Seam_correspondence::Key_pairs;
+    keyed.key_pairs = key_pairs(part, base);
+    Mesh merged_keys;
+    PME::merge_at_boundaries(part, base, merged_keys, PME::parameters::merge_settings(keyed));
+    compare("merging by key pairs", merged_keys, dir + "merged_keys.off");
   }
   catch(const std::exception& e)
   {

@@ -73,6 +73,17 @@ save(deformed, "deformed_drag.off");
 P.releaseHandle();
 save(deformed, "deformed.off");
 shot("deformation", [source, deformed, P.itemCount() - 2, P.itemCount() - 4], [0, 1, 0]);
+// The mouse, as a person drags: Ctrl + right button moves the handle,
+// Ctrl + left turns it; updates while the mouse moves, a refined one at
+// each release. The result must be the one-call function's at the
+// handle's final motion.
+P.showOnly([deformed, P.itemCount() - 2, P.itemCount() - 4]);
+var moved = P.mouseDrag(0, 60, -40, false, 5);
+expect(moved >= 2 && P.lastUpdateRefined(), "a mouse drag moving the handle: " + moved + " updates");
+var turned = P.mouseDrag(0, 80, 0, true, 5);
+expect(turned >= 2 && P.lastUpdateRefined(), "a mouse drag turning the handle: " + turned + " updates");
+save(deformed, "deformed_mouse.off");
+expect(P.writeText(out + "/mouse_motion.txt", P.handleMotion(0).join(" ") + "\n"), "write the mouse motion");
 P.end_deformation();
 
 // ---- filtering: denoise a whole cube, smooth the faces selected on another ----
@@ -100,6 +111,18 @@ var merged = P.lastItem();
 expect(merged > base, "merging made no item");
 save(merged, "merged.off");
 shot("merging", [merged], [0, 1, -0.2]);
+// by key pairs: four border vertices on each, in no particular order (the
+// plugin pairs them in order along the borders)
+P.makeSelection(part, part_keys, []);
+P.makeSelection(base, base_keys, []);
+P.setMerge("key-pairs", 0, 0, -1);
+P.selectItems([part, base]);
+actionPoissonMerge.trigger();
+var keyed = P.lastItem();
+expect(keyed > merged && P.itemCount() - 1 == keyed, "merging by key pairs made no item");
+save(keyed, "merged_keys.off");
+shot("merging_keys", [keyed], [0, 1, -0.2]);
+P.setMerge("arc-length", 0, 0, -1);
 
 // ---- errors: one line, nothing changed ----
 var count = P.itemCount();
@@ -111,10 +134,18 @@ expect(e1 != "" && P.itemCount() == count, "incompatible meshes: no error or an 
 P.selectItems([source, noisy]);  // closed meshes: no border to merge
 actionPoissonMerge.trigger();
 var e2 = P.takeLastError();
-expect(e2 != "" && P.itemCount() == count, "merging closed meshes: no error or an item was added");
+expect(e2.indexOf("no border") >= 0 && P.itemCount() == count, "merging closed meshes: no error or an item was added");
 expect(P.saveItem(region_selection, out + "/not_a_mesh.off") == false, "saving a selection as a mesh");
 expect(P.loadMesh(out + "/missing.off") == -1 && P.itemCount() == count &&
        P.takeLastError().indexOf("missing.off") >= 0, "loading a missing file");
+P.makeSelection(part, [part_interior], []);  // the part's newest selection: not a border vertex
+count = P.itemCount();
+P.setMerge("key-pairs", 0, 0, -1);
+P.selectItems([part, base]);
+actionPoissonMerge.trigger();
+expect(P.itemCount() == count && P.takeLastError().indexOf("vertex " + part_interior + " of A") >= 0,
+       "a key pair off the border: no error naming the vertex, or an item was added");
+P.setMerge("arc-length", 0, 0, -1);
 expect(P.makeSelection(source, [0, 999999], []) == -1 && P.itemCount() == count &&
        P.takeLastError().indexOf("vertex 999999") >= 0, "a selection of a vertex out of range");
 

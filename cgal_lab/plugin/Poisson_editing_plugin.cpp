@@ -49,6 +49,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMainWindow>
+#include <QMouseEvent>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -56,10 +57,13 @@
 #include <QVBoxLayout>
 #include <QtPlugin>
 
+#include <algorithm>
 #include <cstdio>
-#include <iostream>
 #include <fstream>
+#include <iostream>
+#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace PME = Poisson_mesh_editing;
@@ -118,6 +122,97 @@ Poisson_mesh_editing::Deformation_settings deformation_settings(std::size_t n, i
   Poisson_mesh_editing::Deformation_settings s;
   if(drag_level > 0 && n >= 2 * std::size_t(drag_level)) s.multiresolution.coarse_vertices = std::size_t(drag_level);
   return s;
+}
+
+// The vertices of the border loop through `v`, in the loop's order; empty
+// if `v` is not on a border.
+std::vector<Vertex> border_loop_through(const SMesh& m, Vertex v)
+{
+  std::vector<Vertex> loop;
+  for(SMesh::Halfedge_index h : CGAL::halfedges_around_target(v, m))
+    if(is_border(h, m))
+    {
+      SMesh::Halfedge_index g = h;
+      do
+      {
+        loop.push_back(target(g, m));
+        g = next(g, m);
+      } while(g != h);
+      break;
+    }
+  return loop;
+}
+
+// The vertices of `selected` (on mesh `m`, called `which` in errors) in
+// their order along the border they are on.
+template <class VertexSet>
+std::vector<Vertex> in_border_order(const SMesh& m, const VertexSet& selected, const std::string& which)
+{
+  if(selected.empty()) throw Poisson_mesh_editing::Invalid_input("merge: key pairs: no vertex selected on " + which);
+  const Vertex first = *std::min_element(selected.begin(), selected.end());
+  const std::vector<Vertex> loop = border_loop_through(m, first);
+  if(loop.empty())
+    throw Poisson_mesh_editing::Invalid_input("merge: key pairs: vertex " + std::to_string(std::size_t(first)) + " of " +
+                                              which + " is not on its border");
+  std::vector<Vertex> ordered;
+  for(Vertex v : loop)
+    if(selected.count(v)) ordered.push_back(v);
+  if(ordered.size() != selected.size())
+    for(Vertex v : selected)
+      if(std::find(ordered.begin(), ordered.end(), v) == ordered.end())
+        throw Poisson_mesh_editing::Invalid_input(
+          "merge: key pairs: vertex " + std::to_string(std::size_t(v)) + " of " + which +
+          (border_loop_through(m, v).empty() ? " is not on its border"
+                                             : " is on another border than vertex " + std::to_string(std::size_t(first))));
+  return ordered;
+}
+
+// Key pairs from border vertices selected on A and on B: both in border
+// order, paired with the cyclic shift and direction that bring the pairs
+// closest about the two sets' centroids (the parts need not touch).
+std::vector<std::pair<std::size_t, std::size_t>> pair_in_border_order(const SMesh& a, const std::vector<Vertex>& va,
+                                                                      const SMesh& b, const std::vector<Vertex>& vb)
+{
+  const std::size_t k = va.size();
+  if(vb.size() != k)
+    throw Poisson_mesh_editing::Invalid_input("merge: key pairs: " + std::to_string(k) + " vertices selected on A against " +
+                                              std::to_string(vb.size()) + " on B");
+  auto position = [](const SMesh& m, Vertex v) {
+    const Point_3& p = m.point(v);
+    return Eigen::Vector3d(p.x(), p.y(), p.z());
+  };
+  Eigen::Vector3d ca = Eigen::Vector3d::Zero(), cb = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    ca += position(a, va[i]) / double(k);
+    cb += position(b, vb[i]) / double(k);
+  }
+  // The B vertex paired with A's i-th: along B's border order or against it.
+  auto partner = [k](std::size_t i, std::size_t shift, int direction) {
+    return direction > 0 ? (shift + i) % k : (shift + k - i) % k;
+  };
+  double best = std::numeric_limits<double>::infinity();
+  std::size_t best_shift = 0;
+  int best_direction = 1;
+  for(int direction : {1, -1})
+    for(std::size_t shift = 0; shift < k; ++shift)
+    {
+      double cost = 0.0;
+      for(std::size_t i = 0; i < k; ++i)
+      {
+        cost += ((position(a, va[i]) - ca) - (position(b, vb[partner(i, shift, direction)]) - cb)).squaredNorm();
+      }
+      if(cost < best)
+      {
+        best = cost;
+        best_shift = shift;
+        best_direction = direction;
+      }
+    }
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for(std::size_t i = 0; i < k; ++i)
+    pairs.emplace_back(std::size_t(va[i]), std::size_t(vb[partner(i, best_shift, best_direction)]));
+  return pairs;
 }
 
 double diagonal(const SMesh& m)
@@ -290,6 +385,16 @@ public Q_SLOTS:
     dock_->show();
     attempt([&] {
       PME::Merge_settings s = merge_settings();
+      if(s.correspondence == PME::Seam_correspondence::Key_pairs)
+      {
+        Scene_polyhedron_selection_item *sa = selection_of(a), *sb = selection_of(b);
+        if(!sa || !sb)
+          throw PME::Invalid_input("merge: key pairs: select border vertices on " + (sa ? b : a)->name().toStdString() +
+                                   " (a selection item of it)");
+        s.key_pairs = pair_in_border_order(
+          *a->face_graph(), in_border_order(*a->face_graph(), sa->selected_vertices, "A (" + a->name().toStdString() + ")"),
+          *b->face_graph(), in_border_order(*b->face_graph(), sb->selected_vertices, "B (" + b->name().toStdString() + ")"));
+      }
       SMesh merged;
       const PME::Merge_report r =
         PME::merge_at_boundaries(*a->face_graph(), *b->face_graph(), merged, PME::parameters::merge_settings(s));
@@ -419,10 +524,15 @@ public Q_SLOTS:
     sigma_f_->setValue(sigma_f);
     iterations_->setValue(iterations);
   }
-  /// Sets the merge correspondence: "arc-length", "projection" or "cylinder".
+  /// Sets the merge correspondence: "arc-length", "projection", "cylinder"
+  /// or "key-pairs" (from a selection item of each mesh: as many border
+  /// vertices on A as on B, paired in order along the borders).
   void setMerge(const QString& correspondence, double dx, double dy, double dz)
   {
-    correspondence_->setCurrentIndex(correspondence == "projection" ? 1 : correspondence == "cylinder" ? 2 : 0);
+    correspondence_->setCurrentIndex(correspondence == "projection" ? 1
+                                     : correspondence == "cylinder" ? 2
+                                     : correspondence == "key-pairs" ? 3
+                                                                     : 0);
     direction_[0]->setValue(dx);
     direction_[1]->setValue(dy);
     direction_[2]->setValue(dz);
@@ -467,6 +577,48 @@ public Q_SLOTS:
       h->scale = s;
       update_deformation(true);
     }
+  }
+  /// Drags editable condition `k` with the mouse, as a person does: selects
+  /// its handle item (CGAL Lab then gives its frame to the viewer) and sends
+  /// the viewer a Ctrl + button press at its centre, `steps` moves to
+  /// (dx, dy) pixels away and the release; the right button moves the
+  /// handle, the left one (`turn`) turns it. Returns the number of
+  /// deformation updates the drag made, its release included (-1 if `k` is
+  /// not a handle).
+  int mouseDrag(int k, int dx, int dy, bool turn, int steps)
+  {
+    Handle* h = handle(k);
+    if(!h) return -1;
+    QMetaObject::invokeMethod(mw, "selectSceneItems", Q_ARG(QList<int>, QList<int>{scene->item_id(h->item)}));
+    QApplication::processEvents();
+    QWidget* viewer = Three::mainViewer();
+    const Qt::MouseButton button = turn ? Qt::LeftButton : Qt::RightButton;
+    const QPoint start(viewer->width() / 2, viewer->height() / 2);
+    const int before = updates_;
+    auto send = [&](QEvent::Type type, const QPoint& at, Qt::MouseButtons held) {
+      QMouseEvent e(type, at, viewer->mapToGlobal(at), button, held, Qt::ControlModifier);
+      QApplication::sendEvent(viewer, &e);
+      QApplication::processEvents();
+    };
+    send(QEvent::MouseButtonPress, start, button);
+    for(int i = 1; i <= steps; ++i) send(QEvent::MouseMove, start + QPoint(dx * i / steps, dy * i / steps), button);
+    send(QEvent::MouseButtonRelease, start + QPoint(dx, dy), Qt::NoButton);
+    return updates_ - before;
+  }
+  /// Whether the last deformation update was a release's (with refinement when it is on).
+  bool lastUpdateRefined() const { return last_update_refined_; }
+  /// The similarity editable condition `k` is at, as 16 numbers (a 4 x 4
+  /// matrix, row by row); empty if `k` is not a handle.
+  QVariantList handleMotion(int k)
+  {
+    QVariantList l;
+    if(Handle* h = handle(k))
+    {
+      const Eigen::Matrix4d T = motion(*h);
+      for(int i = 0; i < 4; ++i)
+        for(int j = 0; j < 4; ++j) l << T(i, j);
+    }
+    return l;
   }
   /// Ends a drag: the update with refinement when drags skip it.
   void releaseHandle()
@@ -569,13 +721,14 @@ private:
   {
     return qobject_cast<Scene_polyhedron_selection_item*>(scene->item(i));
   }
-  // The selection item of `item`: the one selected if any, else the first in the scene.
+  // The selection item of `item`: the one selected if any, else the most
+  // recent in the scene.
   Scene_polyhedron_selection_item* selection_of(Scene_surface_mesh_item* item) const
   {
     for(int i : scene->selectionIndices())
       if(Scene_polyhedron_selection_item* s = selection_item(i))
         if(s->polyhedron_item() == item) return s;
-    for(int i = 0; i < scene->numberOfEntries(); ++i)
+    for(int i = scene->numberOfEntries() - 1; i >= 0; --i)
       if(Scene_polyhedron_selection_item* s = selection_item(i))
         if(s->polyhedron_item() == item) return s;
     return nullptr;
@@ -675,6 +828,25 @@ private:
     });
   }
 
+  // The similarity of handle `h` from its frame (and scale):
+  // T(x) = p + s R (x - c), about the handle's centroid c, then moved with the frame to p.
+  static Eigen::Matrix4d motion(const Handle& h)
+  {
+    CGAL::qglviewer::ManipulatedFrame* f = h.item->manipulatedFrame();
+    const CGAL::qglviewer::Quaternion q = f->orientation();
+    const CGAL::qglviewer::Vec p = f->position() - Scene_poisson_handle_item::offset(), c = h.item->centre();
+    double m[3][3];
+    q.getRotationMatrix(m);
+    Eigen::Matrix3d R;
+    for(int i = 0; i < 3; ++i)
+      for(int j = 0; j < 3; ++j) R(i, j) = m[i][j];
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+    T.topLeftCorner<3, 3>() = h.scale * R;
+    const Eigen::Vector3d cv(c.x, c.y, c.z), pv(p.x, p.y, p.z);
+    T.topRightCorner<3, 1>() = pv - h.scale * R * cv;
+    return T;
+  }
+
   PME::Propagation_settings propagation() const
   {
     PME::Propagation_settings p;
@@ -697,25 +869,11 @@ private:
     timer.start();
     try
     {
-      const CGAL::qglviewer::Vec o = Scene_poisson_handle_item::offset();
       for(Handle& h : handles_)
       {
         if(!h.item || !h.item->manipulatable()) continue;
-        CGAL::qglviewer::ManipulatedFrame* f = h.item->manipulatedFrame();
-        const CGAL::qglviewer::Quaternion q = f->orientation();
-        const CGAL::qglviewer::Vec p = f->position() - o, c = h.item->centre();
-        double m[3][3];
-        q.getRotationMatrix(m);
-        Eigen::Matrix3d R;
-        for(int i = 0; i < 3; ++i)
-          for(int j = 0; j < 3; ++j) R(i, j) = m[i][j];
-        // T(x) = p + s R (x - c): about the handle's centroid, then moved with the frame.
-        Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-        T.topLeftCorner<3, 3>() = h.scale * R;
-        const Eigen::Vector3d cv(c.x, c.y, c.z), pv(p.x, p.y, p.z);
-        T.topRightCorner<3, 1>() = pv - h.scale * R * cv;
         deformation_->reset(h.condition);
-        deformation_->transform(h.condition, T);
+        deformation_->transform(h.condition, motion(h));
       }
       // Drags that skip the refinement solve once (the paper's propagation);
       // the release then refines.
@@ -770,6 +928,8 @@ private:
     }
     last_buffers_ms_ = double(timer.nsecsElapsed()) * 1e-6 - last_solve_ms_;
     last_update_ms_ = double(timer.nsecsElapsed()) * 1e-6;
+    ++updates_;
+    last_update_refined_ = refined;
     deform_status_->setText(tr("update: %1 ms%2").arg(last_update_ms_, 0, 'f', 1).arg(refined ? " (refined)" : ""));
   }
 
@@ -821,6 +981,7 @@ private:
     const int c = correspondence_->currentIndex();
     s.correspondence = c == 1   ? PME::Seam_correspondence::Projection
                        : c == 2 ? PME::Seam_correspondence::Cylindrical_mapping
+                       : c == 3 ? PME::Seam_correspondence::Key_pairs
                                 : PME::Seam_correspondence::Arc_length;
     s.direction = Eigen::Vector3d(direction_[0]->value(), direction_[1]->value(), direction_[2]->value());
     return s;
@@ -964,7 +1125,9 @@ private:
     auto* tm = new QWidget;
     auto* lm = new QFormLayout(tm);
     correspondence_ = new QComboBox;
-    correspondence_->addItems({tr("Arc length"), tr("Projection"), tr("Cylindrical mapping")});
+    correspondence_->addItems({tr("Arc length"), tr("Projection"), tr("Cylindrical mapping"), tr("Key pairs")});
+    correspondence_->setToolTip(tr("Key pairs: select as many border vertices on A as on B (a selection item "
+                                   "of each); they pair in order along the borders"));
     lm->addRow(tr("Correspondence"), correspondence_);
     auto* dir = new QHBoxLayout;
     const PME::Merge_settings ms;
@@ -1011,6 +1174,8 @@ private:
   QSpinBox* drag_level_ = nullptr;
   bool drag_multiresolution_ = false;  // this session's drags solve on a coarse level
   double last_frame_ms_ = -1.0, last_update_ms_ = -1.0, last_solve_ms_ = -1.0, last_buffers_ms_ = -1.0;
+  int updates_ = 0;                  // deformation updates so far
+  bool last_update_refined_ = false;  // the last one was a release's (refined)
   int last_item_ = -1;
   QString last_error_;
 };

@@ -35,6 +35,9 @@ public:
     if(!points.empty()) c /= double(points.size());
     centre_ = c;
     frame_->setPosition(c + offset());
+    // A quick turn must not leave the frame spinning after the release (it
+    // would go on deforming): as CGAL's own deformation handles.
+    frame_->setSpinningSensitivity(1000);
     setRenderingMode(Points);
   }
 

@@ -34,7 +34,7 @@ fi
 grep -a "Poisson editing:" "$out/lab.log" | sed 's/<[^>]*>//g' | head -5 || true
 failures=0
 if [ -e "$out/not_a_mesh.off" ]; then echo "FAILED: a failed save wrote not_a_mesh.off" >&2; failures=$((failures + 1)); fi
-for shot in interpolation local_morph deformation denoising smoothing merging drag_100k_preview drag_100k; do
+for shot in interpolation local_morph deformation denoising smoothing merging merging_keys drag_100k_preview drag_100k; do
   f="$out/$shot.png"
   if [ ! -s "$f" ]; then echo "FAILED: no screenshot $shot.png" >&2; failures=$((failures + 1)); continue; fi
   # A picture, not a blank window: its grey levels must vary.
