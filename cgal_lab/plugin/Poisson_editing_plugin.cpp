@@ -264,7 +264,7 @@ public:
   bool eventFilter(QObject* o, QEvent* e) override
   {
     // The end of a drag: the refined update, when refinement is kept for it.
-    if(e->type() == QEvent::MouseButtonRelease && dragged_ && deformation_) update_deformation(true);
+    if(e->type() == QEvent::MouseButtonRelease && drag_pending_ && deformation_) update_deformation(true);
     return QObject::eventFilter(o, e);
   }
 
@@ -325,7 +325,6 @@ public Q_SLOTS:
         throw;
       }
       deformation_ = std::move(d);
-      drag_multiresolution_ = s.multiresolution.coarse_vertices != 0;
       deform_source_ = item;
       copy->setName(item->name() + " (Poisson deformed)");
       copy->setColor(QColor(230, 170, 110));
@@ -606,7 +605,7 @@ public Q_SLOTS:
     return updates_ - before;
   }
   /// Whether the last deformation update was a release's (with refinement when it is on).
-  bool lastUpdateRefined() const { return last_update_refined_; }
+  bool lastUpdateRefined() const { return updates_ > 0 && !drag_pending_; }
   /// The similarity editable condition `k` is at, as 16 numbers (a 4 x 4
   /// matrix, row by row); empty if `k` is not a handle.
   QVariantList handleMotion(int k)
@@ -792,13 +791,7 @@ private:
       Handle h;
       h.condition = editable ? deformation_->add_editable(vs, PME::Condition_shape::Region, p)
                              : deformation_->add_fixed(vs, PME::Condition_shape::Region, p);
-      std::vector<CGAL::qglviewer::Vec> pts;
-      for(Vertex v : vs)
-      {
-        const Point_3& q = deformed_->face_graph()->point(v);
-        pts.emplace_back(q.x(), q.y(), q.z());
-      }
-      h.item = new Scene_poisson_handle_item(pts, editable);
+      h.item = new Scene_poisson_handle_item(condition_points(h.condition), editable);
       h.item->setName(QString(editable ? "Poisson handle %1" : "Poisson fixed %1").arg(handles_.size()));
       h.item->setColor(editable ? QColor(230, 60, 60) : QColor(60, 60, 230));
       connect(h.item, &QObject::destroyed, this, [this, it = h.item] {
@@ -815,7 +808,7 @@ private:
       // The factorizations now, not at the first drag: the whole mesh's
       // (the release) and, for drags on a coarse level, the pyramid's.
       deformation_->prepare();
-      if(drag_multiresolution_)
+      if(drags_on_coarse_level())
       {
         PME::Deformation_settings s = deformation_->settings();
         s.multiresolution.enabled = true;
@@ -845,6 +838,23 @@ private:
     const Eigen::Vector3d cv(c.x, c.y, c.z), pv(p.x, p.y, p.z);
     T.topRightCorner<3, 1>() = pv - h.scale * R * cv;
     return T;
+  }
+
+  // Whether this session's drags solve on a coarse level (its settings
+  // have one: deformation_settings()).
+  bool drags_on_coarse_level() const { return deformation_->settings().multiresolution.coarse_vertices != 0; }
+
+  // The current positions of condition `c`'s vertices, for its handle item.
+  std::vector<CGAL::qglviewer::Vec> condition_points(PME::Poisson_deformation<SMesh>::Condition c) const
+  {
+    const SMesh& m = *deformed_->face_graph();
+    std::vector<CGAL::qglviewer::Vec> pts;
+    for(std::size_t k = 0; k < deformation_->size(c); ++k)
+    {
+      const Point_3& q = m.point(Vertex(SMesh::size_type(deformation_->vertex_index(c, k))));
+      pts.emplace_back(q.x(), q.y(), q.z());
+    }
+    return pts;
   }
 
   PME::Propagation_settings propagation() const
@@ -880,11 +890,11 @@ private:
       PME::Deformation_settings s = deformation_->settings();
       s.refinement.max_iterations = refined && refine_->isChecked() ? PME::Refinement_settings().max_iterations : 0;
       s.refinement.measure = refined;  // a drag's preview skips the energy and fold count
-      s.multiresolution.enabled = drag_multiresolution_ && !refined;
+      s.multiresolution.enabled = drags_on_coarse_level() && !refined;
       deformation_->set_settings(s);
       deformation_->deform();
       last_solve_ms_ = double(timer.nsecsElapsed()) * 1e-6;
-      dragged_ = !refined;
+      drag_pending_ = !refined;
     }
     catch(const PME::Error& e)
     {
@@ -893,16 +903,7 @@ private:
     }
     const SMesh& m = *deformed_->face_graph();
     for(Handle& h : handles_)
-    {
-      if(!h.item || !h.item->manipulatable()) continue;
-      std::vector<CGAL::qglviewer::Vec> pts;
-      for(std::size_t k = 0; k < deformation_->size(h.condition); ++k)
-      {
-        const Point_3& q = m.point(Vertex(SMesh::size_type(deformation_->vertex_index(h.condition, k))));
-        pts.emplace_back(q.x(), q.y(), q.z());
-      }
-      h.item->set_points(pts);
-    }
+      if(h.item && h.item->manipulatable()) h.item->set_points(condition_points(h.condition));
     if(refined)
     {
       deformed_->invalidate(Scene_item_rendering_helper::GEOMETRY);
@@ -929,7 +930,6 @@ private:
     last_buffers_ms_ = double(timer.nsecsElapsed()) * 1e-6 - last_solve_ms_;
     last_update_ms_ = double(timer.nsecsElapsed()) * 1e-6;
     ++updates_;
-    last_update_refined_ = refined;
     deform_status_->setText(tr("update: %1 ms%2").arg(last_update_ms_, 0, 'f', 1).arg(refined ? " (refined)" : ""));
   }
 
@@ -1170,12 +1170,10 @@ private:
   Scene_surface_mesh_item* deformed_ = nullptr;
   std::vector<Handle> handles_;
   Scene_poisson_preview_item* preview_ = nullptr;
-  bool dragged_ = false;  // the last update skipped the refinement
+  bool drag_pending_ = false;  // the last update was a drag's: the release refines
   QSpinBox* drag_level_ = nullptr;
-  bool drag_multiresolution_ = false;  // this session's drags solve on a coarse level
   double last_frame_ms_ = -1.0, last_update_ms_ = -1.0, last_solve_ms_ = -1.0, last_buffers_ms_ = -1.0;
-  int updates_ = 0;                  // deformation updates so far
-  bool last_update_refined_ = false;  // the last one was a release's (refined)
+  int updates_ = 0;  // deformation updates so far
   int last_item_ = -1;
   QString last_error_;
 };
