@@ -17,15 +17,20 @@
 
 #include <Eigen/Core>
 
-#ifdef PME_HAS_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
-
 #include <string>
 #include <vector>
 
 namespace Poisson_mesh_editing {
+namespace internal {
+
+inline void check_guidance_source(const Discrete_operators& ops, const Point_matrix& source)
+{
+  if(std::size_t(source.rows()) != ops.number_of_vertices())
+    throw Invalid_input("guidance: the source has " + std::to_string(source.rows()) + " vertices, the domain " +
+                        std::to_string(ops.number_of_vertices()));
+}
+
+} // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingEngine
 /// The guidance field of face `f` as a 3x3 matrix `W` whose column `d` is
@@ -53,9 +58,7 @@ public:
   /// `source` does not have one row per domain vertex.
   Face_map_guidance(const Discrete_operators& ops, const Point_matrix& source) : ops_(&ops)
   {
-    if(std::size_t(source.rows()) != ops.number_of_vertices())
-      throw Invalid_input("guidance: the source has " + std::to_string(source.rows()) +
-                          " vertices, the domain " + std::to_string(ops.number_of_vertices()));
+    internal::check_guidance_source(ops, source);
     precompute([&](std::size_t f, int c) -> Eigen::RowVector3d { return source.row(ops.faces()[f][c]); });
   }
 
@@ -96,47 +99,55 @@ public:
   void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column,
                       Workspace& scratch) const
   {
-    if(std::size_t(rhs.rows()) != ops_->number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
+    add_face_contributions(*ops_, [&](std::size_t f) -> Eigen::Matrix3d { return K_[f] * map_of_face(f).transpose(); },
+                           rhs, first_column, scratch);
+  }
+
+  /// Adds `contribution(f)` (a 3x3 matrix; row `c` belongs to corner `c`)
+  /// of every face of positive area to the rows of its corners in columns
+  /// `first_column .. first_column + 2` of `rhs`: the scatter every guidance
+  /// goes through. The contributions are computed in parallel on large
+  /// meshes, and summed in face order, so the result does not depend on
+  /// the number of threads. Throws `Invalid_input` if `rhs` has the wrong size.
+  template <class ContributionFunction>
+  static void add_face_contributions(const Discrete_operators& ops, const ContributionFunction& contribution,
+                                     Eigen::MatrixXd& rhs, Eigen::Index first_column, Workspace& scratch)
+  {
+    if(std::size_t(rhs.rows()) != ops.number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
       throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
     // Accumulate row-major (one cache line per corner), then add once.
     auto& buffer = scratch.sums;
     buffer.setZero(rhs.rows(), 3);
-    const std::size_t nf = K_.size();
-#ifdef PME_HAS_TBB
+    const std::size_t nf = ops.number_of_faces();
+    auto add = [&](std::size_t f, const Eigen::Matrix3d& m) {
+      const Triangle& t = ops.faces()[f];
+      for(int c = 0; c < 3; ++c) buffer.row(t[c]) += m.row(c);
+    };
     if(nf >= parallel_threshold)
     {
       // The maps (the costly part: a rotation per face) in parallel, the
-      // scatter serially, in face order: the result does not depend on the
-      // number of threads.
+      // scatter serially.
       std::vector<Eigen::Matrix3d>& contributions = scratch.contributions;
       contributions.resize(nf);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 2048), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t f = r.begin(); f != r.end(); ++f)
-          contributions[f] = ops_->area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval()
-                                             : Eigen::Matrix3d(K_[f] * map_of_face(f).transpose());
+      internal::for_each_index(nf, [&](std::size_t f) {
+        contributions[f] = ops.area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval() : Eigen::Matrix3d(contribution(f));
       });
+      for(std::size_t f = 0; f < nf; ++f) add(f, contributions[f]);
+    }
+    else
       for(std::size_t f = 0; f < nf; ++f)
-      {
-        const Triangle& t = ops_->faces()[f];
-        for(int c = 0; c < 3; ++c) buffer.row(t[c]) += contributions[f].row(c);
-      }
-      rhs.middleCols<3>(first_column) += buffer;
-      return;
-    }
-#endif
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      if(ops_->area(f) == 0.0) continue;
-      const Eigen::Matrix3d contrib = K_[f] * map_of_face(f).transpose(); // row c: corner c
-      const Triangle& t = ops_->faces()[f];
-      for(int c = 0; c < 3; ++c) buffer.row(t[c]) += contrib.row(c);
-    }
+        if(ops.area(f) != 0.0) add(f, contribution(f));
     rhs.middleCols<3>(first_column) += buffer;
   }
 
-  /// With TBB (macro `PME_HAS_TBB`), meshes with at least this many faces
-  /// evaluate their maps in parallel; `map_of_face` must then be safe to
-  /// call concurrently (a pure function of the face).
+  /// The constant part of face `f`'s contribution, `A_f G_f^T G_f P_f`,
+  /// for the source corners `P` (rows).
+  static Eigen::Matrix3d constant_part(const Discrete_operators& ops, std::size_t f, const Eigen::Matrix3d& P)
+  {
+    const Eigen::Matrix3d& G = ops.hat_gradients(f);
+    return ops.area(f) * G.transpose() * G * P;
+  }
+
   static constexpr std::size_t parallel_threshold = internal::parallel_threshold;
 
 private:
@@ -144,13 +155,11 @@ private:
   void precompute(const CornerFunction& corner)
   {
     K_.resize(ops_->number_of_faces());
-    for(std::size_t f = 0; f < ops_->number_of_faces(); ++f)
-    {
+    internal::for_each_index(K_.size(), [&](std::size_t f) {
       Eigen::Matrix3d P; // rows: source corners
       for(int c = 0; c < 3; ++c) P.row(c) = corner(f, c);
-      const Eigen::Matrix3d& G = ops_->hat_gradients(f);
-      K_[f] = ops_->area(f) * G.transpose() * G * P;
-    }
+      K_[f] = constant_part(*ops_, f, P);
+    });
   }
 
   const Discrete_operators* ops_;
@@ -169,7 +178,26 @@ void add_guidance_divergence(const Discrete_operators& ops, const Point_matrix& 
                              const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs,
                              Eigen::Index first_column = 0)
 {
-  Face_map_guidance(ops, source).add_divergence(map_of_face, rhs, first_column);
+  Face_map_guidance::Workspace scratch;
+  add_guidance_divergence(ops, source, map_of_face, rhs, first_column, scratch);
+}
+
+/// \ingroup PkgPoissonMeshEditingEngine
+/// The same with the caller's scratch space (an iteration keeps one and
+/// saves its allocations on every call). The constant parts are computed
+/// face by face as the maps are applied, not stored.
+template <class FaceMapFunction>
+void add_guidance_divergence(const Discrete_operators& ops, const Point_matrix& source,
+                             const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column,
+                             Face_map_guidance::Workspace& scratch)
+{
+  internal::check_guidance_source(ops, source);
+  Face_map_guidance::add_face_contributions(ops, [&](std::size_t f) -> Eigen::Matrix3d {
+    const Triangle& t = ops.faces()[f];
+    Eigen::Matrix3d P; // rows: source corners
+    for(int c = 0; c < 3; ++c) P.row(c) = source.row(t[c]);
+    return Face_map_guidance::constant_part(ops, f, P) * map_of_face(f).transpose();
+  }, rhs, first_column, scratch);
 }
 
 /// \ingroup PkgPoissonMeshEditingEngine
