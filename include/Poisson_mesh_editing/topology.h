@@ -56,29 +56,44 @@ inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vect
 /// At a non-manifold edge every pair of its faces is adjacent.
 inline std::vector<std::vector<int>> face_adjacency(const std::vector<Triangle>& faces)
 {
-  std::vector<std::pair<std::uint64_t, int>> edges;
-  edges.reserve(3 * faces.size());
-  for(std::size_t f = 0; f < faces.size(); ++f)
-    for(int c = 0; c < 3; ++c)
-    {
-      std::uint64_t a = std::uint32_t(faces[f][c]), b = std::uint32_t(faces[f][(c + 1) % 3]);
-      if(a > b) std::swap(a, b);
-      edges.emplace_back((a << 32) | b, int(f));
-    }
-  std::sort(edges.begin(), edges.end());
-  std::vector<std::vector<int>> adj(faces.size());
-  for(std::size_t i = 0; i < edges.size();)
+  // The edges (a < b, face) in the order of (a, b, face): bucketed by a
+  // (a counting sort), then each bucket, a few edges, sorted by (b, face).
+  std::size_t n = 0;
+  for(const Triangle& t : faces)
+    for(int v : t) n = std::max(n, std::size_t(v) + 1);
+  std::vector<std::size_t> start(n + 1, 0);
+  for(const Triangle& t : faces)
+    for(int c = 0; c < 3; ++c) ++start[std::size_t(std::min(t[std::size_t(c)], t[std::size_t((c + 1) % 3)])) + 1];
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::pair<int, int>> edges(3 * faces.size()); // (b, face), bucketed by a
   {
-    std::size_t j = i;
-    while(j < edges.size() && edges[j].first == edges[i].first) ++j;
-    for(std::size_t a = i; a < j; ++a)
-      for(std::size_t b = a + 1; b < j; ++b)
-        if(edges[a].second != edges[b].second)
-        {
-          adj[std::size_t(edges[a].second)].push_back(edges[b].second);
-          adj[std::size_t(edges[b].second)].push_back(edges[a].second);
-        }
-    i = j;
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(int c = 0; c < 3; ++c)
+      {
+        int a = faces[f][std::size_t(c)], b = faces[f][std::size_t((c + 1) % 3)];
+        if(a > b) std::swap(a, b);
+        edges[next[std::size_t(a)]++] = {b, int(f)};
+      }
+  }
+  std::vector<std::vector<int>> adj(faces.size());
+  for(std::size_t a = 0; a < n; ++a)
+  {
+    const auto first = edges.begin() + std::ptrdiff_t(start[a]), last = edges.begin() + std::ptrdiff_t(start[a + 1]);
+    std::sort(first, last);
+    for(auto i = first; i != last;)
+    {
+      auto j = i;
+      while(j != last && j->first == i->first) ++j;
+      for(auto x = i; x != j; ++x)
+        for(auto y = x + 1; y != j; ++y)
+          if(x->second != y->second)
+          {
+            adj[std::size_t(x->second)].push_back(y->second);
+            adj[std::size_t(y->second)].push_back(x->second);
+          }
+      i = j;
+    }
   }
   return adj;
 }

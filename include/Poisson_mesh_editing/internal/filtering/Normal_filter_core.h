@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <limits>
 #include <memory>
 #include <string>
@@ -150,17 +151,21 @@ public:
       if(progress) progress(total, total);
       return X;
     }
+    // The per-face buffers live through the iterations: allocated afresh,
+    // their pages would be faulted in again on every pass.
+    Workspace ws;
+    Face_map_guidance::Workspace guidance;
     Eigen::MatrixXd rhs, x;
     for(std::size_t it = 0; it < total; ++it)
     {
       const std::vector<Eigen::Vector3d> n0 = face_normals(X, F_);
-      const std::vector<Eigen::Vector3d> target = filter_from(X, n0);
+      const std::vector<Eigen::Vector3d> target = filter_from(X, n0, ws);
       rhs.setZero(Eigen::Index(n()), 3);
       add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
         if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
           return Eigen::Matrix3d::Identity();
         return minimal_rotation(n0[f], target[f]);
-      }, rhs);
+      }, rhs, 0, guidance);
       x = X;
       solver_->solve(rhs, x);
       X = x;
@@ -171,7 +176,8 @@ public:
 
   std::vector<Eigen::Vector3d> filter_normals(const Point_matrix& X) const
   {
-    return filter_from(X, face_normals(X, F_));
+    Workspace ws;
+    return filter_from(X, face_normals(X, F_), ws);
   }
 
   const Normal_filter_settings& settings() const { return settings_; }
@@ -201,6 +207,63 @@ public:
   const Point_matrix& input_points() const { return X0_; }
 
 private:
+  // What a neighbour's distance test and weight read of a face.
+  struct Face_site
+  {
+    double x, y, z, area; // centroid, area
+  };
+  struct Face_normals
+  {
+    double nx, ny, nz; // the normal, summed
+    double rx, ry, rz; // the normal its range weight compares (the patch guidance, or itself)
+  };
+
+  // A thread's scratch space for the neighbourhood search: the members
+  // gathered and their scaled squared distances.
+  struct Face_scratch
+  {
+    std::vector<std::uint32_t> stamp;
+    std::vector<int> member;
+    std::vector<double> scaled;
+    std::uint32_t tag = 0;
+    std::uint32_t next_tag()
+    {
+      if(++tag == 0)
+      {
+        std::fill(stamp.begin(), stamp.end(), 0u);
+        tag = 1;
+      }
+      return tag;
+    }
+    void push(std::size_t& count, int face, double d2)
+    {
+      if(count == member.size())
+      {
+        member.resize(2 * count + 64);
+        scaled.resize(2 * count + 64);
+      }
+      member[count] = face;
+      scaled[count] = d2;
+      ++count;
+    }
+  };
+
+  // body(i, scratch) for every face, in parallel on large meshes, with one
+  // scratch space per thread.
+  // The buffers of filter_from(), kept by a caller that filters again.
+  struct Workspace
+  {
+    std::vector<Face_site> site;
+    std::vector<double> area;
+    std::vector<Face_normals> normals;
+    std::vector<Eigen::Vector3d> next, guide, mean, small_mean;
+    std::vector<double> spread, small_spread;
+#ifdef PME_HAS_TBB
+    std::unique_ptr<tbb::enumerable_thread_specific<Face_scratch>> scratch; // per thread
+#endif
+    Face_scratch serial;
+  };
+
   std::size_t n() const { return std::size_t(X0_.rows()); }
 
   // Every edge with a region face on a side is flat or a sharp feature (see
@@ -225,16 +288,23 @@ private:
   }
 
   // filter_normals(X) from the unit normals of X, already computed.
-  std::vector<Eigen::Vector3d> filter_from(const Point_matrix& X, std::vector<Eigen::Vector3d> normals) const
+  std::vector<Eigen::Vector3d> filter_from(const Point_matrix& X, std::vector<Eigen::Vector3d> normals,
+                                           Workspace& ws) const
   {
     const std::vector<Triangle>& F = F_;
     const std::size_t nf = F.size();
-    std::vector<Eigen::Vector3d> centroid(nf);
-    std::vector<double> area(nf);
+    // Per face, what a neighbour's test and weight read, packed: the
+    // centroid and area in one 32-byte record (the normal and its range
+    // reference in another, below): one or two cache lines per neighbour.
+    std::vector<Face_site>& site = ws.site;
+    std::vector<double>& area = ws.area;
+    site.resize(nf);
+    area.resize(nf);
     for_each_face(nf, [&](std::size_t f) {
       const Triangle& t = F[f];
-      centroid[f] = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
+      const Eigen::Vector3d c = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
       area[f] = 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm();
+      site[f] = {c.x(), c.y(), c.z(), area[f]};
     });
     const double sf = settings_.sigma_f * mean_edge_;
     const double radius2 = 4.0 * sf * sf; // the neighbourhood: centroids within 2 sigma_f
@@ -263,61 +333,81 @@ private:
       return std::exp(-a * a * inv2g);
     });
 
-    std::vector<Eigen::Vector3d> next(nf), guide;
+    std::vector<Face_normals>& nr = ws.normals;
+    std::vector<Eigen::Vector3d>& next = ws.next;
+    nr.resize(nf);
+    next.resize(nf);
     for(int pass = 0; pass < settings_.normal_iterations; ++pass)
     {
-      if(patch) guide = patch_guidance(normals, area);
-      const std::vector<Eigen::Vector3d>& ref = patch ? guide : normals;
+      if(patch) patch_guidance(normals, area, ws);
+      const std::vector<Eigen::Vector3d>& ref = patch ? ws.guide : normals;
+      for_each_face(nf, [&](std::size_t f) {
+        nr[f] = {normals[f].x(), normals[f].y(), normals[f].z(), ref[f].x(), ref[f].y(), ref[f].z()};
+      });
       // Each face gathers its neighbourhood (within `rings` edge-rings, or
       // the faces whose centroid lies within the radius, grown over shared
       // edges, so a facing sheet nearby in space but far along the surface
-      // does not count) and sums its neighbours' weighted normals as it
-      // goes; `stamp` marks the faces seen (per thread).
+      // does not count), keeping each member's scaled squared distance;
+      // then sums the members' weighted normals in the order gathered.
+      // `stamp` marks the faces seen (per thread).
       const bool bilateral = settings_.bilateral;
       const int rings = settings_.rings;
       const std::uint32_t* adj_start = adjacency_.start.data();
       const int* adj_items = adjacency_.items.data();
-      for_each_face_with_scratch(nf, [&](std::size_t i, Face_scratch& scratch) {
+      const char* in_region = in_region_.data();
+      const Face_site* S = site.data();
+      const Face_normals* N = nr.data();
+      for_each_face_with_scratch(nf, ws, [&, S, N, adj_start, adj_items, in_region, bilateral, rings, radius2, inv2f,
+                                      min_cosine](std::size_t i, Face_scratch& scratch) {
         next[i] = normals[i];
-        if(normals[i].squaredNorm() == 0.0 || !in_region_[i]) return;
+        if(normals[i].squaredNorm() == 0.0 || !in_region[i]) return;
         const std::uint32_t tag = scratch.next_tag();
         std::uint32_t* stamp = scratch.stamp.data();
-        std::vector<int>& queue = scratch.queue;
-        queue.clear();
-        queue.push_back(int(i));
+        const double cx = S[i].x, cy = S[i].y, cz = S[i].z;
+        std::size_t count = 0;
+        scratch.push(count, int(i), 0.0);
         stamp[i] = tag;
-        const Eigen::Vector3d ci = centroid[i];
-        const Eigen::Vector3d ri = ref[i];
-        Eigen::Vector3d acc = Eigen::Vector3d::Zero();
         std::size_t ring_begin = 0;
-        for(int ring = 1; ring_begin < queue.size(); ++ring)
+        for(int ring = 1; ring_begin < count; ++ring)
         {
-          const std::size_t ring_end = queue.size();
-          const bool grow = rings == 0 || ring <= rings;
+          const std::size_t ring_end = count;
+          if(rings != 0 && ring > rings) break; // the last ring is in; it does not grow
           for(std::size_t q = ring_begin; q < ring_end; ++q)
           {
-            const std::size_t j = std::size_t(queue[q]);
-            // the neighbour's own contribution
-            const double d2 = (ci - centroid[j]).squaredNorm() * inv2f;
-            double w = area[j] * (d2 <= 2.0 ? spatial(d2) : std::exp(-d2));
-            if(bilateral)
-            {
-              const double c = ri.dot(ref[j]);
-              w = c < min_cosine ? 0.0 : w * range(std::max(-1.0, std::min(1.0, c)));
-            }
-            acc += w * normals[j];
-            if(!grow) continue;
+            const std::size_t j = std::size_t(scratch.member[q]);
             for(std::uint32_t k = adj_start[j]; k < adj_start[j + 1]; ++k)
             {
               const std::size_t g = std::size_t(adj_items[k]);
               if(stamp[g] == tag) continue;
               stamp[g] = tag;
-              if(rings == 0 && (centroid[g] - ci).squaredNorm() > radius2) continue;
-              queue.push_back(int(g));
+              const double dx = S[g].x - cx, dy = S[g].y - cy, dz = S[g].z - cz;
+              const double r2 = dx * dx + dy * dy + dz * dz;
+              if(rings == 0 && r2 > radius2) continue;
+              scratch.push(count, int(g), r2 * inv2f);
             }
           }
           ring_begin = ring_end;
         }
+        const int* member = scratch.member.data();
+        const double* scaled = scratch.scaled.data();
+        const double rx = N[i].rx, ry = N[i].ry, rz = N[i].rz;
+        double ax = 0.0, ay = 0.0, az = 0.0;
+        for(std::size_t q = 0; q < count; ++q)
+        {
+          const std::size_t j = std::size_t(member[q]);
+          const double d2 = scaled[q];
+          double w = S[j].area * (d2 <= 2.0 ? spatial(d2) : std::exp(-d2));
+          const Face_normals& m = N[j];
+          if(bilateral)
+          {
+            const double c = rx * m.rx + ry * m.ry + rz * m.rz;
+            w = c < min_cosine ? 0.0 : w * range(std::max(-1.0, std::min(1.0, c)));
+          }
+          ax += w * m.nx;
+          ay += w * m.ny;
+          az += w * m.nz;
+        }
+        const Eigen::Vector3d acc(ax, ay, az);
         const double l = acc.norm();
         if(l > 0.0) next[i] = acc / l;
       });
@@ -352,47 +442,29 @@ private:
     std::vector<double> value_;
   };
 
-  // A thread's scratch space for the neighbourhood search.
-  struct Face_scratch
-  {
-    std::vector<std::uint32_t> stamp;
-    std::vector<int> queue;
-    std::uint32_t tag = 0;
-    std::uint32_t next_tag()
-    {
-      if(++tag == 0)
-      {
-        std::fill(stamp.begin(), stamp.end(), 0u);
-        tag = 1;
-      }
-      return tag;
-    }
-  };
-
-  // body(i, scratch) for every face, in parallel on large meshes, with one
-  // scratch space per thread.
   template <class Body>
-  void for_each_face_with_scratch(std::size_t nf, const Body& body) const
+  void for_each_face_with_scratch(std::size_t nf, Workspace& ws, const Body& body) const
   {
     auto make = [nf] {
       Face_scratch s;
       s.stamp.assign(nf, 0u);
-      s.queue.reserve(256);
+      s.member.resize(256);
+      s.scaled.resize(256);
       return s;
     };
 #ifdef PME_HAS_TBB
     if(nf >= internal::parallel_threshold)
     {
-      tbb::enumerable_thread_specific<Face_scratch> scratch(make);
+      if(!ws.scratch) ws.scratch = std::make_unique<tbb::enumerable_thread_specific<Face_scratch>>(make);
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        Face_scratch& s = scratch.local();
+        Face_scratch& s = ws.scratch->local();
         for(std::size_t i = r.begin(); i != r.end(); ++i) body(i, s);
       });
       return;
     }
 #endif
-    Face_scratch s = make();
-    for(std::size_t i = 0; i < nf; ++i) body(i, s);
+    if(ws.serial.stamp.size() != nf) ws.serial = make();
+    for(std::size_t i = 0; i < nf; ++i) body(i, ws.serial);
   }
 
   // Patch of face f: the faces sharing a vertex with f (f included), in
@@ -402,24 +474,39 @@ private:
     const std::vector<Triangle>& F = F_;
     Flat_lists around;
     around.assign(vertex_faces(n(), F));
-    // The sum of a face's corner valences bounds its patch: reserved once,
-    // the pages past the patches' end are never touched.
-    std::size_t bound = 0;
-    for(const Triangle& t : F)
-      for(int v : t) bound += around[std::size_t(v)].size();
-    patches_.items.clear();
-    patches_.items.reserve(bound);
-    patches_.start.assign(1, 0);
-    patches_.start.reserve(F.size() + 1);
-    for(const Triangle& t : F)
+    // The sum of a face's corner valences bounds its patch: each face's
+    // patch is gathered, sorted and made unique in its own slot of that
+    // size (in parallel), then the slots are closed up in face order.
+    const std::size_t nf = F.size();
+    std::vector<std::size_t> slot(nf + 1, 0);
+    for(std::size_t f = 0; f < nf; ++f)
     {
-      const auto first = patches_.items.end() - patches_.items.begin();
-      for(int v : t)
-        for(int g : around[std::size_t(v)]) patches_.items.push_back(g);
-      std::sort(patches_.items.begin() + first, patches_.items.end());
-      patches_.items.erase(std::unique(patches_.items.begin() + first, patches_.items.end()), patches_.items.end());
-      patches_.start.push_back(Flat_lists::checked_sum(patches_.start.back(), patches_.items.size() - std::size_t(first)));
+      std::size_t bound = 0;
+      for(int v : F[f]) bound += around[std::size_t(v)].size();
+      slot[f + 1] = slot[f] + bound;
     }
+    std::vector<int>& items = patches_.items;
+    items.assign(slot[nf], 0);
+    std::vector<std::uint32_t> size(nf);
+    for_each_face(nf, [&](std::size_t f) {
+      int* const first = items.data() + slot[f];
+      int* last = first;
+      for(int v : F[f])
+        for(int g : around[std::size_t(v)]) *last++ = g;
+      std::sort(first, last);
+      size[f] = std::uint32_t(std::unique(first, last) - first);
+    });
+    patches_.start.assign(nf + 1, 0);
+    std::size_t end = 0;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      if(end != slot[f]) // moved down: the target begins before the source
+        std::copy(items.begin() + std::ptrdiff_t(slot[f]), items.begin() + std::ptrdiff_t(slot[f] + size[f]),
+                  items.begin() + std::ptrdiff_t(end));
+      end += size[f];
+      patches_.start[f + 1] = Flat_lists::checked_sum(patches_.start[f], size[f]);
+    }
+    items.resize(end);
   }
 
   // Guidance normal of each face: the area-weighted mean normal of the
@@ -431,12 +518,18 @@ private:
   // corner triangles): every vertex-ring patch through it then straddles the
   // edge, but an edge-ring patch on its own side does not. Being smaller, an
   // edge-ring patch is used only when it is far more consistent.
-  std::vector<Eigen::Vector3d> patch_guidance(const std::vector<Eigen::Vector3d>& normals,
-                                              const std::vector<double>& area) const
+  // The result is ws.guide.
+  void patch_guidance(const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& area,
+                      Workspace& ws) const
   {
     const std::size_t nf = normals.size();
-    std::vector<double> spread(nf), small_spread(nf);
-    std::vector<Eigen::Vector3d> mean(nf), small_mean(nf), guide(nf);
+    std::vector<double>& spread = ws.spread;
+    std::vector<double>& small_spread = ws.small_spread;
+    std::vector<Eigen::Vector3d>& mean = ws.mean;
+    std::vector<Eigen::Vector3d>& small_mean = ws.small_mean;
+    std::vector<Eigen::Vector3d>& guide = ws.guide;
+    for(std::vector<double>* v : {&spread, &small_spread}) v->resize(nf);
+    for(std::vector<Eigen::Vector3d>* v : {&mean, &small_mean, &guide}) v->resize(nf);
     // Spread of a patch: the largest squared distance of a member's normal
     // from the patch's mean normal (linear in the patch size, so a vertex of
     // high valence costs no more than its faces).
@@ -465,7 +558,6 @@ private:
         if(small_spread[std::size_t(k)] < small_spread[small]) small = std::size_t(k);
       if(small_spread[small] < 0.25 * spread[best]) guide[i] = small_mean[small];
     });
-    return guide;
   }
 
   // body(i) for every face, in parallel on large meshes; each body writes
