@@ -10,14 +10,13 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Aggregation_multigrid.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
 #ifdef PME_HAS_TBB
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_for.h>
 #endif
 
 #include <algorithm>
@@ -107,9 +106,9 @@ public:
     state_->iterations = 0;
     if(k == 0) return true;
     Eigen::MatrixXd R(n, k), Z(n, k), P(n, k), Q(n, k);
-    multiply(X, Q);
+    multiply(X, Q, nullptr);
     R = B - Q;
-    Eigen::VectorXd goal(k), rz(k);
+    Eigen::VectorXd goal(k), rz(k), pq(k), rr(k), rz_next(k), alpha = Eigen::VectorXd::Zero(k);
     std::vector<char> active(std::size_t(k), 0);
     Eigen::Index running = 0;
     for(Eigen::Index c = 0; c < k; ++c)
@@ -124,34 +123,73 @@ public:
     precondition(R, Z);
     P = Z;
     for(Eigen::Index c = 0; c < k; ++c) rz[c] = dot(R.col(c), Z.col(c));
+    const bool jacobi = !state_->multigrid;
+    const double* d = state_->inverse_diagonal.data();
     for(int it = 1; running > 0; ++it)
     {
       if(it > max_iterations_) return false;
-      multiply(P, Q); // the converged columns ride along: one pass over A either way
+      multiply(P, Q, &pq); // the converged columns ride along: one pass over A either way
       for(Eigen::Index c = 0; c < k; ++c)
       {
         if(!active[std::size_t(c)]) continue;
-        const double pq = dot(P.col(c), Q.col(c));
-        if(!(pq > 0.0)) return false; // not positive definite (or a breakdown)
-        const double alpha = rz[c] / pq;
-        X.col(c) += alpha * P.col(c);
-        R.col(c) -= alpha * Q.col(c);
-        if(std::sqrt(dot(R.col(c), R.col(c))) <= goal[c])
+        if(!(pq[c] > 0.0)) return false; // not positive definite (or a breakdown)
+        alpha[c] = rz[c] / pq[c];
+      }
+      // One pass per column: the step, the residual's norm and, with the
+      // diagonal, the preconditioned residual and its product.
+      blocked_sums(n, k, active, [&](Eigen::Index c, Eigen::Index first, Eigen::Index last, double* sums) {
+        double* x = X.col(c).data();
+        double* r = R.col(c).data();
+        double* z = Z.col(c).data();
+        const double* p = P.col(c).data();
+        const double* q = Q.col(c).data();
+        const double a = alpha[c];
+        double s_rr = 0.0, s_rz = 0.0;
+        for(Eigen::Index i = first; i < last; ++i)
+        {
+          x[i] += a * p[i];
+          r[i] -= a * q[i];
+          s_rr += r[i] * r[i];
+          if(jacobi)
+          {
+            z[i] = d[i] * r[i];
+            s_rz += r[i] * z[i];
+          }
+        }
+        sums[0] = s_rr;
+        sums[1] = s_rz;
+      }, rr, rz_next);
+      for(Eigen::Index c = 0; c < k; ++c)
+        if(active[std::size_t(c)] && std::sqrt(rr[c]) <= goal[c])
         {
           active[std::size_t(c)] = 0;
           --running;
           state_->iterations = it;
         }
-      }
       if(running == 0) break;
-      precondition(R, Z); // every column: the multigrid cycle serves them together
-      for(Eigen::Index c = 0; c < k; ++c)
+      if(!jacobi)
       {
-        if(!active[std::size_t(c)]) continue;
-        const double rz_next = dot(R.col(c), Z.col(c));
-        P.col(c) = Z.col(c) + (rz_next / rz[c]) * P.col(c);
-        rz[c] = rz_next;
+        precondition(R, Z); // every column: the multigrid cycle serves them together
+        for(Eigen::Index c = 0; c < k; ++c)
+          if(active[std::size_t(c)]) rz_next[c] = dot(R.col(c), Z.col(c));
       }
+      Eigen::VectorXd beta = Eigen::VectorXd::Zero(k);
+      for(Eigen::Index c = 0; c < k; ++c)
+        if(active[std::size_t(c)])
+        {
+          beta[c] = rz_next[c] / rz[c];
+          rz[c] = rz_next[c];
+        }
+      for_each_block(n, [&](Eigen::Index first, Eigen::Index last, std::size_t) {
+        for(Eigen::Index c = 0; c < k; ++c)
+        {
+          if(!active[std::size_t(c)]) continue;
+          double* p = P.col(c).data();
+          const double* z = Z.col(c).data();
+          const double b = beta[c];
+          for(Eigen::Index i = first; i < last; ++i) p[i] = z[i] + b * p[i];
+        }
+      });
     }
     return true;
   }
@@ -187,57 +225,127 @@ private:
     else Z = state_->inverse_diagonal.asDiagonal() * R;
   }
 
+  // Rows in blocks of a fixed size: body(first, last, block) for each,
+  // the blocks in parallel. Sums taken per block and added in block order
+  // do not depend on the number of threads.
+  static constexpr Eigen::Index block_rows = 8192;
+  template <class Body>
+  static void for_each_block(Eigen::Index n, const Body& body)
+  {
+    const std::size_t blocks = std::size_t((n + block_rows - 1) / block_rows);
+    auto run = [&](std::size_t b) {
+      const Eigen::Index first = Eigen::Index(b) * block_rows;
+      body(first, std::min(n, first + block_rows), b);
+    };
+#ifdef PME_HAS_TBB
+    if(blocks > 1)
+    {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t b = r.begin(); b != r.end(); ++b) run(b);
+      });
+      return;
+    }
+#endif
+    for(std::size_t b = 0; b < blocks; ++b) run(b);
+  }
+
+  // part(c, first, last, sums) writes two sums of the rows first .. last of
+  // column c into sums[0], sums[1], for every active column; their totals
+  // go into first[c], second[c].
+  template <class Part>
+  static void blocked_sums(Eigen::Index n, Eigen::Index k, const std::vector<char>& active, const Part& part,
+                           Eigen::VectorXd& first, Eigen::VectorXd& second)
+  {
+    const std::size_t blocks = std::size_t((n + block_rows - 1) / block_rows);
+    std::vector<double> sums(2 * blocks * std::size_t(k), 0.0);
+    for_each_block(n, [&](Eigen::Index begin, Eigen::Index end, std::size_t b) {
+      for(Eigen::Index c = 0; c < k; ++c)
+        if(active[std::size_t(c)]) part(c, begin, end, sums.data() + 2 * (b * std::size_t(k) + std::size_t(c)));
+    });
+    for(Eigen::Index c = 0; c < k; ++c)
+    {
+      double s0 = 0.0, s1 = 0.0;
+      for(std::size_t b = 0; b < blocks; ++b)
+      {
+        s0 += sums[2 * (b * std::size_t(k) + std::size_t(c))];
+        s1 += sums[2 * (b * std::size_t(k) + std::size_t(c)) + 1];
+      }
+      first[c] = s0;
+      second[c] = s1;
+    }
+  }
+
   // Y = A X for every column, rows in parallel (A is symmetric: its
-  // column r is its row r).
-  void multiply(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y) const
+  // column r is its row r); with `xy`, also the products X.col(c) . Y.col(c)
+  // in the same pass.
+  void multiply(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y, Eigen::VectorXd* xy) const
   {
     const Eigen::SparseMatrix<double>& A = *A_;
     const int* outer = A.outerIndexPtr();
     const int* inner = A.innerIndexPtr();
     const double* value = A.valuePtr();
-    const Eigen::Index k = X.cols();
+    const Eigen::Index n = A.rows(), k = X.cols();
+    const std::size_t blocks = std::size_t((n + block_rows - 1) / block_rows);
+    std::vector<double> sums(blocks * std::size_t(k), 0.0);
     if(k == 3)
     {
       const double *x0 = X.col(0).data(), *x1 = X.col(1).data(), *x2 = X.col(2).data();
       double *y0 = Y.col(0).data(), *y1 = Y.col(1).data(), *y2 = Y.col(2).data();
-      internal::for_each_index(std::size_t(A.rows()), [&](std::size_t r) {
-        double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-        for(int p = outer[r]; p < outer[r + 1]; ++p)
+      for_each_block(n, [&](Eigen::Index first, Eigen::Index last, std::size_t b) {
+        double d0 = 0.0, d1 = 0.0, d2 = 0.0;
+        for(Eigen::Index r = first; r < last; ++r)
         {
-          const double a = value[p];
-          const int q = inner[p];
-          s0 += a * x0[q];
-          s1 += a * x1[q];
-          s2 += a * x2[q];
+          double s0 = 0.0, s1 = 0.0, s2 = 0.0;
+          for(int p = outer[r]; p < outer[r + 1]; ++p)
+          {
+            const double a = value[p];
+            const int q = inner[p];
+            s0 += a * x0[q];
+            s1 += a * x1[q];
+            s2 += a * x2[q];
+          }
+          y0[r] = s0;
+          y1[r] = s1;
+          y2[r] = s2;
+          d0 += x0[r] * s0;
+          d1 += x1[r] * s1;
+          d2 += x2[r] * s2;
         }
-        y0[r] = s0;
-        y1[r] = s1;
-        y2[r] = s2;
+        sums[3 * b] = d0;
+        sums[3 * b + 1] = d1;
+        sums[3 * b + 2] = d2;
       });
-      return;
     }
-    internal::for_each_index(std::size_t(A.rows()), [&](std::size_t r) {
-      for(Eigen::Index c = 0; c < k; ++c)
-      {
-        double s = 0.0;
-        for(int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * X(inner[p], c);
-        Y(Eigen::Index(r), c) = s;
-      }
-    });
+    else
+      for_each_block(n, [&](Eigen::Index first, Eigen::Index last, std::size_t b) {
+        for(Eigen::Index c = 0; c < k; ++c)
+        {
+          double dc = 0.0;
+          for(Eigen::Index r = first; r < last; ++r)
+          {
+            double s = 0.0;
+            for(int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * X(inner[p], c);
+            Y(r, c) = s;
+            dc += X(r, c) * s;
+          }
+          sums[b * std::size_t(k) + std::size_t(c)] = dc;
+        }
+      });
+    if(!xy) return;
+    xy->setZero(k);
+    for(std::size_t b = 0; b < blocks; ++b)
+      for(Eigen::Index c = 0; c < k; ++c) (*xy)[c] += sums[b * std::size_t(k) + std::size_t(c)];
   }
 
   static double dot(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b)
   {
-#ifdef PME_HAS_TBB
-    if(std::size_t(a.size()) >= internal::parallel_threshold)
-      return tbb::parallel_reduce(
-        tbb::blocked_range<Eigen::Index>(0, a.size(), 4096), 0.0,
-        [&](const tbb::blocked_range<Eigen::Index>& r, double s) {
-          return s + a.segment(r.begin(), r.size()).dot(b.segment(r.begin(), r.size()));
-        },
-        [](double u, double v) { return u + v; });
-#endif
-    return a.dot(b);
+    const std::vector<char> one(1, 1);
+    Eigen::VectorXd s(1), unused(1);
+    blocked_sums(a.size(), 1, one, [&](Eigen::Index, Eigen::Index first, Eigen::Index last, double* sums) {
+      sums[0] = a.segment(first, last - first).dot(b.segment(first, last - first));
+      sums[1] = 0.0;
+    }, s, unused);
+    return s[0];
   }
 
   double tolerance_;
