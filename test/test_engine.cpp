@@ -562,6 +562,18 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
   const PME::Poisson_solver<> screened(ops, std::vector<bool>(ops.number_of_vertices(), false),
                                        std::vector<double>(ops.number_of_vertices(), 0.01));
   CHECK(screened.factorization().screened());
+  // A few weakly screened rows (on a noisy mesh, the corners of
+  // near-degenerate faces, whose cotangent weights are large) keep the
+  // matrix screened; a row without screening, or too many weak ones, do not.
+  REQUIRE(ops.number_of_vertices() >= 100);
+  const std::vector<bool> none(ops.number_of_vertices(), false);
+  std::vector<double> weak(ops.number_of_vertices(), 0.01);
+  weak[0] = 1e-6;
+  CHECK(PME::Poisson_solver<>(ops, none, weak).factorization().screened());
+  weak[0] = 0.0;
+  CHECK_FALSE(PME::Poisson_solver<>(ops, none, weak).factorization().screened());
+  for(std::size_t i = 0; i < weak.size() / 50; ++i) weak[i] = 1e-6;
+  CHECK_FALSE(PME::Poisson_solver<>(ops, none, weak).factorization().screened());
 
   // Named kinds run what they name, without an estimate for conjugate gradients.
   for(const std::string& name : PME::Automatic_solver_traits::names())

@@ -93,13 +93,18 @@ inline double default_factor_budget(double share)
   return std::max(0.0, share * (held + available) - held);
 }
 
-// Whether every row of the symmetric matrix A sums to at least 1e-4 of its
-// diagonal: a screened system (denoising), on which Jacobi-preconditioned
-// conjugate gradients converge in about a hundred iterations whatever the
-// size; a Laplacian held only at a few vertices (deformation, interpolation,
-// merging) has rows summing to zero and needs thousands.
+// Whether the symmetric matrix A is screened (denoising): every row sums to
+// a positive share of its diagonal (at least 1e-8), and 99% of the rows to
+// at least 1e-4 of it. On such a matrix Jacobi-preconditioned conjugate
+// gradients converge in about a hundred iterations whatever the size. A
+// few rows may sum to less: on a noisy mesh, near-degenerate faces give
+// their corners large cotangent weights (a noisy 1M-vertex sphere has 5
+// rows under 1e-4, the lowest at 4.9e-5). A Laplacian held only at a few
+// vertices (deformation, interpolation, merging) has rows summing to zero
+// and needs thousands.
 inline bool is_screened(const Eigen::SparseMatrix<double>& A)
 {
+  Eigen::Index weak = 0;
   for(Eigen::Index k = 0; k < A.outerSize(); ++k)
   {
     double sum = 0.0, diagonal = 0.0;
@@ -108,9 +113,10 @@ inline bool is_screened(const Eigen::SparseMatrix<double>& A)
       sum += it.value();
       if(it.row() == k) diagonal = it.value();
     }
-    if(!(sum >= 1e-4 * diagonal)) return false;
+    if(!(sum >= 1e-8 * diagonal)) return false;
+    if(!(sum >= 1e-4 * diagonal)) ++weak;
   }
-  return A.outerSize() > 0;
+  return A.outerSize() > 0 && weak <= A.outerSize() / 100;
 }
 
 inline std::string gigabytes_text(double bytes)
@@ -167,9 +173,9 @@ public:
   /// (0, the default: what keeps the process within a share `s` of the
   /// memory it can reach when `factor()` is called, `s (R + M) - R` for its
   /// resident memory `R` and the system's available memory `M`, from
-  /// `/proc`; `s` is 0.6 for a screened matrix, where every row sums to at
-  /// least 1e-4 of its diagonal and conjugate gradients converge in about a
-  /// hundred iterations, and 0.9 otherwise, where they need thousands; no
+  /// `/proc`; `s` is 0.6 for a screened matrix, where every row sums to a
+  /// positive share of its diagonal (99% of them to at least 1e-4) and
+  /// conjugate gradients converge in about a hundred iterations, and 0.9 otherwise, where they need thousands; no
   /// limit where the figures are not known); `cg`: the conjugate-gradient settings (tolerance,
   /// iterations). Throws `Invalid_input` for a negative or non-finite
   /// budget, and for `Solver_kind::Cholmod` in a build without CHOLMOD.
