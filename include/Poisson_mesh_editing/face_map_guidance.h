@@ -148,6 +148,9 @@ public:
     return ops.area(f) * G.transpose() * G * P;
   }
 
+  /// With TBB (macro `PME_HAS_TBB`), meshes with at least this many faces
+  /// evaluate their maps in parallel; `map_of_face` must then be safe to
+  /// call concurrently (a pure function of the face).
   static constexpr std::size_t parallel_threshold = internal::parallel_threshold;
 
 private:
