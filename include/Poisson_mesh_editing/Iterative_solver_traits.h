@@ -10,14 +10,10 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Aggregation_multigrid.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
-
-#ifdef PME_HAS_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -232,22 +228,12 @@ private:
   template <class Body>
   static void for_each_block(Eigen::Index n, const Body& body)
   {
-    const std::size_t blocks = std::size_t((n + block_rows - 1) / block_rows);
-    auto run = [&](std::size_t b) {
+    internal::for_each_index(blocks_of(n), [&](std::size_t b) {
       const Eigen::Index first = Eigen::Index(b) * block_rows;
       body(first, std::min(n, first + block_rows), b);
-    };
-#ifdef PME_HAS_TBB
-    if(blocks > 1)
-    {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, blocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-        for(std::size_t b = r.begin(); b != r.end(); ++b) run(b);
-      });
-      return;
-    }
-#endif
-    for(std::size_t b = 0; b < blocks; ++b) run(b);
+    }, 1, 2);
   }
+  static std::size_t blocks_of(Eigen::Index n) { return std::size_t((n + block_rows - 1) / block_rows); }
 
   // part(c, first, last, sums) writes two sums of the rows first .. last of
   // column c into sums[0], sums[1], for every active column; their totals
@@ -256,7 +242,7 @@ private:
   static void blocked_sums(Eigen::Index n, Eigen::Index k, const std::vector<char>& active, const Part& part,
                            Eigen::VectorXd& first, Eigen::VectorXd& second)
   {
-    const std::size_t blocks = std::size_t((n + block_rows - 1) / block_rows);
+    const std::size_t blocks = blocks_of(n);
     std::vector<double> sums(2 * blocks * std::size_t(k), 0.0);
     for_each_block(n, [&](Eigen::Index begin, Eigen::Index end, std::size_t b) {
       for(Eigen::Index c = 0; c < k; ++c)
@@ -285,7 +271,7 @@ private:
     const int* inner = A.innerIndexPtr();
     const double* value = A.valuePtr();
     const Eigen::Index n = A.rows(), k = X.cols();
-    const std::size_t blocks = std::size_t((n + block_rows - 1) / block_rows);
+    const std::size_t blocks = blocks_of(n);
     std::vector<double> sums(blocks * std::size_t(k), 0.0);
     if(k == 3)
     {
@@ -339,13 +325,13 @@ private:
 
   static double dot(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::Ref<const Eigen::VectorXd>& b)
   {
-    const std::vector<char> one(1, 1);
-    Eigen::VectorXd s(1), unused(1);
-    blocked_sums(a.size(), 1, one, [&](Eigen::Index, Eigen::Index first, Eigen::Index last, double* sums) {
-      sums[0] = a.segment(first, last - first).dot(b.segment(first, last - first));
-      sums[1] = 0.0;
-    }, s, unused);
-    return s[0];
+    std::vector<double> partial(blocks_of(a.size()), 0.0);
+    for_each_block(a.size(), [&](Eigen::Index first, Eigen::Index last, std::size_t block) {
+      partial[block] = a.segment(first, last - first).dot(b.segment(first, last - first));
+    });
+    double s = 0.0;
+    for(double p : partial) s += p;
+    return s;
   }
 
   double tolerance_;

@@ -20,18 +20,23 @@ namespace internal {
 /// Items below this count are processed serially.
 constexpr std::size_t parallel_threshold = 2048;
 
+// `grain`: the fewest items a task takes; `threshold`: the fewest items run
+// in parallel (a loop over a few costly items, such as row blocks, lowers both).
 template <class Body>
-void for_each_index(std::size_t n, const Body& body)
+void for_each_index(std::size_t n, const Body& body, std::size_t grain = 1024,
+                    std::size_t threshold = parallel_threshold)
 {
 #ifdef PME_HAS_TBB
-  if(n >= parallel_threshold)
+  if(n >= threshold)
   {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&](const tbb::blocked_range<std::size_t>& r) {
       for(std::size_t i = r.begin(); i != r.end(); ++i) body(i);
     });
     return;
   }
 #endif
+  (void)grain;
+  (void)threshold;
   for(std::size_t i = 0; i < n; ++i) body(i);
 }
 
