@@ -248,13 +248,10 @@ private:
     }
   };
 
-  // body(i, scratch) for every face, in parallel on large meshes, with one
-  // scratch space per thread.
   // The buffers of filter_from(), kept by a caller that filters again.
   struct Workspace
   {
     std::vector<Face_site> site;
-    std::vector<double> area;
     std::vector<Face_normals> normals;
     std::vector<Eigen::Vector3d> next, guide, mean, small_mean;
     std::vector<double> spread, small_spread;
@@ -297,14 +294,11 @@ private:
     // centroid and area in one 32-byte record (the normal and its range
     // reference in another, below): one or two cache lines per neighbour.
     std::vector<Face_site>& site = ws.site;
-    std::vector<double>& area = ws.area;
     site.resize(nf);
-    area.resize(nf);
     for_each_face(nf, [&](std::size_t f) {
       const Triangle& t = F[f];
       const Eigen::Vector3d c = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
-      area[f] = 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm();
-      site[f] = {c.x(), c.y(), c.z(), area[f]};
+      site[f] = {c.x(), c.y(), c.z(), 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm()};
     });
     const double sf = settings_.sigma_f * mean_edge_;
     const double radius2 = 4.0 * sf * sf; // the neighbourhood: centroids within 2 sigma_f
@@ -339,7 +333,7 @@ private:
     next.resize(nf);
     for(int pass = 0; pass < settings_.normal_iterations; ++pass)
     {
-      if(patch) patch_guidance(normals, area, ws);
+      if(patch) patch_guidance(normals, ws);
       const std::vector<Eigen::Vector3d>& ref = patch ? ws.guide : normals;
       for_each_face(nf, [&](std::size_t f) {
         nr[f] = {normals[f].x(), normals[f].y(), normals[f].z(), ref[f].x(), ref[f].y(), ref[f].z()};
@@ -442,6 +436,8 @@ private:
     std::vector<double> value_;
   };
 
+  // body(i, scratch) for every face, in parallel on large meshes, with one
+  // scratch space per thread (kept in `ws`).
   template <class Body>
   void for_each_face_with_scratch(std::size_t nf, Workspace& ws, const Body& body) const
   {
@@ -518,11 +514,11 @@ private:
   // corner triangles): every vertex-ring patch through it then straddles the
   // edge, but an edge-ring patch on its own side does not. Being smaller, an
   // edge-ring patch is used only when it is far more consistent.
-  // The result is ws.guide.
-  void patch_guidance(const std::vector<Eigen::Vector3d>& normals, const std::vector<double>& area,
-                      Workspace& ws) const
+  // The result is ws.guide; the areas are ws.site's.
+  void patch_guidance(const std::vector<Eigen::Vector3d>& normals, Workspace& ws) const
   {
     const std::size_t nf = normals.size();
+    const std::vector<Face_site>& site = ws.site;
     std::vector<double>& spread = ws.spread;
     std::vector<double>& small_spread = ws.small_spread;
     std::vector<Eigen::Vector3d>& mean = ws.mean;
@@ -534,9 +530,9 @@ private:
     // from the patch's mean normal (linear in the patch size, so a vertex of
     // high valence costs no more than its faces).
     auto measure = [&](std::size_t k, const Flat_lists::Range& P, double& worst, Eigen::Vector3d& m) {
-      m = area[k] * normals[k];
+      m = site[k].area * normals[k];
       for(int q : P)
-        if(std::size_t(q) != k) m += area[std::size_t(q)] * normals[std::size_t(q)];
+        if(std::size_t(q) != k) m += site[std::size_t(q)].area * normals[std::size_t(q)];
       const double l = m.norm();
       m = l > 0.0 ? Eigen::Vector3d(m / l) : normals[k];
       worst = (normals[k] - m).squaredNorm();
