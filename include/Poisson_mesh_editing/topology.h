@@ -22,39 +22,118 @@
 
 namespace Poisson_mesh_editing {
 
-/// \ingroup PkgPoissonMeshEditingTopology
-/// The neighbours of every vertex through the triangles, sorted, each once.
-inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& faces)
+namespace internal {
+
+// Lists of indices, one per vertex or face, in one array: list k is
+// items[start[k] .. start[k + 1]). One allocation instead of one per list:
+// at 20M faces a vector per list costs a gigabyte of headers and heap
+// blocks. The builders below make them directly; the public functions
+// that return a vector per list are made from them.
+struct Flat_lists
 {
-  std::vector<std::vector<int>> ring(n);
-  for(const Triangle& t : faces)
-    for(int c = 0; c < 3; ++c)
-    {
-      ring[std::size_t(t[std::size_t(c)])].push_back(t[std::size_t((c + 1) % 3)]);
-      ring[std::size_t(t[std::size_t(c)])].push_back(t[std::size_t((c + 2) % 3)]);
-    }
-  for(std::vector<int>& r : ring)
+  struct Range
   {
-    std::sort(r.begin(), r.end());
-    r.erase(std::unique(r.begin(), r.end()), r.end());
+    const int* first;
+    const int* last;
+    const int* begin() const { return first; }
+    const int* end() const { return last; }
+    std::size_t size() const { return std::size_t(last - first); }
+    bool empty() const { return first == last; }
+    int front() const { return *first; }
+  };
+
+  std::vector<std::uint32_t> start{0};
+  std::vector<int> items;
+
+  std::size_t size() const { return start.size() - 1; }
+  bool empty() const { return size() == 0; }
+  Range operator[](std::size_t k) const { return {items.data() + start[k], items.data() + start[k + 1]}; }
+
+  // Starts from per-list counts (count[k] for list k); `items` is sized
+  // and `start` set, to be filled by the caller through `next`.
+  void from_counts(const std::vector<std::size_t>& count, std::vector<std::uint32_t>& next)
+  {
+    start.assign(count.size() + 1, 0);
+    for(std::size_t k = 0; k < count.size(); ++k) start[k + 1] = checked_sum(start[k], count[k]);
+    items.assign(start.back(), 0);
+    next.assign(start.begin(), start.end() - 1);
   }
-  return ring;
-}
 
-/// \ingroup PkgPoissonMeshEditingTopology
-/// The faces around every vertex, by increasing face index.
-inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vector<Triangle>& faces)
+  // Removes the tail of each list past its first `size[k]` items.
+  void shrink_lists(const std::vector<std::uint32_t>& size)
+  {
+    std::size_t end = 0;
+    for(std::size_t k = 0; k + 1 < start.size(); ++k)
+    {
+      const std::size_t from = start[k];
+      start[k] = std::uint32_t(end);
+      for(std::size_t i = 0; i < size[k]; ++i) items[end + i] = items[from + i];
+      end += size[k];
+    }
+    start.back() = std::uint32_t(end);
+    items.resize(end);
+    items.shrink_to_fit();
+  }
+
+  std::vector<std::vector<int>> nested() const
+  {
+    std::vector<std::vector<int>> out(size());
+    for(std::size_t k = 0; k < out.size(); ++k) out[k].assign((*this)[k].begin(), (*this)[k].end());
+    return out;
+  }
+
+  static std::uint32_t checked_sum(std::uint32_t a, std::size_t b)
+  {
+    if(b > std::size_t(0xffffffffu - a))
+      throw Invalid_input("mesh: too large for the neighbour lists (more than 2^32 entries)");
+    return a + std::uint32_t(b);
+  }
+};
+
+// The faces around every vertex, by increasing face index.
+inline Flat_lists vertex_face_lists(std::size_t n, const std::vector<Triangle>& faces)
 {
-  std::vector<std::vector<int>> vf(n);
+  std::vector<std::size_t> count(n, 0);
+  for(const Triangle& t : faces)
+    for(int v : t) ++count[std::size_t(v)];
+  Flat_lists lists;
+  std::vector<std::uint32_t> next;
+  lists.from_counts(count, next);
   for(std::size_t f = 0; f < faces.size(); ++f)
-    for(int v : faces[f]) vf[std::size_t(v)].push_back(int(f));
-  return vf;
+    for(int v : faces[f]) lists.items[next[std::size_t(v)]++] = int(f);
+  return lists;
 }
 
-/// \ingroup PkgPoissonMeshEditingTopology
-/// The faces sharing an edge with each face (the dual graph), by face index.
-/// At a non-manifold edge every pair of its faces is adjacent.
-inline std::vector<std::vector<int>> face_adjacency(const std::vector<Triangle>& faces)
+// The neighbours of every vertex through the triangles, sorted, each once.
+inline Flat_lists vertex_ring_lists(std::size_t n, const std::vector<Triangle>& faces)
+{
+  std::vector<std::size_t> count(n, 0);
+  for(const Triangle& t : faces)
+    for(int v : t) count[std::size_t(v)] += 2;
+  Flat_lists lists;
+  std::vector<std::uint32_t> next;
+  lists.from_counts(count, next);
+  for(const Triangle& t : faces)
+    for(std::size_t c = 0; c < 3; ++c)
+    {
+      std::uint32_t& i = next[std::size_t(t[c])];
+      lists.items[i++] = t[(c + 1) % 3];
+      lists.items[i++] = t[(c + 2) % 3];
+    }
+  std::vector<std::uint32_t> size(n);
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    int* const first = lists.items.data() + lists.start[v];
+    int* const last = lists.items.data() + lists.start[v + 1];
+    std::sort(first, last);
+    size[v] = std::uint32_t(std::unique(first, last) - first);
+  }
+  lists.shrink_lists(size);
+  return lists;
+}
+
+// The faces sharing an edge with each face; see face_adjacency().
+inline Flat_lists face_adjacency_lists(const std::vector<Triangle>& faces)
 {
   // The edges (a < b, face) in the order of (a, b, face): bucketed by a
   // (a counting sort), then each bucket, a few edges, sorted by (b, face).
@@ -76,26 +155,60 @@ inline std::vector<std::vector<int>> face_adjacency(const std::vector<Triangle>&
         edges[next[std::size_t(a)]++] = {b, int(f)};
       }
   }
-  std::vector<std::vector<int>> adj(faces.size());
   for(std::size_t a = 0; a < n; ++a)
+    std::sort(edges.begin() + std::ptrdiff_t(start[a]), edges.begin() + std::ptrdiff_t(start[a + 1]));
+  // Two passes over the runs of equal edges: count each face's
+  // neighbours, then list them in the same order.
+  std::vector<std::size_t> count(faces.size(), 0);
+  Flat_lists adj;
+  std::vector<std::uint32_t> next;
+  for(int pass = 0; pass < 2; ++pass)
   {
-    const auto first = edges.begin() + std::ptrdiff_t(start[a]), last = edges.begin() + std::ptrdiff_t(start[a + 1]);
-    std::sort(first, last);
-    for(auto i = first; i != last;)
+    if(pass == 1) adj.from_counts(count, next);
+    for(std::size_t a = 0; a < n; ++a)
     {
-      auto j = i;
-      while(j != last && j->first == i->first) ++j;
-      for(auto x = i; x != j; ++x)
-        for(auto y = x + 1; y != j; ++y)
-          if(x->second != y->second)
-          {
-            adj[std::size_t(x->second)].push_back(y->second);
-            adj[std::size_t(y->second)].push_back(x->second);
-          }
-      i = j;
+      const auto first = edges.begin() + std::ptrdiff_t(start[a]), last = edges.begin() + std::ptrdiff_t(start[a + 1]);
+      for(auto i = first; i != last;)
+      {
+        auto j = i;
+        while(j != last && j->first == i->first) ++j;
+        for(auto x = i; x != j; ++x)
+          for(auto y = x + 1; y != j; ++y)
+            if(x->second != y->second)
+            {
+              const std::size_t fx = std::size_t(x->second), fy = std::size_t(y->second);
+              if(pass == 0) { ++count[fx]; ++count[fy]; }
+              else { adj.items[next[fx]++] = y->second; adj.items[next[fy]++] = x->second; }
+            }
+        i = j;
+      }
     }
   }
   return adj;
+}
+
+} // namespace internal
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The neighbours of every vertex through the triangles, sorted, each once.
+inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& faces)
+{
+  return internal::vertex_ring_lists(n, faces).nested();
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The faces around every vertex, by increasing face index.
+inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vector<Triangle>& faces)
+{
+  return internal::vertex_face_lists(n, faces).nested();
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
+/// The faces sharing an edge with each face (the dual graph), by face index.
+/// At a non-manifold edge every pair of its faces is adjacent.
+inline std::vector<std::vector<int>> face_adjacency(const std::vector<Triangle>& faces)
+{
+  return internal::face_adjacency_lists(faces).nested();
 }
 
 /// \ingroup PkgPoissonMeshEditingTopology

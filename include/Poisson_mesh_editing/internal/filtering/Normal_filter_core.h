@@ -43,48 +43,6 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
-// Lists of face indices, one per face or vertex, in one array: list k is
-// items[start[k] .. start[k + 1]) (one allocation instead of one per list;
-// at 20M faces a vector per face costs a gigabyte of headers and heap blocks).
-struct Flat_lists
-{
-  struct Range
-  {
-    const int* first;
-    const int* last;
-    const int* begin() const { return first; }
-    const int* end() const { return last; }
-    std::size_t size() const { return std::size_t(last - first); }
-  };
-
-  std::vector<std::uint32_t> start;
-  std::vector<int> items;
-
-  Range operator[](std::size_t k) const { return {items.data() + start[k], items.data() + start[k + 1]}; }
-
-  // Takes lists made one vector each, and frees them.
-  void assign(std::vector<std::vector<int>>&& lists)
-  {
-    start.assign(lists.size() + 1, 0);
-    for(std::size_t k = 0; k < lists.size(); ++k) start[k + 1] = checked_sum(start[k], lists[k].size());
-    items.clear();
-    items.reserve(start.back());
-    for(std::vector<int>& l : lists)
-    {
-      items.insert(items.end(), l.begin(), l.end());
-      std::vector<int>().swap(l);
-    }
-    std::vector<std::vector<int>>().swap(lists);
-  }
-
-  static std::uint32_t checked_sum(std::uint32_t a, std::size_t b)
-  {
-    if(b > std::size_t(0xffffffffu - a))
-      throw Invalid_input("normal filter: the mesh is too large for the filter's neighbour lists (more than 2^32 entries)");
-    return a + std::uint32_t(b);
-  }
-};
-
 // The filter of one triangle domain, with its factorization. `in_region[f]`
 // tells whether face f is filtered; `fixed[v]` whether vertex v may not move
 // (a vertex on no region face never moves).
@@ -109,7 +67,7 @@ public:
     if(!(mean_edge_ > 0.0)) throw Invalid_input("mesh: no edge of positive length");
 
     ops_ = std::make_unique<Discrete_operators>(X0_, F);
-    adjacency_.assign(face_adjacency(F));
+    adjacency_ = face_adjacency_lists(F);
     build_patches();
 
     std::vector<char> on_region(n(), 0);
@@ -468,8 +426,7 @@ private:
   void build_patches()
   {
     const std::vector<Triangle>& F = F_;
-    Flat_lists around;
-    around.assign(vertex_faces(n(), F));
+    const Flat_lists around = vertex_face_lists(n(), F);
     // The sum of a face's corner valences bounds its patch: each face's
     // patch is gathered, sorted and made unique in its own slot of that
     // size (in parallel), then the slots are closed up in face order.
