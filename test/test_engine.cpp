@@ -353,6 +353,46 @@ TEMPLATE_TEST_CASE("solver: a screened solve is the least-squares fit with a pul
   CHECK_THROWS_AS(PME::Poisson_solver<>(ops, fixed, std::vector<double>(2, 1.0)), PME::Invalid_input);
 }
 
+TEST_CASE("engine: the domain as its own guidance source equals the general form, block by block", "[engine]")
+{
+  // More faces than one block of the parallel scatter (65,536), so that
+  // the blocks' seams are crossed.
+  const PME::Triangle_soup s = PME::make_uv_sphere(160, 240);
+  REQUIRE(s.triangles.size() > 70000);
+  const PME::Point_matrix X = PME::soup_points(s);
+  const PME::Discrete_operators ops(X, s.triangles);
+  std::vector<Eigen::Matrix3d> maps(s.triangles.size());
+  for(std::size_t f = 0; f < maps.size(); ++f)
+    maps[f] = (1.0 + 0.3 * std::sin(0.01 * double(f))) *
+              Eigen::AngleAxisd(0.002 * double(f), Eigen::Vector3d(1.0, 2.0, 3.0).normalized()).toRotationMatrix();
+  auto map = [&](std::size_t f) { return maps[f]; };
+  Eigen::MatrixXd general = Eigen::MatrixXd::Zero(X.rows(), 3), own = general, one_call = general;
+  PME::Face_map_guidance(ops, X).add_divergence(map, general);
+  PME::Face_map_guidance(ops).add_divergence(map, own);
+  PME::add_guidance_divergence(ops, X, map, one_call);
+  // The serial sum in face order, which the blocks must reproduce exactly.
+  Eigen::MatrixXd serial = Eigen::MatrixXd::Zero(X.rows(), 3);
+  for(std::size_t f = 0; f < s.triangles.size(); ++f)
+  {
+    if(ops.area(f) == 0.0) continue;
+    Eigen::Matrix3d P;
+    for(int c = 0; c < 3; ++c) P.row(c) = X.row(s.triangles[f][c]);
+    const Eigen::Matrix3d m = PME::Face_map_guidance::constant_part(ops, f, P) * maps[f].transpose();
+    for(int c = 0; c < 3; ++c) serial.row(s.triangles[f][c]) += m.row(c);
+  }
+  CHECK((one_call - serial).cwiseAbs().maxCoeff() == 0.0);
+  const double scale = general.cwiseAbs().maxCoeff();
+  REQUIRE(scale > 0.0);
+  CHECK((own - general).cwiseAbs().maxCoeff() < 1e-12 * scale);
+  // A solve with the domain's own guidance and identity maps returns the domain.
+  std::vector<bool> constrained(std::size_t(X.rows()), false);
+  constrained[0] = true;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(X.rows(), 3), x = X;
+  PME::Face_map_guidance(ops).add_divergence([](std::size_t) { return Eigen::Matrix3d::Identity(); }, rhs);
+  PME::Poisson_solver<>(ops, constrained).solve(rhs, x);
+  CHECK((x - X).cwiseAbs().maxCoeff() < 1e-9);
+}
+
 TEST_CASE("engine: a metric given face by face equals the shared one, and joins pieces placed apart", "[engine]")
 {
   const PME::Triangle_soup s = PME::make_uv_sphere(8, 12);

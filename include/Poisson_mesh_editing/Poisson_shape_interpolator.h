@@ -306,7 +306,7 @@ private:
     using CGAL::parameters::get_parameter;
     using CGAL::parameters::is_default_parameter;
     const std::vector<Triangle>& tris = source_.triangles();
-    adjacency_ = face_adjacency(tris);
+    adjacency_ = internal::face_adjacency_lists(tris);
     for(std::size_t i = 1; i < keys_.size(); ++i)
     {
       Face_polar_factors pf = face_polar_factors(keys_[0], keys_[i], tris, adjacency_);
@@ -319,6 +319,7 @@ private:
     }
 
     Point_matrix domain_points = keys_[0];
+    bool own_domain = true; // the first key shape is the domain
     auto domain = get_parameter(np, internal_np::domain_mesh);
     if constexpr(!std::is_same<decltype(domain), CGAL::internal_np::Param_not_found>::value)
     {
@@ -326,9 +327,11 @@ private:
       Indexed_mesh<TriangleMesh> d(dm, np, "domain");
       internal::check_same_connectivity(source_, d);
       domain_points = d.read_points(point_map(dm, np));
+      own_domain = false;
     }
     ops_ = std::make_unique<Discrete_operators>(domain_points, tris);
-    guidance_ = std::make_unique<Face_map_guidance>(*ops_, keys_[0]);
+    guidance_ = own_domain ? std::make_unique<Face_map_guidance>(*ops_)
+                           : std::make_unique<Face_map_guidance>(*ops_, keys_[0]);
     report_.degenerate_domain_faces = ops_->degenerate_faces().size();
     report_.components = ops_->number_of_components();
 
@@ -441,7 +444,7 @@ private:
 
   Indexed_mesh<TriangleMesh> source_;
   std::vector<Point_matrix> keys_;
-  std::vector<std::vector<int>> adjacency_;
+  internal::Flat_lists adjacency_;
   std::vector<std::vector<Eigen::Vector3d>> rotations_; // per key shape 1.., per face
   std::vector<std::vector<Eigen::Matrix3d>> stretches_;
   std::vector<Eigen::Matrix3d> deformation_;            // D_f(l), empty when none

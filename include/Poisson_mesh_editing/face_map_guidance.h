@@ -17,6 +17,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,15 @@ public:
     precompute([&](std::size_t f, int c) -> Eigen::RowVector3d { return source.row(ops.faces()[f][c]); });
   }
 
+  /// The guidance of the domain itself: the source is the domain's own
+  /// positions. Nothing is stored per face: the constant part of face `f`
+  /// is then `A_f G_f^T` (`G_f P_f`, the gradient of the face's own
+  /// positions, is its tangent projector, and the rows of `G_f^T` are
+  /// tangent), so each map costs one 3x3 product from the operators alone.
+  /// Equal, to rounding, to `Face_map_guidance(ops, points)` with the
+  /// points the operators were built from.
+  explicit Face_map_guidance(const Discrete_operators& ops) : ops_(&ops), domain_source_(true) {}
+
   /// The same with a source given face by face: row `c` of
   /// `face_corners[f]` is corner `c` of face `f` (see the per-face
   /// constructor of `Discrete_operators`). Throws `Invalid_input` on a size
@@ -78,7 +88,7 @@ public:
   /// (an iteration) keeps one and saves two allocations per call.
   struct Workspace
   {
-    std::vector<Eigen::Matrix3d> contributions;                      ///< one per face
+    std::vector<Eigen::Matrix3d> contributions;                      ///< one per face of a block
     Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> sums;  ///< one row per vertex
   };
 
@@ -99,16 +109,24 @@ public:
   void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column,
                       Workspace& scratch) const
   {
-    add_face_contributions(*ops_, [&](std::size_t f) -> Eigen::Matrix3d { return K_[f] * map_of_face(f).transpose(); },
-                           rhs, first_column, scratch);
+    const Discrete_operators& ops = *ops_;
+    if(domain_source_)
+      add_face_contributions(ops, [&](std::size_t f) -> Eigen::Matrix3d {
+        return (ops.area(f) * ops.hat_gradients(f).transpose()) * map_of_face(f).transpose();
+      }, rhs, first_column, scratch);
+    else
+      add_face_contributions(ops, [&](std::size_t f) -> Eigen::Matrix3d { return K_[f] * map_of_face(f).transpose(); },
+                             rhs, first_column, scratch);
   }
 
   /// Adds `contribution(f)` (a 3x3 matrix; row `c` belongs to corner `c`)
   /// of every face of positive area to the rows of its corners in columns
   /// `first_column .. first_column + 2` of `rhs`: the scatter every guidance
-  /// goes through. The contributions are computed in parallel on large
-  /// meshes, and summed in face order, so the result does not depend on
-  /// the number of threads. Throws `Invalid_input` if `rhs` has the wrong size.
+  /// goes through. On large meshes the contributions are computed in
+  /// parallel, a block of faces at a time (the scratch space holds one
+  /// block, not one per face), and summed in face order, so the result does
+  /// not depend on the number of threads. Throws `Invalid_input` if `rhs`
+  /// has the wrong size.
   template <class ContributionFunction>
   static void add_face_contributions(const Discrete_operators& ops, const ContributionFunction& contribution,
                                      Eigen::MatrixXd& rhs, Eigen::Index first_column, Workspace& scratch)
@@ -126,13 +144,20 @@ public:
     if(nf >= parallel_threshold)
     {
       // The maps (the costly part: a rotation per face) in parallel, the
-      // scatter serially.
+      // scatter serially, block by block: a block's contributions stay in
+      // cache, and the scratch space is a few megabytes at any size.
+      constexpr std::size_t block = std::size_t(1) << 16;
       std::vector<Eigen::Matrix3d>& contributions = scratch.contributions;
-      contributions.resize(nf);
-      internal::for_each_index(nf, [&](std::size_t f) {
-        contributions[f] = ops.area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval() : Eigen::Matrix3d(contribution(f));
-      });
-      for(std::size_t f = 0; f < nf; ++f) add(f, contributions[f]);
+      contributions.resize(std::min(nf, block));
+      for(std::size_t first = 0; first < nf; first += block)
+      {
+        const std::size_t count = std::min(block, nf - first);
+        internal::for_each_index(count, [&](std::size_t i) {
+          const std::size_t f = first + i;
+          contributions[i] = ops.area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval() : Eigen::Matrix3d(contribution(f));
+        });
+        for(std::size_t i = 0; i < count; ++i) add(first + i, contributions[i]);
+      }
     }
     else
       for(std::size_t f = 0; f < nf; ++f)
@@ -166,7 +191,8 @@ private:
   }
 
   const Discrete_operators* ops_;
-  std::vector<Eigen::Matrix3d> K_;
+  std::vector<Eigen::Matrix3d> K_; // empty for the domain as its own source
+  bool domain_source_ = false;
 };
 
 /// \ingroup PkgPoissonMeshEditingEngine

@@ -51,8 +51,10 @@ struct Face_polar_factors
 /// is closest to its own, so rough regions (thin features, slivers), where
 /// neighbouring rotations differ a lot and the branch is ambiguous, are
 /// crossed last and cannot propagate a wrong choice into smooth regions.
-inline void make_rotation_branches_consistent(std::vector<Eigen::Vector3d>& rotation,
-                                              const std::vector<std::vector<int>>& adjacency)
+/// `adjacency` is `face_adjacency()`'s lists, or any container whose
+/// element `f` is a range of face `f`'s neighbours.
+template <class FaceAdjacency>
+void make_rotation_branches_consistent(std::vector<Eigen::Vector3d>& rotation, const FaceAdjacency& adjacency)
 {
   const std::size_t nf = rotation.size();
   std::vector<Eigen::Quaterniond> q(nf);
@@ -93,9 +95,9 @@ inline void make_rotation_branches_consistent(std::vector<Eigen::Vector3d>& rota
 /// Polar factors of the per-face deformation gradients from `from` to `to`
 /// (same triangles), with rotation branches made consistent over
 /// `adjacency`. A degenerate source face gets the identity and is listed.
-inline Face_polar_factors face_polar_factors(const Point_matrix& from, const Point_matrix& to,
-                                             const std::vector<Triangle>& faces,
-                                             const std::vector<std::vector<int>>& adjacency)
+template <class FaceAdjacency>
+Face_polar_factors face_polar_factors(const Point_matrix& from, const Point_matrix& to,
+                                      const std::vector<Triangle>& faces, const FaceAdjacency& adjacency)
 {
   Face_polar_factors out;
   out.rotation.assign(faces.size(), Eigen::Vector3d::Zero());

@@ -317,7 +317,7 @@ private:
     sys.face_part = m_.face_part;
     sys.corners = m_.corners;
     sys.ops = std::make_unique<Discrete_operators>(m_.n, m_.faces, m_.corners);
-    sys.guidance = std::make_unique<Face_map_guidance>(*sys.ops, m_.corners);
+    sys.guidance = std::make_unique<Face_map_guidance>(*sys.ops); // the corners are the domain
     std::vector<bool> constrained(m_.n, false);
     for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
     sys.solver = std::make_unique<Poisson_solver<SolverTraits>>(*sys.ops, constrained, traits_);
