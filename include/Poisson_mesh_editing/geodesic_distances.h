@@ -62,7 +62,7 @@ public:
   /// a vertex out of range; `Solver_failure` if a factorization fails).
   Vertex_distances(const Point_matrix& X, const std::vector<Triangle>& faces,
                    Distance_method method = Distance_method::Dijkstra)
-    : X_(X), faces_(faces), method_(method)
+    : n_(std::size_t(X.rows())), method_(method)
   {
     const std::size_t n = std::size_t(X.rows());
     for(std::size_t f = 0; f < faces.size(); ++f)
@@ -71,21 +71,23 @@ public:
           throw Invalid_input("distances: face " + std::to_string(f) + " names a vertex out of range");
     // Each vertex's sorted ring gives its out-edges in order: the graph is
     // built in place, with no sort of the edge list.
-    const std::vector<std::vector<int>> ring = vertex_rings(n, faces);
-    std::size_t m = 0;
-    for(const std::vector<int>& r : ring) m += r.size();
     std::vector<std::size_t> from, to;
     std::vector<Edge_length> lengths;
-    from.reserve(m);
-    to.reserve(m);
-    lengths.reserve(m);
-    for(std::size_t v = 0; v < n; ++v)
-      for(int w : ring[v])
-      {
-        from.push_back(v);
-        to.push_back(std::size_t(w));
-        lengths.push_back(Edge_length{(X.row(Eigen::Index(v)) - X.row(w)).norm()});
-      }
+    {
+      const internal::Flat_lists ring = internal::vertex_ring_lists(n, faces);
+      const std::size_t m = ring.items.size();
+      from.reserve(m);
+      to.reserve(m);
+      lengths.reserve(m);
+      for(std::size_t v = 0; v < n; ++v)
+        for(int w : ring[v])
+        {
+          from.push_back(v);
+          to.push_back(std::size_t(w));
+          lengths.push_back(Edge_length{(X.row(Eigen::Index(v)) - X.row(w)).norm()});
+        }
+    }
+    const std::size_t m = lengths.size();
     double total = 0.0;
     for(const Edge_length& e : lengths) total += e.length;
     const double mean_edge = m == 0 ? 0.0 : total / double(m);
@@ -95,7 +97,7 @@ public:
     if(method_ == Distance_method::Heat_method)
     {
       components_ = vertex_components(n, faces).label;
-      prepare_heat(mean_edge);
+      prepare_heat(X, faces, mean_edge);
     }
   }
 
@@ -109,7 +111,7 @@ public:
   /// graph (the Dijkstra tree, whatever the method), -1 where unreachable.
   std::vector<double> from(const std::vector<int>& sources, std::vector<int>* nearest = nullptr) const
   {
-    const std::size_t n = std::size_t(X_.rows());
+    const std::size_t n = n_;
     if(sources.empty()) throw Invalid_input("distances: no source vertex");
     for(int s : sources)
       if(s < 0 || std::size_t(s) >= n)
@@ -125,7 +127,7 @@ public:
   /// be reached. `Invalid_input` if a vertex is out of range.
   std::vector<int> shortest_path(int a, int b) const
   {
-    const std::size_t n = std::size_t(X_.rows());
+    const std::size_t n = n_;
     if(a < 0 || b < 0 || std::size_t(a) >= n || std::size_t(b) >= n)
       throw Invalid_input("distances: path end " + std::to_string(a < 0 || std::size_t(a) >= n ? a : b) +
                           " is out of range");
@@ -170,7 +172,7 @@ private:
   using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Edge_length>;
   std::vector<double> dijkstra(const std::vector<int>& sources, std::vector<int>* nearest) const
   {
-    const std::size_t n = std::size_t(X_.rows());
+    const std::size_t n = n_;
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> d(n, inf);
     std::vector<std::size_t> pred(n);
@@ -208,14 +210,14 @@ private:
   // cotangent Laplacian L with 1e-8 added on the diagonal (so that it can
   // be factored), the time step t = h^2 (h the mean edge length); factored:
   // M + t L (the heat flow) and L (the Poisson step).
-  void prepare_heat(double h)
+  void prepare_heat(const Point_matrix& X, const std::vector<Triangle>& faces, double h)
   {
-    heat_ = std::make_unique<Heat_data>(X_, faces_);
+    heat_ = std::make_unique<Heat_data>(X, faces);
     Heat_data& H = *heat_;
-    const Eigen::Index n = X_.rows();
+    const Eigen::Index n = X.rows();
     Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
-    for(std::size_t f = 0; f < faces_.size(); ++f)
-      for(int c = 0; c < 3; ++c) mass[faces_[f][c]] += H.ops.area(f) / 3.0;
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      for(int c = 0; c < 3; ++c) mass[faces[f][c]] += H.ops.area(f) / 3.0;
     Eigen::SparseMatrix<double> I(n, n);
     I.setIdentity();
     H.poisson_matrix = H.ops.cotangent_laplacian() + 1e-8 * I;
@@ -228,7 +230,7 @@ private:
 
   std::vector<double> heat(const std::vector<int>& sources) const
   {
-    const std::size_t n = std::size_t(X_.rows());
+    const std::size_t n = n_;
     std::vector<char> comp_has(components_.empty() ? 0 : std::size_t(*std::max_element(components_.begin(), components_.end()) + 1), 0);
     // Only the sources on the frontier of the source set: inside a source
     // region the heat gradient has no meaning, and integrating it makes
@@ -259,10 +261,11 @@ private:
     if(!H.heat_flow.solve(delta, u)) throw Solver_failure("distances: the heat method's heat-flow solve failed");
     // 2. The unit field along the heat's gradient, face by face (heat
     // values scaled to unit size first, so that tiny ones keep a direction).
-    Eigen::Matrix<double, Eigen::Dynamic, 3> field(Eigen::Index(faces_.size()), 3);
-    for(std::size_t f = 0; f < faces_.size(); ++f)
+    const std::vector<Triangle>& faces = H.ops.faces();
+    Eigen::Matrix<double, Eigen::Dynamic, 3> field(Eigen::Index(faces.size()), 3);
+    for(std::size_t f = 0; f < faces.size(); ++f)
     {
-      const Triangle& t = faces_[f];
+      const Triangle& t = faces[f];
       Eigen::Vector3d uf(std::abs(u(t[0], 0)), std::abs(u(t[1], 0)), std::abs(u(t[2], 0)));
       const double top = uf.maxCoeff();
       if(top > 0.0) uf /= top;
@@ -293,8 +296,7 @@ private:
     return d;
   }
 
-  Point_matrix X_;
-  std::vector<Triangle> faces_;
+  std::size_t n_; // vertices
   Distance_method method_;
   Graph graph_;
   std::vector<int> components_;

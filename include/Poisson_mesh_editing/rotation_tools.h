@@ -183,14 +183,14 @@ inline bool turned_apart(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 
 /// \ingroup PkgPoissonMeshEditingRotations
 /// The number of faces turned by more than 90 degrees from an edge
-/// neighbour (`face_neighbours`, from `face_adjacency()`), given each
+/// neighbour (`face_neighbours`, from `face_adjacency()`, or any container
+/// with `size()` whose element `f` is a range of face `f`'s neighbours), given each
 /// face's rotation (the rotation of its deformation gradient, as
 /// `Eigen::Quaterniond` or `Eigen::Matrix3d`): the folds of a deformation.
 /// A smooth deformation turns neighbours by a few degrees; a crease folded
 /// flat turns them by nearly 180.
-template <class Rotation>
-std::size_t count_folded_faces(const std::vector<Rotation>& face_rotations,
-                               const std::vector<std::vector<int>>& face_neighbours)
+template <class Rotation, class FaceNeighbours>
+std::size_t count_folded_faces(const std::vector<Rotation>& face_rotations, const FaceNeighbours& face_neighbours)
 {
   std::size_t folded = 0;
   for(std::size_t f = 0; f < face_rotations.size() && f < face_neighbours.size(); ++f)

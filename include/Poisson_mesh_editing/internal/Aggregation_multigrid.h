@@ -60,8 +60,7 @@ public:
       const int count = aggregates(*current, aggregate);
       if(count == 0 || double(count) > 0.8 * double(n)) break; // coarsening stalled (or a diagonal matrix)
       level.P = smoothed_prolongator(*current, level, aggregate, count);
-      level.R = level.P.transpose();
-      auto coarse = std::make_shared<Matrix>(level.R * (*current * level.P));
+      auto coarse = std::make_shared<Matrix>(Matrix(level.P.transpose()) * (*current * level.P));
       coarse->makeCompressed();
       level.coarse = std::move(coarse);
       levels_.push_back(std::move(level));
@@ -88,7 +87,7 @@ private:
   {
     Eigen::VectorXd inverse_diagonal;
     double omega = 0.0;                 // Jacobi damping, 4 / (3 rho(D^-1 A))
-    Matrix P, R;                        // to and from the next level
+    Matrix P;                           // to the next level (its transpose: from it; not stored)
     std::shared_ptr<Matrix> coarse;     // the next level's matrix
   };
 
@@ -222,7 +221,7 @@ private:
     smooth(A, level, b, x, 1);
     const Eigen::MatrixXd r = b - A * x;
     Eigen::MatrixXd e;
-    cycle(l + 1, level.R * r, e);
+    cycle(l + 1, level.P.transpose() * r, e);
     x += level.P * e;
     smooth(A, level, b, x, 2);
   }

@@ -32,7 +32,7 @@ struct Deformation_domain
 {
   Deformation_domain(Point_matrix X, std::vector<Triangle> F) : X0(std::move(X)), faces(std::move(F))
   {
-    rings = vertex_rings(size(), faces);
+    rings = vertex_ring_lists(size(), faces);
     normals.assign(size(), Eigen::Vector3d::Zero());
     for(const Triangle& t : faces)
     {
@@ -45,7 +45,7 @@ struct Deformation_domain
 
   Point_matrix X0;
   std::vector<Triangle> faces;
-  std::vector<std::vector<int>> rings;     // sorted neighbours
+  Flat_lists rings;                        // sorted neighbours
   std::vector<Eigen::Vector3d> normals;    // area-weighted, not normalized
 };
 
@@ -395,7 +395,7 @@ private:
 
   bool adjacent(int a, int b) const
   {
-    const std::vector<int>& r = domain_.rings[std::size_t(a)];
+    const Flat_lists::Range r = domain_.rings[std::size_t(a)];
     return std::binary_search(r.begin(), r.end(), b);
   }
 

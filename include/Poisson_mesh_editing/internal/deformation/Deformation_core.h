@@ -40,7 +40,7 @@ public:
   Deformation_core(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
                    const SolverTraits& traits)
     : settings_(checked(settings)), domain_(std::move(X0), std::move(F)), conditions_(domain_),
-      propagation_(domain_, settings_), ops_(domain_.X0, domain_.faces), guidance_(ops_, domain_.X0),
+      propagation_(domain_, settings_), ops_(domain_.X0, domain_.faces), guidance_(ops_),
       refinement_(ops_, guidance_), traits_(traits)
   {
     if(domain_.faces.empty()) throw Invalid_input("mesh: no face to deform");
@@ -152,7 +152,7 @@ public:
     refinement_.local_step(X, face_s_, R, false);
     A.resize(domain_.size());
     for(std::size_t v = 0; v < domain_.size(); ++v)
-      A[v] = (vertex_s_.size() == domain_.size() ? vertex_s_[v] : 1.0) * R.vertex_matrix[v];
+      A[v] = (vertex_s_.size() == domain_.size() ? vertex_s_[v] : 1.0) * R.vertex[v].toRotationMatrix();
   }
 
   // The propagation alone, into vertex_rotations() / vertex_scales().
@@ -355,22 +355,29 @@ private:
     report_.solver = solver_->solver_description();
   }
 
-  // The per-face maps of the propagated changes: the average of the
-  // corners' rotations and the geometric mean of their scales.
-  void propagated_face_maps()
+  // The per-face scales of the propagated changes: the geometric mean of
+  // the corners' scales.
+  void propagated_face_scales()
   {
     const std::vector<Triangle>& F = domain_.faces;
-    face_q_.resize(F.size());
     face_s_.resize(F.size());
     for_each_index(F.size(), [&](std::size_t f) {
       const Triangle& t = F[f];
-      const Eigen::Quaterniond q3[3] = {vertex_q_[std::size_t(t[0])], vertex_q_[std::size_t(t[1])],
-                                        vertex_q_[std::size_t(t[2])]};
-      const bool same = q3[0].coeffs() == q3[1].coeffs() && q3[0].coeffs() == q3[2].coeffs();
-      static constexpr double ones[3] = {1.0, 1.0, 1.0};
-      face_q_[f] = same ? q3[0] : average_rotations(q3, ones, 3, settings_.averaging);
       face_s_[f] = std::cbrt(vertex_s_[std::size_t(t[0])] * vertex_s_[std::size_t(t[1])] * vertex_s_[std::size_t(t[2])]);
     });
+  }
+
+  // The per-face rotation of the propagated changes: the average of the
+  // corners' rotations (computed where the guidance asks for it: it is
+  // used once per edit, and at 20M faces it would take 640 MB to keep).
+  Eigen::Quaterniond propagated_face_rotation(std::size_t f) const
+  {
+    const Triangle& t = domain_.faces[f];
+    const Eigen::Quaterniond q3[3] = {vertex_q_[std::size_t(t[0])], vertex_q_[std::size_t(t[1])],
+                                      vertex_q_[std::size_t(t[2])]};
+    const bool same = q3[0].coeffs() == q3[1].coeffs() && q3[0].coeffs() == q3[2].coeffs();
+    static constexpr double ones[3] = {1.0, 1.0, 1.0};
+    return same ? q3[0] : average_rotations(q3, ones, 3, settings_.averaging);
   }
 
   // One Poisson solve with the maps of the propagated changes (identity in
@@ -386,9 +393,10 @@ private:
     }
     else
       propagation_.propagate(conditions_, qc, sc, vertex_q_, vertex_s_);
-    propagated_face_maps();
+    propagated_face_scales();
     Eigen::MatrixXd x = refinement_.global_step(
-      [&](std::size_t f) -> Eigen::Matrix3d { return face_s_[f] * face_q_[f].toRotationMatrix(); }, x_in, *solver_);
+      [&](std::size_t f) -> Eigen::Matrix3d { return face_s_[f] * propagated_face_rotation(f).toRotationMatrix(); },
+      x_in, *solver_);
     ++report_.solves;
     Refinement_settings r = settings_.refinement;
     const bool fixed_count = settings_.rotation_refinements > 0;
@@ -436,7 +444,6 @@ private:
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   std::vector<Eigen::Quaterniond> vertex_q_;
   std::vector<double> vertex_s_;
-  std::vector<Eigen::Quaterniond> face_q_; // per-face propagated rotations
   Rigidity_refinement::Rotations rotations_; // of the result (refined)
   std::vector<double> face_s_;             // per-face scales
   Deformation_report report_;

@@ -47,16 +47,16 @@ public:
   };
 
   /// The rotations of one iterate: per vertex (the unknowns of the local
-  /// step, as quaternions, each the start of its next search) and per face
-  /// (the nearest rotation of the face's own gradient, for the fold count).
+  /// step, each the start of its next search) and per face (the nearest
+  /// rotation of the face's own gradient, for the fold count). Quaternions:
+  /// at 20M faces a matrix per face and vertex would take 2 GB more.
   struct Rotations
   {
-    std::vector<Eigen::Quaterniond> vertex;
-    std::vector<Eigen::Matrix3d> vertex_matrix, face;
+    std::vector<Eigen::Quaterniond> vertex, face;
   };
 
   Rigidity_refinement(const Discrete_operators& ops, const Face_map_guidance& guidance)
-    : ops_(&ops), guidance_(&guidance), incident_(vertex_faces(ops.number_of_vertices(), ops.faces()))
+    : ops_(&ops), guidance_(&guidance), incident_(vertex_face_lists(ops.number_of_vertices(), ops.faces()))
   {
     for(std::size_t f = 0; f < ops.number_of_faces(); ++f) total_area_ += ops.area(f);
   }
@@ -65,46 +65,43 @@ public:
   /// area-weighted sum of its faces' gradients (the search starts from
   /// `R.vertex`), and the rigidity energy per area with those rotations.
   /// With `face_rotations`, also each face's own nearest rotation (for the
-  /// fold count).
+  /// fold count). The face gradients are computed where they are used
+  /// (each of a face's corners, then its energy), not stored.
   double local_step(const Eigen::MatrixXd& x, const std::vector<double>& scales, Rotations& R,
                     bool face_rotations = true)
   {
     const std::size_t nf = ops_->number_of_faces(), nv = ops_->number_of_vertices();
-    J_.resize(nf);
     R.face.resize(face_rotations ? nf : 0);
-    for_each_index(nf, [&](std::size_t f) {
-      if(ops_->area(f) == 0.0)
-      {
-        J_[f].setZero();
-        if(face_rotations) R.face[f].setIdentity();
-        return;
-      }
-      const Triangle& t = ops_->faces()[f];
-      Eigen::Matrix3d P; // rows: corners
-      for(int c = 0; c < 3; ++c) P.row(c) = x.row(t[c]);
-      J_[f] = (ops_->hat_gradients(f) * P).transpose(); // J(k, d) = d x_k / d d
-      if(!face_rotations) return;
-      const Eigen::Vector3d& n0 = ops_->normal(f);
-      Eigen::Vector3d n1 = (P.row(1) - P.row(0)).cross(P.row(2) - P.row(0)).transpose();
-      const double l = n1.norm();
-      n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
-      R.face[f] = nearest_face_rotation(J_[f], n0, n1);
-    });
+    if(face_rotations)
+      for_each_index(nf, [&](std::size_t f) {
+        if(ops_->area(f) == 0.0)
+        {
+          R.face[f].setIdentity();
+          return;
+        }
+        const Triangle& t = ops_->faces()[f];
+        const Eigen::Vector3d& n0 = ops_->normal(f);
+        const Eigen::Vector3d p0 = x.row(t[0]).transpose(), p1 = x.row(t[1]).transpose(), p2 = x.row(t[2]).transpose();
+        Eigen::Vector3d n1 = (p1 - p0).cross(p2 - p0);
+        const double l = n1.norm();
+        n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
+        R.face[f] = Eigen::Quaterniond(nearest_face_rotation(gradient(x, f), n0, n1));
+      });
     R.vertex.resize(nv, Eigen::Quaterniond::Identity());
-    R.vertex_matrix.resize(nv);
     for_each_index(nv, [&](std::size_t v) {
       Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
-      for(int f : incident_[v]) C += (ops_->area(std::size_t(f)) * scales[std::size_t(f)]) * J_[std::size_t(f)];
+      for(int f : incident_[v])
+        if(ops_->area(std::size_t(f)) != 0.0)
+          C += (ops_->area(std::size_t(f)) * scales[std::size_t(f)]) * gradient(x, std::size_t(f));
       nearest_rotation(C, R.vertex[v], 4, 1e-8); // warm: from the last iterate's rotation
-      R.vertex_matrix[v] = R.vertex[v].toRotationMatrix();
     });
     energy_.assign(nf, 0.0);
     for_each_index(nf, [&](std::size_t f) {
       const double a = ops_->area(f);
       if(a == 0.0) return;
       const double s = scales[f];
-      energy_[f] = a * (J_[f].squaredNorm() - 2.0 * s * face_map(f, R.vertex_matrix).cwiseProduct(J_[f]).sum() +
-                        2.0 * s * s);
+      const Eigen::Matrix3d J = gradient(x, f);
+      energy_[f] = a * (J.squaredNorm() - 2.0 * s * face_map(f, R.vertex).cwiseProduct(J).sum() + 2.0 * s * s);
     });
     double sum = 0.0;
     for(double v : energy_) sum += v; // in face order: independent of the threads
@@ -127,7 +124,7 @@ public:
   /// adjacency is built on the first call).
   std::size_t folded_faces(const Rotations& R)
   {
-    if(neighbours_.empty()) neighbours_ = face_adjacency(ops_->faces());
+    if(neighbours_.empty()) neighbours_ = face_adjacency_lists(ops_->faces());
     return count_folded_faces(R.face, neighbours_);
   }
 
@@ -155,7 +152,7 @@ public:
     for(int it = 0; it < s.max_iterations; ++it)
     {
       const Eigen::MatrixXd g = global_step(
-        [&](std::size_t f) -> Eigen::Matrix3d { return scales[f] * face_map(f, R.vertex_matrix); }, x_fixed, solver);
+        [&](std::size_t f) -> Eigen::Matrix3d { return scales[f] * face_map(f, R.vertex); }, x_fixed, solver);
       ++out.solves;
       Eigen::MatrixXd x_next = accelerate.next(x, g);
       next_.vertex = R.vertex;
@@ -202,20 +199,29 @@ public:
 private:
   // The global step's map of face f: the mean of its corners' rotations (it
   // minimizes the corners' energies sum_c |J - s R_c P|^2 / 3).
-  Eigen::Matrix3d face_map(std::size_t f, const std::vector<Eigen::Matrix3d>& vertex_matrix) const
+  Eigen::Matrix3d face_map(std::size_t f, const std::vector<Eigen::Quaterniond>& vertex) const
   {
     const Triangle& t = ops_->faces()[f];
-    return (vertex_matrix[std::size_t(t[0])] + vertex_matrix[std::size_t(t[1])] + vertex_matrix[std::size_t(t[2])]) /
+    return (vertex[std::size_t(t[0])].toRotationMatrix() + vertex[std::size_t(t[1])].toRotationMatrix() +
+            vertex[std::size_t(t[2])].toRotationMatrix()) /
            3.0;
+  }
+
+  // The gradient of x on face f: J(k, d) = d x_k / d d.
+  Eigen::Matrix3d gradient(const Eigen::MatrixXd& x, std::size_t f) const
+  {
+    const Triangle& t = ops_->faces()[f];
+    Eigen::Matrix3d P; // rows: corners
+    for(int c = 0; c < 3; ++c) P.row(c) = x.row(t[c]);
+    return (ops_->hat_gradients(f) * P).transpose();
   }
 
   const Discrete_operators* ops_;
   const Face_map_guidance* guidance_;
-  std::vector<std::vector<int>> incident_; // faces around each vertex
+  Flat_lists incident_; // faces around each vertex
   double total_area_ = 0.0;
   // Scratch space of the iterations, kept across them.
-  std::vector<std::vector<int>> neighbours_; // built on first use
-  std::vector<Eigen::Matrix3d> J_;
+  Flat_lists neighbours_; // built on first use
   std::vector<double> energy_;
   Rotations next_;
   Eigen::MatrixXd rhs_;
