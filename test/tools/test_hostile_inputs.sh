@@ -83,6 +83,14 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n' >"$work/zero.obj"
 refused_with "OBJ index 0" zero.obj "zero.obj:4: face 0: vertex index 0 (OBJ counts vertices from 1)"
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' >"$work/far.obj"
 refused_with "OBJ index out of range" far.obj "far.obj:4: face 0 refers to vertex 8 (counted from 0), but the file has 3 vertices"
+# OFF and binary PLY (read in place, each face checked as it is read): the same message and line
+printf 'OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 1 7\n' >"$work/far.off"
+refused_with "OFF index out of range" far.off "far.off:7: face 1 refers to vertex 7, but the file has 3 vertices"
+{ printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n'
+  printf 'element face 1\nproperty list uchar int vertex_indices\nend_header\n'
+  printf '\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0\0\0\0\0\0\0\0\0\0\0\x80\x3f\0\0\0\0'
+  printf '\x03\0\0\0\0\x01\0\0\0\x05\0\0\0'; } >"$work/far.ply"
+refused_with "binary PLY index out of range" far.ply "far.ply: face 0 refers to vertex 5, but the file has 3 vertices"
 # binary PLY with a face index of -1
 { printf 'ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n'
   printf 'element face 1\nproperty list uchar int vertex_indices\nend_header\n'

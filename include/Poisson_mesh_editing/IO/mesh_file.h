@@ -133,13 +133,32 @@ public:
     return p < 0 ? size_ : std::uint64_t(p);
   }
 
+  // For a format whose header gives the counts (checked by declared()
+  // against the file's size): the vertices go straight into the point
+  // matrix that finish() returns, and each face is checked as it is read,
+  // so that no second copy of the positions and no per-face line numbers
+  // are held (at 10M vertices: 240 MB and 160 MB).
+  void reserve(std::uint64_t vertices, std::uint64_t faces)
+  {
+    if(vertices == 0) return; // finish() reports the missing vertices first
+    declared_vertices_ = std::size_t(vertices);
+    matrix_.resize(Eigen::Index(vertices), 3);
+    faces_.reserve(std::size_t(faces));
+  }
+
   void add_vertex(double x, double y, double z)
   {
+    if(declared_vertices_ > 0)
+    {
+      if(added_ == declared_vertices_) fail("more vertices than the header declares");
+      matrix_.row(Eigen::Index(added_++)) << x, y, z;
+      return;
+    }
     points_.push_back(x);
     points_.push_back(y);
     points_.push_back(z);
   }
-  std::size_t vertex_count() const { return points_.size() / 3; }
+  std::size_t vertex_count() const { return declared_vertices_ > 0 ? added_ : points_.size() / 3; }
 
   void add_face(const std::vector<std::int64_t>& corners, std::size_t face)
   {
@@ -147,7 +166,8 @@ public:
       fail("face " + std::to_string(face) + " has " + std::to_string(corners.size()) +
            " vertices; only triangle meshes are supported");
     faces_.push_back({{int(corners[0]), int(corners[1]), int(corners[2])}});
-    face_lines_.push_back(line_);
+    if(declared_vertices_ > 0) check_face(faces_.size() - 1, declared_vertices_, "");
+    else face_lines_.push_back(line_);
   }
 
   // Checks every face's indices against the vertex count (OBJ faces may
@@ -156,18 +176,23 @@ public:
   {
     const std::size_t n = vertex_count();
     if(n == 0) { line_ = 0; fail("no vertex"); }
-    for(std::size_t f = 0; f < faces_.size(); ++f)
-      for(int c = 0; c < 3; ++c)
-        if(faces_[f][std::size_t(c)] < 0 || std::size_t(faces_[f][std::size_t(c)]) >= n)
-        {
-          line_ = face_lines_[f];
-          fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(faces_[f][std::size_t(c)]) +
-               index_base_note + ", but the file has " + std::to_string(n) + " vertices");
-        }
     Indexed_shape s;
-    s.points.resize(Eigen::Index(n), 3);
-    for(std::size_t i = 0; i < n; ++i)
-      for(int c = 0; c < 3; ++c) s.points(Eigen::Index(i), c) = points_[3 * i + std::size_t(c)];
+    if(declared_vertices_ > 0)
+    {
+      if(added_ != declared_vertices_) fail("fewer vertices than the header declares");
+      s.points.swap(matrix_);
+    }
+    else
+    {
+      for(std::size_t f = 0; f < faces_.size(); ++f)
+      {
+        line_ = face_lines_[f];
+        check_face(f, n, index_base_note);
+      }
+      s.points.resize(Eigen::Index(n), 3);
+      for(std::size_t i = 0; i < n; ++i)
+        for(int c = 0; c < 3; ++c) s.points(Eigen::Index(i), c) = points_[3 * i + std::size_t(c)];
+    }
     s.triangles = std::move(faces_);
     return s;
   }
@@ -181,9 +206,19 @@ private:
   std::istream& in_;
   std::uint64_t size_;
   std::size_t line_ = 0;
-  std::vector<double> points_;
+  void check_face(std::size_t f, std::size_t n, const char* index_base_note)
+  {
+    for(int c = 0; c < 3; ++c)
+      if(faces_[f][std::size_t(c)] < 0 || std::size_t(faces_[f][std::size_t(c)]) >= n)
+        fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(faces_[f][std::size_t(c)]) +
+             index_base_note + ", but the file has " + std::to_string(n) + " vertices");
+  }
+
+  std::vector<double> points_;             // counts not declared (OBJ)
+  Point_matrix matrix_;                    // counts declared: filled in place
+  std::size_t declared_vertices_ = 0, added_ = 0;
   std::vector<Triangle> faces_;
-  std::vector<std::size_t> face_lines_;
+  std::vector<std::size_t> face_lines_;    // counts not declared: for the error's line
 };
 
 inline Indexed_shape read_off(Mesh_file_reader& r)
@@ -208,6 +243,7 @@ inline Indexed_shape read_off(Mesh_file_reader& r)
   if(w.size() < first + 2) r.fail("the header needs the vertex and face counts");
   // a vertex line holds at least "0 0 0\n" (6 bytes), a face line "3 0 0 0\n" (8)
   const std::uint64_t nv = r.declared(w[first], 6, "vertices"), nf = r.declared(w[first + 1], 8, "faces");
+  r.reserve(nv, nf);
   for(std::uint64_t i = 0; i < nv; ++i)
   {
     if(!r.next_words(w)) r.fail("the file ends after " + std::to_string(i) + " of its " + std::to_string(nv) + " vertices");
@@ -350,6 +386,17 @@ inline Indexed_shape read_ply(Mesh_file_reader& r)
       min_bytes += format == 0 ? 2 : (p.count_type.empty() ? type_size(p.type) : type_size(p.count_type));
     r.declared(std::to_string(e.count), std::max<std::uint64_t>(min_bytes, 1),
                (e.name == "vertex" ? std::string("vertices") : "'" + Mesh_file_reader::clip(e.name) + "' elements").c_str());
+  }
+  {
+    // One vertex element and one face element (the usual file): read in place.
+    std::uint64_t nv = 0, nf = 0;
+    int vertex_elements = 0, face_elements = 0;
+    for(const Element& e : elements)
+    {
+      if(e.name == "vertex") { nv = e.count; ++vertex_elements; }
+      if(e.name == "face") { nf = e.count; ++face_elements; }
+    }
+    if(vertex_elements == 1 && face_elements <= 1) r.reserve(nv, nf);
   }
   const bool swap = format == 2;
   const int one = 1;
