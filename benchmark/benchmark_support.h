@@ -42,21 +42,46 @@ double best_time(int repeats, F&& f)
 
 // Runs `body` in a child process and returns the child's peak resident
 // memory in MiB (or -1 if it failed), so that each measurement's peak is
-// its own. The child's standard output is the parent's.
-inline double run_isolated(const std::function<void()>& body)
+// its own; the bytes `body` returns come back in `out` (through a pipe).
+// The child's standard output is the parent's.
+inline double run_isolated_returning(const std::function<std::string()>& body, std::string& out)
 {
+  out.clear();
+  int fd[2];
+  if(pipe(fd) != 0) return -1.0;
   std::fflush(stdout);
   const pid_t pid = fork();
   if(pid == 0)
   {
-    body();
+    close(fd[0]);
+    const std::string bytes = body();
+    std::size_t sent = 0;
+    while(sent < bytes.size())
+    {
+      const ssize_t k = write(fd[1], bytes.data() + sent, bytes.size() - sent);
+      if(k <= 0) _exit(1);
+      sent += std::size_t(k);
+    }
+    close(fd[1]);
     std::fflush(stdout);
     _exit(0);
   }
+  close(fd[1]);
+  char buffer[1 << 16];
+  ssize_t k = 0;
+  while((k = read(fd[0], buffer, sizeof buffer)) > 0) out.append(buffer, std::size_t(k));
+  close(fd[0]);
   int status = 0;
   struct rusage ru;
-  if(wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
+  if(pid < 0 || wait4(pid, &status, 0, &ru) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
   return double(ru.ru_maxrss) / 1024.0;
+}
+
+// The same for a body that returns nothing.
+inline double run_isolated(const std::function<void()>& body)
+{
+  std::string unused;
+  return run_isolated_returning([&] { body(); return std::string(); }, unused);
 }
 
 // "10000,100000" -> {10000, 100000}

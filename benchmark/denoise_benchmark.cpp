@@ -15,7 +15,8 @@
 //   smooth    CGAL smooth_shape with a direct solver (SimplicialLDLT), the
 //             best of a few time steps (in mean edge length squared)
 // For each: mean normal error (degrees), mean vertex distance (mean edge
-// lengths), flipped faces, time; then ratios to ours.
+// lengths), flipped faces, time, peak memory (each method runs in its own
+// process); then ratios to ours.
 //
 // Then noisy spheres of the sizes given (vertices; default 100000) for
 // the scaling (one run each; smooth_shape at 0.25 edge^2, 1 iteration):
@@ -23,14 +24,17 @@
 // --mesh uv (their poles' rings of tiny faces put up to thousands of faces
 // in one face's neighbourhood, more as the mesh grows).
 //
-// Beyond --peers-up-to vertices (default 200000) only ours and smooth_shape run.
+// Beyond --peers-up-to vertices (default 200000) only ours and smooth_shape
+// run; beyond --smooth-up-to vertices (default: no limit) ours alone (its
+// direct solver's factor grows past this machine's memory at 10M).
 //
 // With --write DIR, every case's noisy, clean and result meshes are written
 // there as OFF files (<case>_noisy.off, _clean.off, _ours.off, _sdf_it.off,
 // _sdf_p.off, _sdfo_it.off, _sdfo_p.off, _smooth.off), for the figure
 // script; --sizes "" runs no sphere.
 //
-//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR] [--mesh cube|uv]
+//   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--smooth-up-to N]
+//                     [--write DIR] [--mesh cube|uv]
 
 #include "benchmark_support.h"
 
@@ -52,10 +56,13 @@
 #include <Eigen/SparseCholesky>
 
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace PME = Poisson_mesh_editing;
@@ -73,7 +80,49 @@ struct Result
   PME::Mesh_comparison c;
   double seconds = 0.0;
   bool ok = false;
+  double peak = -1.0;   // MiB, of the process that ran it (isolated())
+  double step = 0.0;    // smooth_shape: the time step and iterations chosen
+  int iterations = 0;
 };
+
+// `run` in a child process, so that its peak memory is its own; the
+// result comes back whole through a pipe.
+Result isolated(const std::function<Result()>& run)
+{
+  static_assert(std::is_trivially_copyable<PME::Mesh_comparison>::value, "sent as bytes");
+  std::string bytes;
+  const double peak = pme_bench::run_isolated_returning([&] {
+    const Result r = run();
+    std::string b;
+    auto put = [&](const void* p, std::size_t n) { b.append(static_cast<const char*>(p), n); };
+    const Eigen::Index rows = r.X.rows();
+    put(&r.c, sizeof r.c);
+    put(&r.seconds, sizeof r.seconds);
+    put(&r.ok, sizeof r.ok);
+    put(&r.step, sizeof r.step);
+    put(&r.iterations, sizeof r.iterations);
+    put(&rows, sizeof rows);
+    put(r.X.data(), sizeof(double) * std::size_t(3 * rows));
+    return b;
+  }, bytes);
+  Result r;
+  std::size_t at = 0;
+  auto get = [&](void* p, std::size_t n) {
+    if(at + n > bytes.size()) return false;
+    std::memcpy(p, bytes.data() + at, n);
+    at += n;
+    return true;
+  };
+  Eigen::Index rows = 0;
+  if(peak < 0.0 || !get(&r.c, sizeof r.c) || !get(&r.seconds, sizeof r.seconds) || !get(&r.ok, sizeof r.ok) ||
+     !get(&r.step, sizeof r.step) || !get(&r.iterations, sizeof r.iterations) || !get(&rows, sizeof rows) ||
+     rows < 0 || bytes.size() - at != sizeof(double) * std::size_t(3 * rows))
+    return Result(); // failed: ok is false
+  r.X.resize(rows, 3);
+  get(r.X.data(), sizeof(double) * std::size_t(3 * rows));
+  r.peak = peak;
+  return r;
+}
 
 // Best time of `filter(mesh)` on fresh copies of the noisy mesh, and the
 // result's figures against the clean shape.
@@ -103,7 +152,7 @@ Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean,
 }
 
 Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, double mean_edge, int repeats,
-                        double& best_step, int& best_iterations, bool sweep)
+                        bool sweep)
 {
   using LDLT = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
   Result best;
@@ -112,16 +161,13 @@ Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix
   for(double step : steps)
     for(int iterations : counts)
     {
-      const Result r = time_on_copies(noisy, clean, repeats, [&](Mesh& m) {
+      Result r = time_on_copies(noisy, clean, repeats, [&](Mesh& m) {
         PMP::smooth_shape(m, step * mean_edge * mean_edge,
                           CGAL::parameters::number_of_iterations(unsigned(iterations)).sparse_linear_solver(LDLT()));
       });
-      if(r.ok && (!best.ok || r.c.mean_normal_angle < best.c.mean_normal_angle))
-      {
-        best = r;
-        best_step = step;
-        best_iterations = iterations;
-      }
+      r.step = step;
+      r.iterations = iterations;
+      if(r.ok && (!best.ok || r.c.mean_normal_angle < best.c.mean_normal_angle)) best = r;
     }
   return best;
 }
@@ -176,9 +222,10 @@ Result run_sdfilter(const PME::Triangle_soup& noisy, const PME::Point_matrix& cl
 void print_row(const char* who, const Result& r, const Result& ours, double edge)
 {
   if(!r.ok) { std::printf("  %-8s failed\n", who); return; }
-  std::printf("  %-8s %8.2f %9.3f %7zu %8.3f   %6.2f %6.2f %6.2f\n", who, r.c.mean_normal_angle,
-              r.c.mean_vertex_distance / edge, r.c.flipped_faces, r.seconds, r.c.mean_normal_angle / ours.c.mean_normal_angle,
-              r.c.mean_vertex_distance / ours.c.mean_vertex_distance, r.seconds / ours.seconds);
+  std::printf("  %-8s %8.2f %9.3f %7zu %8.3f %9.0f   %6.2f %6.2f %6.2f\n", who, r.c.mean_normal_angle,
+              r.c.mean_vertex_distance / edge, r.c.flipped_faces, r.seconds, r.peak,
+              r.c.mean_normal_angle / ours.c.mean_normal_angle, r.c.mean_vertex_distance / ours.c.mean_vertex_distance,
+              r.seconds / ours.seconds);
 }
 
 void write_result(const std::string& name, const char* method, const PME::Point_matrix& X,
@@ -190,7 +237,7 @@ void write_result(const std::string& name, const char* method, const PME::Point_
 }
 
 void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, int repeats,
-              bool sweep = true, bool variants = true)
+              bool sweep = true, bool variants = true, bool smooth_too = true)
 {
   write_result(name, "noisy", PME::soup_points(noisy), noisy);
   write_result(name, "clean", clean, noisy);
@@ -199,44 +246,43 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
   const double edge = start.mean_edge_length;
   std::printf("%s: %zu vertices, %zu faces; noisy: normal error %.2f deg, distance %.3f edges\n", name.c_str(),
               noisy.points.size(), noisy.triangles.size(), start.mean_normal_angle, start.mean_vertex_distance / edge);
-  std::printf("  %-8s %8s %9s %7s %8s   %6s %6s %6s\n", "method", "err deg", "dist edge", "flipped", "time s", "err/us",
-              "dst/us", "t/us");
-  const Result ours = run_ours(noisy, clean, PME::Normal_filter_settings(), repeats);
+  std::printf("  %-8s %8s %9s %7s %8s %9s   %6s %6s %6s\n", "method", "err deg", "dist edge", "flipped", "time s",
+              "peak MiB", "err/us", "dst/us", "t/us");
+  const Result ours = isolated([&] { return run_ours(noisy, clean, PME::Normal_filter_settings(), repeats); });
   print_row("ours", ours, ours, edge);
   write_result(name, "ours", ours.X, noisy);
   if(!variants)
   {
-    double step = 0.0;
-    int iterations = 0;
-    print_row("smooth", run_smooth_shape(noisy, clean, edge, repeats, step, iterations, false), ours, edge);
-    std::printf("           (beyond --peers-up-to vertices: our variants and MeshSDFilter left out)\n");
+    if(smooth_too)
+      print_row("smooth", isolated([&] { return run_smooth_shape(noisy, clean, edge, repeats, false); }), ours, edge);
+    std::printf("           (beyond --peers-up-to vertices: our variants and MeshSDFilter left out%s)\n",
+                smooth_too ? "" : "; beyond --smooth-up-to: smooth_shape too");
     std::fflush(stdout);
     return;
   }
   PME::Normal_filter_settings constrained;
   constrained.anchoring = PME::Anchoring::Constrained;
-  print_row("ours-C", run_ours(noisy, clean, constrained, repeats), ours, edge);
+  print_row("ours-C", isolated([&] { return run_ours(noisy, clean, constrained, repeats); }), ours, edge);
   PME::Normal_filter_settings own; // the paper's range weight, at its best setting
   own.guidance = PME::Range_guidance::Own_normals;
   own.sigma_g = 0.1 * 3.14159265358979323846;
   own.sigma_f = 1.5;
   own.iterations = 10;
-  print_row("ours-O", run_ours(noisy, clean, own, repeats), ours, edge);
+  print_row("ours-O", isolated([&] { return run_ours(noisy, clean, own, repeats); }), ours, edge);
 #ifdef PME_HAVE_MESHSDFILTER
   const char* sdf_names[4][2] = {{"SDF-it", "sdf_it"}, {"SDF-P", "sdf_p"}, {"SDFo-it", "sdfo_it"}, {"SDFo-P", "sdfo_p"}};
   for(int k = 0; k < 4; ++k)
   {
-    const Result sdf = run_sdfilter(noisy, clean, (k & 1) != 0, k >= 2, repeats);
+    const Result sdf = isolated([&] { return run_sdfilter(noisy, clean, (k & 1) != 0, k >= 2, repeats); });
     print_row(sdf_names[k][0], sdf, ours, edge);
     write_result(name, sdf_names[k][1], sdf.X, noisy);
   }
 #endif
-  double step = 0.0;
-  int iterations = 0;
-  const Result smooth = run_smooth_shape(noisy, clean, edge, repeats, step, iterations, sweep);
+  const Result smooth = isolated([&] { return run_smooth_shape(noisy, clean, edge, repeats, sweep); });
   print_row("smooth", smooth, ours, edge);
   write_result(name, "smooth", smooth.X, noisy);
-  if(smooth.ok) std::printf("           (smooth_shape: time step %.2f edge^2, %d iterations)\n", step, iterations);
+  if(smooth.ok)
+    std::printf("           (smooth_shape: time step %.2f edge^2, %d iterations)\n", smooth.step, smooth.iterations);
   std::fflush(stdout);
 }
 
@@ -247,7 +293,7 @@ int main(int argc, char** argv)
   std::string data = "../shared/data";
   int repeats = 1;
   std::vector<long> sizes{100000};
-  long peers_up_to = 200000;
+  long peers_up_to = 200000, smooth_up_to = -1;
   bool uv = false;
   for(int i = 1; i < argc; ++i)
   {
@@ -256,12 +302,14 @@ int main(int argc, char** argv)
     else if(a == "--repeats" && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
     else if(a == "--sizes" && i + 1 < argc) sizes = pme_bench::parse_sizes(argv[++i]);
     else if(a == "--peers-up-to" && i + 1 < argc) peers_up_to = std::atol(argv[++i]);
+    else if(a == "--smooth-up-to" && i + 1 < argc) smooth_up_to = std::atol(argv[++i]);
     else if(a == "--write" && i + 1 < argc) write_dir = argv[++i];
     else if(a == "--mesh" && i + 1 < argc && (std::string(argv[i + 1]) == "uv" || std::string(argv[i + 1]) == "cube"))
       uv = std::string(argv[++i]) == "uv";
     else
     {
-      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--write DIR] [--mesh cube|uv]\n");
+      std::fprintf(stderr, "usage: denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] "
+                           "[--smooth-up-to N] [--write DIR] [--mesh cube|uv]\n");
       return 2;
     }
   }
@@ -317,7 +365,7 @@ int main(int argc, char** argv)
     const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 * edge, 7);
     // Large: one run each, and smooth_shape at the time step that won on the pairs.
     run_case(uv ? "UV sphere (generated, sigma 0.3 edge)" : "cube sphere (generated, sigma 0.3 edge)", noisy, PME::soup_points(clean), 1, false,
-             long(noisy.points.size()) <= peers_up_to);
+             long(noisy.points.size()) <= peers_up_to, smooth_up_to < 0 || long(noisy.points.size()) <= smooth_up_to);
   }
   return 0;
 }
