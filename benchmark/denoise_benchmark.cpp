@@ -83,6 +83,7 @@ struct Result
   double peak = -1.0;   // MiB, of the process that ran it (isolated())
   double step = 0.0;    // smooth_shape: the time step and iterations chosen
   int iterations = 0;
+  std::string solver;   // ours: the solver the report names
 };
 
 // `run` in a child process, so that its peak memory is its own; the
@@ -101,6 +102,9 @@ Result isolated(const std::function<Result()>& run)
     put(&r.ok, sizeof r.ok);
     put(&r.step, sizeof r.step);
     put(&r.iterations, sizeof r.iterations);
+    const std::size_t length = r.solver.size();
+    put(&length, sizeof length);
+    put(r.solver.data(), length);
     put(&rows, sizeof rows);
     put(r.X.data(), sizeof(double) * std::size_t(3 * rows));
     return b;
@@ -114,10 +118,15 @@ Result isolated(const std::function<Result()>& run)
     return true;
   };
   Eigen::Index rows = 0;
+  std::size_t length = 0;
   if(peak < 0.0 || !get(&r.c, sizeof r.c) || !get(&r.seconds, sizeof r.seconds) || !get(&r.ok, sizeof r.ok) ||
-     !get(&r.step, sizeof r.step) || !get(&r.iterations, sizeof r.iterations) || !get(&rows, sizeof rows) ||
-     rows < 0 || bytes.size() - at != sizeof(double) * std::size_t(3 * rows))
+     !get(&r.step, sizeof r.step) || !get(&r.iterations, sizeof r.iterations) || !get(&length, sizeof length) ||
+     length > bytes.size() - at)
     return Result(); // failed: ok is false
+  r.solver.assign(bytes.data() + at, length);
+  at += length;
+  if(!get(&rows, sizeof rows) || rows < 0 || bytes.size() - at != sizeof(double) * std::size_t(3 * rows))
+    return Result();
   r.X.resize(rows, 3);
   get(r.X.data(), sizeof(double) * std::size_t(3 * rows));
   r.peak = peak;
@@ -147,8 +156,11 @@ Result time_on_copies(const PME::Triangle_soup& noisy, const PME::Point_matrix& 
 Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, const PME::Normal_filter_settings& st,
                 int repeats)
 {
-  return time_on_copies(noisy, clean, repeats,
-                        [&](Mesh& m) { PME::denoise_by_normals(m, PME::parameters::filter_settings(st)); });
+  std::string solver;
+  Result r = time_on_copies(noisy, clean, repeats,
+                            [&](Mesh& m) { solver = PME::denoise_by_normals(m, PME::parameters::filter_settings(st)).solver; });
+  r.solver = solver;
+  return r;
 }
 
 Result run_smooth_shape(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean, double mean_edge, int repeats,
@@ -250,6 +262,7 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
               "peak MiB", "err/us", "dst/us", "t/us");
   const Result ours = isolated([&] { return run_ours(noisy, clean, PME::Normal_filter_settings(), repeats); });
   print_row("ours", ours, ours, edge);
+  if(!ours.solver.empty()) std::printf("           (ours: %s)\n", ours.solver.c_str());
   write_result(name, "ours", ours.X, noisy);
   if(!variants)
   {
