@@ -70,7 +70,7 @@ public:
   /// tangent), so each map costs one 3x3 product from the operators alone.
   /// Equal, to rounding, to `Face_map_guidance(ops, points)` with the
   /// points the operators were built from.
-  explicit Face_map_guidance(const Discrete_operators& ops) : ops_(&ops), domain_source_(true) {}
+  explicit Face_map_guidance(const Discrete_operators& ops) : ops_(&ops) {}
 
   /// The same with a source given face by face: row `c` of
   /// `face_corners[f]` is corner `c` of face `f` (see the per-face
@@ -110,7 +110,7 @@ public:
                       Workspace& scratch) const
   {
     const Discrete_operators& ops = *ops_;
-    if(domain_source_)
+    if(K_.empty()) // the domain is its own source (or there is no face)
       add_face_contributions(ops, [&](std::size_t f) -> Eigen::Matrix3d {
         return (ops.area(f) * ops.hat_gradients(f).transpose()) * map_of_face(f).transpose();
       }, rhs, first_column, scratch);
@@ -191,8 +191,7 @@ private:
   }
 
   const Discrete_operators* ops_;
-  std::vector<Eigen::Matrix3d> K_; // empty for the domain as its own source
-  bool domain_source_ = false;
+  std::vector<Eigen::Matrix3d> K_; // one per face; empty for the domain as its own source
 };
 
 /// \ingroup PkgPoissonMeshEditingEngine

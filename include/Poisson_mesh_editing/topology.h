@@ -9,6 +9,7 @@
 /// home of these; every algorithm asks here.
 
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <algorithm>
@@ -49,25 +50,35 @@ struct Flat_lists
   bool empty() const { return size() == 0; }
   Range operator[](std::size_t k) const { return {items.data() + start[k], items.data() + start[k + 1]}; }
 
-  // Starts from per-list counts (count[k] for list k); `items` is sized
-  // and `start` set, to be filled by the caller through `next`.
-  void from_counts(const std::vector<std::size_t>& count, std::vector<std::uint32_t>& next)
+  // Lists of count[k] items each (zeros), to be filled by the caller.
+  void from_counts(const std::vector<std::size_t>& count)
   {
     start.assign(count.size() + 1, 0);
     for(std::size_t k = 0; k < count.size(); ++k) start[k + 1] = checked_sum(start[k], count[k]);
     items.assign(start.back(), 0);
-    next.assign(start.begin(), start.end() - 1);
   }
 
-  // Removes the tail of each list past its first `size[k]` items.
-  void shrink_lists(const std::vector<std::uint32_t>& size)
+  // Where each list's next item goes, for a caller filling them in order.
+  std::vector<std::uint32_t> cursors() const { return std::vector<std::uint32_t>(start.begin(), start.end() - 1); }
+
+  // Sorts every list and keeps each item once (the lists in parallel on
+  // large meshes), then closes the gaps left at the lists' ends.
+  void sort_unique()
   {
+    std::vector<std::uint32_t> size(this->size());
+    for_each_index(size.size(), [&](std::size_t k) {
+      int* const first = items.data() + start[k];
+      int* const last = items.data() + start[k + 1];
+      std::sort(first, last);
+      size[k] = std::uint32_t(std::unique(first, last) - first);
+    });
     std::size_t end = 0;
-    for(std::size_t k = 0; k + 1 < start.size(); ++k)
+    for(std::size_t k = 0; k < size.size(); ++k)
     {
       const std::size_t from = start[k];
       start[k] = std::uint32_t(end);
-      for(std::size_t i = 0; i < size[k]; ++i) items[end + i] = items[from + i];
+      std::copy(items.begin() + std::ptrdiff_t(from), items.begin() + std::ptrdiff_t(from + size[k]),
+                items.begin() + std::ptrdiff_t(end)); // end <= from: moves down
       end += size[k];
     }
     start.back() = std::uint32_t(end);
@@ -97,8 +108,8 @@ inline Flat_lists vertex_face_lists(std::size_t n, const std::vector<Triangle>& 
   for(const Triangle& t : faces)
     for(int v : t) ++count[std::size_t(v)];
   Flat_lists lists;
-  std::vector<std::uint32_t> next;
-  lists.from_counts(count, next);
+  lists.from_counts(count);
+  std::vector<std::uint32_t> next = lists.cursors();
   for(std::size_t f = 0; f < faces.size(); ++f)
     for(int v : faces[f]) lists.items[next[std::size_t(v)]++] = int(f);
   return lists;
@@ -111,8 +122,8 @@ inline Flat_lists vertex_ring_lists(std::size_t n, const std::vector<Triangle>& 
   for(const Triangle& t : faces)
     for(int v : t) count[std::size_t(v)] += 2;
   Flat_lists lists;
-  std::vector<std::uint32_t> next;
-  lists.from_counts(count, next);
+  lists.from_counts(count);
+  std::vector<std::uint32_t> next = lists.cursors();
   for(const Triangle& t : faces)
     for(std::size_t c = 0; c < 3; ++c)
     {
@@ -120,15 +131,7 @@ inline Flat_lists vertex_ring_lists(std::size_t n, const std::vector<Triangle>& 
       lists.items[i++] = t[(c + 1) % 3];
       lists.items[i++] = t[(c + 2) % 3];
     }
-  std::vector<std::uint32_t> size(n);
-  for(std::size_t v = 0; v < n; ++v)
-  {
-    int* const first = lists.items.data() + lists.start[v];
-    int* const last = lists.items.data() + lists.start[v + 1];
-    std::sort(first, last);
-    size[v] = std::uint32_t(std::unique(first, last) - first);
-  }
-  lists.shrink_lists(size);
+  lists.sort_unique();
   return lists;
 }
 
@@ -164,7 +167,11 @@ inline Flat_lists face_adjacency_lists(const std::vector<Triangle>& faces)
   std::vector<std::uint32_t> next;
   for(int pass = 0; pass < 2; ++pass)
   {
-    if(pass == 1) adj.from_counts(count, next);
+    if(pass == 1)
+    {
+      adj.from_counts(count);
+      next = adj.cursors();
+    }
     for(std::size_t a = 0; a < n; ++a)
     {
       const auto first = edges.begin() + std::ptrdiff_t(start[a]), last = edges.begin() + std::ptrdiff_t(start[a + 1]);

@@ -428,38 +428,19 @@ private:
     const std::vector<Triangle>& F = F_;
     const Flat_lists around = vertex_face_lists(n(), F);
     // The sum of a face's corner valences bounds its patch: each face's
-    // patch is gathered, sorted and made unique in its own slot of that
-    // size (in parallel), then the slots are closed up in face order.
+    // corners' faces are gathered in a list of that size, then sorted and
+    // made unique.
     const std::size_t nf = F.size();
-    std::vector<std::size_t> slot(nf + 1, 0);
+    std::vector<std::size_t> bound(nf, 0);
     for(std::size_t f = 0; f < nf; ++f)
-    {
-      std::size_t bound = 0;
-      for(int v : F[f]) bound += around[std::size_t(v)].size();
-      slot[f + 1] = slot[f] + bound;
-    }
-    std::vector<int>& items = patches_.items;
-    items.assign(slot[nf], 0);
-    std::vector<std::uint32_t> size(nf);
+      for(int v : F[f]) bound[f] += around[std::size_t(v)].size();
+    patches_.from_counts(bound);
     for_each_face(nf, [&](std::size_t f) {
-      int* const first = items.data() + slot[f];
-      int* last = first;
+      int* last = patches_.items.data() + patches_.start[f];
       for(int v : F[f])
         for(int g : around[std::size_t(v)]) *last++ = g;
-      std::sort(first, last);
-      size[f] = std::uint32_t(std::unique(first, last) - first);
     });
-    patches_.start.assign(nf + 1, 0);
-    std::size_t end = 0;
-    for(std::size_t f = 0; f < nf; ++f)
-    {
-      if(end != slot[f]) // moved down: the target begins before the source
-        std::copy(items.begin() + std::ptrdiff_t(slot[f]), items.begin() + std::ptrdiff_t(slot[f] + size[f]),
-                  items.begin() + std::ptrdiff_t(end));
-      end += size[f];
-      patches_.start[f + 1] = Flat_lists::checked_sum(patches_.start[f], size[f]);
-    }
-    items.resize(end);
+    patches_.sort_unique();
   }
 
   // Guidance normal of each face: the area-weighted mean normal of the
