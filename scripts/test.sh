@@ -13,11 +13,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-dependencies.sh
 jobs=$(nproc)
+# Each phase's start is printed with the seconds since this script began,
+# so a run's log tells where its time went.
+phase() { echo "=== $* (at ${SECONDS} s)" >&2; }
 presets=("$@")
 [ ${#presets[@]} -eq 0 ] && presets=(release sanitize)
 
 for preset in "${presets[@]}"; do
-  echo "=== preset $preset" >&2
+  phase "preset $preset"
   # Release builds the two benchmarks the figures need (the others are
   # targets by name: cmake --build --preset release --target engine_benchmark);
   # the sanitizer preset builds the library's tests one source at a time
@@ -29,10 +32,11 @@ for preset in "${presets[@]}"; do
   [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_USER_PLUGINS=OFF)
   cmake --preset "$preset" "${extra[@]}" >/dev/null
   cmake --build --preset "$preset" -j"$jobs"
+  phase "preset $preset: tests"
   ctest --preset "$preset" -j"$jobs"
 done
 
-echo "=== install and find_package from an outside project" >&2
+phase "install and find_package from an outside project"
 prefix=$(mktemp -d)
 consumer_build=$(mktemp -d)
 trap 'rm -rf "$prefix" "$consumer_build"' EXIT
@@ -41,14 +45,14 @@ cmake -S test/consumer -B "$consumer_build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAK
 cmake --build "$consumer_build" -j"$jobs" >/dev/null
 "$consumer_build"/pme_consumer
 
-echo "=== fuzzing: the readers and the one-call functions (libFuzzer, ASan, UBSan; scripts/fuzz.sh)" >&2
+phase "fuzzing: the readers and the one-call functions (libFuzzer, ASan, UBSan; scripts/fuzz.sh)"
 bash scripts/fuzz.sh "${PME_FUZZ_SECONDS:-20}"
 
-echo "=== the Doxygen reference (fails on any warning)" >&2
+phase "the Doxygen reference (fails on any warning)"
 bash scripts/build-reference.sh
 
 if [[ " ${presets[*]} " == *" release "* ]]; then
-  echo "=== the manual's figures render (doc/make_figures.py into build/fig-check)" >&2
+  phase "the manual's figures render (doc/make_figures.py into build/fig-check)"
   python3 doc/make_figures.py --build build/release --out build/fig-check
   # The renders are deterministic (one POV-Ray thread, no jitter, no date):
   # a difference means doc/fig is older than the code, or another CPU's
@@ -57,3 +61,4 @@ if [[ " ${presets[*]} " == *" release "* ]]; then
     cmp -s "$f" "doc/fig/$(basename "$f")" || echo "note: $(basename "$f") differs from doc/fig (re-run python3 doc/make_figures.py)" >&2
   done
 fi
+phase "done"
