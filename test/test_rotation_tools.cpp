@@ -1,5 +1,8 @@
 // Properties of the rotation tools: each could fail if the tool were wrong.
+#include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <catch2/catch.hpp>
 
@@ -261,6 +264,46 @@ TEST_CASE("minimal rotation maps a onto b about a x b, antiparallel included")
   }
   CHECK(PME::minimal_rotation(Vector3d(0, 1, 0), Vector3d(0, 3, 0)).isIdentity(1e-14));
   CHECK_THROWS_AS(PME::minimal_rotation(Vector3d::Zero(), Vector3d::UnitX()), PME::Invalid_input);
+}
+
+TEST_CASE("small symmetric eigen decomposition: Eigen's eigenvalues, orthonormal vectors, repeated and rank-deficient cases")
+{
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  for(int trial = 0; trial < 300; ++trial)
+  {
+    const int n = 1 + trial % 8;
+    Eigen::MatrixXd B(n, n);
+    for(int i = 0; i < n; ++i)
+      for(int j = 0; j < n; ++j) B(i, j) = g(rng);
+    Eigen::MatrixXd A = B * B.transpose();
+    if(trial % 3 == 0) A = Eigen::MatrixXd::Identity(n, n); // every eigenvalue repeated
+    if(trial % 5 == 0) A = 1e6 * B.col(0) * B.col(0).transpose(); // rank one
+    Eigen::VectorXd d;
+    Eigen::MatrixXd V;
+    PME::internal::small_symmetric_eigen(A, d, V);
+    CHECK((V * d.asDiagonal() * V.transpose() - A).norm() <= 1e-13 * A.norm());
+    CHECK((V.transpose() * V - Eigen::MatrixXd::Identity(n, n)).norm() < 1e-13);
+    Eigen::VectorXd sorted = d;
+    std::sort(sorted.data(), sorted.data() + n);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> reference(A);
+    CHECK((sorted - reference.eigenvalues()).norm() <= 1e-13 * A.norm());
+  }
+}
+
+TEST_CASE("quaternion average from a moment with a nearly repeated top eigenvalue: the full solver's dominant vector")
+{
+  // Two rotations of equal weight 180 degrees apart in quaternion space
+  // (orthogonal quaternions) plus a slightly heavier third: power iteration
+  // converges slowly, and the answer is the third's direction.
+  const Eigen::Vector4d a(1, 0, 0, 0), b(0, 1, 0, 0), c = Eigen::Vector4d(0, 0, 1, 1).normalized();
+  const Eigen::Matrix4d M = a * a.transpose() + b * b.transpose() + (1.0 + 1e-9) * c * c.transpose();
+  Eigen::Quaterniond seed;
+  seed.coeffs() = Eigen::Vector4d(1, 1, 0.01, 0).normalized();
+  const Eigen::Quaterniond q = PME::quaternion_average_from_moment(M, seed);
+  CHECK(std::abs(q.coeffs().dot(c)) == Approx(1.0).margin(1e-6));
+  CHECK(q.coeffs().dot(seed.coeffs()) >= 0.0); // the seed's hemisphere
+  CHECK(q.coeffs().norm() == Approx(1.0).margin(1e-12));
 }
 
 } // namespace pme_test_rotation_tools

@@ -10,9 +10,9 @@
 // algorithm builds its per-face maps from these.
 
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
@@ -51,9 +51,11 @@ inline bool deformation_gradient(const Eigen::Vector3d& p0, const Eigen::Vector3
   const Eigen::Matrix3d F0 = face_frame(p0, p1, p2);
   if(F0.col(2).squaredNorm() == 0.0) return false;
   const Eigen::Matrix3d F1 = face_frame(q0, q1, q2);
-  Eigen::FullPivLU<Eigen::Matrix3d> lu(F0);
-  if(!lu.isInvertible()) return false;
-  H = F1 * lu.inverse();
+  // det F0 = |e1 x e2| (the third column is the unit normal); the same
+  // relative test as a fully pivoted LU's, then the closed-form inverse.
+  const double det = F0.col(0).cross(F0.col(1)).norm();
+  if(!(det > 1e-15 * F0.col(0).norm() * F0.col(1).norm())) return false;
+  H = F1 * F0.inverse();
   return true;
 }
 
@@ -293,8 +295,13 @@ inline Eigen::Quaterniond quaternion_average_from_moment(const Eigen::Matrix4d& 
   }
   if(!converged && M.squaredNorm() > 0.0)
   {
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(M);
-    v = es.eigenvectors().col(3);
+    Eigen::Vector4d d;
+    Eigen::Matrix4d V;
+    internal::small_symmetric_eigen(M, d, V);
+    Eigen::Index top = 0;
+    for(Eigen::Index k = 1; k < 4; ++k)
+      if(d[k] > d[top]) top = k;
+    v = V.col(top);
   }
   if(v.dot(seed.coeffs()) < 0.0) v = -v;
   Eigen::Quaterniond out;

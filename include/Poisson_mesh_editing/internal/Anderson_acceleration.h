@@ -10,10 +10,12 @@
 // The caller keeps the energy safeguard (reject a step that raises the
 // energy, then reset()).
 
+#include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
+
 #include <Eigen/Core>
-#include <Eigen/QR>
 
 #include <algorithm>
+#include <limits>
 
 namespace Poisson_mesh_editing {
 namespace internal {
@@ -34,27 +36,44 @@ public:
     const Eigen::Map<const Eigen::VectorXd> gv(g.data(), n), xv(x.data(), n);
     const Eigen::VectorXd f = gv - xv;
     if(depth_ == 0) return g;
-    if(dF_.rows() != n) { dF_.resize(n, depth_); dG_.resize(n, depth_); reset(); }
+    if(dF_.rows() != n) { dF_.resize(n, depth_); dG_.resize(n, depth_); gram_.resize(depth_, depth_); reset(); }
     if(has_previous_)
     {
-      dF_.col(next_column_) = f - f_previous_;
-      dG_.col(next_column_) = gv - g_previous_;
+      const int c = next_column_;
+      dF_.col(c) = f - f_previous_;
+      dG_.col(c) = gv - g_previous_;
       next_column_ = (next_column_ + 1) % depth_;
       stored_ = std::min(stored_ + 1, depth_);
+      // The Gram matrix dF^T dF, kept: only the new column's entries change.
+      for(int j = 0; j < stored_; ++j) gram_(c, j) = gram_(j, c) = dF_.col(c).dot(dF_.col(j));
     }
     f_previous_ = f;
     g_previous_ = gv;
     has_previous_ = true;
     if(stored_ == 0) return g;
     // theta = argmin |f - dF theta| by its normal equations (depth x depth),
-    // solved rank-revealingly: nearly parallel residual changes are common
-    // near convergence.
-    const auto D = dF_.leftCols(stored_);
-    const Eigen::MatrixXd N = D.transpose() * D;
-    const Eigen::VectorXd theta = N.completeOrthogonalDecomposition().solve(D.transpose() * f);
+    // the minimum-norm solution by the pseudo-inverse of N: nearly parallel
+    // residual changes are common near convergence, and directions of N
+    // below rounding of its largest eigenvalue are dropped.
+    // (dot products and column sums: Eigen's general matrix products cost
+    // seconds of compile time in every program that includes this)
+    const Eigen::Index m = stored_;
+    const Eigen::MatrixXd N = gram_.topLeftCorner(m, m);
+    Eigen::VectorXd b(m);
+    for(Eigen::Index i = 0; i < m; ++i) b[i] = dF_.col(i).dot(f);
+    if(!N.allFinite() || !b.allFinite()) { reset(); return g; }
+    Eigen::VectorXd lambda;
+    Eigen::MatrixXd V;
+    small_symmetric_eigen(N, lambda, V);
+    const double floor = lambda.maxCoeff() * double(m) * std::numeric_limits<double>::epsilon();
+    Eigen::VectorXd theta = Eigen::VectorXd::Zero(m);
+    for(Eigen::Index k = 0; k < m; ++k)
+      if(lambda[k] > floor) theta += V.col(k) * (V.col(k).dot(b) / lambda[k]);
     if(!theta.allFinite()) { reset(); return g; }
     Eigen::MatrixXd out(g.rows(), g.cols());
-    Eigen::Map<Eigen::VectorXd>(out.data(), n) = gv - dG_.leftCols(stored_) * theta;
+    Eigen::Map<Eigen::VectorXd> o(out.data(), n);
+    o = gv;
+    for(Eigen::Index k = 0; k < m; ++k) o -= theta[k] * dG_.col(k);
     return out;
   }
 
@@ -62,7 +81,7 @@ private:
   int depth_;
   int stored_ = 0, next_column_ = 0;
   bool has_previous_ = false;
-  Eigen::MatrixXd dF_, dG_;
+  Eigen::MatrixXd dF_, dG_, gram_;
   Eigen::VectorXd f_previous_, g_previous_;
 };
 
