@@ -51,8 +51,9 @@ inline bool deformation_gradient(const Eigen::Vector3d& p0, const Eigen::Vector3
   const Eigen::Matrix3d F0 = face_frame(p0, p1, p2);
   if(F0.col(2).squaredNorm() == 0.0) return false;
   const Eigen::Matrix3d F1 = face_frame(q0, q1, q2);
-  // det F0 = |e1 x e2| (the third column is the unit normal); the same
-  // relative test as a fully pivoted LU's, then the closed-form inverse.
+  // det F0 = |e1 x e2| (the third column is the unit normal): degenerate
+  // when it is below rounding of |e1| |e2| (a relative test, as a pivoted
+  // LU's is), else the closed-form inverse.
   const double det = F0.col(0).cross(F0.col(1)).norm();
   if(!(det > 1e-15 * F0.col(0).norm() * F0.col(1).norm())) return false;
   H = F1 * F0.inverse();
