@@ -13,7 +13,9 @@ seconds=${1:-20}
 out=build/fuzz
 mkdir -p "$out/artifacts"
 cxx=${FUZZ_CXX:-clang++}
-flags=(-std=c++17 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+# UBSan without its alignment, null and vptr checks, as in the sanitizer
+# preset (CMakePresets.json; doc/layout.md says why).
+flags=(-std=c++17 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize=alignment,null,vptr -fno-sanitize-recover=undefined
        -DCGAL_EIGEN3_ENABLED -Iinclude -I/usr/include/eigen3 -w)
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
 targets=(fuzz_readers fuzz_algorithms)

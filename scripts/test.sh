@@ -23,11 +23,11 @@ for preset in "${presets[@]}"; do
   phase "preset $preset"
   # Release builds the two benchmarks the figures need (the others are
   # targets by name: cmake --build --preset release --target engine_benchmark);
-  # the sanitizer preset builds the library's tests one source at a time
-  # (unity batches compile slower under ASan), runs the mesh-generic ones on
-  # Surface_mesh only (release runs them on every mesh type), and builds no
-  # tools (their tests run in release; the readers and algorithms they call
-  # are fuzzed under ASan below).
+  # the sanitizer preset builds the library's tests in the same two unity
+  # batches as release, runs the mesh-generic ones on Surface_mesh only
+  # (release runs them on every mesh type), and builds no tools (their tests
+  # run in release; the readers and algorithms they call are fuzzed under
+  # ASan below).
   extra=()
   [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_USER_PLUGINS=OFF)
   cmake --preset "$preset" "${extra[@]}" >/dev/null
