@@ -54,6 +54,49 @@ target_include_directories(Poisson_mesh_editing INTERFACE
 target_compile_features(Poisson_mesh_editing INTERFACE cxx_std_17)
 pme_link_dependencies(Poisson_mesh_editing)
 
+# ---- precompiled third-party headers for the project's own programs -------
+# Every test, example, tool and benchmark parses the same CGAL, Eigen and
+# Boost headers first: about 20 s of each compile (doc/layout.md). They are
+# precompiled once per preset, in pme_pch, and every program reuses the
+# result. Only the project's own build does this; the installed library is
+# unchanged. -Winvalid-pch (an error with PME_WARNINGS_AS_ERRORS) reports a
+# program whose flags do not fit the precompiled headers, which GCC would
+# otherwise parse again silently. Not in it: Boost.Program_options (the tools
+# define BOOST_PROGRAM_OPTIONS_DYN_LINK, which its headers test), PETSc (the
+# tools only) and Catch2 (the tests only).
+option(PME_PRECOMPILED_HEADERS "Precompile the third-party headers once for the project's own programs" ${PROJECT_IS_TOP_LEVEL})
+if(PME_PRECOMPILED_HEADERS)
+  set(pme_pch_headers
+      <algorithm> <array> <cmath> <fstream> <functional> <iostream> <map> <memory> <sstream> <string>
+      <unordered_map> <vector>
+      <Eigen/Core> <Eigen/Geometry> <Eigen/LU> <Eigen/SVD> <Eigen/SparseCore> <Eigen/SparseCholesky>
+      <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Surface_mesh.h>
+      <CGAL/Named_function_parameters.h> <CGAL/boost/graph/named_params_helper.h> <CGAL/property_map.h>
+      <CGAL/boost/graph/helpers.h> <CGAL/boost/graph/Euler_operations.h>
+      <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+      <CGAL/AABB_tree.h> <CGAL/AABB_traits.h> <CGAL/AABB_triangle_primitive.h>
+      <CGAL/boost/graph/IO/OFF.h>
+      <boost/graph/dijkstra_shortest_paths.hpp> <boost/graph/compressed_sparse_row_graph.hpp>)
+  if(PME_HAS_CHOLMOD)
+    list(APPEND pme_pch_headers <Eigen/CholmodSupport>)
+  endif()
+  if(PME_HAS_TBB)
+    list(APPEND pme_pch_headers <tbb/parallel_for.h> <tbb/blocked_range.h> <tbb/enumerable_thread_specific.h>)
+  endif()
+  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/pme_pch.cpp" "// The host of the precompiled headers (CMakeLists.txt).\n")
+  add_library(pme_pch OBJECT "${CMAKE_CURRENT_BINARY_DIR}/pme_pch.cpp")
+  target_link_libraries(pme_pch PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
+  pme_warnings(pme_pch) # the same flags as the programs: -Wpedantic changes what GCC predefines
+  target_precompile_headers(pme_pch PRIVATE ${pme_pch_headers})
+endif()
+# pme_precompiled_headers(target): the program reuses pme_pch's headers.
+function(pme_precompiled_headers target)
+  if(TARGET pme_pch)
+    target_precompile_headers(${target} REUSE_FROM pme_pch)
+    target_compile_options(${target} PRIVATE -Winvalid-pch)
+  endif()
+endfunction()
+
 # ---- install and package export -------------------------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

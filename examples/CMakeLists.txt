@@ -1,8 +1,15 @@
 find_package(Boost REQUIRED COMPONENTS program_options)
 
+# The tools that solve offer --solver petsc when PETSc is found (below).
+set(pme_petsc_tools pme_morph pme_denoise pme_deform pme_merge)
 function(pme_add_example name)
   add_executable(${name} ${name}.cpp)
   pme_warnings(${name})
+  # PETSc's compile flags (-D_FORTIFY_SOURCE=2) do not fit the precompiled
+  # headers: the tools that link it parse their headers themselves.
+  if(NOT (PME_HAS_PETSC AND name IN_LIST pme_petsc_tools))
+    pme_precompiled_headers(${name})
+  endif()
   target_link_libraries(${name} PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
 endfunction()
 
@@ -29,9 +36,8 @@ pme_add_example(pme_deform)
 target_link_libraries(pme_deform PRIVATE Boost::program_options)
 pme_add_example(pme_merge)
 target_link_libraries(pme_merge PRIVATE Boost::program_options)
-# the tools that solve offer --solver petsc when PETSc is found
 if(PME_HAS_PETSC)
-  foreach(tool pme_morph pme_denoise pme_deform pme_merge)
+  foreach(tool ${pme_petsc_tools})
     target_link_libraries(${tool} PRIVATE PME::PETSc)
   endforeach()
 endif()
