@@ -7,7 +7,8 @@
 # configures and builds, as an external project, only what the plugin and a
 # session need: the application and ours, and for use with a mouse CGAL
 # Lab's OFF reader and selection plugin (PME_CGAL_LAB_USER_PLUGINS).
-# `pme_lab_check` (the headless check's comparison program) is ours.
+# The headless check's comparisons are hidden test cases of the test
+# program (test/test_cgal_lab_check.cpp).
 include(ExternalProject)
 
 set(lab_src "${CMAKE_CURRENT_BINARY_DIR}/src")
@@ -55,13 +56,6 @@ ExternalProject_Add(cgal_lab
   # Our headers and the plugin change: let the sub-build decide what is new.
   BUILD_ALWAYS ON)
 
-add_executable(pme_lab_check check/pme_lab_check.cpp)
-target_link_libraries(pme_lab_check PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
-pme_warnings(pme_lab_check)
-# Four algorithms' templates in one file: -O1 compiles it in less time, and
-# the check's meshes are small.
-target_compile_options(pme_lab_check PRIVATE -O1)
-
 if(PME_BUILD_TESTS AND BUILD_TESTING)
   find_program(PME_XVFB_RUN xvfb-run)
   find_program(PME_CONVERT convert)
@@ -71,7 +65,7 @@ if(PME_BUILD_TESTS AND BUILD_TESTING)
   if(PME_XVFB_RUN AND PME_CONVERT)
     add_test(NAME cgal_lab_check
              COMMAND bash ${PROJECT_SOURCE_DIR}/test/tools/test_cgal_lab.sh "${PME_CGAL_LAB_DIR}/Polyhedron_3"
-                     $<TARGET_FILE:pme_lab_check> ${CMAKE_CURRENT_SOURCE_DIR}/check/session.js
+                     $<TARGET_FILE:pme_tests> ${CMAKE_CURRENT_SOURCE_DIR}/check/session.js
                      ${PME_CGAL_LAB_CHECK_DIR})
     set_tests_properties(cgal_lab_check PROPERTIES TIMEOUT 900 RUN_SERIAL ON)
   else()

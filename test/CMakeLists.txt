@@ -19,8 +19,16 @@ option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
 # In this order the two batches take about as long to compile.
 set(pme_test_sources test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp
                      test_engine.cpp test_denoising.cpp test_deformation.cpp)
-add_executable(pme_tests ${pme_test_sources} $<TARGET_OBJECTS:pme_catch_main>)
+# The CGAL Lab check's comparisons (hidden test cases that
+# test/tools/test_cgal_lab.sh runs around the session; no ctest entry of
+# their own): in the second batch, whose algorithms they call.
+set(pme_hidden_test_sources "")
+if(PME_CGAL_LAB)
+  set(pme_hidden_test_sources test_cgal_lab_check.cpp)
+endif()
+add_executable(pme_tests ${pme_test_sources} ${pme_hidden_test_sources} $<TARGET_OBJECTS:pme_catch_main>)
 pme_warnings(pme_tests)
+pme_precompiled_headers(pme_tests)
 target_link_libraries(pme_tests PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
 target_compile_definitions(pme_tests PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")
 if(OpenMesh_FOUND)

@@ -1,9 +1,9 @@
 // The CGAL Lab plugin's scripted session (test/tools/test_cgal_lab.sh runs
-// it under Xvfb, after inputs.js, which pme_lab_check writes). It runs each
+// it under Xvfb, after inputs.js, which the test program writes). It runs each
 // action of the Poisson editing plugin on generated meshes, as the menu and
 // the dock do, saves every result and a screenshot per action into
-// input_dir, and the drag timing on a 100K-vertex tube. pme_lab_check
-// compare then checks the results against the one-call functions: keep the
+// input_dir, and the drag timing on a 100K-vertex tube. The test program's
+// [.cgal_lab_compare] then checks the results against the one-call functions: keep the
 // settings here and there the same.
 var P = poisson_editing_plugin;
 var out = input_dir;

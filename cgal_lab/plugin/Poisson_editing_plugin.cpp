@@ -116,7 +116,7 @@ constexpr int default_drag_level = 10000;
 // a coarse level of `drag_level` vertices (0: at full resolution). The
 // pyramid is kept for the session; multiresolution is switched on for
 // drags only. A mesh smaller than twice the level drags at full resolution.
-// (cgal_lab/check/pme_lab_check.cpp gives the one-call function the same.)
+// (test/test_cgal_lab_check.cpp gives the one-call function the same.)
 Poisson_mesh_editing::Deformation_settings deformation_settings(std::size_t n, int drag_level)
 {
   Poisson_mesh_editing::Deformation_settings s;

@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
-# The CGAL Lab plugin's headless check: pme_lab_check writes generated
-# meshes; CGAL Lab runs cgal_lab/check/session.js under Xvfb with Mesa's
-# software OpenGL (every action of the plugin, a screenshot per action, the
-# drag timing at 100K vertices); pme_lab_check compares the saved results
+# The CGAL Lab plugin's headless check: the test program's hidden case
+# [.cgal_lab_inputs] writes generated meshes; CGAL Lab runs
+# cgal_lab/check/session.js under Xvfb with Mesa's software OpenGL (every
+# action of the plugin, a screenshot per action, the drag timing at 100K
+# vertices); the hidden case [.cgal_lab_compare] compares the saved results
 # with the library's one-call functions (1e-9 of the diagonal). Results and
 # screenshots stay in OUT (build/cgal-lab-check).
-#   test_cgal_lab.sh POLYHEDRON_3 PME_LAB_CHECK SESSION_JS OUT
+#   test_cgal_lab.sh POLYHEDRON_3 PME_TESTS SESSION_JS OUT
 set -euo pipefail
-lab=$1 check=$2 session=$3 out=$4
+lab=$1 tests=$2 session=$3 out=$4
 rm -rf "$out"
 mkdir -p "$out/frames"
 out=$(cd "$out" && pwd)
-"$check" inputs "$out"
+PME_CGAL_LAB_CHECK_DIR="$out" "$tests" "[.cgal_lab_inputs]" >"$out/inputs.log" ||
+  { cat "$out/inputs.log" >&2; exit 1; }
 cat "$out/inputs.js" "$session" > "$out/session.js"
 export LIBGL_ALWAYS_SOFTWARE=1 QT_QPA_PLATFORM=xcb
 # A fresh settings folder: the session sees CGAL Lab's defaults, not a user's.
@@ -43,7 +45,7 @@ for shot in interpolation local_morph deformation denoising smoothing merging me
     echo "FAILED: $shot.png is blank (grey-level deviation $sd)" >&2; failures=$((failures + 1))
   fi
 done
-"$check" compare "$out" || failures=$((failures + 1))
+PME_CGAL_LAB_CHECK_DIR="$out" "$tests" "[.cgal_lab_compare]" || failures=$((failures + 1))
 echo "drag timing (CGAL Lab, Mesa software OpenGL):"
 cat "$out/drag_timing.txt"
 exit $((failures > 0))
