@@ -2,8 +2,12 @@ find_package(Catch2 2.13 REQUIRED)
 find_package(OpenMesh CONFIG QUIET) # CONFIG: CGAL puts its own FindOpenMesh on the module path
 
 # One object library for Catch2's main: compiled once, shared by every test.
+# At -O0 (the last -O wins) in every build type: it is Catch2's runner, whose
+# speed no test depends on, and it compiles in half the time of -O3 (22 s
+# against 46 here).
 add_library(pme_catch_main OBJECT catch_main.cpp)
 target_link_libraries(pme_catch_main PUBLIC Catch2::Catch2)
+target_compile_options(pme_catch_main PRIVATE -O0)
 
 # Where the project's shared test data lives (skipped cleanly when absent).
 # PME_DATA_DIR in the environment overrides it at run time.
