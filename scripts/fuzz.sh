@@ -6,9 +6,15 @@
 # (fuzz/corpus/TARGET/). A crash, a sanitizer report, a hang (10 s), an
 # allocation above 64 MB or an uncaught exception fails the script; the
 # input is saved under build/fuzz/artifacts/ (add it to the regressions).
+# The targets are built side by side and fuzzed side by side (each is one
+# process on one core).
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]     (default 20; run by scripts/test.sh)
+#   scripts/fuzz.sh --build-only             build the targets, run nothing
+#                                            (scripts/test.sh starts it early)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+build_only=false
+if [ "${1:-}" = --build-only ]; then build_only=true; shift; fi
 seconds=${1:-20}
 out=build/fuzz
 mkdir -p "$out/artifacts"
@@ -30,21 +36,40 @@ for target in "${targets[@]}"; do
     pids+=($!)
   fi
 done
-for pid in "${pids[@]}"; do wait "$pid"; done
-for target in "${targets[@]}"; do
-  exe="$out/$target"
-  regressions=(fuzz/regressions/$target/*)
+status=0
+for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+[ "$status" -eq 0 ] || { echo "fuzz.sh: a target did not build" >&2; exit 1; }
+$build_only && exit 0
+
+# One target: its regression inputs, then fuzzing from its seeds. What it
+# reports goes to $out/$target.summary, printed in target order below.
+fuzz_target() {
+  local target=$1 exe="$out/$1" summary="$out/$1.summary"
+  : > "$summary"
+  local regressions=(fuzz/regressions/$target/*)
   if [ -e "${regressions[0]}" ]; then
-    echo "=== $target: ${#regressions[@]} regression inputs" >&2
+    echo "=== $target: ${#regressions[@]} regression inputs" >> "$summary"
     "$exe" -timeout=10 -malloc_limit_mb=64 "${regressions[@]}" 2>"$out/$target.replay.log" ||
-      { tail -30 "$out/$target.replay.log" >&2; exit 1; }
+      { tail -30 "$out/$target.replay.log" >> "$summary"; return 1; }
   fi
+  local corpus
   corpus=$(mktemp -d)
-  echo "=== $target: fuzzing for $seconds s" >&2
+  echo "=== $target: fuzzing for $seconds s" >> "$summary"
   "$exe" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=64 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/" "$corpus" "fuzz/corpus/$target" 2>"$out/$target.log" ||
-    { tail -40 "$out/$target.log" >&2; rm -rf "$corpus"; exit 1; }
-  grep -E 'stat::number_of_executed_units|stat::peak_rss_mb' "$out/$target.log" | tr '\n' ' ' >&2
-  echo >&2
+    { tail -40 "$out/$target.log" >> "$summary"; rm -rf "$corpus"; return 1; }
+  grep -E 'stat::number_of_executed_units|stat::peak_rss_mb' "$out/$target.log" | tr '\n' ' ' >> "$summary"
+  echo >> "$summary"
   rm -rf "$corpus"
+}
+pids=()
+for target in "${targets[@]}"; do
+  fuzz_target "$target" &
+  pids+=($!)
 done
+status=0
+for i in "${!targets[@]}"; do
+  wait "${pids[$i]}" || status=1
+  cat "$out/${targets[$i]}.summary" >&2
+done
+exit "$status"

@@ -18,6 +18,44 @@ jobs=$(nproc)
 phase() { echo "=== $* (at ${SECONDS} s)" >&2; }
 presets=("$@")
 [ ${#presets[@]} -eq 0 ] && presets=(release sanitize)
+mkdir -p build
+
+# Side jobs: work of one process each that needs nothing from the phases
+# after it (building the fuzzers, the outside project, the figures) runs at
+# the lowest priority beside them, on the core a build or a test run leaves
+# idle (a configure step, the last unity batch alone, the serial CGAL Lab
+# session). Each writes build/side-NAME.log, printed when it is waited for;
+# a failed side job fails the script there. Each is a process group of its
+# own (setsid), killed if the script stops early.
+side_names=()
+side_pids=()
+side() {
+  local name=$1
+  shift
+  phase "side job $name started (build/side-$name.log)"
+  setsid -w nice -n 19 "$@" >"build/side-$name.log" 2>&1 &
+  side_names+=("$name")
+  side_pids+=($!)
+}
+wait_side() {
+  local i status
+  for i in "${!side_names[@]}"; do
+    [ "${side_names[$i]}" = "$1" ] || continue
+    status=0
+    wait "${side_pids[$i]}" || status=$?
+    side_pids[$i]=0
+    cat "build/side-$1.log" >&2
+    [ "$status" -eq 0 ] || { echo "side job $1 failed (exit $status)" >&2; exit 1; }
+    return 0
+  done
+}
+cleanup() {
+  local pid
+  for pid in "${side_pids[@]}"; do [ "$pid" != 0 ] && kill -- -"$pid" 2>/dev/null || true; done
+}
+trap cleanup EXIT
+
+side fuzz-build bash scripts/fuzz.sh --build-only
 
 for preset in "${presets[@]}"; do
   phase "preset $preset"
@@ -32,28 +70,31 @@ for preset in "${presets[@]}"; do
   [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_USER_PLUGINS=OFF)
   cmake --preset "$preset" "${extra[@]}" >/dev/null
   cmake --build --preset "$preset" -j"$jobs"
+  if [ "$preset" = "${presets[0]}" ]; then
+    # The installed package used from an outside project.
+    side consumer bash test/consumer/run.sh build/"$preset"
+  fi
+  if [ "$preset" = release ]; then
+    # The manual's figures, rendered by the release build's programs.
+    side figures python3 doc/make_figures.py --build build/release --out build/fig-check
+  fi
   phase "preset $preset: tests"
   ctest --preset "$preset" -j"$jobs"
 done
 
-phase "install and find_package from an outside project"
-prefix=$(mktemp -d)
-consumer_build=$(mktemp -d)
-trap 'rm -rf "$prefix" "$consumer_build"' EXIT
-cmake --install build/"${presets[0]}" --prefix "$prefix" >/dev/null
-cmake -S test/consumer -B "$consumer_build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$consumer_build" -j"$jobs" >/dev/null
-"$consumer_build"/pme_consumer
+phase "install and find_package from an outside project (side job)"
+wait_side consumer
 
 phase "fuzzing: the readers and the one-call functions (libFuzzer, ASan, UBSan; scripts/fuzz.sh)"
+wait_side fuzz-build
 bash scripts/fuzz.sh "${PME_FUZZ_SECONDS:-20}"
 
 phase "the Doxygen reference (fails on any warning)"
 bash scripts/build-reference.sh
 
 if [[ " ${presets[*]} " == *" release "* ]]; then
-  phase "the manual's figures render (doc/make_figures.py into build/fig-check)"
-  python3 doc/make_figures.py --build build/release --out build/fig-check
+  phase "the manual's figures render (doc/make_figures.py into build/fig-check; side job)"
+  wait_side figures
   # The renders are deterministic (one POV-Ray thread, no jitter, no date):
   # a difference means doc/fig is older than the code, or another CPU's
   # rounding. Reported, not failed.
