@@ -25,15 +25,18 @@ mkdir -p build
 # the lowest priority beside them, on the core a build or a test run leaves
 # idle (a configure step, the last unity batch alone, the serial CGAL Lab
 # session). Each writes build/side-NAME.log, printed when it is waited for;
-# a failed side job fails the script there. Each is a process group of its
-# own (setsid), killed if the script stops early.
+# a failed side job fails the script there. Each is a session of its own
+# (setsid), killed if the script stops early; Linux shares the CPU between
+# sessions first ("autogroups"), so each also lowers its session's priority
+# (/proc/self/autogroup), or it would take half the CPU from the builds.
 side_names=()
 side_pids=()
 side() {
   local name=$1
   shift
   phase "side job $name started (build/side-$name.log)"
-  setsid -w nice -n 19 "$@" >"build/side-$name.log" 2>&1 &
+  setsid -w bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true; exec nice -n 19 "$@"' side "$@" \
+    >"build/side-$name.log" 2>&1 &
   side_names+=("$name")
   side_pids+=($!)
 }
