@@ -29,32 +29,25 @@ mkdir -p build
 # (setsid), killed if the script stops early; Linux shares the CPU between
 # sessions first ("autogroups"), so each also lowers its session's priority
 # (/proc/self/autogroup), or it would take half the CPU from the builds.
-side_names=()
-side_pids=()
+declare -A side_pid=()
 side() {
   local name=$1
   shift
   phase "side job $name started (build/side-$name.log)"
   setsid -w bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true; exec nice -n 19 "$@"' side "$@" \
     >"build/side-$name.log" 2>&1 &
-  side_names+=("$name")
-  side_pids+=($!)
+  side_pid[$name]=$!
 }
 wait_side() {
-  local i status
-  for i in "${!side_names[@]}"; do
-    [ "${side_names[$i]}" = "$1" ] || continue
-    status=0
-    wait "${side_pids[$i]}" || status=$?
-    side_pids[$i]=0
-    cat "build/side-$1.log" >&2
-    [ "$status" -eq 0 ] || { echo "side job $1 failed (exit $status)" >&2; exit 1; }
-    return 0
-  done
+  local status=0
+  wait "${side_pid[$1]}" || status=$?
+  unset "side_pid[$1]"
+  cat "build/side-$1.log" >&2
+  [ "$status" -eq 0 ] || { echo "side job $1 failed (exit $status)" >&2; exit 1; }
 }
 cleanup() {
   local pid
-  for pid in "${side_pids[@]}"; do [ "$pid" != 0 ] && kill -- -"$pid" 2>/dev/null || true; done
+  for pid in "${side_pid[@]}"; do kill -- -"$pid" 2>/dev/null || true; done
 }
 trap cleanup EXIT
 

@@ -4,6 +4,10 @@
 # find_package (run by scripts/test.sh).
 #   test/consumer/run.sh BUILD_DIR
 set -euo pipefail
+if [ $# -ne 1 ] || [ ! -f "$1/cmake_install.cmake" ]; then
+  echo "usage: test/consumer/run.sh BUILD_DIR (a configured and built folder of this project)" >&2
+  exit 2
+fi
 build=$(cd "$1" && pwd)
 cd "$(dirname "$0")"
 prefix=$(mktemp -d)
