@@ -359,6 +359,35 @@ TEMPLATE_TEST_CASE("the filter object reuses its factorization and leaves its in
   CHECK_THROWS_AS(filter.set_settings(st), PME::Invalid_input);
 }
 
+TEST_CASE("a large filter prepares its first iteration while it factors: the same result as run() alone",
+          "[denoising]")
+{
+  // Above the size (65,536 faces) from which the constructor computes the
+  // first iteration's right-hand side on another thread beside the
+  // factorization, for the first run() to take.
+  const PME::Triangle_soup clean = PME::make_cube_sphere(75);
+  REQUIRE(clean.triangles.size() >= 65536);
+  const double edge = PME::mean_edge_length(PME::soup_points(clean), clean.triangles);
+  const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 * edge, 5);
+  const Surface_mesh m = make_mesh<Surface_mesh>(noisy);
+  PME::Normal_filter_settings st;
+  st.iterations = 2;
+  PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+  const PME::Point_matrix A = filter.run(); // the first iteration from the constructor's right-hand side
+  const PME::Point_matrix B = filter.run(); // every iteration computed by run()
+  CHECK(A == B);
+  CHECK(max_row_distance(A, PME::soup_points(noisy)) > 0.1 * edge);
+  // Settings changed between the constructor and the first run: the
+  // constructor's right-hand side is not used.
+  PME::Normal_driven_filter<Surface_mesh> changed(m, st);
+  st.bilateral = false;
+  changed.set_settings(st);
+  const PME::Point_matrix C = changed.run();
+  const PME::Normal_driven_filter<Surface_mesh> fresh(m, st);
+  CHECK(C == fresh.run());
+  CHECK(max_row_distance(C, A) > 1e-3 * edge);
+}
+
 TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surface", "[denoising]")
 {
   // A flat grid with one face tilted (its vertex 5 lifted): which filtered

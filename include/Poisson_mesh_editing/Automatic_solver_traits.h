@@ -9,6 +9,7 @@
 
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/memory.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
@@ -23,13 +24,11 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 #if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
 #endif
 
 namespace Poisson_mesh_editing {
@@ -47,39 +46,6 @@ enum class Solver_kind
 };
 
 namespace internal {
-
-// Bytes of memory the system can still give this process: MemAvailable of
-// /proc/meminfo where there is one, otherwise the physical memory; 0 when
-// neither is known.
-inline double available_memory_bytes()
-{
-  std::ifstream meminfo("/proc/meminfo");
-  std::string key;
-  double kib = 0.0;
-  std::string unit;
-  while(meminfo >> key >> kib >> unit)
-    if(key == "MemAvailable:") return kib * 1024.0;
-#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  if(pages > 0 && page > 0) return double(pages) * double(page);
-#endif
-  return 0.0;
-}
-
-// Bytes this process holds in memory (resident set, /proc/self/statm); 0
-// where it is not known.
-inline double resident_memory_bytes()
-{
-  std::ifstream statm("/proc/self/statm");
-  double size = 0.0, resident = 0.0;
-  if(!(statm >> size >> resident)) return 0.0;
-#if defined(_SC_PAGESIZE)
-  const long page = sysconf(_SC_PAGESIZE);
-  return page > 0 ? resident * double(page) : 0.0;
-#else
-  return resident * 4096.0;
-#endif
-}
 
 // The default budget of the automatic choice: the factor may take what keeps
 // this process within `share` of the memory it can reach (what it holds

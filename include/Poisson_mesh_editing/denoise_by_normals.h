@@ -71,7 +71,11 @@ public:
     : Normal_driven_filter(tm, settings_of(np), np)
   {}
 
-  /// Reads the whole of `tm` and factors the system.
+  /// Reads the whole of `tm` and factors the system. On a mesh of 65,536
+  /// faces or more (and while that takes at most 5% of the memory the
+  /// process can reach), the first iteration's right-hand side is computed
+  /// on a second thread while the system is factored, and kept for the
+  /// first `run()` (the same result, to the bit, as computing it there).
   /// \param tm the mesh to filter (read only; see `apply()`)
   /// \param settings the filter's settings (checked)
   /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`,

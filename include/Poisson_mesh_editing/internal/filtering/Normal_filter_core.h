@@ -15,6 +15,7 @@
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/filter_settings.h>
+#include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
@@ -33,9 +34,11 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <future>
 #include <initializer_list>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -67,8 +70,6 @@ public:
     if(!(mean_edge_ > 0.0)) throw Invalid_input("mesh: no edge of positive length");
 
     ops_ = std::make_unique<Discrete_operators>(X0_, F);
-    adjacency_ = face_adjacency_lists(F);
-    build_patches();
 
     std::vector<char> on_region(n(), 0);
     for(std::size_t f = 0; f < F.size(); ++f)
@@ -85,14 +86,42 @@ public:
       for(std::size_t f = 0; f < F.size(); ++f)
         for(int c = 0; c < 3; ++c) screening[std::size_t(F[f][c])] += mu * ops_->area(f) / 3.0;
     }
+
+    // What the filter needs and the factorization does not: the face
+    // adjacency, the patches, whether the input is clean and, if not, the
+    // first iteration's right-hand side (it depends only on the input and
+    // the settings; the first run() takes it). On a large mesh this runs on
+    // another thread while the system is assembled and factored (ordering
+    // and factoring leave most of the second core idle), if what it
+    // allocates is a small share of the memory this process can reach: the
+    // automatic solver's budget, read while it factors, then moves by at
+    // most that share, and a mesh near the memory's limit keeps the peak it
+    // had (the filter's buffers after the factorization's transients, not
+    // beside them). The future is a local: if factoring throws, its
+    // destructor waits for the thread before the members go.
+    auto prepare_filter = [this] {
+      adjacency_ = face_adjacency_lists(F_);
+      build_patches();
+      report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
+      if(clean()) return;
+      Workspace ws;
+      Face_map_guidance::Workspace guidance;
+      iteration_rhs(X0_, ws, guidance, first_rhs_);
+    };
+    std::future<void> prepared;
+    if(F.size() >= overlap_threshold &&
+       overlap_bytes_per_face * double(F.size()) <=
+         overlap_memory_share * (internal::resident_memory_bytes() + internal::available_memory_bytes()))
+      prepared = std::async(std::launch::async, prepare_filter);
+    else prepare_filter();
     solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, fixed, screening, traits);
+    if(prepared.valid()) prepared.get();
 
     report_.degenerate_faces = ops_->degenerate_faces().size();
     report_.components = ops_->number_of_components();
     report_.mean_edge_length = mean_edge_;
     report_.solver = solver_->solver_description();
     report_.moved_vertices = std::size_t(std::count(fixed.begin(), fixed.end(), false));
-    report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
   }
 
   Normal_filter_core(const Normal_filter_core&) = delete;
@@ -116,14 +145,7 @@ public:
     Eigen::MatrixXd rhs, x;
     for(std::size_t it = 0; it < total; ++it)
     {
-      const std::vector<Eigen::Vector3d> n0 = face_normals(X, F_);
-      const std::vector<Eigen::Vector3d> target = filter_from(X, n0, ws);
-      rhs.setZero(Eigen::Index(n()), 3);
-      add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
-        if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
-          return Eigen::Matrix3d::Identity();
-        return minimal_rotation(n0[f], target[f]);
-      }, rhs, 0, guidance);
+      if(it != 0 || !take_first_rhs(rhs)) iteration_rhs(X, ws, guidance, rhs);
       x = X;
       solver_->solve(rhs, x);
       X = x;
@@ -142,6 +164,10 @@ public:
 
   void set_settings(const Normal_filter_settings& s)
   {
+    {
+      const std::lock_guard<std::mutex> lock(first_rhs_mutex_);
+      first_rhs_.resize(0, 0); // computed with the old settings
+    }
     check_filter_settings(s);
     if(s.anchoring != settings_.anchoring ||
        (s.anchoring == Anchoring::Screened && s.screening_weight != settings_.screening_weight))
@@ -220,6 +246,43 @@ private:
   };
 
   std::size_t n() const { return std::size_t(X0_.rows()); }
+
+  // The right-hand side of an iteration from the shape X: the divergence
+  // of the input's gradients turned, face by face, by the minimal rotation
+  // from the face's normal in X to its filtered normal.
+  void iteration_rhs(const Point_matrix& X, Workspace& ws, Face_map_guidance::Workspace& guidance,
+                     Eigen::MatrixXd& rhs) const
+  {
+    const std::vector<Eigen::Vector3d> n0 = face_normals(X, F_);
+    const std::vector<Eigen::Vector3d> target = filter_from(X, n0, ws);
+    rhs.setZero(Eigen::Index(n()), 3);
+    add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
+      if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
+        return Eigen::Matrix3d::Identity();
+      return minimal_rotation(n0[f], target[f]);
+    }, rhs, 0, guidance);
+  }
+
+  // Moves the first iteration's right-hand side computed by the
+  // constructor into rhs; false if there is none (a small mesh, a later
+  // run, or settings changed since).
+  bool take_first_rhs(Eigen::MatrixXd& rhs) const
+  {
+    const std::lock_guard<std::mutex> lock(first_rhs_mutex_);
+    if(first_rhs_.size() == 0) return false;
+    rhs = std::move(first_rhs_);
+    first_rhs_.resize(0, 0);
+    return true;
+  }
+
+  // Faces from which the constructor prepares the filter beside the
+  // factorization (below, a thread costs more than it saves).
+  static constexpr std::size_t overlap_threshold = 1u << 16;
+  // What the filter's preparation allocates per face, about (its buffers,
+  // the patches and the adjacency: 350 bytes counted), and the largest
+  // share of the reachable memory it may take beside the factorization.
+  static constexpr double overlap_bytes_per_face = 400.0;
+  static constexpr double overlap_memory_share = 0.05;
 
   // Every edge with a region face on a side is flat or a sharp feature (see
   // Normal_filter_settings::clean_feature_angle); no face is degenerate.
@@ -509,6 +572,9 @@ private:
   double mean_edge_ = 0.0;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   Filter_report report_;
+  // The first iteration's right-hand side, until a run takes it (empty: none).
+  mutable Eigen::MatrixXd first_rhs_;
+  mutable std::mutex first_rhs_mutex_;
 };
 
 } // namespace internal
