@@ -28,8 +28,6 @@
 #include <optional>
 #include <string>
 #include <vector>
-#if defined(__unix__) || defined(__APPLE__)
-#endif
 
 namespace Poisson_mesh_editing {
 

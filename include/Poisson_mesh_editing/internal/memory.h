@@ -8,8 +8,9 @@
 
 #include <fstream>
 #include <string>
-
+#if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
+#endif
 
 namespace Poisson_mesh_editing {
 namespace internal {

@@ -92,7 +92,7 @@ public:
     // first iteration's right-hand side (it depends only on the input and
     // the settings; the first run() takes it). On a large mesh this runs on
     // another thread while the system is assembled and factored (ordering
-    // and factoring leave most of the second core idle), if what it
+    // and factoring make little use of the second core), if what it
     // allocates is a small share of the memory this process can reach: the
     // automatic solver's budget, read while it factors, then moves by at
     // most that share, and a mesh near the memory's limit keeps the peak it
@@ -164,15 +164,15 @@ public:
 
   void set_settings(const Normal_filter_settings& s)
   {
-    {
-      const std::lock_guard<std::mutex> lock(first_rhs_mutex_);
-      first_rhs_.resize(0, 0); // computed with the old settings
-    }
     check_filter_settings(s);
     if(s.anchoring != settings_.anchoring ||
        (s.anchoring == Anchoring::Screened && s.screening_weight != settings_.screening_weight))
       throw Invalid_input("normal filter: the anchoring and the screening weight are factored into the matrix; "
                           "build a new filter to change them");
+    {
+      const std::lock_guard<std::mutex> lock(first_rhs_mutex_);
+      first_rhs_.resize(0, 0); // computed with the old settings
+    }
     settings_ = s;
     report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
   }
