@@ -345,8 +345,19 @@ TEMPLATE_TEST_CASE("solver: a screened solve is the least-squares fit with a pul
   CHECK(x.row(3) == X0.row(3));
   // Identity guidance and the pull toward the mesh itself: the mesh comes back.
   Eigen::MatrixXd y = X0;
-  solver.solve(PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), Matrix3d::Identity())), y);
+  const Eigen::MatrixXd identity_rhs =
+    PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), Matrix3d::Identity()));
+  solver.solve(identity_rhs, y);
   CHECK(max_row_distance(y, X0) < 1e-12 * bbox_diagonal(X0));
+  // With buffers kept from solve to solve (whatever they held before, here
+  // another size): the same solutions, bit for bit.
+  PME::Poisson_solver<>::Solve_buffers buffers;
+  buffers.xf = Eigen::MatrixXd::Constant(2, 5, 7.0);
+  Eigen::MatrixXd x2 = X0, y2 = X0;
+  solver.solve(rhs, x2, buffers);
+  solver.solve(identity_rhs, y2, buffers);
+  CHECK(x2 == x);
+  CHECK(y2 == y);
   // Bad weights are named.
   s[5] = -1.0;
   CHECK_THROWS_WITH(PME::Poisson_solver<>(ops, fixed, s), Catch::Matchers::Contains("vertex 5"));

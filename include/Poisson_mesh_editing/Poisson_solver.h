@@ -181,6 +181,23 @@ public:
   /// then left as it was.
   void solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) const
   {
+    Solve_buffers buffers;
+    solve(rhs, x, buffers);
+  }
+
+  /// The reduced system's right-hand side and solution of a `solve()`,
+  /// kept by a caller that solves again and again (the iterations of a
+  /// filter, the frames of a morph): a solve then finds their storage, and
+  /// its pages, in place. One per thread that solves.
+  struct Solve_buffers
+  {
+    Eigen::MatrixXd b;  ///< the right-hand side of the unknowns
+    Eigen::MatrixXd xf; ///< their values: the starting guess, then the solution
+  };
+
+  /// `solve(rhs, x)` with its work buffers in `buffers`.
+  void solve(const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, Solve_buffers& buffers) const
+  {
     if(std::size_t(rhs.rows()) != n_ || std::size_t(x.rows()) != n_ || rhs.cols() != x.cols())
       throw Invalid_input("Poisson_solver::solve: sizes " + std::to_string(rhs.rows()) + "x" +
                           std::to_string(rhs.cols()) + " (rhs) and " + std::to_string(x.rows()) +
@@ -188,10 +205,12 @@ public:
                           std::to_string(n_) + " vertices");
     const Eigen::Index k = rhs.cols();
     const Eigen::MatrixXd target_mean = gauge_component_sums(x);
-    const Eigen::MatrixXd b = reduced_rhs(rhs, x);
+    Eigen::MatrixXd& b = buffers.b;
+    reduced_rhs(rhs, x, b);
     // The values passed in, as a starting guess for an iterative model (a
     // factorization ignores them).
-    Eigen::MatrixXd xf = x(free_list_, Eigen::all);
+    Eigen::MatrixXd& xf = buffers.xf;
+    xf = x(free_list_, Eigen::all);
     if(!free_list_.empty() && (!traits_.solve(b, xf) || !xf.allFinite()))
       throw Solver_failure(std::string("Poisson_solver::solve: the ") + std::string(traits_.name()) +
                            " back-substitution failed");
@@ -215,10 +234,18 @@ public:
   /// way (the benchmarks' conjugate-gradient baseline).
   Eigen::MatrixXd reduced_rhs(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& x) const
   {
-    Eigen::MatrixXd b = rhs(free_list_, Eigen::all);
+    Eigen::MatrixXd b;
+    reduced_rhs(rhs, x, b);
+    return b;
+  }
+
+  /// `reduced_rhs(rhs, x)` written into `b` (its storage reused when it has
+  /// the size already).
+  void reduced_rhs(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& x, Eigen::MatrixXd& b) const
+  {
+    b = rhs(free_list_, Eigen::all);
     if(B_.nonZeros() > 0) b.noalias() -= B_ * x(fixed_list_, Eigen::all);
     if(screening_.size() > 0) b += screening_.asDiagonal() * x(free_list_, Eigen::all);
-    return b;
   }
 
   /// Number of vertices of the domain.

@@ -128,10 +128,12 @@ inline double surface_area(const Point_matrix& X, const std::vector<Triangle>& f
 }
 
 /// \ingroup PkgPoissonMeshEditingMeasures
-/// Unit normals of the triangles (zero for a degenerate one).
-inline std::vector<Eigen::Vector3d> face_normals(const Point_matrix& X, const std::vector<Triangle>& faces)
+/// Unit normals of the triangles (zero for a degenerate one), written into
+/// `n` (resized; its storage is reused when it has the size already, for a
+/// caller that computes them on every iteration).
+inline void face_normals(const Point_matrix& X, const std::vector<Triangle>& faces, std::vector<Eigen::Vector3d>& n)
 {
-  std::vector<Eigen::Vector3d> n(faces.size());
+  n.resize(faces.size());
   for(std::size_t f = 0; f < faces.size(); ++f)
   {
     const Triangle& t = faces[f];
@@ -139,6 +141,14 @@ inline std::vector<Eigen::Vector3d> face_normals(const Point_matrix& X, const st
     const double l = c.norm();
     n[f] = l > 0.0 ? Eigen::Vector3d(c / l) : Eigen::Vector3d::Zero();
   }
+}
+
+/// \ingroup PkgPoissonMeshEditingMeasures
+/// Unit normals of the triangles (zero for a degenerate one).
+inline std::vector<Eigen::Vector3d> face_normals(const Point_matrix& X, const std::vector<Triangle>& faces)
+{
+  std::vector<Eigen::Vector3d> n;
+  face_normals(X, faces, n);
   return n;
 }
 

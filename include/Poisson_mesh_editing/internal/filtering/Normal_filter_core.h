@@ -143,11 +143,12 @@ public:
     Workspace ws;
     Face_map_guidance::Workspace guidance;
     Eigen::MatrixXd rhs, x;
+    typename Poisson_solver<SolverTraits>::Solve_buffers buffers;
     for(std::size_t it = 0; it < total; ++it)
     {
       if(it != 0 || !take_first_rhs(rhs)) iteration_rhs(X, ws, guidance, rhs);
       x = X;
-      solver_->solve(rhs, x);
+      solver_->solve(rhs, x, buffers);
       X = x;
       if(progress) progress(it + 1, total);
     }
@@ -157,7 +158,10 @@ public:
   std::vector<Eigen::Vector3d> filter_normals(const Point_matrix& X) const
   {
     Workspace ws;
-    return filter_from(X, face_normals(X, F_), ws);
+    face_normals(X, F_, ws.input);
+    std::vector<Eigen::Vector3d> filtered;
+    filter_from(X, ws.input, ws, filtered);
+    return filtered;
   }
 
   const Normal_filter_settings& settings() const { return settings_; }
@@ -237,6 +241,9 @@ private:
   {
     std::vector<Face_site> site;
     std::vector<Face_normals> normals;
+    // an iteration's face normals and their filtered values (kept, as the
+    // rest, so that a later iteration finds their pages in place)
+    std::vector<Eigen::Vector3d> input, filtered;
     std::vector<Eigen::Vector3d> next, guide, mean, small_mean;
     std::vector<double> spread, small_spread;
 #ifdef PME_HAS_TBB
@@ -253,8 +260,10 @@ private:
   void iteration_rhs(const Point_matrix& X, Workspace& ws, Face_map_guidance::Workspace& guidance,
                      Eigen::MatrixXd& rhs) const
   {
-    const std::vector<Eigen::Vector3d> n0 = face_normals(X, F_);
-    const std::vector<Eigen::Vector3d> target = filter_from(X, n0, ws);
+    face_normals(X, F_, ws.input);
+    filter_from(X, ws.input, ws, ws.filtered);
+    const std::vector<Eigen::Vector3d>& n0 = ws.input;
+    const std::vector<Eigen::Vector3d>& target = ws.filtered;
     rhs.setZero(Eigen::Index(n()), 3);
     add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
       if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
@@ -305,10 +314,12 @@ private:
     return true;
   }
 
-  // filter_normals(X) from the unit normals of X, already computed.
-  std::vector<Eigen::Vector3d> filter_from(const Point_matrix& X, std::vector<Eigen::Vector3d> normals,
-                                           Workspace& ws) const
+  // filter_normals(X) from the unit normals of X, already computed, into
+  // `normals` (not one of ws's buffers but `filtered`).
+  void filter_from(const Point_matrix& X, const std::vector<Eigen::Vector3d>& input, Workspace& ws,
+                   std::vector<Eigen::Vector3d>& normals) const
   {
+    normals.assign(input.begin(), input.end());
     const std::vector<Triangle>& F = F_;
     const std::size_t nf = F.size();
     // Per face, what a neighbour's test and weight read, packed: the
@@ -428,7 +439,6 @@ private:
       });
       normals.swap(next);
     }
-    return normals;
   }
 
   // A function on [lo, hi] sampled at 8,193 points, linearly interpolated.
