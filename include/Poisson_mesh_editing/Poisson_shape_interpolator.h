@@ -238,17 +238,19 @@ public:
   {
     for(double t : times) check_time(t);
     batch = std::max<std::size_t>(1, batch);
-    // Buffers live across batches: fresh large allocations page-fault on
-    // every frame, which costs as much as the solve on a 1M-vertex mesh.
+    // Buffers live across batches (the solve's too): fresh large
+    // allocations page-fault on every frame, which costs as much as the
+    // solve on a 1M-vertex mesh.
     Eigen::MatrixXd rhs, x;
     Point_matrix X;
+    typename Poisson_solver<SolverTraits>::Solve_buffers buffers;
     for(std::size_t start = 0; start < times.size(); start += batch)
     {
       const std::size_t m = std::min(batch, times.size() - start);
       rhs.setZero(Eigen::Index(n()), Eigen::Index(3 * m));
       x.resize(Eigen::Index(n()), Eigen::Index(3 * m));
       for(std::size_t j = 0; j < m; ++j) add_frame(times[start + j], rhs, x, Eigen::Index(3 * j));
-      solver_->solve(rhs, x);
+      solver_->solve(rhs, x, buffers);
       for(std::size_t j = 0; j < m; ++j)
       {
         X = x.middleCols(Eigen::Index(3 * j), 3);

@@ -75,7 +75,8 @@ public:
   /// faces or more (and while that takes at most 5% of the memory the
   /// process can reach), the first iteration's right-hand side is computed
   /// on a second thread while the system is factored, and kept for the
-  /// first `run()` (the same result, to the bit, as computing it there).
+  /// first `run()` with the filter's buffers that computed it (about 250
+  /// bytes per face; the same result, to the bit, as computing it there).
   /// \param tm the mesh to filter (read only; see `apply()`)
   /// \param settings the filter's settings (checked)
   /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`,

@@ -104,9 +104,11 @@ public:
       build_patches();
       report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
       if(clean()) return;
-      Workspace ws;
-      Face_map_guidance::Workspace guidance;
-      iteration_rhs(X0_, ws, guidance, first_rhs_);
+      // Its buffers are kept for the first run(), which would otherwise
+      // allocate them again and fault their pages in anew.
+      auto ws = std::make_unique<Prepared_buffers>();
+      iteration_rhs(X0_, ws->filter, ws->guidance, first_rhs_);
+      prepared_buffers_ = std::move(ws);
     };
     std::future<void> prepared;
     if(F.size() >= overlap_threshold &&
@@ -140,13 +142,15 @@ public:
     }
     // The per-face buffers live through the iterations: allocated afresh,
     // their pages would be faulted in again on every pass.
-    Workspace ws;
-    Face_map_guidance::Workspace guidance;
+    Prepared_buffers kept;
+    Workspace& ws = kept.filter;
+    Face_map_guidance::Workspace& guidance = kept.guidance;
     Eigen::MatrixXd rhs, x;
+    const bool prepared = take_prepared(rhs, kept);
     typename Poisson_solver<SolverTraits>::Solve_buffers buffers;
     for(std::size_t it = 0; it < total; ++it)
     {
-      if(it != 0 || !take_first_rhs(rhs)) iteration_rhs(X, ws, guidance, rhs);
+      if(it != 0 || !prepared) iteration_rhs(X, ws, guidance, rhs);
       x = X;
       solver_->solve(rhs, x, buffers);
       X = x;
@@ -272,12 +276,25 @@ private:
     }, rhs, 0, guidance);
   }
 
-  // Moves the first iteration's right-hand side computed by the
-  // constructor into rhs; false if there is none (a small mesh, a later
-  // run, or settings changed since).
-  bool take_first_rhs(Eigen::MatrixXd& rhs) const
+  // What the constructor's preparation filled, for the first run().
+  struct Prepared_buffers
+  {
+    Workspace filter;
+    Face_map_guidance::Workspace guidance;
+  };
+
+  // Moves the buffers of the constructor's preparation into `buffers` (if
+  // no run took them yet: they do not depend on the settings) and the first
+  // iteration's right-hand side into rhs; false if there is no right-hand
+  // side (a small mesh, a later run, or settings changed since).
+  bool take_prepared(Eigen::MatrixXd& rhs, Prepared_buffers& buffers) const
   {
     const std::lock_guard<std::mutex> lock(first_rhs_mutex_);
+    if(prepared_buffers_)
+    {
+      buffers = std::move(*prepared_buffers_);
+      prepared_buffers_.reset();
+    }
     if(first_rhs_.size() == 0) return false;
     rhs = std::move(first_rhs_);
     first_rhs_.resize(0, 0);
@@ -582,8 +599,10 @@ private:
   double mean_edge_ = 0.0;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   Filter_report report_;
-  // The first iteration's right-hand side, until a run takes it (empty: none).
+  // The first iteration's right-hand side, until a run takes it (empty:
+  // none), and the buffers that computed it.
   mutable Eigen::MatrixXd first_rhs_;
+  mutable std::unique_ptr<Prepared_buffers> prepared_buffers_;
   mutable std::mutex first_rhs_mutex_;
 };
 
