@@ -100,7 +100,48 @@ public:
 };
 
 #ifdef PME_HAS_CHOLMOD
-using Automatic_cholmod = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
+// CHOLMOD's decomposition with a back-substitution that keeps its solution
+// and work arrays from solve to solve (cholmod_solve2): Eigen's solve()
+// calls cholmod_solve, which allocates them afresh each time, so that their
+// pages (several times n x k doubles) are faulted in again on every
+// iteration of a filter or frame of a morph.
+class Automatic_cholmod : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>
+{
+public:
+  Automatic_cholmod() = default;
+  Automatic_cholmod(const Automatic_cholmod&) = delete;
+  Automatic_cholmod& operator=(const Automatic_cholmod&) = delete;
+  ~Automatic_cholmod()
+  {
+    for(cholmod_dense** d : {&x_, &y_, &e_})
+      if(*d) cholmod_free_dense(d, &this->cholmod());
+  }
+
+  // A X = B for every column of B (after a successful factorization);
+  // false if CHOLMOD fails. Not for concurrent calls (nor is Eigen's).
+  bool solve_into(const Eigen::MatrixXd& B, Eigen::MatrixXd& X)
+  {
+    if(!this->m_cholmodFactor || B.rows() != Eigen::Index(this->m_cholmodFactor->n)) return false;
+    cholmod_dense b;
+    b.nrow = std::size_t(B.rows());
+    b.ncol = std::size_t(B.cols());
+    b.nzmax = b.nrow * b.ncol;
+    b.d = b.nrow;
+    b.x = const_cast<double*>(B.data()); // read only (CHOLMOD's interface is not const)
+    b.z = nullptr;
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    if(!cholmod_solve2(CHOLMOD_A, this->m_cholmodFactor, &b, nullptr, &x_, nullptr, &y_, &e_, &this->cholmod()) || !x_)
+      return false;
+    X = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(x_->x), B.rows(), B.cols());
+    return true;
+  }
+
+private:
+  cholmod_dense* x_ = nullptr; // the solution, then CHOLMOD's work arrays
+  cholmod_dense* y_ = nullptr;
+  cholmod_dense* e_ = nullptr;
+};
 #endif
 
 } // namespace internal
@@ -272,8 +313,7 @@ public:
 #ifdef PME_HAS_CHOLMOD
     if(s.cholmod)
     {
-      X = s.cholmod->solve(B);
-      return s.cholmod->info() == Eigen::Success;
+      return s.cholmod->info() == Eigen::Success && s.cholmod->solve_into(B, X);
     }
 #endif
     if(s.ldlt)
