@@ -1,14 +1,14 @@
 find_package(Boost REQUIRED COMPONENTS program_options)
 
-# The tools that solve offer --solver petsc when PETSc is found (below).
-set(pme_petsc_tools pme_morph pme_denoise pme_deform pme_merge)
-set(pme_option_tools pme_morph pme_denoise pme_deform pme_merge)
+# The tools that solve: they parse their options with Boost.Program_options
+# and offer --solver petsc when PETSc is found (below).
+set(pme_solver_tools pme_morph pme_denoise pme_deform pme_merge)
 
 # One translation unit for every program of this folder (the project's own
 # build; doc/layout.md, "The programs in one translation unit"). Each program
 # instantiates the same engine, readers and solver for Surface_mesh, and the
-# tools the algorithms of the examples: twelve compiles took 446 CPU-seconds
-# (two side by side), the batch 95 s. pme_programs.cpp (generated below)
+# tools the algorithms of the examples: the twelve sources compiled one by
+# one in 433 s, the batch in 99 s. pme_programs.cpp (generated below)
 # includes every header the sources include, then each source inside a
 # namespace of its own (pme_program_NAME, so that their file-local names do not
 # meet), and defines pme_run_NAME(argc, argv), which calls that source's
@@ -25,7 +25,8 @@ if(PME_BUILD_MANUAL_EXAMPLES)
   list(APPEND pme_programs engine_reconstruct interpolate_two_shapes local_morph denoise_mesh deform_bar merge_parts)
 endif()
 
-# pme_program_requirements(target scope): what a program (or the batch) needs.
+# pme_program_requirements(target scope with_petsc): what a program (or the
+# batch) needs.
 function(pme_program_requirements target scope with_petsc)
   pme_warnings(${target})
   # PETSc's compile flags (-D_FORTIFY_SOURCE=2) do not fit the precompiled
@@ -86,20 +87,22 @@ if(PME_PROGRAM_BATCH)
     file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/main_${name}.cpp" CONTENT "${main}" @ONLY)
     add_executable(${name} "${CMAKE_CURRENT_BINARY_DIR}/main_${name}.cpp")
     target_link_libraries(${name} PRIVATE pme_programs)
-    # The libraries a program does not call (PETSc for pme_compare) are not loaded.
+    # --as-needed drops a library no kept object refers to (MPI's C++
+    # bindings); PETSc stays even where unused, as the linker resolves symbols
+    # before it collects the unused sections (doc/layout.md).
     target_link_options(${name} PRIVATE LINKER:--gc-sections LINKER:--as-needed)
   endforeach()
 else()
   foreach(name ${pme_programs})
     add_executable(${name} ${name}.cpp)
     set(with_petsc OFF)
-    if(PME_HAS_PETSC AND name IN_LIST pme_petsc_tools)
-      set(with_petsc ON)
-      target_link_libraries(${name} PRIVATE PME::PETSc)
+    if(name IN_LIST pme_solver_tools)
+      target_link_libraries(${name} PRIVATE Boost::program_options)
+      if(PME_HAS_PETSC)
+        set(with_petsc ON)
+        target_link_libraries(${name} PRIVATE PME::PETSc)
+      endif()
     endif()
     pme_program_requirements(${name} PRIVATE ${with_petsc})
-    if(name IN_LIST pme_option_tools)
-      target_link_libraries(${name} PRIVATE Boost::program_options)
-    endif()
   endforeach()
 endif()

@@ -331,8 +331,9 @@ private:
     return true;
   }
 
-  // filter_normals(X) from the unit normals of X, already computed, into
-  // `normals` (not one of ws's buffers but `filtered`).
+  // filter_normals(X) from the unit normals `input` of X, already
+  // computed, into `normals` (which may be ws.filtered, but no other of
+  // ws's buffers: the passes swap it with ws.next).
   void filter_from(const Point_matrix& X, const std::vector<Eigen::Vector3d>& input, Workspace& ws,
                    std::vector<Eigen::Vector3d>& normals) const
   {
