@@ -364,6 +364,88 @@ TEMPLATE_TEST_CASE("solver: a screened solve is the least-squares fit with a pul
   CHECK_THROWS_AS(PME::Poisson_solver<>(ops, fixed, std::vector<double>(2, 1.0)), PME::Invalid_input);
 }
 
+// The cotangent Laplacian and the reduced matrix as triplet lists in face
+// order give them: the references of the column-by-column assembly.
+Eigen::SparseMatrix<double> laplacian_by_triplets(const PME::Discrete_operators& ops)
+{
+  std::vector<Eigen::Triplet<double>> t;
+  for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
+  {
+    if(ops.area(f) == 0.0) continue;
+    const Matrix3d K = ops.area(f) * ops.hat_gradients(f).transpose() * ops.hat_gradients(f);
+    for(int a = 0; a < 3; ++a)
+      for(int b = 0; b < 3; ++b) t.emplace_back(ops.faces()[f][a], ops.faces()[f][b], K(a, b));
+  }
+  Eigen::SparseMatrix<double> L(Eigen::Index(ops.number_of_vertices()), Eigen::Index(ops.number_of_vertices()));
+  L.setFromTriplets(t.begin(), t.end());
+  return L;
+}
+
+// Entry for entry, pattern included.
+bool same_sparse(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b)
+{
+  if(a.rows() != b.rows() || a.cols() != b.cols() || a.nonZeros() != b.nonZeros()) return false;
+  for(Eigen::Index k = 0; k < a.outerSize(); ++k)
+  {
+    Eigen::SparseMatrix<double>::InnerIterator i(a, k), j(b, k);
+    for(; i && j; ++i, ++j)
+      if(i.row() != j.row() || i.value() != j.value()) return false;
+    if(i || j) return false;
+  }
+  return true;
+}
+
+TEST_CASE("operators and solver: the column-by-column assembly equals the triplet sums, entry for entry", "[engine]")
+{
+  // A grid large enough for the parallel loops, with a sliver (zero area),
+  // a face naming a vertex twice and a vertex on no face.
+  PME::Triangle_soup s = PME::make_grid(60, 50);
+  s.points[1] = 0.5 * (s.points[0] + s.points[62]);
+  s.triangles.push_back({{5, 5, 6}});
+  s.points.push_back(Vector3d(3.0, 3.0, 1.0));
+  const PME::Point_matrix X = PME::soup_points(s);
+  const PME::Discrete_operators ops(X, s.triangles);
+  REQUIRE(ops.number_of_faces() > PME::internal::parallel_threshold);
+  REQUIRE(ops.degenerate_faces().size() == 2);
+  const Eigen::SparseMatrix<double>& L = ops.cotangent_laplacian();
+  CHECK(same_sparse(L, laplacian_by_triplets(ops)));
+  const Eigen::Index lone = X.rows() - 1;
+  CHECK(L.col(lone).nonZeros() == 0);
+
+  // The reduced matrix: the free rows and columns, the screening added on
+  // the diagonal after L's entry (or alone, at the vertex on no face).
+  const std::size_t n = ops.number_of_vertices();
+  std::vector<bool> fixed(n, false);
+  fixed[3] = fixed[200] = fixed[n - 2] = true;
+  std::vector<double> weight(n, 0.0);
+  for(std::size_t i = 0; i < n; ++i) weight[i] = i % 5 == 0 ? 0.0 : 0.01 * double(1 + i % 3);
+  weight[std::size_t(lone)] = 0.5;
+  for(bool screened : {false, true})
+  {
+    // Without screening the vertex on no face is a component of its own
+    // with no constraint: the solver pins it (its gauge).
+    std::vector<int> free_index(n, -1);
+    int m = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!fixed[i] && (screened || Eigen::Index(i) != lone)) free_index[i] = m++;
+    std::vector<Eigen::Triplet<double>> t;
+    for(Eigen::Index c = 0; c < L.outerSize(); ++c)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(L, c); it; ++it)
+        if(free_index[std::size_t(it.row())] >= 0 && free_index[std::size_t(c)] >= 0)
+          t.emplace_back(free_index[std::size_t(it.row())], free_index[std::size_t(c)], it.value());
+    if(screened)
+      for(std::size_t i = 0; i < n; ++i)
+        if(free_index[i] >= 0 && weight[i] > 0.0) t.emplace_back(free_index[i], free_index[i], weight[i]);
+    Eigen::SparseMatrix<double> reference(m, m);
+    reference.setFromTriplets(t.begin(), t.end());
+    const PME::Poisson_solver<> solver(ops, fixed, screened ? weight : std::vector<double>());
+    CHECK(solver.gauge_vertices().size() == (screened ? 0u : 1u));
+    CHECK(solver.number_of_unknowns() == std::size_t(m));
+    CHECK(same_sparse(solver.reduced_matrix(), reference));
+    if(screened) CHECK(solver.reduced_matrix().coeff(m - 1, m - 1) == 0.5);
+  }
+}
+
 TEST_CASE("engine: the domain as its own guidance source equals the general form, block by block", "[engine]")
 {
   // More faces than one block of the parallel scatter (65,536), so that

@@ -107,6 +107,8 @@ public:
 // iteration of a filter or frame of a morph.
 class Automatic_cholmod : public Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>
 {
+  using Base = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
+
 public:
   Automatic_cholmod() = default;
   Automatic_cholmod(const Automatic_cholmod&) = delete;
@@ -115,6 +117,19 @@ public:
   {
     for(cholmod_dense** d : {&x_, &y_, &e_})
       if(*d) cholmod_free_dense(d, &this->cholmod());
+  }
+
+  // Eigen's factorize(A), with the numeric factor's storage allocated
+  // first and advised to come in huge pages (internal::advise_huge_pages):
+  // CHOLMOD would allocate it inside the factorization and fill its pages
+  // (8 bytes per factor nonzero) one fault at a time.
+  void factorize(const Eigen::SparseMatrix<double>& A)
+  {
+    cholmod_factor* L = this->m_cholmodFactor;
+    if(L && L->is_super && L->xtype == CHOLMOD_PATTERN &&
+       cholmod_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, L, &this->cholmod()) && L->x)
+      internal::advise_huge_pages(L->x, L->xsize * sizeof(double));
+    Base::factorize(A);
   }
 
   // A X = B for every column of B (after a successful factorization);

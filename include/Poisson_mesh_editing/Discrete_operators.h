@@ -10,12 +10,16 @@
 #include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
+#include <Poisson_mesh_editing/internal/memory.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -151,20 +155,23 @@ private:
       throw Invalid_input("degenerate_tolerance must be in [0, 1), got " +
                           internal::number_text(degenerate_tolerance));
     const std::size_t nf = faces_.size();
-    areas_.assign(nf, 0.0);
-    normals_.assign(nf, Eigen::Vector3d::Zero());
-    grads_.assign(nf, Eigen::Matrix3d::Zero());
     for(std::size_t f = 0; f < nf; ++f)
-    {
-      const Triangle& t = faces_[f];
       for(int c = 0; c < 3; ++c)
-        if(t[c] < 0 || std::size_t(t[c]) >= n_)
-          throw Invalid_input("face " + std::to_string(f) + " refers to vertex " +
-                              std::to_string(t[c]) + ", out of range");
+        if(faces_[f][c] < 0 || std::size_t(faces_[f][c]) >= n_)
+          throw Invalid_input("face " + std::to_string(f) + " refers to vertex " + std::to_string(faces_[f][c]) +
+                              ", out of range");
+    internal::assign_large(areas_, nf, 0.0);
+    internal::assign_large(normals_, nf, Eigen::Vector3d(Eigen::Vector3d::Zero()));
+    internal::assign_large(grads_, nf, Eigen::Matrix3d(Eigen::Matrix3d::Zero()));
+    // Face by face, in parallel on large meshes (each writes its own
+    // entries); the degenerate faces are flagged, then listed in order.
+    std::vector<char> degenerate(nf, 0);
+    internal::for_each_index(nf, [&](std::size_t f) {
+      const Triangle& t = faces_[f];
       if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
       {
-        degenerate_.push_back(int(f));
-        continue;
+        degenerate[f] = 1;
+        return;
       }
       const Eigen::Vector3d p0 = corner(f, 0);
       const Eigen::Vector3d p1 = corner(f, 1);
@@ -175,8 +182,8 @@ private:
         std::max({(p1 - p0).squaredNorm(), (p2 - p1).squaredNorm(), (p0 - p2).squaredNorm()});
       if(!(twice_area > degenerate_tolerance * longest2) || twice_area == 0.0)
       {
-        degenerate_.push_back(int(f));
-        continue;
+        degenerate[f] = 1;
+        return;
       }
       const Eigen::Vector3d n = cr / twice_area;
       areas_[f] = 0.5 * twice_area;
@@ -185,7 +192,9 @@ private:
       grads_[f].col(0) = n.cross(p2 - p1) / twice_area;
       grads_[f].col(1) = n.cross(p0 - p2) / twice_area;
       grads_[f].col(2) = n.cross(p1 - p0) / twice_area;
-    }
+    });
+    for(std::size_t f = 0; f < nf; ++f)
+      if(degenerate[f]) degenerate_.push_back(int(f));
     build_laplacian();
     build_components();
   }
@@ -201,18 +210,51 @@ private:
   {
     // Assembled from the same hat gradients as Div and grad: entry
     // A_f g_a . g_b equals the cotangent formula, and L == Div grad exactly.
-    std::vector<Eigen::Triplet<double>> trip;
-    trip.reserve(9 * faces_.size());
-    for(std::size_t f = 0; f < faces_.size(); ++f)
-    {
-      if(areas_[f] == 0.0) continue;
-      const Eigen::Matrix3d K = areas_[f] * grads_[f].transpose() * grads_[f];
-      for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b) trip.emplace_back(faces_[f][a], faces_[f][b], K(a, b));
-    }
+    // Column by column (in parallel on large meshes): column v holds the
+    // vertices sharing a non-degenerate face with v, sorted, and each entry
+    // sums its faces' terms by increasing face index (the sums a triplet
+    // list in face order gives, without its copy and sort).
+    const internal::Flat_lists around = internal::vertex_face_lists(n_, faces_);
+    auto element = [&](std::size_t f) -> Eigen::Matrix3d {
+      return areas_[f] * grads_[f].transpose() * grads_[f];
+    };
+    std::vector<std::size_t> bound(n_, 0);
+    for(std::size_t v = 0; v < n_; ++v)
+      for(int f : around[v])
+        if(areas_[std::size_t(f)] != 0.0) bound[v] += 3;
+    internal::Flat_lists rows;
+    rows.from_counts(bound);
+    internal::for_each_index(n_, [&](std::size_t v) {
+      int* last = rows.items.data() + rows.start[v];
+      for(int f : around[v])
+        if(areas_[std::size_t(f)] != 0.0)
+          for(int u : faces_[std::size_t(f)]) *last++ = u;
+    });
+    rows.sort_unique();
     L_.resize(Eigen::Index(n_), Eigen::Index(n_));
-    L_.setFromTriplets(trip.begin(), trip.end());
-    L_.makeCompressed();
+    L_.resizeNonZeros(Eigen::Index(rows.items.size()));
+    internal::advise_huge_pages(L_.innerIndexPtr(), rows.items.size() * sizeof(int));
+    internal::advise_huge_pages(L_.valuePtr(), rows.items.size() * sizeof(double));
+    int* const outer = L_.outerIndexPtr();
+    for(std::size_t v = 0; v <= n_; ++v) outer[v] = int(rows.start[v]);
+    int* const inner = L_.innerIndexPtr();
+    double* const value = L_.valuePtr();
+    internal::for_each_index(n_, [&](std::size_t v) {
+      const std::size_t first = rows.start[v], size = rows.start[v + 1] - first;
+      std::copy(rows.items.begin() + std::ptrdiff_t(first), rows.items.begin() + std::ptrdiff_t(first + size),
+                inner + first);
+      std::fill(value + first, value + first + size, 0.0);
+      for(int f : around[v])
+      {
+        if(areas_[std::size_t(f)] == 0.0) continue;
+        const Triangle& t = faces_[std::size_t(f)];
+        const int c = t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2);
+        const Eigen::Matrix3d K = element(std::size_t(f));
+        for(int a = 0; a < 3; ++a)
+          value[first + std::size_t(std::lower_bound(inner + first, inner + first + size, t[a]) - (inner + first))] +=
+            K(a, c);
+      }
+    });
   }
 
   void build_components()

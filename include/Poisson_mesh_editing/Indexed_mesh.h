@@ -10,6 +10,7 @@
 // on plain arrays and know no mesh type.
 
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -163,16 +164,18 @@ public:
     raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
     raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
 
+    internal::reserve_large(vertices_, std::size_t(num_vertices(tm)));
     for(vertex_descriptor v : CGAL::make_range(vertices(tm))) vertices_.push_back(v);
     number(vertices_, raw_vertex_, vertex_dense_,
            !is_default_parameter<NamedParameters, CGAL::internal_np::vertex_index_t>::value, "vertex");
     std::vector<face_descriptor> fd;
+    internal::reserve_large(fd, std::size_t(num_faces(tm)));
     for(face_descriptor f : CGAL::make_range(faces(tm))) fd.push_back(f);
     number(fd, raw_face_, face_dense_,
            !is_default_parameter<NamedParameters, CGAL::internal_np::face_index_t>::value, "face");
     face_descriptors_ = std::move(fd);
 
-    faces_.assign(face_descriptors_.size(), Triangle{{-1, -1, -1}});
+    internal::assign_large(faces_, face_descriptors_.size(), Triangle{{-1, -1, -1}});
     for(std::size_t fi = 0; fi < face_descriptors_.size(); ++fi)
     {
       Triangle t{{-1, -1, -1}};
@@ -220,7 +223,8 @@ public:
   template <class VertexPointMap>
   Point_matrix read_points(const VertexPointMap& vpm) const
   {
-    Point_matrix X(Eigen::Index(vertices_.size()), 3);
+    Point_matrix X;
+    internal::resize_large(X, Eigen::Index(vertices_.size()), 3);
     for(std::size_t i = 0; i < vertices_.size(); ++i)
     {
       const auto& p = get(vpm, vertices_[i]);
@@ -264,7 +268,7 @@ private:
   {
     const std::size_t n = elements.size();
     std::vector<std::pair<std::size_t, Descriptor>> by_raw;
-    by_raw.reserve(n);
+    internal::reserve_large(by_raw, n);
     for(const Descriptor& d : elements) by_raw.emplace_back(raw(d), d);
     std::sort(by_raw.begin(), by_raw.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });

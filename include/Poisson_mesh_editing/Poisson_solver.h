@@ -9,10 +9,13 @@
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/memory.h>
+#include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -132,33 +135,14 @@ public:
     }
 
     const Eigen::SparseMatrix<double>& L = ops.cotangent_laplacian();
-    std::vector<Eigen::Triplet<double>> tff, tfc;
-    tff.reserve(std::size_t(L.nonZeros()));
-    for(int col = 0; col < L.outerSize(); ++col)
-      for(Eigen::SparseMatrix<double>::InnerIterator it(L, col); it; ++it)
-      {
-        const int r = int(it.row());
-        const int fr = free_index_[std::size_t(r)];
-        if(fr < 0) continue;
-        const int fc = free_index_[std::size_t(col)];
-        if(fc >= 0) tff.emplace_back(fr, fc, it.value());
-        else tfc.emplace_back(fr, fixed_index_[std::size_t(col)], it.value());
-      }
     if(!screening.empty())
     {
       screening_.resize(Eigen::Index(free_list_.size()));
       for(std::size_t j = 0; j < free_list_.size(); ++j)
-      {
         screening_[Eigen::Index(j)] = screening[std::size_t(free_list_[j])];
-        if(screening_[Eigen::Index(j)] > 0.0) tff.emplace_back(int(j), int(j), screening_[Eigen::Index(j)]);
-      }
     }
-    A_.resize(Eigen::Index(free_list_.size()), Eigen::Index(free_list_.size()));
-    A_.setFromTriplets(tff.begin(), tff.end());
-    A_.makeCompressed();
-    B_.resize(Eigen::Index(free_list_.size()), Eigen::Index(fixed_list_.size()));
-    B_.setFromTriplets(tfc.begin(), tfc.end());
-    B_.makeCompressed();
+    A_ = submatrix(L, free_index_, free_list_.size(), free_list_, screening_);
+    B_ = submatrix(L, free_index_, free_list_.size(), fixed_list_, Eigen::VectorXd());
 
     if(!free_list_.empty() && !traits_.factor(A_))
       throw Solver_failure("the Poisson system of " + std::to_string(free_list_.size()) +
@@ -206,6 +190,8 @@ public:
     const Eigen::Index k = rhs.cols();
     const Eigen::MatrixXd target_mean = gauge_component_sums(x);
     Eigen::MatrixXd& b = buffers.b;
+    internal::resize_large(b, Eigen::Index(free_list_.size()), k);
+    internal::resize_large(buffers.xf, Eigen::Index(free_list_.size()), k);
     reduced_rhs(rhs, x, b);
     // The values passed in, as a starting guess for an iterative model (a
     // factorization ignores them).
@@ -264,6 +250,69 @@ public:
   std::string solver_description() const { return internal::solver_description(traits_); }
 
 private:
+  // The rows of L with row_index[r] >= 0 (row r becoming row_index[r], an
+  // increasing renumbering) and its columns `columns`, in that order, plus
+  // `diagonal[j]` on entry (j, j) where it is positive (none if empty):
+  // `rows` rows, assembled column by column (in parallel on large meshes).
+  // L's rows are sorted within each column, and so are the result's; each
+  // entry is L's, plus the diagonal term after it, as a triplet list in
+  // that order would sum them.
+  static Eigen::SparseMatrix<double> submatrix(const Eigen::SparseMatrix<double>& L, const std::vector<int>& row_index,
+                                               std::size_t rows, const std::vector<int>& columns,
+                                               const Eigen::VectorXd& diagonal)
+  {
+    using Iterator = Eigen::SparseMatrix<double>::InnerIterator;
+    const std::size_t m = columns.size();
+    // Whether column j's diagonal term needs an entry of its own (L has none there).
+    auto lone_diagonal = [&](std::size_t j) {
+      if(diagonal.size() == 0 || !(diagonal[Eigen::Index(j)] > 0.0)) return false;
+      for(Iterator it(L, columns[j]); it; ++it)
+        if(row_index[std::size_t(it.row())] == int(j)) return false;
+      return true;
+    };
+    std::vector<int> count(m + 1, 0);
+    internal::for_each_index(m, [&](std::size_t j) {
+      int c = lone_diagonal(j) ? 1 : 0;
+      for(Iterator it(L, columns[j]); it; ++it)
+        if(row_index[std::size_t(it.row())] >= 0) ++c;
+      count[j + 1] = c;
+    });
+    for(std::size_t j = 0; j < m; ++j) count[j + 1] += count[j];
+    Eigen::SparseMatrix<double> S(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(m));
+    S.resizeNonZeros(count[m]);
+    internal::advise_huge_pages(S.innerIndexPtr(), std::size_t(count[m]) * sizeof(int));
+    internal::advise_huge_pages(S.valuePtr(), std::size_t(count[m]) * sizeof(double));
+    std::copy(count.begin(), count.end(), S.outerIndexPtr());
+    int* const inner = S.innerIndexPtr();
+    double* const value = S.valuePtr();
+    internal::for_each_index(m, [&](std::size_t j) {
+      bool lone = lone_diagonal(j);
+      const double d = diagonal.size() == 0 ? 0.0 : diagonal[Eigen::Index(j)];
+      int k = count[j];
+      for(Iterator it(L, columns[j]); it; ++it)
+      {
+        const int r = row_index[std::size_t(it.row())];
+        if(r < 0) continue;
+        if(lone && r > int(j))
+        {
+          inner[k] = int(j);
+          value[k++] = d;
+          lone = false;
+        }
+        inner[k] = r;
+        value[k] = it.value();
+        if(r == int(j) && d > 0.0) value[k] += d;
+        ++k;
+      }
+      if(lone)
+      {
+        inner[k] = int(j);
+        value[k] = d;
+      }
+    });
+    return S;
+  }
+
   // Column sums of x over each gauged component (column by column: x is column-major).
   Eigen::MatrixXd gauge_component_sums(const Eigen::MatrixXd& x) const
   {

@@ -13,6 +13,7 @@
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 
 #include <Eigen/Core>
@@ -135,7 +136,8 @@ public:
       throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
     // Accumulate row-major (one cache line per corner), then add once.
     auto& buffer = scratch.sums;
-    buffer.setZero(rhs.rows(), 3);
+    internal::resize_large(buffer, rhs.rows(), 3);
+    buffer.setZero();
     const std::size_t nf = ops.number_of_faces();
     auto add = [&](std::size_t f, const Eigen::Matrix3d& m) {
       const Triangle& t = ops.faces()[f];
@@ -148,7 +150,7 @@ public:
       // cache, and the scratch space is a few megabytes at any size.
       constexpr std::size_t block = std::size_t(1) << 16;
       std::vector<Eigen::Matrix3d>& contributions = scratch.contributions;
-      contributions.resize(std::min(nf, block));
+      internal::resize_large(contributions, std::min(nf, block));
       for(std::size_t first = 0; first < nf; first += block)
       {
         const std::size_t count = std::min(block, nf - first);
@@ -182,7 +184,7 @@ private:
   template <class CornerFunction>
   void precompute(const CornerFunction& corner)
   {
-    K_.resize(ops_->number_of_faces());
+    internal::resize_large(K_, ops_->number_of_faces());
     internal::for_each_index(K_.size(), [&](std::size_t f) {
       Eigen::Matrix3d P; // rows: source corners
       for(int c = 0; c < 3; ++c) P.row(c) = corner(f, c);

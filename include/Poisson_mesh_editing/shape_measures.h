@@ -11,6 +11,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h> // read_indexed_mesh(), which callers of the measures use
+#include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/types.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/topology.h>
@@ -133,7 +134,7 @@ inline double surface_area(const Point_matrix& X, const std::vector<Triangle>& f
 /// caller that computes them on every iteration).
 inline void face_normals(const Point_matrix& X, const std::vector<Triangle>& faces, std::vector<Eigen::Vector3d>& n)
 {
-  n.resize(faces.size());
+  internal::resize_large(n, faces.size());
   for(std::size_t f = 0; f < faces.size(); ++f)
   {
     const Triangle& t = faces[f];

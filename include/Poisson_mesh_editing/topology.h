@@ -9,6 +9,7 @@
 /// home of these; every algorithm asks here.
 
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -53,9 +54,9 @@ struct Flat_lists
   // Lists of count[k] items each (zeros), to be filled by the caller.
   void from_counts(const std::vector<std::size_t>& count)
   {
-    start.assign(count.size() + 1, 0);
+    assign_large(start, count.size() + 1, std::uint32_t(0));
     for(std::size_t k = 0; k < count.size(); ++k) start[k + 1] = checked_sum(start[k], count[k]);
-    items.assign(start.back(), 0);
+    assign_large(items, start.back(), 0);
   }
 
   // Where each list's next item goes, for a caller filling them in order.
@@ -82,8 +83,10 @@ struct Flat_lists
       end += size[k];
     }
     start.back() = std::uint32_t(end);
-    items.resize(end);
-    items.shrink_to_fit();
+    std::vector<int> fitted; // the items without the gaps, in storage of their size
+    reserve_large(fitted, end);
+    fitted.assign(items.begin(), items.begin() + std::ptrdiff_t(end));
+    items.swap(fitted);
   }
 
   std::vector<std::vector<int>> nested() const
@@ -104,7 +107,8 @@ struct Flat_lists
 // The faces around every vertex, by increasing face index.
 inline Flat_lists vertex_face_lists(std::size_t n, const std::vector<Triangle>& faces)
 {
-  std::vector<std::size_t> count(n, 0);
+  std::vector<std::size_t> count;
+  assign_large(count, n, std::size_t(0));
   for(const Triangle& t : faces)
     for(int v : t) ++count[std::size_t(v)];
   Flat_lists lists;
@@ -143,11 +147,13 @@ inline Flat_lists face_adjacency_lists(const std::vector<Triangle>& faces)
   std::size_t n = 0;
   for(const Triangle& t : faces)
     for(int v : t) n = std::max(n, std::size_t(v) + 1);
-  std::vector<std::size_t> start(n + 1, 0);
+  std::vector<std::size_t> start;
+  assign_large(start, n + 1, std::size_t(0));
   for(const Triangle& t : faces)
     for(int c = 0; c < 3; ++c) ++start[std::size_t(std::min(t[std::size_t(c)], t[std::size_t((c + 1) % 3)])) + 1];
   std::partial_sum(start.begin(), start.end(), start.begin());
-  std::vector<std::pair<int, int>> edges(3 * faces.size()); // (b, face), bucketed by a
+  std::vector<std::pair<int, int>> edges; // (b, face), bucketed by a
+  resize_large(edges, 3 * faces.size());
   {
     std::vector<std::size_t> next(start.begin(), start.end() - 1);
     for(std::size_t f = 0; f < faces.size(); ++f)
@@ -162,7 +168,8 @@ inline Flat_lists face_adjacency_lists(const std::vector<Triangle>& faces)
     std::sort(edges.begin() + std::ptrdiff_t(start[a]), edges.begin() + std::ptrdiff_t(start[a + 1]));
   // Two passes over the runs of equal edges: count each face's
   // neighbours, then list them in the same order.
-  std::vector<std::size_t> count(faces.size(), 0);
+  std::vector<std::size_t> count;
+  assign_large(count, faces.size(), std::size_t(0));
   Flat_lists adj;
   std::vector<std::uint32_t> next;
   for(int pass = 0; pass < 2; ++pass)

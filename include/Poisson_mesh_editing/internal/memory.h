@@ -4,12 +4,21 @@
 #define PME_INTERNAL_MEMORY_H
 
 // What memory this process holds and can still get, for the choices made
-// by size: the automatic solver's budget, the normal filter's overlap.
+// by size: the automatic solver's budget, the normal filter's overlap; and
+// the advice that lets a large array's pages come in 2 MB at a time.
 
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 #if defined(__unix__) || defined(__APPLE__)
 #include <unistd.h>
+#endif
+#if defined(__linux__)
+#include <sys/mman.h>
 #endif
 
 namespace Poisson_mesh_editing {
@@ -46,6 +55,66 @@ inline double resident_memory_bytes()
 #else
   return resident * 4096.0;
 #endif
+}
+
+// Asks the system to back the whole 2 MB pages inside [p, p + bytes) with
+// transparent huge pages, for a block about to be filled for the first
+// time. Where Linux gives huge pages only to the ranges that ask for them
+// (its "madvise" mode, Debian's default), the pages of a fresh block of
+// many megabytes otherwise come in 4 KB at a time, each by a page fault:
+// at 1M vertices, some 3 GB of arrays and factor are first touched that
+// way, and the faults cost seconds (measured on the manual's performance
+// page). Blocks under 4 MB are left alone, as is every system without
+// MADV_HUGEPAGE; the advice is only advice, and its failure changes nothing.
+inline void advise_huge_pages(const void* p, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t huge = std::uintptr_t(1) << 21;
+  if(p == nullptr || bytes < (std::size_t(4) << 20)) return;
+  const std::uintptr_t first = (reinterpret_cast<std::uintptr_t>(p) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t last = (reinterpret_cast<std::uintptr_t>(p) + bytes) & ~(huge - 1);
+  if(last > first) (void)madvise(reinterpret_cast<void*>(first), std::size_t(last - first), MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
+
+// v.reserve(n), its storage advised as above: for a vector about to be
+// filled to n items (by assign, resize or push_back).
+template <class T, class Allocator>
+void reserve_large(std::vector<T, Allocator>& v, std::size_t n)
+{
+  if(v.capacity() >= n) return;
+  v.reserve(n);
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
+// v.resize(n) into storage advised as above.
+template <class T, class Allocator>
+void resize_large(std::vector<T, Allocator>& v, std::size_t n)
+{
+  reserve_large(v, n);
+  v.resize(n);
+}
+
+// v.assign(n, value) into storage advised as above.
+template <class T, class Allocator>
+void assign_large(std::vector<T, Allocator>& v, std::size_t n, const T& value)
+{
+  v.clear(); // nothing to copy into the new storage
+  reserve_large(v, n);
+  v.assign(n, value);
+}
+
+// m.resize(rows, cols) into storage advised as above (kept, with its
+// values, when m has that size already).
+template <class Derived>
+void resize_large(Eigen::PlainObjectBase<Derived>& m, Eigen::Index rows, Eigen::Index cols)
+{
+  if(m.rows() == rows && m.cols() == cols) return;
+  m.resize(rows, cols);
+  advise_huge_pages(m.data(), std::size_t(m.size()) * sizeof(typename Derived::Scalar));
 }
 
 } // namespace internal

@@ -133,7 +133,9 @@ public:
   // clean input, which is a fixed point).
   Point_matrix run(const Progress_callback& progress = Progress_callback()) const
   {
-    Point_matrix X = X0_;
+    Point_matrix X;
+    internal::resize_large(X, X0_.rows(), 3);
+    X = X0_;
     const std::size_t total = std::size_t(settings_.iterations);
     if(clean())
     {
@@ -151,6 +153,7 @@ public:
     for(std::size_t it = 0; it < total; ++it)
     {
       if(it != 0 || !prepared) iteration_rhs(X, ws, guidance, rhs);
+      internal::resize_large(x, X.rows(), 3);
       x = X;
       solver_->solve(rhs, x, buffers);
       X = x;
@@ -268,7 +271,8 @@ private:
     filter_from(X, ws.input, ws, ws.filtered);
     const std::vector<Eigen::Vector3d>& n0 = ws.input;
     const std::vector<Eigen::Vector3d>& target = ws.filtered;
-    rhs.setZero(Eigen::Index(n()), 3);
+    internal::resize_large(rhs, Eigen::Index(n()), 3);
+    rhs.setZero();
     add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
       if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
         return Eigen::Matrix3d::Identity();
@@ -337,6 +341,7 @@ private:
   void filter_from(const Point_matrix& X, const std::vector<Eigen::Vector3d>& input, Workspace& ws,
                    std::vector<Eigen::Vector3d>& normals) const
   {
+    internal::reserve_large(normals, input.size());
     normals.assign(input.begin(), input.end());
     const std::vector<Triangle>& F = F_;
     const std::size_t nf = F.size();
@@ -344,7 +349,7 @@ private:
     // centroid and area in one 32-byte record (the normal and its range
     // reference in another, below): one or two cache lines per neighbour.
     std::vector<Face_site>& site = ws.site;
-    site.resize(nf);
+    internal::resize_large(site, nf);
     for_each_face(nf, [&](std::size_t f) {
       const Triangle& t = F[f];
       const Eigen::Vector3d c = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
@@ -379,8 +384,8 @@ private:
 
     std::vector<Face_normals>& nr = ws.normals;
     std::vector<Eigen::Vector3d>& next = ws.next;
-    nr.resize(nf);
-    next.resize(nf);
+    internal::resize_large(nr, nf);
+    internal::resize_large(next, nf);
     for(int pass = 0; pass < settings_.normal_iterations; ++pass)
     {
       if(patch) patch_guidance(normals, ws);
@@ -492,7 +497,7 @@ private:
   {
     auto make = [nf] {
       Face_scratch s;
-      s.stamp.assign(nf, 0u);
+      internal::assign_large(s.stamp, nf, 0u);
       s.member.resize(256);
       s.scaled.resize(256);
       return s;
@@ -522,7 +527,8 @@ private:
     // corners' faces are gathered in a list of that size, then sorted and
     // made unique.
     const std::size_t nf = F.size();
-    std::vector<std::size_t> bound(nf, 0);
+    std::vector<std::size_t> bound;
+    internal::assign_large(bound, nf, std::size_t(0));
     for(std::size_t f = 0; f < nf; ++f)
       for(int v : F[f]) bound[f] += around[std::size_t(v)].size();
     patches_.from_counts(bound);
@@ -553,8 +559,8 @@ private:
     std::vector<Eigen::Vector3d>& mean = ws.mean;
     std::vector<Eigen::Vector3d>& small_mean = ws.small_mean;
     std::vector<Eigen::Vector3d>& guide = ws.guide;
-    for(std::vector<double>* v : {&spread, &small_spread}) v->resize(nf);
-    for(std::vector<Eigen::Vector3d>* v : {&mean, &small_mean, &guide}) v->resize(nf);
+    for(std::vector<double>* v : {&spread, &small_spread}) internal::resize_large(*v, nf);
+    for(std::vector<Eigen::Vector3d>* v : {&mean, &small_mean, &guide}) internal::resize_large(*v, nf);
     // Spread of a patch: the largest squared distance of a member's normal
     // from the patch's mean normal (linear in the patch size, so a vertex of
     // high valence costs no more than its faces).
