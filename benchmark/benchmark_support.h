@@ -18,6 +18,10 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#ifdef PME_HAS_TBB
+#include <tbb/global_control.h>
+#include <new>
+#endif
 
 namespace pme_bench {
 
@@ -50,6 +54,18 @@ inline double run_isolated_returning(const std::function<std::string()>& body, s
   int fd[2];
   if(pipe(fd) != 0) return -1.0;
   std::fflush(stdout);
+#ifdef PME_HAS_TBB
+  // oneTBB's worker threads do not survive fork(): a child forked after the
+  // parent ran parallel loops inherits a scheduler that counts on them and
+  // runs its loops on one thread (the 1M-vertex denoising 2.5 s slower).
+  // Waiting here for the workers to end gives the child a scheduler of its
+  // own, as a fresh process has; the parent starts new workers when it
+  // needs them.
+  {
+    tbb::task_scheduler_handle handle{tbb::attach{}};
+    (void)tbb::finalize(handle, std::nothrow);
+  }
+#endif
   const pid_t pid = fork();
   if(pid == 0)
   {
