@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <cstdio>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -100,6 +101,78 @@ public:
 };
 
 #ifdef PME_HAS_CHOLMOD
+// SuiteSparse's memory functions, through which every CHOLMOD allocation
+// goes (the analysis's and the factorization's work arrays: some 300 MB at
+// 1M vertices besides the factor), wrapped so that their large blocks are
+// advised to come in huge pages as ours are (advise_huge_pages()): the
+// 1M-vertex factorization about 0.5 to 0.8 s faster. Installed once, before
+// the first factorization of an Automatic_cholmod; the wrappers call the
+// functions they replaced (a caller's own ones included) and change nothing
+// else; free is not wrapped. A caller that sets SuiteSparse's functions
+// later replaces them, and loses only the advice.
+struct Suitesparse_huge_pages
+{
+  using Malloc = void* (*)(std::size_t);
+  using Calloc = void* (*)(std::size_t, std::size_t);
+  using Realloc = void* (*)(void*, std::size_t);
+  static Malloc& next_malloc()
+  {
+    static Malloc f = nullptr;
+    return f;
+  }
+  static Calloc& next_calloc()
+  {
+    static Calloc f = nullptr;
+    return f;
+  }
+  static Realloc& next_realloc()
+  {
+    static Realloc f = nullptr;
+    return f;
+  }
+  static void* advised_malloc(std::size_t bytes)
+  {
+    void* p = next_malloc()(bytes);
+    advise_huge_pages(p, bytes);
+    return p;
+  }
+  static void* advised_calloc(std::size_t count, std::size_t size)
+  {
+    void* p = next_calloc()(count, size);
+    if(size != 0 && count <= std::size_t(-1) / size) advise_huge_pages(p, count * size);
+    return p;
+  }
+  static void* advised_realloc(void* block, std::size_t bytes)
+  {
+    void* p = next_realloc()(block, bytes);
+    advise_huge_pages(p, bytes);
+    return p;
+  }
+  static void install()
+  {
+    static std::once_flag once;
+    std::call_once(once, [] {
+#if SUITESPARSE_MAIN_VERSION >= 7
+      next_malloc() = SuiteSparse_config_malloc_func_get();
+      next_calloc() = SuiteSparse_config_calloc_func_get();
+      next_realloc() = SuiteSparse_config_realloc_func_get();
+      if(!next_malloc() || !next_calloc() || !next_realloc()) return; // no memory functions: nothing to wrap
+      SuiteSparse_config_malloc_func_set(&advised_malloc);
+      SuiteSparse_config_calloc_func_set(&advised_calloc);
+      SuiteSparse_config_realloc_func_set(&advised_realloc);
+#else
+      next_malloc() = SuiteSparse_config.malloc_func;
+      next_calloc() = SuiteSparse_config.calloc_func;
+      next_realloc() = SuiteSparse_config.realloc_func;
+      if(!next_malloc() || !next_calloc() || !next_realloc()) return;
+      SuiteSparse_config.malloc_func = &advised_malloc;
+      SuiteSparse_config.calloc_func = &advised_calloc;
+      SuiteSparse_config.realloc_func = &advised_realloc;
+#endif
+    });
+  }
+};
+
 // CHOLMOD's decomposition with a back-substitution that keeps its solution
 // and work arrays from solve to solve (cholmod_solve2): Eigen's solve()
 // calls cholmod_solve, which allocates them afresh each time, so that their
@@ -110,7 +183,7 @@ class Automatic_cholmod : public Eigen::CholmodDecomposition<Eigen::SparseMatrix
   using Base = Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>;
 
 public:
-  Automatic_cholmod() = default;
+  Automatic_cholmod() { Suitesparse_huge_pages::install(); }
   Automatic_cholmod(const Automatic_cholmod&) = delete;
   Automatic_cholmod& operator=(const Automatic_cholmod&) = delete;
   ~Automatic_cholmod()
@@ -130,6 +203,18 @@ public:
        cholmod_change_factor(CHOLMOD_REAL, 1, 1, 1, 1, L, &this->cholmod()) && L->x)
       internal::advise_huge_pages(L->x, L->xsize * sizeof(double));
     Base::factorize(A);
+  }
+
+  // The memory the numeric factorization will take, from the symbolic
+  // analysis (after analyzePattern()): the supernodal factor's storage,
+  // zeros of merged supernodes included, plus a fifth for the
+  // factorization's workspace (it peaked at 1.11 to 1.19 times the
+  // storage on the 1M-vertex sphere, whatever the supernode sizes).
+  double factor_bytes()
+  {
+    const cholmod_factor* L = this->m_cholmodFactor;
+    if(L && L->is_super) return 1.2 * 8.0 * double(L->xsize);
+    return 1.6 * 8.0 * this->cholmod().lnz; // not supernodal: the nonzeros counted by the analysis
   }
 
   // A X = B for every column of B (after a successful factorization);
@@ -175,13 +260,16 @@ private:
 /// systems, where the diagonal needs thousands of iterations), by the given
 /// settings' preconditioner (the diagonal by default: a vector's memory)
 /// where it is, and says so in `description()`, which the algorithms copy
-/// into their reports (`solver`). The estimate: CHOLMOD's supernodal factorization peaked at
-/// 1.55 times 8 bytes per factor nonzero (measured on 1M and 4M vertices;
-/// the model uses 1.6); Eigen's `SimplicialLDLT` stores 12 bytes per
-/// nonzero. With another kind it runs that solver, and `factor()` does no
-/// estimate. CHOLMOD runs here with the AMD ordering only (its own
+/// into their reports (`solver`). The estimate: CHOLMOD's supernodal
+/// factorization peaked at 1.11 to 1.19 times the factor's storage (8
+/// bytes per entry of its supernodes, as the analysis sizes them; measured
+/// at 1M vertices; the model uses 1.2); Eigen's `SimplicialLDLT` stores 12
+/// bytes per nonzero. With another kind it runs that solver, and `factor()`
+/// does no estimate. CHOLMOD runs here with the AMD ordering only (its own
 /// choice, `Cholmod_supernodal_traits`, also tries METIS on large meshes:
-/// slower to analyse than it saves, measured on the manual's solvers page).
+/// slower to analyse than it saves, measured on the manual's solvers page)
+/// and with larger supernodes than its defaults (faster to factor, for a
+/// larger factor; the manual's performance page).
 ///
 /// Every solver reaches the same solution within the conjugate-gradient
 /// tolerance (default `1e-8` of the right-hand side); the factorizations
@@ -288,8 +376,19 @@ public:
       // solve; a 10M-vertex grid: 143 s against 8.6 s, for the same factor).
       s.cholmod->cholmod().nmethods = 1;
       s.cholmod->cholmod().method[0].ordering = CHOLMOD_AMD;
+      // Larger supernodes than CHOLMOD's defaults (4, 16, 48 columns and
+      // 80%, 10%, 5% of zeros allowed): on a mesh's matrix most supernodes
+      // are small, and merging them into blocks its dense kernels run well
+      // on took the 1M-vertex sphere's factorization from 4.9-5.5 s to
+      // 3.1-3.5 s, for a factor 1.57 times larger (1,190 MB against 757).
+      s.cholmod->cholmod().nrelax[0] = 16;
+      s.cholmod->cholmod().nrelax[1] = 64;
+      s.cholmod->cholmod().nrelax[2] = 128;
+      s.cholmod->cholmod().zrelax[0] = 0.8;
+      s.cholmod->cholmod().zrelax[1] = 0.2;
+      s.cholmod->cholmod().zrelax[2] = 0.1;
       if(const std::optional<bool> factored =
-           analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return 1.6 * 8.0 * s.cholmod->cholmod().lnz; }))
+           analyze_and_factor(s.cholmod, A, Solver_kind::Cholmod, [&] { return s.cholmod->factor_bytes(); }))
         return *factored;
     }
 #endif
