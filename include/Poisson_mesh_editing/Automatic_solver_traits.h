@@ -379,8 +379,8 @@ public:
       // Larger supernodes than CHOLMOD's defaults (4, 16, 48 columns and
       // 80%, 10%, 5% of zeros allowed): on a mesh's matrix most supernodes
       // are small, and merging them into blocks its dense kernels run well
-      // on took the 1M-vertex sphere's factorization from 4.9-5.5 s to
-      // 3.1-3.5 s, for a factor 1.57 times larger (1,190 MB against 757).
+      // on took the 1M-vertex sphere's factorization from 3.9-5.5 s to
+      // 3.1-3.6 s, for a factor 1.57 times larger (1,190 MB against 757).
       s.cholmod->cholmod().nrelax[0] = 16;
       s.cholmod->cholmod().nrelax[1] = 64;
       s.cholmod->cholmod().nrelax[2] = 128;

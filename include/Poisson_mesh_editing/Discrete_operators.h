@@ -215,9 +215,6 @@ private:
     // sums its faces' terms by increasing face index (the sums a triplet
     // list in face order gives, without its copy and sort).
     const internal::Flat_lists around = internal::vertex_face_lists(n_, faces_);
-    auto element = [&](std::size_t f) -> Eigen::Matrix3d {
-      return areas_[f] * grads_[f].transpose() * grads_[f];
-    };
     std::vector<std::size_t> bound(n_, 0);
     for(std::size_t v = 0; v < n_; ++v)
       for(int f : around[v])
@@ -235,21 +232,20 @@ private:
     L_.resizeNonZeros(Eigen::Index(rows.items.size()));
     internal::advise_huge_pages(L_.innerIndexPtr(), rows.items.size() * sizeof(int));
     internal::advise_huge_pages(L_.valuePtr(), rows.items.size() * sizeof(double));
-    int* const outer = L_.outerIndexPtr();
-    for(std::size_t v = 0; v <= n_; ++v) outer[v] = int(rows.start[v]);
-    int* const inner = L_.innerIndexPtr();
+    std::copy(rows.start.begin(), rows.start.end(), L_.outerIndexPtr());
+    const int* const inner = L_.innerIndexPtr();
+    std::copy(rows.items.begin(), rows.items.end(), L_.innerIndexPtr());
     double* const value = L_.valuePtr();
     internal::for_each_index(n_, [&](std::size_t v) {
       const std::size_t first = rows.start[v], size = rows.start[v + 1] - first;
-      std::copy(rows.items.begin() + std::ptrdiff_t(first), rows.items.begin() + std::ptrdiff_t(first + size),
-                inner + first);
       std::fill(value + first, value + first + size, 0.0);
       for(int f : around[v])
       {
-        if(areas_[std::size_t(f)] == 0.0) continue;
-        const Triangle& t = faces_[std::size_t(f)];
+        const std::size_t g = std::size_t(f);
+        if(areas_[g] == 0.0) continue;
+        const Triangle& t = faces_[g];
         const int c = t[0] == int(v) ? 0 : (t[1] == int(v) ? 1 : 2);
-        const Eigen::Matrix3d K = element(std::size_t(f));
+        const Eigen::Matrix3d K = areas_[g] * grads_[g].transpose() * grads_[g];
         for(int a = 0; a < 3; ++a)
           value[first + std::size_t(std::lower_bound(inner + first, inner + first + size, t[a]) - (inner + first))] +=
             K(a, c);

@@ -148,12 +148,12 @@ public:
     Workspace& ws = kept.filter;
     Face_map_guidance::Workspace& guidance = kept.guidance;
     Eigen::MatrixXd rhs, x;
+    internal::resize_large(x, X.rows(), 3);
     const bool prepared = take_prepared(rhs, kept);
     typename Poisson_solver<SolverTraits>::Solve_buffers buffers;
     for(std::size_t it = 0; it < total; ++it)
     {
       if(it != 0 || !prepared) iteration_rhs(X, ws, guidance, rhs);
-      internal::resize_large(x, X.rows(), 3);
       x = X;
       solver_->solve(rhs, x, buffers);
       X = x;
