@@ -633,6 +633,31 @@ TEST_CASE("solver: multigrid-preconditioned conjugate gradients reach the factor
   Eigen::MatrixXd again = x_multigrid;
   multigrid.solve(rhs, again);
   CHECK(multigrid.factorization().last_iterations() <= 1);
+
+  // A batch (three shapes and two more columns) iterates three columns at
+  // a time: each part is the same, bit for bit, as when solved alone, and
+  // the batch reports the slowest part's iterations.
+  const Eigen::Index n = rhs.rows();
+  const Eigen::MatrixXd batch_rhs = Eigen::MatrixXd::Random(n, 11);
+  Eigen::MatrixXd batch_start(n, 11);
+  for(Eigen::Index c = 0; c < 11; ++c) batch_start.col(c) = X0.col(c % 3);
+  for(const auto* solver : {&jacobi, &multigrid})
+  {
+    Eigen::MatrixXd batch = batch_start;
+    solver->solve(batch_rhs, batch);
+    const int batch_iterations = solver->factorization().last_iterations();
+    int slowest = 0;
+    for(Eigen::Index first = 0; first < 11; first += 3)
+    {
+      const Eigen::Index width = std::min<Eigen::Index>(3, 11 - first);
+      Eigen::MatrixXd part = batch_start.middleCols(first, width);
+      solver->solve(batch_rhs.middleCols(first, width), part);
+      slowest = std::max(slowest, solver->factorization().last_iterations());
+      CHECK(part == batch.middleCols(first, width));
+    }
+    CHECK(batch_iterations == slowest);
+    CHECK(slowest > 1);
+  }
 }
 
 TEST_CASE("solver: the automatic model factors when the estimate fits the budget, runs conjugate gradients otherwise",

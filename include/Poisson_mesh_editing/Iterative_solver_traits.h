@@ -10,7 +10,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/Aggregation_multigrid.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/sparse_products.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -40,8 +40,9 @@ enum class Cg_preconditioner
 /// matches (the Poisson solver passes the current positions: the previous
 /// frame, edit or iteration), from zero otherwise, until the residual of
 /// every column is below `tolerance` times its right-hand side's norm.
-/// The columns iterate together (one pass over the matrix per iteration
-/// serves the x, y and z of a shape); the products run in parallel (TBB).
+/// The columns iterate three at a time (one pass over the matrix per
+/// iteration serves the x, y and z of a shape); the products, the multigrid
+/// cycle's included, run in parallel (TBB).
 ///
 /// It converges in about a hundred iterations, whatever the mesh size, on
 /// the screened systems of denoising, and in thousands on a plain
@@ -90,9 +91,13 @@ public:
     return true;
   }
 
-  /// Solves `A X = B` for all columns at once (one pass over the matrix per
-  /// iteration serves every column) from the values of `X` (if it is
-  /// `B.rows() x B.cols()`) or from zero.
+  /// Solves `A X = B` from the values of `X` (if it is `B.rows() x
+  /// B.cols()`) or from zero. The columns iterate three at a time (one pass
+  /// over the matrix per iteration serves the x, y and z of a shape): a
+  /// batch of many shapes then costs each shape what it costs alone, and
+  /// the work vectors stay four times `A.rows() x 3` whatever the batch.
+  /// Each column's iterates depend on that column alone, so the result
+  /// does not depend on the batch.
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
   {
     if(!A_ || !state_) return false;
@@ -100,8 +105,51 @@ public:
     if(B.rows() != n) return false;
     if(X.rows() != n || X.cols() != k) X = Eigen::MatrixXd::Zero(n, k);
     state_->iterations = 0;
+    if(k <= columns_per_pass) return solve_columns(B, X);
+    int most = 0;
+    Eigen::MatrixXd b, x;
+    for(Eigen::Index first = 0; first < k; first += columns_per_pass)
+    {
+      const Eigen::Index width = std::min(columns_per_pass, k - first);
+      b = B.middleCols(first, width);
+      x = X.middleCols(first, width);
+      if(!solve_columns(b, x)) return false;
+      X.middleCols(first, width) = x;
+      most = std::max(most, state_->iterations);
+    }
+    state_->iterations = most;
+    return true;
+  }
+
+  /// The largest number of iterations a column took in the last `solve()`.
+  int last_iterations() const { return state_ ? state_->iterations : 0; }
+  /// The tolerance (relative residual).
+  double tolerance() const { return tolerance_; }
+  /// The largest number of iterations per column.
+  int max_iterations() const { return max_iterations_; }
+  /// The name in messages: "conjugate gradients (Jacobi)" or "conjugate
+  /// gradients (multigrid)".
+  const char* name() const
+  {
+    return preconditioner_ == Cg_preconditioner::Multigrid ? "conjugate gradients (multigrid)" : "conjugate gradients (Jacobi)";
+  }
+  /// The preconditioner.
+  Cg_preconditioner preconditioner() const { return preconditioner_; }
+  /// Levels of the multigrid hierarchy above its factored coarsest level (0 with Jacobi).
+  std::size_t multigrid_levels() const { return state_ && state_->multigrid ? state_->multigrid->levels() : 0; }
+
+private:
+  static constexpr Eigen::Index columns_per_pass = 3;
+
+  // Conjugate gradients on the columns of B together (at most
+  // columns_per_pass of them), X of B's size.
+  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
+  {
+    const Eigen::Index n = A_->rows(), k = B.cols();
+    state_->iterations = 0;
     if(k == 0) return true;
     Eigen::MatrixXd R(n, k), Z(n, k), P(n, k), Q(n, k);
+    internal::Aggregation_multigrid::Workspace work; // the multigrid cycle's buffers, kept through the iterations
     multiply(X, Q, nullptr);
     R = B - Q;
     Eigen::VectorXd goal(k), rz(k), pq(k), rr(k), rz_next(k), alpha = Eigen::VectorXd::Zero(k);
@@ -116,7 +164,7 @@ public:
         ++running;
       }
     }
-    precondition(R, Z);
+    precondition(R, Z, work);
     P = Z;
     for(Eigen::Index c = 0; c < k; ++c) rz[c] = dot(R.col(c), Z.col(c));
     const bool jacobi = !state_->multigrid;
@@ -165,7 +213,7 @@ public:
       if(running == 0) break;
       if(!jacobi)
       {
-        precondition(R, Z); // every column: the multigrid cycle serves them together
+        precondition(R, Z, work); // every column: the multigrid cycle serves them together
         for(Eigen::Index c = 0; c < k; ++c)
           if(active[std::size_t(c)]) rz_next[c] = dot(R.col(c), Z.col(c));
       }
@@ -190,24 +238,6 @@ public:
     return true;
   }
 
-  /// The largest number of iterations a column took in the last `solve()`.
-  int last_iterations() const { return state_ ? state_->iterations : 0; }
-  /// The tolerance (relative residual).
-  double tolerance() const { return tolerance_; }
-  /// The largest number of iterations per column.
-  int max_iterations() const { return max_iterations_; }
-  /// The name in messages: "conjugate gradients (Jacobi)" or "conjugate
-  /// gradients (multigrid)".
-  const char* name() const
-  {
-    return preconditioner_ == Cg_preconditioner::Multigrid ? "conjugate gradients (multigrid)" : "conjugate gradients (Jacobi)";
-  }
-  /// The preconditioner.
-  Cg_preconditioner preconditioner() const { return preconditioner_; }
-  /// Levels of the multigrid hierarchy above its factored coarsest level (0 with Jacobi).
-  std::size_t multigrid_levels() const { return state_ && state_->multigrid ? state_->multigrid->levels() : 0; }
-
-private:
   struct State
   {
     Eigen::VectorXd inverse_diagonal;
@@ -215,25 +245,15 @@ private:
     int iterations = 0;
   };
 
-  void precondition(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z) const
+  void precondition(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z, internal::Aggregation_multigrid::Workspace& work) const
   {
-    if(state_->multigrid) state_->multigrid->apply(R, Z);
+    if(state_->multigrid) state_->multigrid->apply(R, Z, work);
     else Z = state_->inverse_diagonal.asDiagonal() * R;
   }
 
-  // Rows in blocks of a fixed size: body(first, last, block) for each,
-  // the blocks in parallel. Sums taken per block and added in block order
-  // do not depend on the number of threads.
-  static constexpr Eigen::Index block_rows = 8192;
   template <class Body>
-  static void for_each_block(Eigen::Index n, const Body& body)
-  {
-    internal::for_each_index(blocks_of(n), [&](std::size_t b) {
-      const Eigen::Index first = Eigen::Index(b) * block_rows;
-      body(first, std::min(n, first + block_rows), b);
-    }, 1, 2);
-  }
-  static std::size_t blocks_of(Eigen::Index n) { return std::size_t((n + block_rows - 1) / block_rows); }
+  static void for_each_block(Eigen::Index n, const Body& body) { internal::for_each_row_block(n, body); }
+  static std::size_t blocks_of(Eigen::Index n) { return internal::row_blocks(n); }
 
   // part(c, first, last, sums) writes two sums of the rows first .. last of
   // column c into sums[0], sums[1], for every active column; their totals
@@ -261,65 +281,27 @@ private:
     }
   }
 
-  // Y = A X for every column, rows in parallel (A is symmetric: its
-  // column r is its row r); with `xy`, also the products X.col(c) . Y.col(c)
-  // in the same pass.
+  // Y = A X (at most 3 columns), rows in parallel; with `xy`, also the
+  // products X.col(c) . Y.col(c) in the same pass.
   void multiply(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y, Eigen::VectorXd* xy) const
   {
     const Eigen::SparseMatrix<double>& A = *A_;
-    const int* outer = A.outerIndexPtr();
-    const int* inner = A.innerIndexPtr();
-    const double* value = A.valuePtr();
     const Eigen::Index n = A.rows(), k = X.cols();
-    const std::size_t blocks = blocks_of(n);
-    std::vector<double> sums(blocks * std::size_t(k), 0.0);
-    if(k == 3)
-    {
-      const double *x0 = X.col(0).data(), *x1 = X.col(1).data(), *x2 = X.col(2).data();
-      double *y0 = Y.col(0).data(), *y1 = Y.col(1).data(), *y2 = Y.col(2).data();
-      for_each_block(n, [&](Eigen::Index first, Eigen::Index last, std::size_t b) {
-        double d0 = 0.0, d1 = 0.0, d2 = 0.0;
-        for(Eigen::Index r = first; r < last; ++r)
-        {
-          double s0 = 0.0, s1 = 0.0, s2 = 0.0;
-          for(int p = outer[r]; p < outer[r + 1]; ++p)
-          {
-            const double a = value[p];
-            const int q = inner[p];
-            s0 += a * x0[q];
-            s1 += a * x1[q];
-            s2 += a * x2[q];
-          }
-          y0[r] = s0;
-          y1[r] = s1;
-          y2[r] = s2;
-          d0 += x0[r] * s0;
-          d1 += x1[r] * s1;
-          d2 += x2[r] * s2;
-        }
-        sums[3 * b] = d0;
-        sums[3 * b + 1] = d1;
-        sums[3 * b + 2] = d2;
-      });
-    }
-    else
-      for_each_block(n, [&](Eigen::Index first, Eigen::Index last, std::size_t b) {
+    std::vector<double> sums(blocks_of(n) * std::size_t(k), 0.0);
+    for_each_block(n, [&](Eigen::Index first, Eigen::Index last, std::size_t b) {
+      double d[columns_per_pass] = {0.0, 0.0, 0.0};
+      internal::transpose_product_rows(A, X, first, last, [&](Eigen::Index r, const double* s) {
         for(Eigen::Index c = 0; c < k; ++c)
         {
-          double dc = 0.0;
-          for(Eigen::Index r = first; r < last; ++r)
-          {
-            double s = 0.0;
-            for(int p = outer[r]; p < outer[r + 1]; ++p) s += value[p] * X(inner[p], c);
-            Y(r, c) = s;
-            dc += X(r, c) * s;
-          }
-          sums[b * std::size_t(k) + std::size_t(c)] = dc;
+          Y(r, c) = s[c];
+          d[c] += X(r, c) * s[c];
         }
       });
+      for(Eigen::Index c = 0; c < k; ++c) sums[b * std::size_t(k) + std::size_t(c)] = d[c];
+    });
     if(!xy) return;
     xy->setZero(k);
-    for(std::size_t b = 0; b < blocks; ++b)
+    for(std::size_t b = 0; b < blocks_of(n); ++b)
       for(Eigen::Index c = 0; c < k; ++c) (*xy)[c] += sums[b * std::size_t(k) + std::size_t(c)];
   }
 

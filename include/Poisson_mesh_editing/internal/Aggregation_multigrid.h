@@ -19,7 +19,7 @@
 // way down and up, so that the preconditioner is symmetric positive
 // definite as conjugate gradients need.
 
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/sparse_products.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
@@ -45,10 +45,11 @@ public:
   bool setup(const Matrix& A)
   {
     levels_.clear();
+    levels_.reserve(max_depth); // no copy of a level when the list grows
     coarse_.reset();
     const Matrix* current = &A;
     top_ = &A;
-    for(int depth = 0; depth < 20; ++depth)
+    for(std::size_t depth = 0; depth < max_depth; ++depth)
     {
       Level level;
       if(!diagonal(*current, level.inverse_diagonal)) return false;
@@ -61,6 +62,9 @@ public:
       if(count == 0 || double(count) > 0.8 * double(n)) break; // coarsening stalled (or a diagonal matrix)
       level.P = smoothed_prolongator(*current, level, aggregate, count);
       auto coarse = std::make_shared<Matrix>(Matrix(level.P.transpose()) * (*current * level.P));
+      // symmetric to the last bit, as the cycle reads its columns as its rows
+      const Matrix transposed = coarse->transpose();
+      *coarse = 0.5 * (*coarse + transposed);
       coarse->makeCompressed();
       level.coarse = std::move(coarse);
       levels_.push_back(std::move(level));
@@ -73,14 +77,29 @@ public:
     return coarse_->info() == Eigen::Success;
   }
 
-  // Z = M^-1 R for every column: one V-cycle from zero.
-  void apply(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z) const { cycle(0, R, Z); }
+  // The buffers of the cycle, per level; kept by the caller from one cycle
+  // to the next (conjugate gradients keeps one per solve).
+  struct Workspace
+  {
+    std::vector<Eigen::MatrixXd> rhs, solution, next;
+  };
+
+  // Z = M^-1 R for every column (at most 3): one V-cycle from zero.
+  void apply(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z, Workspace& work) const
+  {
+    const std::size_t count = levels_.size() + 1;
+    work.rhs.resize(count);
+    work.solution.resize(count);
+    work.next.resize(count);
+    cycle(0, R, Z, work);
+  }
 
   // Levels above the coarsest (factored or smoothed) one.
   std::size_t levels() const { return levels_.size(); }
 
 private:
   static constexpr Eigen::Index coarsest_size = 400;
+  static constexpr std::size_t max_depth = 20;
   static constexpr double strength = 0.08;
 
   struct Level
@@ -193,37 +212,63 @@ private:
     return P;
   }
 
-  // x += w D^-1 (b - A x), `sweeps` times.
-  static void smooth(const Matrix& A, const Level& level, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, int sweeps)
+  // x = w D^-1 b: the first sweep, from zero.
+  static void first_sweep(const Level& level, const Eigen::MatrixXd& b, Eigen::MatrixXd& x)
   {
+    const Eigen::Index k = b.cols();
+    x.resize(b.rows(), k);
+    for_each_row_block(b.rows(), [&](Eigen::Index first, Eigen::Index last, std::size_t) {
+      for(Eigen::Index c = 0; c < k; ++c)
+        for(Eigen::Index r = first; r < last; ++r) x(r, c) = level.omega * level.inverse_diagonal[r] * b(r, c);
+    });
+  }
+
+  // x += w D^-1 (b - A x), `sweeps` times (`next`: the new iterate's buffer).
+  static void smooth(const Matrix& A, const Level& level, const Eigen::MatrixXd& b, Eigen::MatrixXd& x,
+                     Eigen::MatrixXd& next, int sweeps)
+  {
+    const Eigen::Index k = b.cols();
+    next.resize(b.rows(), k);
     for(int s = 0; s < sweeps; ++s)
     {
-      const Eigen::MatrixXd r = b - A * x;
-      x += level.omega * (level.inverse_diagonal.asDiagonal() * r);
+      for_each_row_block(A.rows(), [&](Eigen::Index first, Eigen::Index last, std::size_t) {
+        transpose_product_rows(A, x, first, last, [&](Eigen::Index r, const double* ax) {
+          const double w = level.omega * level.inverse_diagonal[r];
+          for(Eigen::Index c = 0; c < k; ++c) next(r, c) = x(r, c) + w * (b(r, c) - ax[c]);
+        });
+      });
+      x.swap(next);
     }
   }
 
-  void cycle(std::size_t l, const Eigen::MatrixXd& b, Eigen::MatrixXd& x) const
+  void cycle(std::size_t l, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, Workspace& work) const
   {
     if(l == levels_.size())
     {
       if(coarse_) x = coarse_->solve(b);
       else
       {
-        x = last_.omega * (last_.inverse_diagonal.asDiagonal() * b);
-        smooth(matrix(l), last_, b, x, 3);
+        first_sweep(last_, b, x);
+        smooth(matrix(l), last_, b, x, work.next[l], 3);
       }
       return;
     }
     const Level& level = levels_[l];
     const Matrix& A = matrix(l);
-    x = level.omega * (level.inverse_diagonal.asDiagonal() * b); // the first sweep, from zero
-    smooth(A, level, b, x, 1);
-    const Eigen::MatrixXd r = b - A * x;
-    Eigen::MatrixXd e;
-    cycle(l + 1, level.P.transpose() * r, e);
-    x += level.P * e;
-    smooth(A, level, b, x, 2);
+    const Eigen::Index k = b.cols();
+    first_sweep(level, b, x);
+    smooth(A, level, b, x, work.next[l], 1);
+    // the residual (in `next`), restricted
+    Eigen::MatrixXd& residual = work.next[l];
+    for_each_row_block(A.rows(), [&](Eigen::Index first, Eigen::Index last, std::size_t) {
+      transpose_product_rows(A, x, first, last, [&](Eigen::Index r, const double* ax) {
+        for(Eigen::Index c = 0; c < k; ++c) residual(r, c) = b(r, c) - ax[c];
+      });
+    });
+    transpose_product(level.P, residual, work.rhs[l + 1]);
+    cycle(l + 1, work.rhs[l + 1], work.solution[l + 1], work);
+    x.noalias() += level.P * work.solution[l + 1]; // a scatter: serial
+    smooth(A, level, b, x, work.next[l], 2);
   }
 
   const Matrix* top_ = nullptr;
