@@ -8,6 +8,7 @@
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
+#include <Poisson_mesh_editing/internal/sparse_products.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
 
@@ -393,6 +394,66 @@ bool same_sparse(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix
     if(i || j) return false;
   }
   return true;
+}
+
+TEST_CASE("solver: the parallel sparse product sums its terms in a fixed order; the symmetrization is exact",
+          "[engine][solvers]")
+{
+  // A symmetric (random pattern and values, its diagonal stored), B with
+  // 3,000 columns (three blocks of the product, in parallel), an entry of
+  // value 0 (its terms are stored, as zeros), a column of B with no entry.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::uniform_int_distribution<int> row(0, 1999);
+  std::vector<Eigen::Triplet<double>> ta, tb;
+  for(int i = 0; i < 2000; ++i) ta.emplace_back(i, i, 4.0);
+  for(int k = 0; k < 6000; ++k)
+  {
+    const int i = row(random), j = row(random);
+    const double v = value(random);
+    ta.emplace_back(i, j, v);
+    ta.emplace_back(j, i, v);
+  }
+  for(int j = 0; j < 3000; ++j)
+    if(j != 17)
+      for(int k = 0; k < 3; ++k) tb.emplace_back(row(random), j, value(random));
+  Eigen::SparseMatrix<double> A(2000, 2000), B(2000, 3000);
+  A.setFromTriplets(ta.begin(), ta.end());
+  tb.emplace_back(1, 5, 0.0);
+  B.setFromTriplets(tb.begin(), tb.end());
+  A.makeCompressed();
+  B.makeCompressed();
+  // the reference: the terms as triplets in the product's order (B's
+  // entries in storage order, then A's), summed by setFromTriplets in that order
+  std::vector<Eigen::Triplet<double>> terms;
+  for(Eigen::Index j = 0; j < B.cols(); ++j)
+    for(Eigen::SparseMatrix<double>::InnerIterator bk(B, j); bk; ++bk)
+      for(Eigen::SparseMatrix<double>::InnerIterator ai(A, bk.row()); ai; ++ai)
+        terms.emplace_back(int(ai.row()), int(j), ai.value() * bk.value());
+  Eigen::SparseMatrix<double> expected(2000, 3000);
+  expected.setFromTriplets(terms.begin(), terms.end());
+  const Eigen::SparseMatrix<double> C = PME::internal::sparse_product(A, B);
+  CHECK(same_sparse(C, expected));
+  CHECK(C.col(17).nonZeros() == 0);
+  CHECK((Eigen::MatrixXd(C) - Eigen::MatrixXd(A) * Eigen::MatrixXd(B)).cwiseAbs().maxCoeff() < 1e-12);
+
+  // B^T A B: structurally symmetric, not to the last bit
+  const Eigen::SparseMatrix<double> Bt = B.transpose();
+  Eigen::SparseMatrix<double> G = PME::internal::sparse_product(Bt, PME::internal::sparse_product(A, B));
+  const Eigen::SparseMatrix<double> Gt = G.transpose();
+  const Eigen::SparseMatrix<double> mean = 0.5 * (G + Gt);
+  CHECK(Eigen::SparseMatrix<double>(G - Gt).coeffs().cwiseAbs().maxCoeff() > 0.0);
+  PME::internal::symmetrize(G);
+  CHECK(same_sparse(G, mean));
+  CHECK(Eigen::SparseMatrix<double>(G - Eigen::SparseMatrix<double>(G.transpose())).coeffs().cwiseAbs().maxCoeff() == 0.0);
+
+  // the rows of M^T X, three columns and one
+  const Eigen::MatrixXd X = Eigen::MatrixXd::Random(2000, 3);
+  Eigen::MatrixXd Y;
+  PME::internal::transpose_product(B, X, Y);
+  CHECK((Y - Eigen::MatrixXd(B.transpose()) * X).cwiseAbs().maxCoeff() < 1e-12);
+  PME::internal::transpose_product(A, X.col(1), Y);
+  CHECK((Y - A * X.col(1)).cwiseAbs().maxCoeff() < 1e-12);
 }
 
 TEST_CASE("operators and solver: the column-by-column assembly equals the triplet sums, entry for entry", "[engine]")

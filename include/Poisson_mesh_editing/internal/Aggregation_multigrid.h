@@ -20,6 +20,7 @@
 // definite as conjugate gradients need.
 
 #include <Poisson_mesh_editing/internal/sparse_products.h>
+#include <Poisson_mesh_editing/topology.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
@@ -61,11 +62,8 @@ public:
       const int count = aggregates(*current, aggregate);
       if(count == 0 || double(count) > 0.8 * double(n)) break; // coarsening stalled (or a diagonal matrix)
       level.P = smoothed_prolongator(*current, level, aggregate, count);
-      auto coarse = std::make_shared<Matrix>(Matrix(level.P.transpose()) * (*current * level.P));
-      // symmetric to the last bit, as the cycle reads its columns as its rows
-      const Matrix transposed = coarse->transpose();
-      *coarse = 0.5 * (*coarse + transposed);
-      coarse->makeCompressed();
+      auto coarse = std::make_shared<Matrix>(sparse_product(Matrix(level.P.transpose()), sparse_product(*current, level.P)));
+      symmetrize(*coarse); // to the last bit, as the cycle reads its columns as its rows
       level.coarse = std::move(coarse);
       levels_.push_back(std::move(level));
       current = levels_.back().coarse.get();
@@ -128,12 +126,14 @@ private:
   // over-estimated so that the damping stays safe.
   static double spectral_radius(const Matrix& A, const Eigen::VectorXd& inverse_diagonal)
   {
-    Eigen::VectorXd v(A.rows());
-    for(Eigen::Index i = 0; i < v.size(); ++i) v[i] = 1.0 + 0.5 * std::sin(double(i) * 12.9898);
+    Eigen::MatrixXd v(A.rows(), 1);
+    for(Eigen::Index i = 0; i < v.rows(); ++i) v(i, 0) = 1.0 + 0.5 * std::sin(double(i) * 12.9898);
     double rho = 1.0;
+    Eigen::MatrixXd Av;
     for(int k = 0; k < 15; ++k)
     {
-      const Eigen::VectorXd w = inverse_diagonal.cwiseProduct(A * v);
+      transpose_product(A, v, Av); // A v (A symmetric), in parallel
+      const Eigen::VectorXd w = inverse_diagonal.cwiseProduct(Av.col(0));
       const double norm = w.norm(), vn = v.norm();
       if(!(norm > 0.0 && vn > 0.0)) break;
       rho = norm / vn;
@@ -149,12 +149,21 @@ private:
     const Eigen::Index n = A.rows();
     std::vector<double> d(static_cast<std::size_t>(n));
     for(Eigen::Index i = 0; i < n; ++i) d[std::size_t(i)] = A.coeff(i, i);
-    // strong neighbours, column by column (A is symmetric)
-    std::vector<std::vector<int>> strong(static_cast<std::size_t>(n));
-    for(Eigen::Index j = 0; j < n; ++j)
-      for(Matrix::InnerIterator it(A, j); it; ++it)
-        if(it.row() != j && std::abs(it.value()) >= strength * std::sqrt(d[std::size_t(it.row())] * d[std::size_t(j)]))
-          strong[std::size_t(j)].push_back(int(it.row()));
+    // strong neighbours, column by column (A is symmetric), in parallel
+    auto is_strong = [&](const Matrix::InnerIterator& it, Eigen::Index j) {
+      return it.row() != j && std::abs(it.value()) >= strength * std::sqrt(d[std::size_t(it.row())] * d[std::size_t(j)]);
+    };
+    std::vector<std::size_t> counts(static_cast<std::size_t>(n), 0);
+    for_each_index(std::size_t(n), [&](std::size_t j) {
+      for(Matrix::InnerIterator it(A, Eigen::Index(j)); it; ++it) counts[j] += is_strong(it, Eigen::Index(j)) ? 1 : 0;
+    });
+    Flat_lists strong;
+    strong.from_counts(counts);
+    for_each_index(std::size_t(n), [&](std::size_t j) {
+      int* next = strong.items.data() + strong.start[j];
+      for(Matrix::InnerIterator it(A, Eigen::Index(j)); it; ++it)
+        if(is_strong(it, Eigen::Index(j))) *next++ = int(it.row());
+    });
     agg.assign(std::size_t(n), -2); // -2: free
     int count = 0;
     for(std::size_t i = 0; i < std::size_t(n); ++i)
@@ -196,17 +205,32 @@ private:
   static Matrix smoothed_prolongator(const Matrix& A, const Level& level, const std::vector<int>& agg, int count)
   {
     const Eigen::Index n = A.rows();
+    // P0: column c holds a 1 in the rows of aggregate c (by counting, rows increasing)
     Matrix P0(n, count);
-    std::vector<Eigen::Triplet<double>> t;
-    t.reserve(std::size_t(n));
+    std::size_t members = 0;
+    for(int a : agg) members += a >= 0 ? 1 : 0;
+    P0.resizeNonZeros(Eigen::Index(members));
+    int* outer = P0.outerIndexPtr();
+    std::fill(outer, outer + count + 1, 0);
+    for(int a : agg)
+      if(a >= 0) ++outer[a + 1];
+    for(int c = 0; c < count; ++c) outer[c + 1] += outer[c];
+    std::vector<int> next(outer, outer + count);
     for(Eigen::Index i = 0; i < n; ++i)
-      if(agg[std::size_t(i)] >= 0) t.emplace_back(int(i), agg[std::size_t(i)], 1.0);
-    P0.setFromTriplets(t.begin(), t.end());
-    Matrix AP = A * P0;
-    // P = P0 - w D^-1 A P0
-    for(Eigen::Index c = 0; c < AP.outerSize(); ++c)
-      for(Matrix::InnerIterator it(AP, c); it; ++it) it.valueRef() *= -level.omega * level.inverse_diagonal[it.row()];
-    Matrix P = P0 + AP;
+      if(agg[std::size_t(i)] >= 0)
+      {
+        const int p = next[std::size_t(agg[std::size_t(i)])]++;
+        P0.innerIndexPtr()[p] = int(i);
+        P0.valuePtr()[p] = 1.0;
+      }
+    // P = P0 - w D^-1 A P0: A P0's pattern holds P0's (A has its diagonal),
+    // so the sum changes its values in place
+    Matrix P = sparse_product(A, P0);
+    for_each_index(std::size_t(count), [&](std::size_t c) {
+      for(Matrix::InnerIterator it(P, Eigen::Index(c)); it; ++it)
+        it.valueRef() = (agg[std::size_t(it.row())] == int(c) ? 1.0 : 0.0) -
+                        level.omega * level.inverse_diagonal[it.row()] * it.value();
+    });
     P.prune(0.0);
     P.makeCompressed();
     return P;

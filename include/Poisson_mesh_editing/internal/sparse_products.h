@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <utility>
+#include <vector>
 
 namespace Poisson_mesh_editing {
 namespace internal {
@@ -95,6 +97,96 @@ inline void transpose_product(const Eigen::SparseMatrix<double>& M, const Eigen:
       for(Eigen::Index c = 0; c < k; ++c) Y(r, c) = s[c];
     });
   });
+}
+
+// C = A B (A and B column-major and compressed), the columns of C in
+// parallel: each column gathers its terms a(i, k) b(k, j) (B's entries in
+// storage order, then A's), orders them by row (stably) and sums each
+// row's terms in that order, so C does not depend on the threads. Every
+// row that a term reaches is stored, even where the terms cancel, so the
+// pattern is the structural product's (P^T A P is structurally symmetric
+// when A is).
+inline Eigen::SparseMatrix<double> sparse_product(const Eigen::SparseMatrix<double>& A,
+                                                  const Eigen::SparseMatrix<double>& B)
+{
+  using Matrix = Eigen::SparseMatrix<double>;
+  const Eigen::Index columns = B.cols();
+  constexpr Eigen::Index block = 1024;
+  struct Part
+  {
+    std::vector<int> rows, counts;
+    std::vector<double> values;
+  };
+  std::vector<Part> parts(std::size_t((columns + block - 1) / block));
+  for_each_index(parts.size(), [&](std::size_t b) {
+    Part& part = parts[b];
+    std::vector<std::pair<int, double>> terms;
+    const Eigen::Index first = Eigen::Index(b) * block, last = std::min(columns, first + block);
+    part.counts.reserve(std::size_t(last - first));
+    for(Eigen::Index j = first; j < last; ++j)
+    {
+      terms.clear();
+      for(Matrix::InnerIterator bk(B, j); bk; ++bk)
+        for(Matrix::InnerIterator ai(A, bk.row()); ai; ++ai) terms.emplace_back(int(ai.row()), ai.value() * bk.value());
+      std::stable_sort(terms.begin(), terms.end(), [](const std::pair<int, double>& x, const std::pair<int, double>& y) {
+        return x.first < y.first;
+      });
+      int count = 0;
+      for(std::size_t t = 0; t < terms.size(); ++count)
+      {
+        const int row = terms[t].first;
+        double sum = 0.0;
+        for(; t < terms.size() && terms[t].first == row; ++t) sum += terms[t].second;
+        part.rows.push_back(row);
+        part.values.push_back(sum);
+      }
+      part.counts.push_back(count);
+    }
+  }, 1, 2);
+  std::vector<std::size_t> offset(parts.size() + 1, 0);
+  for(std::size_t b = 0; b < parts.size(); ++b) offset[b + 1] = offset[b] + parts[b].rows.size();
+  Matrix C(A.rows(), columns);
+  C.resizeNonZeros(Eigen::Index(offset.back()));
+  int* outer = C.outerIndexPtr();
+  outer[0] = 0;
+  for(std::size_t b = 0; b < parts.size(); ++b)
+  {
+    Eigen::Index j = Eigen::Index(b) * block;
+    for(int count : parts[b].counts)
+    {
+      outer[j + 1] = outer[j] + count;
+      ++j;
+    }
+  }
+  for_each_index(parts.size(), [&](std::size_t b) {
+    std::copy(parts[b].rows.begin(), parts[b].rows.end(), C.innerIndexPtr() + offset[b]);
+    std::copy(parts[b].values.begin(), parts[b].values.end(), C.valuePtr() + offset[b]);
+    std::vector<int>().swap(parts[b].rows);
+    std::vector<double>().swap(parts[b].values);
+  }, 1, 2);
+  return C;
+}
+
+// C = (C + C^T) / 2 in place, for a structurally symmetric C (column-major,
+// compressed, rows sorted in each column), columns in parallel; an entry
+// whose mirror is not stored is kept as it is.
+inline void symmetrize(Eigen::SparseMatrix<double>& C)
+{
+  const int* outer = C.outerIndexPtr();
+  const int* inner = C.innerIndexPtr();
+  const Eigen::SparseMatrix<double>::Scalar* value = C.valuePtr();
+  std::vector<double> mean(std::size_t(C.nonZeros()));
+  for_each_index(std::size_t(C.outerSize()), [&](std::size_t j) {
+    for(int p = outer[j]; p < outer[j + 1]; ++p)
+    {
+      const int i = inner[p];
+      const int* found = std::lower_bound(inner + outer[i], inner + outer[i + 1], int(j));
+      mean[std::size_t(p)] = found != inner + outer[i + 1] && *found == int(j)
+                               ? 0.5 * (value[p] + value[found - inner])
+                               : value[p];
+    }
+  });
+  std::copy(mean.begin(), mean.end(), C.valuePtr());
 }
 
 } // namespace internal
