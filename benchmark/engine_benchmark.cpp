@@ -1,17 +1,21 @@
 // The engine's costs on generated closed spheres of about 10K, 100K and 1M
 // vertices (cube spheres; --mesh uv: UV spheres, whose poles of valence
 // 2 sqrt(n/2) make the factor and the filters grow faster than the mesh),
-// for every available solver model (--solvers: ldlt, cholmod, cg, amg; cg
-// is the Jacobi-preconditioned conjugate-gradient model at its default
-// tolerance, amg the same with the multigrid preconditioner, both
-// warm-started from the sphere itself): factor time, time per
+// for every available solver model (--solvers: ldlt, cholmod, cg, amg,
+// auto; cg is the Jacobi-preconditioned conjugate-gradient model at its
+// default tolerance, amg the same with the multigrid preconditioner, both
+// warm-started from the sphere itself; auto the default solver, which
+// chooses by the factor's estimated memory and names its choice): factor time, time per
 // 3-coordinate solve through Poisson_solver::solve(), the factorization's
 // bare back-substitution of the same right-hand side, their ratio, the
 // guidance assembly, and peak memory (each case in its own process).
 //
-//   engine_benchmark [--sizes 10000,100000,1000000] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg,amg]
+//   engine_benchmark [--sizes 10000,100000,1000000] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg,amg,auto]
+//
+// The 4M and 10M rows: --sizes 4000000,10000000 --solvers auto --repeats 1.
 #include "benchmark_support.h"
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
@@ -23,6 +27,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace PME = Poisson_mesh_editing;
@@ -72,7 +77,9 @@ void measure(long n, bool uv, int repeats)
   Eigen::MatrixXd rhs10 = rhs.replicate(1, 10), x10;
   const double t_batch = pme_bench::best_time(repeats, [&] { x10 = X.replicate(1, 10); solver.solve(rhs10, x10); }) / 10.0;
 
-  std::printf("%9zu  %-31s  %9.3f  %9.4f  %9.4f  %6.2f  %9.4f  %9.4f", ops.number_of_vertices(), std::string(solver.factorization().name()).c_str(),
+  const std::string name = std::string(std::is_same<Traits, PME::Automatic_solver_traits>::value ? "auto: " : "") +
+                           std::string(solver.factorization().name());
+  std::printf("%9zu  %-38s  %9.3f  %9.4f  %9.4f  %6.2f  %9.4f  %9.4f", ops.number_of_vertices(), name.c_str(),
               t_factor, t_solve, t_bare, t_solve / t_bare, t_batch, t_guidance);
 }
 
@@ -92,7 +99,7 @@ int main(int argc, char** argv)
     else if(a == "--solvers" && i + 1 < argc) solvers = argv[++i];
     else
     {
-      std::fprintf(stderr, "usage: engine_benchmark [--sizes N,N,...] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg,amg]\n");
+      std::fprintf(stderr, "usage: engine_benchmark [--sizes N,N,...] [--repeats N] [--mesh cube|uv] [--solvers ldlt,cholmod,cg,amg,auto]\n");
       return a == "--help" ? 0 : 2;
     }
   }
@@ -100,7 +107,7 @@ int main(int argc, char** argv)
               "solve = Poisson_solver::solve for x,y,z; bare = factorization's back-substitution alone;\n"
               "batch = per shape when 10 shapes are solved at once; guidance = right-hand side from face maps.\n\n",
               uv ? "UV" : "cube", repeats);
-  std::printf("%9s  %-31s  %9s  %9s  %9s  %6s  %9s  %9s  %8s\n", "vertices", "solver", "factor", "solve", "bare",
+  std::printf("%9s  %-38s  %9s  %9s  %9s  %6s  %9s  %9s  %8s\n", "vertices", "solver", "factor", "solve", "bare",
               "ratio", "batch", "guidance", "peak MiB");
   auto wanted = [&](const std::string& name) { return ("," + solvers + ",").find("," + name + ",") != std::string::npos; };
   for(long n : sizes)
@@ -115,6 +122,8 @@ int main(int argc, char** argv)
       std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Conjugate_gradient_traits>(n, uv, repeats); }));
     if(wanted("amg"))
       std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<Multigrid_cg_traits>(n, uv, repeats); }));
+    if(wanted("auto"))
+      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Automatic_solver_traits>(n, uv, repeats); }));
   }
   return 0;
 }
