@@ -454,6 +454,9 @@ TEST_CASE("solver: the parallel sparse product sums its terms in a fixed order; 
   CHECK((Y - Eigen::MatrixXd(B.transpose()) * X).cwiseAbs().maxCoeff() < 1e-12);
   PME::internal::transpose_product(A, X.col(1), Y);
   CHECK((Y - A * X.col(1)).cwiseAbs().maxCoeff() < 1e-12);
+  const Eigen::MatrixXd X5 = Eigen::MatrixXd::Random(2000, 5);
+  PME::internal::transpose_product(A, X5, Y);
+  CHECK((Y - A * X5).cwiseAbs().maxCoeff() < 1e-12);
 }
 
 TEST_CASE("operators and solver: the column-by-column assembly equals the triplet sums, entry for entry", "[engine]")

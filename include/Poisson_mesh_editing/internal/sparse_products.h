@@ -71,23 +71,35 @@ void fixed_width_rows(const Eigen::SparseMatrix<double>& M, const Eigen::MatrixX
 } // namespace product_detail
 
 // For the rows r = first .. last of M^T X (M column-major and compressed,
-// M.cols() rows of the result, X with M.rows() rows and at most 3 columns):
-// row(r, s), s[c] the entry of column c.
+// M.cols() rows of the result, X with M.rows() rows; up to 3 columns with
+// the widths fixed at compile time): row(r, s), s[c] the entry of column c.
 template <class Row>
 void transpose_product_rows(const Eigen::SparseMatrix<double>& M, const Eigen::MatrixXd& X, Eigen::Index first,
                             Eigen::Index last, const Row& row)
 {
   switch(X.cols())
   {
-  case 1: product_detail::fixed_width_rows<1>(M, X, first, last, row); break;
-  case 2: product_detail::fixed_width_rows<2>(M, X, first, last, row); break;
-  case 3: product_detail::fixed_width_rows<3>(M, X, first, last, row); break;
+  case 0: return;
+  case 1: product_detail::fixed_width_rows<1>(M, X, first, last, row); return;
+  case 2: product_detail::fixed_width_rows<2>(M, X, first, last, row); return;
+  case 3: product_detail::fixed_width_rows<3>(M, X, first, last, row); return;
   default: break;
+  }
+  const int* outer = M.outerIndexPtr();
+  const int* inner = M.innerIndexPtr();
+  const double* value = M.valuePtr();
+  std::vector<double> s(std::size_t(X.cols()));
+  for(Eigen::Index r = first; r < last; ++r)
+  {
+    std::fill(s.begin(), s.end(), 0.0);
+    for(int p = outer[r]; p < outer[r + 1]; ++p)
+      for(Eigen::Index c = 0; c < X.cols(); ++c) s[std::size_t(c)] += value[p] * X(inner[p], c);
+    row(r, s.data());
   }
 }
 
-// Y = M^T X (M column-major and compressed; X at most 3 columns), rows in
-// parallel. Y is resized if needed.
+// Y = M^T X (M column-major and compressed), rows in parallel. Y is
+// resized if needed.
 inline void transpose_product(const Eigen::SparseMatrix<double>& M, const Eigen::MatrixXd& X, Eigen::MatrixXd& Y)
 {
   const Eigen::Index k = X.cols();
