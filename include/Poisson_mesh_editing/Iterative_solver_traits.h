@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <memory>
 #include <string>
 #include <vector>
@@ -105,7 +106,8 @@ public:
     if(B.rows() != n) return false;
     if(X.rows() != n || X.cols() != k) X = Eigen::MatrixXd::Zero(n, k);
     state_->iterations = 0;
-    if(k <= columns_per_pass) return solve_columns(B, X);
+    Iteration_buffers buffers; // shared by the passes
+    if(k <= columns_per_pass) return solve_columns(B, X, buffers);
     int most = 0;
     Eigen::MatrixXd b, x;
     for(Eigen::Index first = 0; first < k; first += columns_per_pass)
@@ -113,7 +115,7 @@ public:
       const Eigen::Index width = std::min(columns_per_pass, k - first);
       b = B.middleCols(first, width);
       x = X.middleCols(first, width);
-      if(!solve_columns(b, x)) return false;
+      if(!solve_columns(b, x, buffers)) return false;
       X.middleCols(first, width) = x;
       most = std::max(most, state_->iterations);
     }
@@ -141,15 +143,24 @@ public:
 private:
   static constexpr Eigen::Index columns_per_pass = 3;
 
+  // The work vectors of one pass and the multigrid cycle's buffers,
+  // allocated by the first pass of a solve and reused by the others.
+  struct Iteration_buffers
+  {
+    Eigen::MatrixXd R, Z, P, Q;
+    internal::Aggregation_multigrid::Workspace work;
+  };
+
   // Conjugate gradients on the columns of B together (at most
   // columns_per_pass of them), X of B's size.
-  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
+  bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Iteration_buffers& buffers) const
   {
     const Eigen::Index n = A_->rows(), k = B.cols();
     state_->iterations = 0;
     if(k == 0) return true;
-    Eigen::MatrixXd R(n, k), Z(n, k), P(n, k), Q(n, k);
-    internal::Aggregation_multigrid::Workspace work; // the multigrid cycle's buffers, kept through the iterations
+    Eigen::MatrixXd &R = buffers.R, &Z = buffers.Z, &P = buffers.P, &Q = buffers.Q;
+    for(Eigen::MatrixXd* m : {&R, &Z, &P, &Q}) m->resize(n, k);
+    internal::Aggregation_multigrid::Workspace& work = buffers.work;
     multiply(X, Q, nullptr);
     R = B - Q;
     Eigen::VectorXd goal(k), rz(k), pq(k), rr(k), rz_next(k), alpha = Eigen::VectorXd::Zero(k);
