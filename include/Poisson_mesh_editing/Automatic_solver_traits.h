@@ -112,39 +112,33 @@ public:
 // later replaces them, and loses only the advice.
 struct Suitesparse_huge_pages
 {
-  using Malloc = void* (*)(std::size_t);
-  using Calloc = void* (*)(std::size_t, std::size_t);
-  using Realloc = void* (*)(void*, std::size_t);
-  static Malloc& next_malloc()
+  // the functions the wrappers call: SuiteSparse's before install()
+  struct Functions
   {
-    static Malloc f = nullptr;
-    return f;
-  }
-  static Calloc& next_calloc()
+    void* (*malloc)(std::size_t) = nullptr;
+    void* (*calloc)(std::size_t, std::size_t) = nullptr;
+    void* (*realloc)(void*, std::size_t) = nullptr;
+  };
+  static Functions& next()
   {
-    static Calloc f = nullptr;
-    return f;
-  }
-  static Realloc& next_realloc()
-  {
-    static Realloc f = nullptr;
+    static Functions f;
     return f;
   }
   static void* advised_malloc(std::size_t bytes)
   {
-    void* p = next_malloc()(bytes);
+    void* p = next().malloc(bytes);
     advise_huge_pages(p, bytes);
     return p;
   }
   static void* advised_calloc(std::size_t count, std::size_t size)
   {
-    void* p = next_calloc()(count, size);
+    void* p = next().calloc(count, size);
     if(size != 0 && count <= std::size_t(-1) / size) advise_huge_pages(p, count * size);
     return p;
   }
   static void* advised_realloc(void* block, std::size_t bytes)
   {
-    void* p = next_realloc()(block, bytes);
+    void* p = next().realloc(block, bytes);
     advise_huge_pages(p, bytes);
     return p;
   }
@@ -152,19 +146,20 @@ struct Suitesparse_huge_pages
   {
     static std::once_flag once;
     std::call_once(once, [] {
+      Functions& f = next();
 #if SUITESPARSE_MAIN_VERSION >= 7
-      next_malloc() = SuiteSparse_config_malloc_func_get();
-      next_calloc() = SuiteSparse_config_calloc_func_get();
-      next_realloc() = SuiteSparse_config_realloc_func_get();
-      if(!next_malloc() || !next_calloc() || !next_realloc()) return; // no memory functions: nothing to wrap
+      f.malloc = SuiteSparse_config_malloc_func_get();
+      f.calloc = SuiteSparse_config_calloc_func_get();
+      f.realloc = SuiteSparse_config_realloc_func_get();
+      if(!f.malloc || !f.calloc || !f.realloc) return; // no memory functions: nothing to wrap
       SuiteSparse_config_malloc_func_set(&advised_malloc);
       SuiteSparse_config_calloc_func_set(&advised_calloc);
       SuiteSparse_config_realloc_func_set(&advised_realloc);
 #else
-      next_malloc() = SuiteSparse_config.malloc_func;
-      next_calloc() = SuiteSparse_config.calloc_func;
-      next_realloc() = SuiteSparse_config.realloc_func;
-      if(!next_malloc() || !next_calloc() || !next_realloc()) return;
+      f.malloc = SuiteSparse_config.malloc_func;
+      f.calloc = SuiteSparse_config.calloc_func;
+      f.realloc = SuiteSparse_config.realloc_func;
+      if(!f.malloc || !f.calloc || !f.realloc) return;
       SuiteSparse_config.malloc_func = &advised_malloc;
       SuiteSparse_config.calloc_func = &advised_calloc;
       SuiteSparse_config.realloc_func = &advised_realloc;
