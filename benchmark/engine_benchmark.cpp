@@ -103,6 +103,15 @@ int main(int argc, char** argv)
       return a == "--help" ? 0 : 2;
     }
   }
+  {
+    std::stringstream list(solvers);
+    for(std::string name; std::getline(list, name, ',');)
+      if(name != "ldlt" && name != "cholmod" && name != "cg" && name != "amg" && name != "auto")
+      {
+        std::fprintf(stderr, "engine_benchmark: unknown solver '%s' in --solvers (ldlt, cholmod, cg, amg, auto)\n", name.c_str());
+        return 2;
+      }
+  }
   std::printf("Poisson engine on %s spheres (no constraint: one gauge vertex). Times in seconds, best of %d.\n"
               "solve = Poisson_solver::solve for x,y,z; bare = factorization's back-substitution alone;\n"
               "batch = per shape when 10 shapes are solved at once; guidance = right-hand side from face maps.\n\n",
