@@ -17,9 +17,15 @@
 // whose top 5% is shifted sideways by 2 with the bottom 5% fixed (shift),
 // or whose top ring is turned 90 degrees about its axis (twist) or about a
 // horizontal axis and moved onto the quarter circle (bend: the ends come
-// closer, a compressed bend) with the bottom ring fixed; and a 120 x 120
+// closer, a compressed bend) with the bottom ring fixed; a 120 x 120
 // bumpy plane (z = 0.05 sin(2.2 x) cos(1.7 y) over [-1, 1]^2) with its border
-// fixed and a central disc (radius 0.15) lifted by 0.5, a quarter of the width.
+// fixed and a central disc (radius 0.15) lifted by 0.5, a quarter of the
+// width (plane); a thinner tube (radius 0.35, length 5, 80 around: 14,642
+// vertices) whose middle 4/5 is bent onto a quarter circle by its top tenth,
+// the bottom tenth fixed (quarter; --quarter-angle and --quarter-radius for
+// other bends); and the armadillo of the shared data (--data DIR, default
+// ../shared/data) with its head nodded 90 degrees, the rest of the body
+// fixed (nod) or only the feet (bow).
 // Printed per method: preprocess time (construction, conditions,
 // factorization), time per edit (best of --repeats; ours: set the
 // transformation, propagate, solve, refine, write the mesh; SMD: set the
@@ -27,17 +33,20 @@
 // (relative to the bounding-box diagonal), the stretch (distance |H - R| of
 // the per-face deformation gradient from its rotation: area-weighted mean,
 // root mean square, largest), the volume change, folded faces (turned by
-// more than 90 degrees from a neighbour), the largest distance to the
-// analytic twist or bend (relative to the diagonal), and ratios.
+// more than 90 degrees from a neighbour), the largest and the mean distance
+// to the analytic twist or bend (relative to the diagonal), the middle
+// ring's roundness (its smallest over its largest distance from its
+// centroid) and its mean radius over the rest radius, and ratios.
 //
 // With --write DIR, each case's rest mesh and every method's result are
 // written there as OFF files (<case>_rest.off, _ours.off, _paper.off,
 // _naive.off, _sr_5.off, _sr_100.off, ...), for the figure script.
 //
-//   deform_benchmark [--repeats K] [--bar-around N] [--cases LIST] [--cactus DIR] [--write DIR]
-//                    [--arap-iterations N]
-// --bar-around N: vertices around the bar (default 80; 4 N rings); --cases:
-// comma-separated among cactus, shift, plane, twist, bend (default all).
+//   deform_benchmark [--repeats K] [--bar-around N] [--tube-around N] [--cases LIST] [--cactus DIR]
+//                    [--data DIR] [--write DIR] [--arap-iterations N] [--quarter-radius R] [--quarter-angle DEG]
+// --bar-around N: vertices around the bar (default 80; 4 N rings); --tube-around N: around the thin tube
+// (default 80); --cases: comma-separated among cactus, shift, plane, twist, bend, quarter, nod, bow
+// (default all).
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/IO/deformation_files.h>
@@ -72,12 +81,14 @@ struct Case
   std::vector<PME::Selection_status> status;
   Eigen::Matrix4d T;
   PME::Point_matrix exact;  // analytic result, or empty
+  std::vector<int> mid_ring; // a tube's middle ring (its roundness is measured), or empty
+  double rest_radius = 0.0;  // that ring's radius at rest
 };
 
 struct Row
 {
   double preprocess = 0.0, edit = 0.0, handle_error = 0.0, mean = 0.0, rms = 0.0, max = 0.0, volume_change = 0.0,
-         to_exact = -1.0;
+         to_exact = -1.0, to_exact_mean = -1.0, roundness = -1.0, ring_radius = -1.0;
   std::size_t folded = 0;
   int iterations = -1;  // refinement iterations (ours), or SMD's
   bool ok = false;
@@ -106,7 +117,29 @@ void measure(const Case& c, const PME::Point_matrix& X, Row& r)
   r.folded = PME::folded_faces(X0, X, c.soup.triangles);
   const double v0 = PME::enclosed_volume(X0, c.soup.triangles);
   r.volume_change = std::abs(v0) > 1e-12 ? PME::enclosed_volume(X, c.soup.triangles) / v0 - 1.0 : 0.0;
-  if(c.exact.rows() == X.rows()) r.to_exact = PME::max_vertex_distance(X, c.exact) / diag;
+  if(c.exact.rows() == X.rows())
+  {
+    r.to_exact = PME::max_vertex_distance(X, c.exact) / diag;
+    r.to_exact_mean = (X - c.exact).rowwise().norm().mean() / diag;
+  }
+  if(!c.mid_ring.empty())
+  {
+    // The middle ring's roundness: its smallest over its largest distance
+    // from its centroid, and their mean against the rest radius.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for(int i : c.mid_ring) centre += X.row(i).transpose();
+    centre /= double(c.mid_ring.size());
+    double lo = 1e300, hi = 0.0, sum = 0.0;
+    for(int i : c.mid_ring)
+    {
+      const double d = (X.row(i).transpose() - centre).norm();
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+      sum += d;
+    }
+    r.roundness = hi > 0.0 ? lo / hi : 0.0;
+    r.ring_radius = sum / double(c.mid_ring.size()) / c.rest_radius;
+  }
 }
 
 enum class Ours { Default, Plain_local_global, Paper, Naive };
@@ -202,8 +235,11 @@ void run_case(const Case& c, int repeats)
   for(PME::Selection_status s : c.status) ++counts[int(s)];
   std::printf("\n== %s: %zu vertices, %zu faces; %zu fixed, %zu deformable, %zu handle\n", c.name.c_str(),
               c.soup.points.size(), c.soup.triangles.size(), counts[0], counts[1], counts[2]);
-  std::printf("%-8s %9s %9s %5s %9s %8s %8s %8s %8s %6s %9s\n", "method", "preproc s", "edit s", "iter",
-              "handle er", "str mean", "str rms", "str max", "volume", "folded", "to exact");
+  std::printf("%-8s %9s %9s %5s %9s %8s %8s %8s %8s %6s", "method", "preproc s", "edit s", "iter", "handle er",
+              "str mean", "str rms", "str max", "volume", "folded");
+  if(c.exact.rows() > 0) std::printf(" %9s %9s", "exact max", "exact mn");
+  if(!c.mid_ring.empty()) std::printf(" %6s %6s", "round", "radius");
+  std::printf("\n");
   const int long_repeats = std::min(repeats, 2);
   struct Named { const char* name; const char* slug; Row row; };
   std::vector<Named> rows;
@@ -230,7 +266,8 @@ void run_case(const Case& c, int repeats)
     if(!r.ok) { std::printf("%-8s failed\n", n.name); continue; }
     std::printf("%-8s %9.4f %9.5f %5d %9.2e %8.4f %8.4f %8.4f %+7.2f%% %6zu", n.name, r.preprocess, r.edit,
                 r.iterations, r.handle_error, r.mean, r.rms, r.max, 100.0 * r.volume_change, r.folded);
-    if(r.to_exact >= 0.0) std::printf(" %9.5f", r.to_exact);
+    if(r.to_exact >= 0.0) std::printf(" %9.5f %9.5f", r.to_exact, r.to_exact_mean);
+    if(r.roundness >= 0.0) std::printf(" %6.3f %6.3f", r.roundness, r.ring_radius);
     std::printf("\n");
   }
   const Row& ours = rows[0].row;
@@ -252,12 +289,44 @@ void select(Case& c, PME::Selection_status status, const Predicate& p)
     if(p(c.soup.points[i])) c.status[i] = status;
 }
 
-Case round_bar(int n_around)
+// A capped tube along +z (make_capped_tube) with its middle ring marked.
+Case tube(int n_around, int n_along, double radius, double length)
 {
   Case c;
-  c.soup = PME::make_capped_tube(n_around, 4 * n_around, 0.5, 6.0);
+  c.soup = PME::make_capped_tube(n_around, n_along, radius, length);
   c.status.assign(c.soup.points.size(), PME::Selection_status::Deformable);
   c.T = Eigen::Matrix4d::Identity();
+  for(int k = 0; k < n_around; ++k) c.mid_ring.push_back(n_along / 2 * n_around + k);
+  c.rest_radius = radius;
+  return c;
+}
+
+Case round_bar(int n_around) { return tube(n_around, 4 * n_around, 0.5, 6.0); }
+
+// A thin tube (radius 0.35, length 5; --quarter-radius, --quarter-angle)
+// whose bottom and top tenths are fixed and moved: the middle part bends
+// onto a circular arc of its length (a quarter circle by default), and the
+// top part is placed rigidly where that bend puts it.
+double quarter_radius = 0.35, quarter_angle = 90.0;
+Case quarter_bend_case(int n_around)
+{
+  const double radius = quarter_radius, length = 5.0, z0 = 0.5, z1 = 4.5;
+  Case c = tube(n_around, int(std::lround(n_around * length / (2.0 * M_PI * radius))), radius, length);
+  const double eps = 1e-9;
+  select(c, PME::Selection_status::Fixed, [&](const Eigen::Vector3d& p) { return p.z() <= z0 + eps; });
+  select(c, PME::Selection_status::Handle, [&](const Eigen::Vector3d& p) { return p.z() >= z1 - eps; });
+  const double angle = quarter_angle * M_PI / 180.0, rho = (z1 - z0) / angle;
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Vector3d end(0, 0, z1), moved_end(rho * (1.0 - std::cos(angle)), 0, z0 + rho * std::sin(angle));
+  c.T.topLeftCorner<3, 3>() = R;
+  c.T.topRightCorner<3, 1>() = moved_end - R * end;
+  c.exact = PME::soup_points(PME::bent_copy(c.soup, angle, z0, z1));
+  char name[200];
+  std::snprintf(name, sizeof name,
+                "thin tube (radius %g, length 5, %d around), the middle 4/5 bent by %g deg by its top tenth (generated)",
+                radius, n_around, quarter_angle);
+  c.name = name;
+  c.slug = "tube_bend";
   return c;
 }
 
@@ -349,12 +418,36 @@ bool cactus_case(const std::string& dir_option, Case& c)
   return true;
 }
 
+// A real mesh's part turned: the armadillo's head (the vertices within
+// 0.12 of its centre) nodded 90 degrees down about the x axis through a
+// point under its jaw. "nod": everything farther than 0.25 from the head's
+// centre is fixed (the neck between is free); "bow": only the feet (below
+// y = -0.5) are fixed, so the whole body bends. From DATA/standard/armadillo.obj.
+bool armadillo_case(const std::string& data, bool bow, Case& c)
+{
+  c.soup = pme_bench::read_soup(data + "/standard/armadillo.obj");
+  if(c.soup.triangles.empty()) return false;
+  c.status.assign(c.soup.points.size(), PME::Selection_status::Deformable);
+  const Eigen::Vector3d centre(0.0, 0.3, 0.2), pivot(0.0, 0.2, 0.15);
+  select(c, PME::Selection_status::Fixed,
+         [&](const Eigen::Vector3d& p) { return bow ? p.y() < -0.5 : (p - centre).norm() > 0.25; });
+  select(c, PME::Selection_status::Handle, [&](const Eigen::Vector3d& p) { return (p - centre).norm() < 0.12; });
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  c.T = Eigen::Matrix4d::Identity();
+  c.T.topLeftCorner<3, 3>() = R;
+  c.T.topRightCorner<3, 1>() = pivot - R * pivot;
+  c.name = bow ? "armadillo (shared data), head nodded 90 deg down, only the feet fixed (the body bows)"
+               : "armadillo (shared data), head nodded 90 deg down about a point under the jaw, the body fixed";
+  c.slug = bow ? "armadillo_bow" : "armadillo_nod";
+  return true;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
-  int repeats = 5, bar_around = 80;
-  std::string cactus_dir, cases = "cactus,shift,plane,twist,bend";
+  int repeats = 5, bar_around = 80, tube_around = 80;
+  std::string data = "../shared/data", cactus_dir, cases = "cactus,shift,plane,twist,bend,quarter,nod,bow";
   for(int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -362,14 +455,24 @@ int main(int argc, char** argv)
     else if(a == "--bar-around" && i + 1 < argc) bar_around = std::max(8, std::atoi(argv[++i]));
     else if(a == "--cases" && i + 1 < argc) cases = argv[++i];
     else if(a == "--cactus" && i + 1 < argc) cactus_dir = argv[++i];
+    else if(a == "--data" && i + 1 < argc) data = argv[++i];
+    else if(a == "--quarter-radius" && i + 1 < argc) quarter_radius = std::atof(argv[++i]);
+    else if(a == "--quarter-angle" && i + 1 < argc) quarter_angle = std::atof(argv[++i]);
+    else if(a == "--tube-around" && i + 1 < argc) tube_around = std::max(8, std::atoi(argv[++i]));
     else if(a == "--write" && i + 1 < argc) write_dir = argv[++i];
     else if(a == "--arap-iterations" && i + 1 < argc) arap_iterations = std::max(1, std::atoi(argv[++i]));
     else
     {
-      std::fprintf(stderr, "usage: deform_benchmark [--repeats K] [--bar-around N] [--cases LIST] [--cactus DIR] "
-                           "[--write DIR] [--arap-iterations N]\n");
+      std::fprintf(stderr, "usage: deform_benchmark [--repeats K] [--bar-around N] [--tube-around N] [--cases LIST] "
+                           "[--cactus DIR] [--data DIR] [--write DIR] [--arap-iterations N] [--quarter-radius R] "
+                           "[--quarter-angle DEG]\n");
       return 2;
     }
+  }
+  if(!(quarter_radius > 0.0 && quarter_radius < 2.0) || !(quarter_angle > 0.0 && quarter_angle <= 180.0))
+  {
+    std::fprintf(stderr, "deform_benchmark: --quarter-radius must be in (0, 2) and --quarter-angle in (0, 180]\n");
+    return 2;
   }
   auto wanted = [&](const std::string& name) { return ("," + cases + ",").find("," + name + ",") != std::string::npos; };
   std::printf("SMD: CGAL Surface_mesh_deformation, ROI = every vertex not fixed, deform(5 and %d iterations, "
@@ -384,5 +487,13 @@ int main(int argc, char** argv)
   if(wanted("plane")) run_case(plane_case(), repeats);
   if(wanted("twist")) run_case(end_ring_case(bar_around, false), repeats);
   if(wanted("bend")) run_case(end_ring_case(bar_around, true), repeats);
+  if(wanted("quarter")) run_case(quarter_bend_case(tube_around), repeats);
+  for(const bool bow : {false, true})
+    if(wanted(bow ? "bow" : "nod"))
+    {
+      Case arm;
+      if(armadillo_case(data, bow, arm)) run_case(arm, repeats);
+      else std::printf("%s/standard/armadillo.obj not found (--data DIR): skipped\n", data.c_str());
+    }
   return 0;
 }

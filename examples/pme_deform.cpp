@@ -45,7 +45,8 @@ Enum choose(const std::string& option, const std::string& value, const std::vect
 int run(int argc, char** argv)
 {
   std::string solver = "auto";
-  std::string out, sel, weighting = "linear", strength = "linear", averaging = "eigen", distances = "dijkstra";
+  std::string out, sel, weighting = "linear", strength = "inverse", averaging = "geodesic",
+              distances = "dijkstra";
   PME::Propagation_settings prop;
   PME::Deformation_settings settings;
   std::vector<std::string> defs;
@@ -60,11 +61,13 @@ int run(int argc, char** argv)
     "weighting", po::value<std::string>(&weighting)->default_value(weighting), "nearest, uniform, linear or gaussian")(
     "sigma-d", po::value<double>(&prop.sigma_d)->default_value(prop.sigma_d),
     "Gaussian width in mesh units (0: five mean edge lengths)")(
-    "strength", po::value<std::string>(&strength)->default_value(strength), "constant, linear or cosine")(
+    "strength", po::value<std::string>(&strength)->default_value(strength),
+    "inverse (inverse distance: between two conditions, shares by distance), constant, linear or cosine")(
     "radius", po::value<double>(&prop.influence_radius)->default_value(prop.influence_radius),
-    "influence radius in mesh units (0: just beyond the farthest vertex)")(
+    "influence radius in mesh units (0: automatic: none for 'inverse', else just beyond the farthest vertex)")(
     "averaging", po::value<std::string>(&averaging)->default_value(averaging),
-    "quaternion average: 'eigen' (order-independent) or 'slerp' (the paper's sequence)")(
+    "quaternion average: 'geodesic' (the Karcher mean), 'eigen' (order-independent eigenvector) or 'slerp' "
+    "(the paper's sequence)")(
     "distances", po::value<std::string>(&distances)->default_value(distances), "'dijkstra' (edge graph) or 'heat' (heat method)")(
     "naive", "naive Poisson editing: move the handles, keep the original gradients")(
     "refine", po::value<int>(&settings.refinement.max_iterations)->default_value(settings.refinement.max_iterations),
@@ -73,6 +76,8 @@ int run(int argc, char** argv)
     "stop refining when an iteration lowers the rigidity energy by less than this fraction")(
     "acceleration", po::value<int>(&settings.refinement.acceleration_depth)->default_value(settings.refinement.acceleration_depth),
     "past steps combined by Anderson acceleration (0: plain local-global iterations)")(
+    "anchoring", po::value<double>(&settings.refinement.rotation_anchoring)->default_value(settings.refinement.rotation_anchoring),
+    "how strongly the refinement keeps the propagated rotations where the propagation is trusted (0: plain ARAP)")(
     "allow-folds", "let the refinement fold faces (by default it stops before the first fold)")(
     "multires", po::value<std::size_t>(&coarse)->implicit_value(0),
     "edit on a mesh pyramid's coarsest level of N vertices (0 or no value: 3,000), details added back")(
@@ -92,11 +97,14 @@ int run(int argc, char** argv)
   using S = PME::Strength_field;
   prop.weighting = choose<W>("weighting", weighting,
                              {{"nearest", W::Nearest}, {"uniform", W::Uniform}, {"linear", W::Linear}, {"gaussian", W::Gaussian}});
-  prop.strength = choose<S>("strength", strength, {{"constant", S::Constant}, {"linear", S::Linear}, {"cosine", S::Cosine}});
+  prop.strength = choose<S>("strength", strength,
+                            {{"inverse", S::Inverse_distance}, {"constant", S::Constant}, {"linear", S::Linear},
+                             {"cosine", S::Cosine}});
   if(vm.count("allow-folds")) settings.refinement.stop_before_folding = false;
   settings.averaging = choose<PME::Quaternion_averaging>(
     "averaging", averaging,
-    {{"eigen", PME::Quaternion_averaging::Order_independent}, {"slerp", PME::Quaternion_averaging::Sequential_slerp}});
+    {{"geodesic", PME::Quaternion_averaging::Geodesic}, {"eigen", PME::Quaternion_averaging::Order_independent},
+     {"slerp", PME::Quaternion_averaging::Sequential_slerp}});
   settings.distances = choose<PME::Distance_method>(
     "distances", distances, {{"dijkstra", PME::Distance_method::Dijkstra}, {"heat", PME::Distance_method::Heat_method}});
   if(vm.count("naive")) settings.mode = PME::Editing_mode::Naive;
@@ -209,7 +217,10 @@ int run(int argc, char** argv)
       static const char* const why[] = {"not run", "converged", "iteration limit", "stopped before a fold"};
       std::cerr << "pme_deform: refinement: " << report.refinement_iterations << " iterations ("
                 << why[int(report.refinement_stop)] << "), rigidity energy " << report.initial_energy << " -> "
-                << report.energy << ", " << report.folded_faces << " folded faces\n";
+                << report.energy << ", " << report.folded_faces << " folded faces";
+      if(report.rotation_anchoring > 0.0)
+        std::cerr << ", rotations anchored to the propagation (weight " << report.rotation_anchoring << ")";
+      std::cerr << "\n";
     }
     std::cerr << "pme_deform: wrote " << out << " (" << num_vertices(mesh) << " vertices, " << conditions[0]
               << " fixed and " << conditions[1] << " handle conditions, "

@@ -314,7 +314,7 @@ TEST_CASE("Linear and Gaussian weights follow their formulas; a narrow Gaussian 
         const double x = to[k][v];
         w.push_back(sigma == 0.0 ? 1.0 / x : std::exp(-(x - dmin[v]) * (x - dmin[v]) / (2 * sigma * sigma)));
       }
-      worst = std::max(worst, angle_between(q[v], PME::weighted_quaternion_average(qs, w)));
+      worst = std::max(worst, angle_between(q[v], PME::geodesic_quaternion_average(qs, w))); // the default averaging
     }
     INFO("sigma " << sigma);
     CHECK(worst < 1e-5);  // weights are stored in single precision
@@ -381,6 +381,40 @@ TEST_CASE("strength fields: their profiles, zero beyond the radius, and the blen
       CHECK(d.vertex_scales()[v] == Approx(std::sqrt(2.0)).margin(1e-9));
     }
     CHECK(checked >= std::size_t(bar.ring));  // the middle ring
+  }
+
+  // The default, inverse-distance strength: min(1, e / d), no radius; with
+  // the geodesic average, between a fixed bottom and a top turned by 1.2
+  // radians and scaled by 2 every free vertex turns by its share of the
+  // strengths (its distance to the bottom over the sum of both distances,
+  // away from the conditions' first ring), and scales geometrically so.
+  {
+    Deformation<Mesh> d(mesh);
+    const auto bottom = d.add_fixed(descriptors(d, bar.bottom()));
+    const auto top = d.add_editable(descriptors(d, bar.top()));
+    CHECK(d.settings().averaging == PME::Quaternion_averaging::Geodesic);
+    d.rotate(top, Eigen::AngleAxisd(1.2, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, bar.length));
+    d.scale(top, 2.0, Vector3d(0, 0, bar.length));
+    d.compute();
+    const double e = PME::mean_edge_length(d.original_points(), d.triangles());
+    const std::vector<double>& sb = d.strength(bottom);
+    const std::vector<double>& st = d.strength(top);
+    const std::vector<double>& xb = d.distance(bottom);
+    const std::vector<double>& xt = d.distance(top);
+    std::size_t checked = 0;
+    double worst_share = 0.0;
+    for(std::size_t v = 0; v < sb.size(); ++v)
+    {
+      CHECK(sb[v] == Approx(xb[v] == 0.0 ? 1.0 : std::min(1.0, e / xb[v])).margin(1e-12));
+      if(xb[v] < e || xt[v] < e) continue;
+      ++checked;
+      const double share = st[v] / (sb[v] + st[v]);
+      worst_share = std::max(worst_share, std::abs(share - xb[v] / (xb[v] + xt[v])));
+      CHECK(angle_between(d.vertex_rotations()[v], Quaterniond::Identity()) == Approx(1.2 * share).margin(1e-9));
+      CHECK(d.vertex_scales()[v] == Approx(std::pow(2.0, share)).margin(1e-9));
+    }
+    CHECK(worst_share < 1e-12);
+    CHECK(checked > 25 * std::size_t(bar.ring));
   }
 }
 
@@ -563,6 +597,7 @@ TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the cu
   bad.sigma_d = -1.0;
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0}), PME::Condition_shape::Vertex, bad); }), "sigma_d"));
   bad = PME::Propagation_settings();
+  bad.strength = PME::Strength_field::Linear; // an infinite radius is for constant and inverse-distance strengths
   bad.influence_radius = std::numeric_limits<double>::infinity();
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {0}), PME::Condition_shape::Vertex, bad); }), "radius"));
 
@@ -598,6 +633,46 @@ TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the cu
   auto v2 = quad.add_vertex(pme_test::Point(1, 1, 0)), v3 = quad.add_vertex(pme_test::Point(0, 1, 0));
   quad.add_face(v0, v1, v2, v3);
   CHECK_THROWS_WITH(PME::Poisson_deformation<pme_test::Surface_mesh>(quad), Catch::Contains("face 0 has 4 vertices"));
+}
+
+TEST_CASE("the geodesic average of two rotations is their slerp; it is order and sign independent",
+          "[deformation][rotations]")
+{
+  const Quaterniond id = Quaterniond::Identity();
+  for(double angle : {0.3, 2.356, 3.1})
+  {
+    const Quaterniond b(Eigen::AngleAxisd(angle, Vector3d(1, 2, 3).normalized()));
+    for(double t : {0.1, 0.25, 0.5, 0.9})
+    {
+      const Quaterniond g = PME::geodesic_quaternion_average({id, b}, {1.0 - t, t});
+      CHECK(g.angularDistance(PME::slerp(id, b, t)) < 1e-10);
+      CHECK(angle_between(g, id) == Approx(t * angle).margin(1e-10));
+    }
+  }
+  // The eigenvector average leans toward the heavier rotation: 135 degrees
+  // apart with weights 3/4 and 1/4, it turns 17.1 degrees, not 33.75.
+  const Quaterniond b(Eigen::AngleAxisd(2.356194490192345, Vector3d::UnitZ()));
+  CHECK(angle_between(PME::weighted_quaternion_average({id, b}, {0.75, 0.25}), id) == Approx(0.2991).margin(1e-3));
+  CHECK(angle_between(PME::geodesic_quaternion_average({id, b}, {0.75, 0.25}), id) == Approx(0.589).margin(1e-3));
+  const Quaterniond a(Eigen::AngleAxisd(1.2, Vector3d::UnitX())), c(Eigen::AngleAxisd(0.9, Vector3d::UnitZ()));
+  Quaterniond minus_b = b;
+  minus_b.coeffs() = -b.coeffs();
+  const Quaterniond g1 = PME::geodesic_quaternion_average({a, b, c}, {1.0, 2.0, 3.0});
+  const Quaterniond g2 = PME::geodesic_quaternion_average({c, minus_b, a}, {3.0, 2.0, 1.0});
+  CHECK(g1.angularDistance(g2) < 1e-12);
+  // The mean's defining property: the weighted logarithms sum to zero.
+  Vector3d sum = Vector3d::Zero();
+  const Quaterniond q[3] = {a, b, c};
+  const double w[3] = {1.0, 2.0, 3.0};
+  for(int i = 0; i < 3; ++i)
+  {
+    Quaterniond d = g1.conjugate() * q[i];
+    if(d.w() < 0.0) d.coeffs() = -d.coeffs();
+    const Eigen::AngleAxisd aa(d);
+    sum += w[i] * aa.angle() * aa.axis();
+  }
+  CHECK(sum.norm() < 1e-10);
+  CHECK_THROWS_AS(PME::geodesic_quaternion_average({a, b}, {1.0}), PME::Invalid_input);
 }
 
 TEST_CASE("sequential slerp depends on the order, the eigenvector average does not", "[deformation][rotations]")
@@ -731,6 +806,13 @@ TEST_CASE("the rigidity refinement turns the faces of a moved handle and lowers 
   CHECK(fast.report.energy == Approx(slow.report.energy).epsilon(0.01));
   CHECK(2 * fast.report.refinement_iterations < slow.report.refinement_iterations);
 
+  // A moved handle gives the propagation nothing to trust (its solve is
+  // naive editing's): no anchor, the same result as without one.
+  CHECK(ours.report.rotation_anchoring == 0.0);
+  PME::Refinement_settings unanchored;
+  unanchored.rotation_anchoring = 0.0;
+  CHECK((shift_bar(unanchored).X - ours.X).cwiseAbs().maxCoeff() == 0.0);
+
   // The iteration cap is honoured and said.
   PME::Refinement_settings capped;
   capped.max_iterations = 2;
@@ -738,6 +820,79 @@ TEST_CASE("the rigidity refinement turns the faces of a moved handle and lowers 
   CHECK(two.report.refinement_stop == PME::Refinement_stop::Iteration_limit);
   CHECK(two.report.refinement_iterations == 2);
   CHECK(two.report.energy < two.report.initial_energy);
+}
+
+// The middle ring's smallest over its largest distance from its centroid.
+double roundness(const Point_matrix& X, int first, int count)
+{
+  Vector3d c = Vector3d::Zero();
+  for(int k = 0; k < count; ++k) c += Vector3d(X.row(first + k));
+  c /= double(count);
+  double lo = 1e300, hi = 0.0;
+  for(int k = 0; k < count; ++k)
+  {
+    const double d = (Vector3d(X.row(first + k)) - c).norm();
+    lo = std::min(lo, d);
+    hi = std::max(hi, d);
+  }
+  return lo / hi;
+}
+
+TEST_CASE("a tube bent by its end keeps round sections and its volume, near the analytic bend; plain ARAP flattens it",
+          "[deformation][refinement]")
+{
+  // deform_benchmark's quarter bend, coarser: a tube of radius 0.35 and
+  // length 5, its bottom tenth fixed, its top tenth placed where bending
+  // the middle onto a quarter circle puts it.
+  using Mesh = pme_test::Surface_mesh;
+  const int around = 32, along = int(std::lround(around * 5.0 / (2.0 * M_PI * 0.35)));
+  const PME::Triangle_soup tube = PME::make_capped_tube(around, along, 0.35, 5.0);
+  const double z0 = 0.5, z1 = 4.5, rho = (z1 - z0) / (M_PI / 2);
+  const Point_matrix X0 = PME::soup_points(tube);
+  const Point_matrix exact = PME::soup_points(PME::bent_copy(tube, M_PI / 2, z0, z1));
+  const double diag = PME::bounding_box_diagonal(X0), volume = PME::enclosed_volume(X0, tube.triangles);
+  struct Result
+  {
+    Point_matrix X;
+    PME::Deformation_report report;
+  };
+  auto bend = [&](double anchoring) {
+    Mesh mesh = pme_test::make_mesh<Mesh>(tube);
+    PME::Deformation_settings s;
+    s.refinement.rotation_anchoring = anchoring;
+    Deformation<Mesh> d(mesh, s);
+    std::vector<int> bottom, top;
+    for(std::size_t i = 0; i < tube.points.size(); ++i)
+    {
+      if(tube.points[i].z() <= z0 + 1e-9) bottom.push_back(int(i));
+      if(tube.points[i].z() >= z1 - 1e-9) top.push_back(int(i));
+    }
+    d.add_fixed(descriptors(d, bottom));
+    const auto h = d.add_editable(descriptors(d, top));
+    d.rotate(h, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix(), Vector3d(0, 0, z1));
+    d.translate(h, Vector3d(rho, 0, z0 + rho) - Vector3d(0, 0, z1));
+    Result r{d.compute(), d.report()};
+    return r;
+  };
+  const int mid = along / 2 * around;
+  const Result ours = bend(PME::Refinement_settings().rotation_anchoring), plain = bend(0.0);
+  const double mean_distance = (ours.X - exact).rowwise().norm().mean() / diag;
+  const double ours_volume = PME::enclosed_volume(ours.X, tube.triangles) / volume - 1.0;
+  const double plain_volume = PME::enclosed_volume(plain.X, tube.triangles) / volume - 1.0;
+  INFO("roundness ours " << roundness(ours.X, mid, around) << " (anchoring " << ours.report.rotation_anchoring
+                         << ", " << ours.report.refinement_iterations << " iterations), plain "
+                         << roundness(plain.X, mid, around) << "; volume " << ours_volume << ", plain " << plain_volume
+                         << "; mean distance to the analytic bend " << mean_distance);
+  // The issue's targets for this case (deform_benchmark measures the finer tube).
+  CHECK(ours.report.rotation_anchoring > 0.8 * PME::Refinement_settings().rotation_anchoring);
+  CHECK(roundness(ours.X, mid, around) >= 0.95);
+  CHECK(std::abs(ours_volume) <= 0.03);
+  CHECK(mean_distance <= 0.008);
+  CHECK(ours.report.folded_faces == 0);
+  CHECK(ours.report.refinement_iterations <= 5);
+  // A surface rigidity energy alone lets the section flatten and the volume go.
+  CHECK(roundness(plain.X, mid, around) < 0.8);
+  CHECK(plain_volume < -0.025);
 }
 
 TEST_CASE("the refinement stops before folding a sheet pushed past its fixed edge, unless allowed",

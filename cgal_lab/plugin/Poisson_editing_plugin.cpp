@@ -1048,7 +1048,7 @@ private:
     weighting_->setCurrentIndex(int(PME::Propagation_settings().weighting));
     ld->addRow(tr("Weighting"), weighting_);
     strength_ = new QComboBox;
-    strength_->addItems({tr("Constant"), tr("Linear"), tr("Cosine")});
+    strength_->addItems({tr("Constant"), tr("Linear"), tr("Cosine"), tr("Inverse distance")});
     strength_->setCurrentIndex(int(PME::Propagation_settings().strength));
     ld->addRow(tr("Strength field"), strength_);
     radius_ = new QDoubleSpinBox;

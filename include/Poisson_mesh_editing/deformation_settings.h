@@ -51,12 +51,21 @@ enum class Weighting_scheme
 
 /// \ingroup PkgPoissonMeshEditingDeformation
 /// The strength of a condition at a free vertex, a function of `d_min` and
-/// the influence radius `r`.
+/// the influence radius `r`. Across conditions, a free vertex averages
+/// their changes with their strengths as weights.
 enum class Strength_field
 {
   Constant,  ///< 1 for `d_min <= r`, 0 beyond
   Linear,    ///< `1 - d_min / r`, 0 beyond `r`
-  Cosine     ///< `(1 + cos(pi d_min / r)) / 2`, 0 beyond `r`
+  Cosine,    ///< `(1 + cos(pi d_min / r)) / 2`, 0 beyond `r`
+  /// `min(1, e / d_min)`, `e` the mean edge length, 0 beyond `r` when a
+  /// radius is given (none by default): across conditions, each condition
+  /// weighs in inverse proportion to its distance (Shepard's
+  /// interpolation), so between two conditions a vertex's share of one is
+  /// its distance to the other over the sum of both distances: along a bar
+  /// held at one end and turned at the other, the share grows linearly
+  /// from 0 to 1, as the exact bend and twist turn.
+  Inverse_distance
 };
 
 
@@ -81,10 +90,12 @@ struct Propagation_settings
   /// Width of the Gaussian weighting; 0: five mean edge lengths.
   double sigma_d = 0.0;
   /// Strength across conditions.
-  Strength_field strength = Strength_field::Linear;
-  /// Influence radius `r`; 0: just beyond the largest distance from the
-  /// condition to a vertex it can reach, so the strength falls to nearly 0
-  /// at the farthest vertex. Infinity is allowed with `Strength_field::Constant`.
+  Strength_field strength = Strength_field::Inverse_distance;
+  /// Influence radius `r`; 0: automatic, none for `Inverse_distance` (every
+  /// vertex the condition reaches), and for the others just beyond the
+  /// largest distance from the condition to a vertex it can reach, so the
+  /// strength falls to nearly 0 at the farthest vertex. Infinity is
+  /// allowed with `Strength_field::Constant` and `Inverse_distance`.
   double influence_radius = 0.0;
 };
 
@@ -129,6 +140,20 @@ struct Refinement_settings
   bool stop_before_folding = true;
   /// The solve the iterations start from.
   Refinement_start start = Refinement_start::Lower_energy;
+  /// How strongly each vertex's rotation is drawn toward its propagated
+  /// one: the term `w sum_v A_v |R_v - Rp_v|^2` (`A_v` a third of the
+  /// vertex's face areas, `Rp_v` its propagated rotation) is added to `E`
+  /// with `w = rotation_anchoring * max(0, 1 - 2 E_p / E_n)`, `E_p` and
+  /// `E_n` the rigidity energies of the propagated solve and of naive
+  /// editing's. Where the handles turn and the propagation agrees with
+  /// where they go (a bend, a twist: `E_p` a few percent of `E_n`), the
+  /// refinement keeps the propagated rotations, and with them round
+  /// cross-sections and the volume, which a surface rigidity energy alone
+  /// gives up (a bent tube's section flattens); where the handles move
+  /// rather than turn (`E_p = E_n`), or turn against their motion
+  /// (`E_p >= E_n / 2`), the term vanishes and the refinement is plain
+  /// as-rigid-as-possible. 0: never.
+  double rotation_anchoring = 2.0;
   /// Measure the result's rigidity energy and folded faces (one local step
   /// over every face and vertex) also when no iteration runs. Off, an edit
   /// with `max_iterations = 0` is one propagation and one solve, and the
@@ -184,7 +209,7 @@ enum class Solve_level
 struct Deformation_settings
 {
   Editing_mode mode = Editing_mode::Propagated;                               ///< propagated or naive
-  Quaternion_averaging averaging = Quaternion_averaging::Order_independent;   ///< rotation averaging
+  Quaternion_averaging averaging = Quaternion_averaging::Geodesic;           ///< rotation averaging
   Distance_method distances = Distance_method::Dijkstra;                      ///< distance along the mesh
   /// `Linear` and `Gaussian` weighting use up to this many constrained
   /// vertices of a condition as distance sources (farthest-point samples
@@ -223,6 +248,10 @@ struct Deformation_report
   std::size_t rejected_accelerations = 0; ///< accelerated steps replaced by plain ones
   Refinement_stop refinement_stop = Refinement_stop::Not_run; ///< why the refinement stopped
   Refinement_start refinement_start = Refinement_start::Propagated; ///< the solve it started from
+  /// The weight the refinement's anchor to the propagated rotations had
+  /// (`Refinement_settings::rotation_anchoring` times the trust in the
+  /// propagation; 0: plain as-rigid-as-possible).
+  double rotation_anchoring = 0.0;
   /// The rigidity energy `E / sum_f A_f` (see `Refinement_settings`; an
   /// area-weighted mean) of the solve the refinement started from.
   double initial_energy = 0.0;
@@ -260,6 +289,9 @@ inline void check_deformation_settings(const Deformation_settings& s)
   if(!(r.tolerance >= 0.0 && r.tolerance < 1.0))
     throw Invalid_input("deformation settings: refinement.tolerance must be in [0, 1), got " +
                         internal::number_text(r.tolerance));
+  if(!(r.rotation_anchoring >= 0.0) || !std::isfinite(r.rotation_anchoring))
+    throw Invalid_input("deformation settings: refinement.rotation_anchoring must be 0 or positive and finite, got " +
+                        internal::number_text(r.rotation_anchoring));
   if(r.acceleration_depth < 0 || r.acceleration_depth > 50)
     throw Invalid_input("deformation settings: refinement.acceleration_depth must be 0 to 50, got " +
                         std::to_string(r.acceleration_depth));
@@ -283,9 +315,11 @@ inline void check_propagation_settings(const Propagation_settings& p)
   if(!(p.sigma_d >= 0.0) || !std::isfinite(p.sigma_d))
     throw Invalid_input("propagation: sigma_d must be 0 (automatic) or positive and finite, got " +
                         internal::number_text(p.sigma_d));
-  if(!(p.influence_radius >= 0.0) || (std::isinf(p.influence_radius) && p.strength != Strength_field::Constant))
+  if(!(p.influence_radius >= 0.0) || (std::isinf(p.influence_radius) && p.strength != Strength_field::Constant &&
+                                       p.strength != Strength_field::Inverse_distance))
     throw Invalid_input("propagation: the influence radius must be 0 (automatic) or positive, and finite "
-                        "unless the strength is constant; got " + internal::number_text(p.influence_radius));
+                        "unless the strength is constant or inverse-distance; got " +
+                        internal::number_text(p.influence_radius));
 }
 
 namespace internal {

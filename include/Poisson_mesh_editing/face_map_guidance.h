@@ -105,19 +105,21 @@ public:
     add_divergence(map_of_face, rhs, first_column, scratch);
   }
 
-  /// The same with the caller's scratch space.
+  /// The same with the caller's scratch space; with `faces` (increasing
+  /// face indices), of those faces only (an iteration that knows which
+  /// faces can change).
   template <class FaceMapFunction>
   void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column,
-                      Workspace& scratch) const
+                      Workspace& scratch, const std::vector<std::size_t>* faces = nullptr) const
   {
     const Discrete_operators& ops = *ops_;
     if(K_.empty()) // the domain is its own source (or there is no face)
       add_face_contributions(ops, [&](std::size_t f) -> Eigen::Matrix3d {
         return (ops.area(f) * ops.hat_gradients(f).transpose()) * map_of_face(f).transpose();
-      }, rhs, first_column, scratch);
+      }, rhs, first_column, scratch, faces);
     else
       add_face_contributions(ops, [&](std::size_t f) -> Eigen::Matrix3d { return K_[f] * map_of_face(f).transpose(); },
-                             rhs, first_column, scratch);
+                             rhs, first_column, scratch, faces);
   }
 
   /// Adds `contribution(f)` (a 3x3 matrix; row `c` belongs to corner `c`)
@@ -126,11 +128,13 @@ public:
   /// goes through. On large meshes the contributions are computed in
   /// parallel, a block of faces at a time (the scratch space holds one
   /// block, not one per face), and summed in face order, so the result does
-  /// not depend on the number of threads. Throws `Invalid_input` if `rhs`
-  /// has the wrong size.
+  /// not depend on the number of threads. With `faces` (increasing face
+  /// indices), those faces only. Throws `Invalid_input` if `rhs` has the
+  /// wrong size.
   template <class ContributionFunction>
   static void add_face_contributions(const Discrete_operators& ops, const ContributionFunction& contribution,
-                                     Eigen::MatrixXd& rhs, Eigen::Index first_column, Workspace& scratch)
+                                     Eigen::MatrixXd& rhs, Eigen::Index first_column, Workspace& scratch,
+                                     const std::vector<std::size_t>* faces = nullptr)
   {
     if(std::size_t(rhs.rows()) != ops.number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
       throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
@@ -138,7 +142,8 @@ public:
     auto& buffer = scratch.sums;
     internal::resize_large(buffer, rhs.rows(), 3);
     buffer.setZero();
-    const std::size_t nf = ops.number_of_faces();
+    const std::size_t nf = faces ? faces->size() : ops.number_of_faces();
+    auto face = [&](std::size_t i) { return faces ? (*faces)[i] : i; };
     auto add = [&](std::size_t f, const Eigen::Matrix3d& m) {
       const Triangle& t = ops.faces()[f];
       for(int c = 0; c < 3; ++c) buffer.row(t[c]) += m.row(c);
@@ -155,15 +160,18 @@ public:
       {
         const std::size_t count = std::min(block, nf - first);
         internal::for_each_index(count, [&](std::size_t i) {
-          const std::size_t f = first + i;
+          const std::size_t f = face(first + i);
           contributions[i] = ops.area(f) == 0.0 ? Eigen::Matrix3d::Zero().eval() : Eigen::Matrix3d(contribution(f));
         });
-        for(std::size_t i = 0; i < count; ++i) add(first + i, contributions[i]);
+        for(std::size_t i = 0; i < count; ++i) add(face(first + i), contributions[i]);
       }
     }
     else
-      for(std::size_t f = 0; f < nf; ++f)
+      for(std::size_t i = 0; i < nf; ++i)
+      {
+        const std::size_t f = face(i);
         if(ops.area(f) != 0.0) add(f, contribution(f));
+      }
     rhs.middleCols<3>(first_column) += buffer;
   }
 

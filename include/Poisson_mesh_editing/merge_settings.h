@@ -105,8 +105,10 @@ struct Merge_settings
   bool surface_frames = true;
   /// How each part receives its seam's frame changes (weighting, strength,
   /// radius; see the deformation chapter). Beyond its strength a vertex
-  /// keeps its shape: the change is blended with the identity by strength.
-  Propagation_settings propagation;
+  /// keeps its shape: the change is blended with the identity by strength,
+  /// which therefore falls to 0 (linear strength by default, with the
+  /// automatic radius: `Strength_field::Inverse_distance` would never).
+  Propagation_settings propagation{Weighting_scheme::Linear, 0.0, Strength_field::Linear, 0.0};
   /// `Naive`: identity maps (the parts keep their gradients and the change
   /// stays near the seam), the baseline the propagation is measured against.
   Editing_mode mode = Editing_mode::Propagated;

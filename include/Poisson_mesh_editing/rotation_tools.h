@@ -320,11 +320,47 @@ enum class Quaternion_averaging
   Order_independent,
   /// The paper's sequence of slerps in a fixed order (condition order,
   /// sample order, corner order; `sequential_slerp_average`).
-  Sequential_slerp
+  Sequential_slerp,
+  /// The weighted geodesic (Karcher) mean (`geodesic_quaternion_average`):
+  /// the rotation minimizing the weighted sum of squared rotation angles to
+  /// the inputs; independent of order and signs. Between two rotations it
+  /// turns in proportion to the weights (their slerp), where the
+  /// eigenvector average leans toward the heavier one: with weights 3/4 and
+  /// 1/4 and 135 degrees apart, it gives 17.1 degrees instead of 33.75.
+  Geodesic
 };
 
 
 namespace internal {
+
+// The weighted geodesic (Karcher) mean of `k` unit quaternions from the
+// start `m` (the chordal mean, close to it): Newton's iteration on SO(3),
+// m <- m exp(sum w_i log(m^-1 q_i) / sum w_i), until a step turns by less
+// than 1e-12 rad (a few steps; for two rotations the answer is their slerp
+// by the weight).
+inline Eigen::Quaterniond geodesic_mean(const Eigen::Quaterniond* q, const double* w, std::size_t k,
+                                        Eigen::Quaterniond m)
+{
+  for(int step = 0; step < 16; ++step)
+  {
+    Eigen::Vector3d mean_log = Eigen::Vector3d::Zero();
+    double total = 0.0;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      if(!(w[i] > 0.0)) continue;
+      Eigen::Quaterniond d = m.conjugate() * q[i];
+      if(d.w() < 0.0) d.coeffs() = -d.coeffs(); // the shorter way round
+      const double s = d.vec().norm();
+      if(s > 0.0) mean_log += (w[i] * 2.0 * std::atan2(s, d.w()) / s) * d.vec();
+      total += w[i];
+    }
+    mean_log /= total;
+    const double angle = mean_log.norm();
+    if(!(angle > 1e-12)) break; // also stops on a NaN
+    m = (m * Eigen::Quaterniond(Eigen::AngleAxisd(angle, mean_log / angle))).normalized();
+  }
+  return m;
+}
 
 // The one weighted rotation average behind the public averages, the
 // deformation's propagation and merging: `k` unit quaternions `q` with
@@ -352,7 +388,8 @@ inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const d
   Eigen::Matrix4d M = Eigen::Matrix4d::Zero();
   for(std::size_t i = 0; i < k; ++i)
     if(w[i] > 0.0) M.noalias() += w[i] * q[i].coeffs() * q[i].coeffs().transpose();
-  return quaternion_average_from_moment(M, q[best]);
+  const Eigen::Quaterniond chordal = quaternion_average_from_moment(M, q[best]);
+  return how == Quaternion_averaging::Geodesic ? geodesic_mean(q, w, k, chordal) : chordal;
 }
 
 // Checks of the public averages: sizes and weights; returns the inputs normalized.
@@ -388,6 +425,21 @@ inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Q
 {
   const std::vector<Eigen::Quaterniond> n = internal::checked_rotations(q, w, "weighted_quaternion_average");
   return internal::average_rotations(n.data(), w.data(), n.size(), Quaternion_averaging::Order_independent);
+}
+
+/// \ingroup PkgPoissonMeshEditingRotations
+/// The weighted geodesic (Karcher) mean of unit quaternions: the rotation
+/// `m` minimizing `sum_i w_i angle(m, q_i)^2`, found by Newton's iteration
+/// from the eigenvector average (`weighted_quaternion_average`); between
+/// two rotations it is their spherical linear interpolation by the
+/// weights. Independent of order and signs (each input is taken the
+/// shorter way round from the mean). Throws `Invalid_input` on a size
+/// mismatch, a negative weight or weights that sum to zero.
+inline Eigen::Quaterniond geodesic_quaternion_average(const std::vector<Eigen::Quaterniond>& q,
+                                                      const std::vector<double>& w)
+{
+  const std::vector<Eigen::Quaterniond> n = internal::checked_rotations(q, w, "geodesic_quaternion_average");
+  return internal::average_rotations(n.data(), w.data(), n.size(), Quaternion_averaging::Geodesic);
 }
 
 /// \ingroup PkgPoissonMeshEditingRotations

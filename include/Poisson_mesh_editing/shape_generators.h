@@ -298,6 +298,30 @@ inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double leng
 }
 
 /// \ingroup PkgPoissonMeshEditingGenerators
+/// A copy of `s` whose part `z0 <= z <= z1` is bent in the xz-plane onto a
+/// circular arc of length `z1 - z0` turning by `angle` radians toward +x
+/// (as `bent_copy(s, angle, z1 - z0)` shifted by `z0`); the part below `z0`
+/// stays, the part above `z1` moves rigidly with the arc's end. The
+/// analytic solution of a tube bent by its end with its base held.
+inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double z0, double z1)
+{
+  if(!(z1 > z0)) throw Invalid_input("bent_copy: z1 must be above z0");
+  Triangle_soup out = s;
+  if(angle == 0.0) return out;
+  const double rho = (z1 - z0) / angle;
+  for(Eigen::Vector3d& p : out.points)
+  {
+    const double z = std::min(std::max(p.z(), z0), z1), beyond = p.z() - z;
+    if(p.z() < z0) continue;
+    const double phi = angle * (z - z0) / (z1 - z0), r = rho - p.x();
+    // the arc point, then the part beyond z1 along the end's tangent
+    p = Eigen::Vector3d(rho - r * std::cos(phi) + beyond * std::sin(phi), p.y(),
+                        z0 + r * std::sin(phi) + beyond * std::cos(phi));
+  }
+  return out;
+}
+
+/// \ingroup PkgPoissonMeshEditingGenerators
 /// A copy of `s` twisted about the z axis: a point at height z turns by
 /// `angle * z / length` radians (counter-clockwise seen from +z).
 inline Triangle_soup twisted_copy(const Triangle_soup& s, double angle, double length)

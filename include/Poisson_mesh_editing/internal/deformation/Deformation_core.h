@@ -332,6 +332,7 @@ private:
     if(!solver_)
     {
       solver_ = std::make_unique<Poisson_solver<SolverTraits>>(ops_, constrained, traits_);
+      refinement_.set_constrained(constrained);
       ++fine_factorizations_;
       const std::size_t n = domain_.size();
       fine_.constrained_vertices = std::size_t(std::count(constrained.begin(), constrained.end(), true));
@@ -396,30 +397,40 @@ private:
     propagated_face_scales();
     Eigen::MatrixXd x = refinement_.global_step(
       [&](std::size_t f) -> Eigen::Matrix3d { return face_s_[f] * propagated_face_rotation(f).toRotationMatrix(); },
-      x_in, *solver_);
+      x_in, *solver_, true);
     ++report_.solves;
     Refinement_settings r = settings_.refinement;
     const bool fixed_count = settings_.rotation_refinements > 0;
     if(fixed_count) r.max_iterations = settings_.rotation_refinements;
     if(naive || !refine) r.max_iterations = 0;
     report_.refinement_start = Refinement_start::Propagated;
-    if(r.max_iterations > 0 && !fixed_count && r.start != Refinement_start::Propagated)
+    const bool refining = r.max_iterations > 0 && !fixed_count;
+    double trust = 0.0;
+    refinement_.set_anchor(nullptr, 0.0);
+    if(refining && (r.start != Refinement_start::Propagated || r.rotation_anchoring > 0.0))
     {
-      // Where the propagated rotations disagree with the handles' motion
-      // (the cactus), naive editing can be nearer to rigid: start from the
-      // solve of lower energy (one more back-substitution).
+      // Naive editing's solve (one more back-substitution), and the
+      // rigidity of both: where the propagated rotations disagree with the
+      // handles' motion (the cactus), naive editing is nearer to rigid and
+      // the refinement starts there; where the propagation is much more
+      // rigid than naive editing (a bend, a twist), its rotations are
+      // trusted and anchor the refinement.
       Eigen::MatrixXd x_naive =
-        refinement_.global_step([](std::size_t) { return Eigen::Matrix3d::Identity(); }, x_in, *solver_);
+        refinement_.global_step([](std::size_t) { return Eigen::Matrix3d::Identity(); }, x_in, *solver_, true);
       ++report_.solves;
       rotations_.vertex = vertex_q_;
-      const double E_naive = refinement_.local_step(x_naive, face_s_, rotations_, false);
+      const double E_naive = refinement_.local_step(x_naive, face_s_, rotations_, false, true);
       rotations_.vertex = vertex_q_;
-      if(r.start == Refinement_start::Naive || E_naive < refinement_.local_step(x, face_s_, rotations_, false))
+      const double E_propagated = refinement_.local_step(x, face_s_, rotations_, false, true);
+      if(r.start == Refinement_start::Naive || (r.start == Refinement_start::Lower_energy && E_naive < E_propagated))
       {
         x.swap(x_naive);
         report_.refinement_start = Refinement_start::Naive;
       }
+      if(E_naive > 0.0) trust = std::max(0.0, 1.0 - 2.0 * E_propagated / E_naive);
     }
+    report_.rotation_anchoring = refining ? r.rotation_anchoring * trust : 0.0;
+    refinement_.set_anchor(&vertex_q_, report_.rotation_anchoring);
     Rigidity_refinement::Outcome out;
     rotations_.vertex = vertex_q_; // the propagated rotations start the search
     x = refinement_.run(std::move(x), x_in, face_s_, rotations_, r, *solver_, out, fixed_count);

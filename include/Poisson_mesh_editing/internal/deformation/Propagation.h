@@ -58,7 +58,10 @@ public:
       if(std::isfinite(x)) far = std::max(far, x);
     // Automatic: just beyond the farthest reachable vertex, so that every
     // reachable vertex has a (possibly tiny) positive strength.
-    d.radius = p.influence_radius > 0.0 ? p.influence_radius : far * (1.0 + 1e-9);
+    const bool inverse = p.strength == Strength_field::Inverse_distance;
+    d.radius = p.influence_radius > 0.0 ? p.influence_radius
+               : inverse              ? std::numeric_limits<double>::infinity()
+                                      : far * (1.0 + 1e-9);
     d.sigma = p.sigma_d > 0.0 ? p.sigma_d : 5.0 * mean_edge_;
     d.strength.assign(n_, 0.0);
     for(std::size_t v = 0; v < n_; ++v)
@@ -72,6 +75,7 @@ public:
       case Strength_field::Constant: d.strength[v] = 1.0; break;
       case Strength_field::Linear: d.strength[v] = 1.0 - x / d.radius; break;
       case Strength_field::Cosine: d.strength[v] = 0.5 * (1.0 + std::cos(M_PI * x / d.radius)); break;
+      case Strength_field::Inverse_distance: d.strength[v] = std::min(1.0, mean_edge_ / x); break;
       }
     }
     d.weights_ready = false;

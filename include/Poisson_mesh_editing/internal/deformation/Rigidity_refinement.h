@@ -16,6 +16,10 @@
 // rotation; the face maps of the global step are the means of their
 // corners' rotations (which is how deformation chooses its per-face maps
 // here), and one Poisson solve with them minimizes E for those rotations.
+// An anchor term w sum_v A_v |R_v - Rp_v|^2 draws the rotations toward
+// given ones (the propagated field, where it is trusted): it only adds
+// w A_v Rp_v to each vertex's local fit. Only the faces with a free vertex
+// (and their corners' rotations) take part: the others cannot move.
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/deformation_settings.h>
@@ -58,63 +62,132 @@ public:
   Rigidity_refinement(const Discrete_operators& ops, const Face_map_guidance& guidance)
     : ops_(&ops), guidance_(&guidance), incident_(vertex_face_lists(ops.number_of_vertices(), ops.faces()))
   {
-    for(std::size_t f = 0; f < ops.number_of_faces(); ++f) total_area_ += ops.area(f);
+    vertex_area_.assign(ops.number_of_vertices(), 0.0);
+    for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
+    {
+      total_area_ += ops.area(f);
+      for(int v : ops.faces()[f]) vertex_area_[std::size_t(v)] += ops.area(f) / 3.0;
+    }
+    set_constrained(std::vector<bool>());
+  }
+
+  /// The faces that can move: those with a free vertex (`constrained[v]`
+  /// false; empty: every face), and their corners. `run()` works on these
+  /// alone; `local_step()` without `active_only` still covers the mesh.
+  void set_constrained(const std::vector<bool>& constrained)
+  {
+    const std::size_t nf = ops_->number_of_faces(), nv = ops_->number_of_vertices();
+    std::vector<char> vertex_used(nv, 0);
+    active_faces_.clear();
+    active_area_ = 0.0;
+    for(std::size_t f = 0; f < nf; ++f)
+    {
+      const Triangle& t = ops_->faces()[f];
+      bool free = constrained.empty();
+      for(int v : t) free = free || !constrained[std::size_t(v)];
+      if(!free) continue;
+      active_faces_.push_back(f);
+      active_area_ += ops_->area(f);
+      for(int v : t) vertex_used[std::size_t(v)] = 1;
+    }
+    active_vertices_.clear();
+    for(std::size_t v = 0; v < nv; ++v)
+      if(vertex_used[v]) active_vertices_.push_back(v);
+  }
+
+  /// Draws the local step's rotations toward `target` (per vertex; it must
+  /// outlive the next `run()`) with the weight `weight`: adds
+  /// `weight sum_v A_v |R_v - target_v|^2` to the energy. 0: no anchor.
+  void set_anchor(const std::vector<Eigen::Quaterniond>* target, double weight)
+  {
+    anchor_ = weight > 0.0 ? target : nullptr;
+    anchor_weight_ = anchor_ ? weight : 0.0;
   }
 
   /// The local step at `x`: each vertex's rotation nearest to the
-  /// area-weighted sum of its faces' gradients (the search starts from
-  /// `R.vertex`), and the rigidity energy per area with those rotations.
-  /// With `face_rotations`, also each face's own nearest rotation (for the
-  /// fold count). The face gradients are computed where they are used
-  /// (each of a face's corners, then its energy), not stored.
+  /// area-weighted sum of its faces' gradients (plus the anchor's pull; the
+  /// search starts from `R.vertex`), and the energy per area with those
+  /// rotations. With `face_rotations`, also each face's own nearest
+  /// rotation (for the fold count). `active_only`: the faces with a free
+  /// vertex and their corners only (`run()`'s iterations; the other faces
+  /// cannot change); otherwise every vertex and face. The face gradients
+  /// are computed where they are used, not stored.
   double local_step(const Eigen::MatrixXd& x, const std::vector<double>& scales, Rotations& R,
-                    bool face_rotations = true)
+                    bool face_rotations = true, bool active_only = false)
   {
     const std::size_t nf = ops_->number_of_faces(), nv = ops_->number_of_vertices();
-    R.face.resize(face_rotations ? nf : 0);
-    if(face_rotations)
-      for_each_index(nf, [&](std::size_t f) {
-        if(ops_->area(f) == 0.0)
-        {
-          R.face[f].setIdentity();
-          return;
-        }
-        const Triangle& t = ops_->faces()[f];
-        const Eigen::Vector3d& n0 = ops_->normal(f);
-        const Eigen::Vector3d p0 = x.row(t[0]).transpose(), p1 = x.row(t[1]).transpose(), p2 = x.row(t[2]).transpose();
-        Eigen::Vector3d n1 = (p1 - p0).cross(p2 - p0);
-        const double l = n1.norm();
-        n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
-        R.face[f] = Eigen::Quaterniond(nearest_face_rotation(gradient(x, f), n0, n1));
-      });
+    const std::size_t n_faces = active_only ? active_faces_.size() : nf;
+    const std::size_t n_vertices = active_only ? active_vertices_.size() : nv;
+    auto face_at = [&](std::size_t i) { return active_only ? active_faces_[i] : i; };
+    auto vertex_at = [&](std::size_t i) { return active_only ? active_vertices_[i] : i; };
+    if(face_rotations) own_face_rotations(x, R, active_only);
     R.vertex.resize(nv, Eigen::Quaterniond::Identity());
-    for_each_index(nv, [&](std::size_t v) {
+    for_each_index(n_vertices, [&](std::size_t i) {
+      const std::size_t v = vertex_at(i);
       Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
       for(int f : incident_[v])
         if(ops_->area(std::size_t(f)) != 0.0)
           C += (ops_->area(std::size_t(f)) * scales[std::size_t(f)]) * gradient(x, std::size_t(f));
+      // The anchor's term is -2 w A_v tr(R^T Rp); the faces' is -2/3 tr(R^T sum A_f s_f J_f).
+      if(anchor_) C += (3.0 * anchor_weight_ * vertex_area_[v]) * (*anchor_)[v].toRotationMatrix();
       nearest_rotation(C, R.vertex[v], 4, 1e-8); // warm: from the last iterate's rotation
     });
-    energy_.assign(nf, 0.0);
-    for_each_index(nf, [&](std::size_t f) {
+    energy_.assign(n_faces, 0.0);
+    for_each_index(n_faces, [&](std::size_t i) {
+      const std::size_t f = face_at(i);
       const double a = ops_->area(f);
       if(a == 0.0) return;
       const double s = scales[f];
       const Eigen::Matrix3d J = gradient(x, f);
-      energy_[f] = a * (J.squaredNorm() - 2.0 * s * face_map(f, R.vertex).cwiseProduct(J).sum() + 2.0 * s * s);
+      energy_[i] = a * (J.squaredNorm() - 2.0 * s * face_map(f, R.vertex).cwiseProduct(J).sum() + 2.0 * s * s);
     });
     double sum = 0.0;
     for(double v : energy_) sum += v; // in face order: independent of the threads
-    return total_area_ > 0.0 ? std::max(0.0, sum / total_area_) : 0.0;
+    if(anchor_)
+      for(std::size_t i = 0; i < n_vertices; ++i)
+      {
+        // |R - Rp|^2 = 8 (1 - (q . qp)^2) for unit quaternions
+        const std::size_t v = vertex_at(i);
+        const double c = R.vertex[v].dot((*anchor_)[v]);
+        sum += anchor_weight_ * vertex_area_[v] * 8.0 * (1.0 - c * c);
+      }
+    const double area = active_only ? active_area_ : total_area_;
+    return area > 0.0 ? std::max(0.0, sum / area) : 0.0;
+  }
+
+  /// Each face's own nearest rotation at `x` into `R.face` (sized to every
+  /// face; `active_only`: the faces with a free vertex only).
+  void own_face_rotations(const Eigen::MatrixXd& x, Rotations& R, bool active_only)
+  {
+    const std::size_t nf = ops_->number_of_faces();
+    R.face.resize(nf, Eigen::Quaterniond::Identity());
+    for_each_index(active_only ? active_faces_.size() : nf, [&](std::size_t i) {
+      const std::size_t f = active_only ? active_faces_[i] : i;
+      if(ops_->area(f) == 0.0)
+      {
+        R.face[f].setIdentity();
+        return;
+      }
+      const Triangle& t = ops_->faces()[f];
+      const Eigen::Vector3d& n0 = ops_->normal(f);
+      const Eigen::Vector3d p0 = x.row(t[0]).transpose(), p1 = x.row(t[1]).transpose(), p2 = x.row(t[2]).transpose();
+      Eigen::Vector3d n1 = (p1 - p0).cross(p2 - p0);
+      const double l = n1.norm();
+      n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
+      R.face[f] = Eigen::Quaterniond(nearest_face_rotation(gradient(x, f), n0, n1));
+    });
   }
 
   /// One Poisson solve with the maps `map_of_face(f)`; `x_fixed` holds the
-  /// Dirichlet values.
+  /// Dirichlet values. `active_only`: the faces with a free vertex only
+  /// (the others add to the rows of held vertices alone, which the solve
+  /// ignores).
   template <class FaceMapFunction, class Solver>
-  Eigen::MatrixXd global_step(const FaceMapFunction& map_of_face, const Eigen::MatrixXd& x_fixed, const Solver& solver)
+  Eigen::MatrixXd global_step(const FaceMapFunction& map_of_face, const Eigen::MatrixXd& x_fixed, const Solver& solver,
+                              bool active_only = false)
   {
     rhs_.setZero(x_fixed.rows(), 3);
-    guidance_->add_divergence(map_of_face, rhs_, 0, scratch_);
+    guidance_->add_divergence(map_of_face, rhs_, 0, scratch_, active_only ? &active_faces_ : nullptr);
     Eigen::MatrixXd x = x_fixed;
     solver.solve(rhs_, x);
     return x;
@@ -139,7 +212,11 @@ public:
   {
     out = Outcome();
     if(s.max_iterations == 0 && !s.measure) return x;  // out.stop: Not_run
-    double E = local_step(x, scales, R);
+    // Every face's rotation once (the faces without a free vertex keep
+    // theirs: their corners are held), then the iterations' region only.
+    own_face_rotations(x, R, false);
+    next_.face = R.face;
+    double E = local_step(x, scales, R, false, true);
     out.initial_energy = E;
     const bool watch_folds = s.stop_before_folding && !exact_count && s.max_iterations > 0 && folded_faces(R) == 0;
     bool faces_current = true; // whether R.face belongs to x
@@ -152,11 +229,11 @@ public:
     for(int it = 0; it < s.max_iterations; ++it)
     {
       const Eigen::MatrixXd g = global_step(
-        [&](std::size_t f) -> Eigen::Matrix3d { return scales[f] * face_map(f, R.vertex); }, x_fixed, solver);
+        [&](std::size_t f) -> Eigen::Matrix3d { return scales[f] * face_map(f, R.vertex); }, x_fixed, solver, true);
       ++out.solves;
       Eigen::MatrixXd x_next = accelerate.next(x, g);
       next_.vertex = R.vertex;
-      double E_next = local_step(x_next, scales, next_, watch_folds);
+      double E_next = local_step(x_next, scales, next_, watch_folds, true);
       if(accelerated && !(E_next <= E))
       {
         // The accelerated step raised the energy (or left the valid
@@ -165,7 +242,7 @@ public:
         accelerate.reset();
         x_next = g;
         next_.vertex = R.vertex;
-        E_next = local_step(x_next, scales, next_, watch_folds);
+        E_next = local_step(x_next, scales, next_, watch_folds, true);
       }
       if(watch_folds && folded_faces(next_) > 0)
       {
@@ -191,7 +268,7 @@ public:
       }
     }
     out.energy = E;
-    if(!faces_current) local_step(x, scales, R); // the same x: its face rotations for the count
+    if(!faces_current) local_step(x, scales, R, true, true); // the same x: its face rotations for the count
     out.folded_faces = folded_faces(R);
     return x;
   }
@@ -219,7 +296,11 @@ private:
   const Discrete_operators* ops_;
   const Face_map_guidance* guidance_;
   Flat_lists incident_; // faces around each vertex
-  double total_area_ = 0.0;
+  std::vector<double> vertex_area_; // a third of the areas of each vertex's faces
+  std::vector<std::size_t> active_faces_, active_vertices_; // with a free vertex; their corners
+  double total_area_ = 0.0, active_area_ = 0.0;
+  const std::vector<Eigen::Quaterniond>* anchor_ = nullptr;
+  double anchor_weight_ = 0.0;
   // Scratch space of the iterations, kept across them.
   Flat_lists neighbours_; // built on first use
   std::vector<double> energy_;
