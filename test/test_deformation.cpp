@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <random>
 #include <cmath>
 #include <vector>
 
@@ -1083,6 +1084,54 @@ TEST_CASE("mesh pyramid: nested levels keep pinned vertices and regions; unedite
   const Point_matrix Xs = ((s * X * R.transpose()).rowwise() + t.transpose()).eval();
   CHECK(PME::max_vertex_distance(Z, Xs) < 1e-6);
   CHECK_THROWS_WITH(PME::Mesh_pyramid(X, soup.triangles, 2), Catch::Contains("coarse size must be at least 4"));
+}
+
+TEST_CASE("multiresolution results do not depend on the vertex numbering", "[deformation][multiresolution]")
+{
+  // The same bumpy plane with its vertices in the generator's order and
+  // shuffled: the pyramid, the coarse solve and the details are the same
+  // (every order is geometric), to 1e-9 of the diagonal.
+  using Mesh = pme_test::Surface_mesh;
+  const PME::Triangle_soup soup = bumpy_plane(70);
+  const std::size_t n = soup.points.size();
+  std::vector<int> order(n); // order[new] = old
+  for(std::size_t i = 0; i < n; ++i) order[i] = int(i);
+  std::mt19937 random(5);
+  std::shuffle(order.begin(), order.end(), random);
+  std::vector<int> position(n); // position[old] = new
+  for(std::size_t i = 0; i < n; ++i) position[std::size_t(order[i])] = int(i);
+  PME::Triangle_soup shuffled;
+  for(int old : order) shuffled.points.push_back(soup.points[std::size_t(old)]);
+  for(const PME::Triangle& t : soup.triangles)
+    shuffled.triangles.push_back({{position[std::size_t(t[0])], position[std::size_t(t[1])], position[std::size_t(t[2])]}});
+  Point_matrix result[2];
+  for(int pass = 0; pass < 2; ++pass)
+  {
+    const PME::Triangle_soup& input = pass ? shuffled : soup;
+    Mesh mesh = pme_test::make_mesh<Mesh>(input);
+    PME::Deformation_settings s;
+    s.multiresolution.enabled = true;
+    s.multiresolution.coarse_vertices = 600;
+    Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
+    std::vector<int> border, disc;
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      const Eigen::Vector3d& p = input.points[v];
+      if(std::max(std::abs(p.x()), std::abs(p.y())) > 0.999) border.push_back(int(v));
+      else if(p.head<2>().norm() < 0.2) disc.push_back(int(v));
+    }
+    d.add_fixed(descriptors(d, border));
+    const auto h = d.add_editable(descriptors(d, disc));
+    d.translate(h, Vector3d(0, 0, 0.3));
+    d.rotate(h, Eigen::AngleAxisd(0.4, Vector3d::UnitX()).toRotationMatrix(), Vector3d(0, 0, 0.3));
+    CHECK(d.deform().level == PME::Solve_level::Coarse_level);
+    const Point_matrix X = pme_test::points_of(mesh);
+    result[pass].resize(Eigen::Index(n), 3);
+    for(std::size_t v = 0; v < n; ++v) // back into the generator's order
+      result[pass].row(Eigen::Index(pass ? std::size_t(order[v]) : v)) = X.row(Eigen::Index(v));
+  }
+  const double diag = PME::bounding_box_diagonal(PME::soup_points(soup));
+  CHECK(PME::max_vertex_distance(result[0], result[1]) / diag < 1e-9);
 }
 
 TEST_CASE("multiresolution deformation: targets met exactly, near the full-resolution solve, details kept; the "

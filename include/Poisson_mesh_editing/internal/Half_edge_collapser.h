@@ -6,10 +6,12 @@
 // Mesh simplification by half-edge collapses on index arrays, for the mesh
 // pyramid (Mesh_pyramid.h): a removed vertex merges into a neighbour that
 // stays where it is, so a coarser level's vertices are vertices of the
-// finer one. Passes of independent collapses, shortest edges first (no two
+// finer one. Passes of independent collapses, shortest edges first (no
 // vertex is removed next to another removal or its target in one pass, which
-// spreads them evenly and makes a pass linear in the vertex count); CGAL's edge_collapse keeps one
-// global queue and took 49 s for a million vertices where this takes a few.
+// spreads them evenly and makes a pass linear in the vertex count, where
+// CGAL's edge_collapse keeps one global queue). Every order is geometric
+// (lengths, then positions), never the vertices' numbering, so that a
+// renumbered mesh gets the same pyramid.
 // Vertex rules keep chosen vertices, groups (a condition's vertices) and
 // outlines (the mesh's borders, the outlines of groups: a curve condition
 // is all outline) where they are not straight.
@@ -94,11 +96,14 @@ public:
               const double l = distance2(int(v), w);
               if(best < 0.0 || l < best) best = l;
             }
-        // quarter-octave buckets of length, in vertex order within one:
-        // nearly the shortest first, and memory visited in order
+        // quarter-octave buckets of length, by position within one: nearly
+        // the shortest first, swept across the mesh, whatever the numbering
         if(best >= 0.0) order.emplace_back(best > 0.0 ? std::floor(2.0 * std::log2(best)) : -1e9, int(v));
       }
-      std::sort(order.begin(), order.end());
+      std::sort(order.begin(), order.end(), [&](const std::pair<double, int>& a, const std::pair<double, int>& b) {
+        if(a.first != b.first) return a.first < b.first;
+        return before(a.second, b.second);
+      });
       std::size_t done = 0;
       for(const auto& item : order)
       {
@@ -110,7 +115,8 @@ public:
         for(int w : ring)
           if(allowed(u, w)) targets.push_back(w);
         std::sort(targets.begin(), targets.end(), [&](int a, int b) {
-          return distance2(u, a) < distance2(u, b);
+          const double la = distance2(u, a), lb = distance2(u, b);
+          return la != lb ? la < lb : before(a, b);
         });
         for(int w : targets)
           if(valid(u, w, ring))
@@ -141,6 +147,18 @@ public:
 
 private:
   bool removable(int u) const { return pinned_.empty() || !pinned_[std::size_t(u)]; }
+
+  // A strict order of the vertices by position (x, then y, then z; the
+  // index only for coincident ones).
+  bool before(int a, int b) const
+  {
+    const Eigen::Vector3d& p = P_[std::size_t(a)];
+    const Eigen::Vector3d& q = P_[std::size_t(b)];
+    if(p.x() != q.x()) return p.x() < q.x();
+    if(p.y() != q.y()) return p.y() < q.y();
+    if(p.z() != q.z()) return p.z() < q.z();
+    return a < b;
+  }
 
   int group(int v) const { return group_.empty() ? -1 : group_[std::size_t(v)]; }
 

@@ -95,15 +95,26 @@ public:
       for(std::size_t k = 0; k < m; ++k) d.samples.push_back(int(k));
     else
     {
+      // From the condition's first vertex by position, each next sample the
+      // farthest from those taken (ties by position): the samples do not
+      // depend on the order the vertices were given in.
       std::vector<double> to_set(m, std::numeric_limits<double>::infinity());
-      int next = 0;
+      auto before = [&](std::size_t a, std::size_t b) {
+        const Eigen::Vector3d p = domain_.X0.row(d.vertices[a]), q = domain_.X0.row(d.vertices[b]);
+        return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
+      };
+      std::size_t next = 0;
+      for(std::size_t j = 1; j < m; ++j)
+        if(before(j, next)) next = j;
       for(std::size_t k = 0; k < K; ++k)
       {
-        d.samples.push_back(next);
-        field.push_back(distances_->from({d.vertices[std::size_t(next)]}));
+        d.samples.push_back(int(next));
+        field.push_back(distances_->from({d.vertices[next]}));
         const std::vector<double>& f = field.back();
         for(std::size_t j = 0; j < m; ++j) to_set[j] = std::min(to_set[j], f[std::size_t(d.vertices[j])]);
-        next = int(std::max_element(to_set.begin(), to_set.end()) - to_set.begin());
+        next = 0;
+        for(std::size_t j = 1; j < m; ++j)
+          if(to_set[j] > to_set[next] || (to_set[j] == to_set[next] && before(j, next))) next = j;
       }
     }
     if(field.empty())
