@@ -40,7 +40,8 @@
 //
 // With --write DIR, each case's rest mesh and every method's result are
 // written there as OFF files (<case>_rest.off, _ours.off, _paper.off,
-// _naive.off, _sr_5.off, _sr_100.off, ...), for the figure script.
+// _naive.off, _sr_5.off, _sr_100.off, ...), and a tube's middle ring (its
+// vertex indices in order, <case>_ring.txt), for the figure script.
 //
 //   deform_benchmark [--repeats K] [--bar-around N] [--tube-around N] [--cases LIST] [--cactus DIR]
 //                    [--data DIR] [--write DIR] [--arap-iterations N] [--quarter-radius R] [--quarter-angle DEG]
@@ -259,6 +260,16 @@ void run_case(const Case& c, int repeats)
     if(!pme_bench::write_off(path, X, c.soup.triangles)) std::fprintf(stderr, "cannot write %s\n", path.c_str());
   };
   write("rest", PME::soup_points(c.soup));
+  if(!write_dir.empty() && !c.mid_ring.empty())
+  {
+    // the middle ring's vertices, in order around it (the figure script draws the cross-sections)
+    std::FILE* f = std::fopen((write_dir + "/" + c.slug + "_ring.txt").c_str(), "w");
+    if(f)
+    {
+      for(int i : c.mid_ring) std::fprintf(f, "%d\n", i);
+      std::fclose(f);
+    }
+  }
   for(const Named& n : rows)
   {
     write(n.slug, n.row.X);

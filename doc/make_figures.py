@@ -419,6 +419,69 @@ def fig_deformation(run):
         print("  cactus files not found (apt-get install libcgal-demo): deformation_cactus.png not rendered")
 
 
+def ring_outline(V, ring):
+    """A ring of vertices as 2D points in its own plane: origin at its
+    centroid, the plane's normal from its vector area, the first axis
+    toward its first vertex."""
+    P = [V[i] for i in ring]
+    c = tuple(sum(p[k] for p in P) / len(P) for k in range(3))
+    n = (0.0, 0.0, 0.0)
+    for i in range(len(P)):
+        n = tuple(a + b for a, b in zip(n, cross(sub(P[i], c), sub(P[(i + 1) % len(P)], c))))
+    n = unit(n)
+    d = sub(P[0], c)
+    u = unit(sub(d, tuple(dot(d, n) * x for x in n)))
+    v = cross(n, u)
+    pts = [(dot(sub(p, c), u), dot(sub(p, c), v)) for p in P]
+    return pts + pts[:1]
+
+
+def fig_turns_and_moves(run):
+    """A turn and a move side by side: the thin tube whose middle is bent
+    onto a quarter circle by its end, and the round bar whose top is shifted
+    sideways, by ours, the paper's method and SR-ARAP after 100 iterations;
+    and each case's middle cross-section by every method (the ring's own
+    plane: a surface rigidity energy flattens the bent tube's)."""
+    out = run.path("turns")
+    os.makedirs(out, exist_ok=True)
+    run.tool("benchmark/deform_benchmark", "--bar-around", 24, "--tube-around", 24, "--repeats", 1, "--write", out,
+             "--cases", "quarter,shift")
+    methods = [("rest", "rest", GREY), ("ours", "ours", BLUE), ("paper", "paper (no refinement)", BLUE),
+               ("sr_100", "SR-ARAP, 100 it.", GREEN)]
+    cases = [("tube_bend", "quarter bend"), ("bar_shift", "shift")]
+    panels = []
+    for row, (case, _) in enumerate(cases):
+        for col, (stem, label, color) in enumerate(methods):
+            V, F = read_mesh(os.path.join(out, "%s_%s.off" % (case, stem)))
+            panels.append(Panel(V, F, col, row, label, color, edges=True, flat=True))
+    render("deformation_turn_move", panels, yaw=-60, pitch=12, title_rows=[c[1] for c in cases], width=1250)
+    # the middle cross-sections
+    work = tempfile.mkdtemp(prefix="pme_plot_")
+    styles = {"rest": "lc rgb '#999999' lw 2 dt 2", "ours": "lc rgb '#1f5fbf' lw 3",
+              "paper": "lc rgb '#7fa7e0' lw 2 dt 4", "sr_100": "lc rgb '#2e9e4a' lw 2"}
+    titles = {"rest": "rest", "ours": "ours", "paper": "paper", "sr_100": "SR-ARAP 100"}
+    cmd = ["set terminal pngcairo size 900,430 font 'Sans,11'",
+           "set output '%s'" % os.path.join(FIG, "deformation_sections.png"),
+           "set multiplot layout 1,2", "set size ratio -1", "set grid", "set key outside right top"]
+    for case, title in cases:
+        with open(os.path.join(out, case + "_ring.txt")) as f:
+            ring = [int(x) for x in f.read().split()]
+        plots = []
+        for stem, _, _ in methods:
+            V, _ = read_mesh(os.path.join(out, "%s_%s.off" % (case, stem)))
+            data = os.path.join(work, "%s_%s.dat" % (case, stem))
+            with open(data, "w") as f:
+                f.write("\n".join("%g %g" % p for p in ring_outline(V, ring)) + "\n")
+            plots.append("'%s' using 1:2 with lines %s title '%s'" % (data, styles[stem], titles[stem]))
+        cmd += ["set title 'middle section, %s'" % title, "plot " + ", ".join(plots)]
+    cmd.append("unset multiplot")
+    subprocess.run(["gnuplot"], input="\n".join(cmd), text=True, check=True)
+    shutil.rmtree(work)
+    png = os.path.join(FIG, "deformation_sections.png")
+    print("  %s: %d KB" % (os.path.relpath(png, ROOT), os.path.getsize(png) // 1024))
+    check_size(png)
+
+
 def fig_denoising(run):
     out = run.path("denoise")
     os.makedirs(out, exist_ok=True)
@@ -581,7 +644,8 @@ def fig_multires(run):
 
 
 FIGURES = [("engine", fig_engine), ("interpolation", fig_interpolation), ("local", fig_local),
-           ("twist", fig_twist), ("deformation", fig_deformation), ("multires", fig_multires), ("denoising", fig_denoising),
+           ("twist", fig_twist), ("deformation", fig_deformation), ("turns", fig_turns_and_moves), ("multires", fig_multires),
+           ("denoising", fig_denoising),
            ("merging", fig_merging)]
 
 

@@ -110,7 +110,7 @@ public:
   /// faces can change).
   template <class FaceMapFunction>
   void add_divergence(const FaceMapFunction& map_of_face, Eigen::MatrixXd& rhs, Eigen::Index first_column,
-                      Workspace& scratch, const std::vector<std::size_t>* faces = nullptr) const
+                      Workspace& scratch, const std::vector<int>* faces = nullptr) const
   {
     const Discrete_operators& ops = *ops_;
     if(K_.empty()) // the domain is its own source (or there is no face)
@@ -134,7 +134,7 @@ public:
   template <class ContributionFunction>
   static void add_face_contributions(const Discrete_operators& ops, const ContributionFunction& contribution,
                                      Eigen::MatrixXd& rhs, Eigen::Index first_column, Workspace& scratch,
-                                     const std::vector<std::size_t>* faces = nullptr)
+                                     const std::vector<int>* faces = nullptr)
   {
     if(std::size_t(rhs.rows()) != ops.number_of_vertices() || first_column < 0 || first_column + 3 > rhs.cols())
       throw Invalid_input("guidance: the right-hand side matrix has the wrong size");
@@ -143,7 +143,7 @@ public:
     internal::resize_large(buffer, rhs.rows(), 3);
     buffer.setZero();
     const std::size_t nf = faces ? faces->size() : ops.number_of_faces();
-    auto face = [&](std::size_t i) { return faces ? (*faces)[i] : i; };
+    auto face = [&](std::size_t i) { return faces ? std::size_t((*faces)[i]) : i; };
     auto add = [&](std::size_t f, const Eigen::Matrix3d& m) {
       const Triangle& t = ops.faces()[f];
       for(int c = 0; c < 3; ++c) buffer.row(t[c]) += m.row(c);

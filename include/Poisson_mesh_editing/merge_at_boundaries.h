@@ -391,7 +391,7 @@ private:
 
   internal::Merge_data m_;
   SolverTraits traits_;
-  internal::Seam_fields<SolverTraits> fields_;
+  internal::Seam_fields fields_;
   System base_;                     // the stitching of the construction
   std::unique_ptr<System> variant_; // with the last weight's turn ears
   const System* current_ = &base_;  // whose faces m_ holds

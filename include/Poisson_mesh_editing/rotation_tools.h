@@ -174,9 +174,10 @@ inline Eigen::Matrix3d nearest_face_rotation(const Eigen::Matrix3d& J, const Eig
 
 namespace internal {
 // Whether two rotations differ by more than 90 degrees.
-inline bool turned_apart(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b)
+template <class Scalar>
+bool turned_apart(const Eigen::Quaternion<Scalar>& a, const Eigen::Quaternion<Scalar>& b)
 {
-  return std::abs(a.dot(b)) < std::sqrt(0.5); // cos(angle / 2) < cos 45
+  return std::abs(a.dot(b)) < Scalar(0.70710678118654752); // cos(angle / 2) < cos 45
 }
 inline bool turned_apart(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 {
@@ -189,7 +190,7 @@ inline bool turned_apart(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 /// neighbour (`face_neighbours`, from `face_adjacency()`, or any container
 /// with `size()` whose element `f` is a range of face `f`'s neighbours), given each
 /// face's rotation (the rotation of its deformation gradient, as
-/// `Eigen::Quaterniond` or `Eigen::Matrix3d`): the folds of a deformation.
+/// `Eigen::Quaterniond`, `Eigen::Quaternionf` or `Eigen::Matrix3d`): the folds of a deformation.
 /// A smooth deformation turns neighbours by a few degrees; a crease folded
 /// flat turns them by nearly 180.
 template <class Rotation, class FaceNeighbours>

@@ -8,7 +8,11 @@
 // solvers): the next iterate is the combination of the last `depth + 1`
 // images G(x_j) whose residuals G(x_j) - x_j combine to the smallest norm.
 // The caller keeps the energy safeguard (reject a step that raises the
-// energy, then reset()).
+// energy, then reset()). The history of residual and image differences is
+// kept in single precision (half the memory: at ten million vertices and
+// depth 6 it is 1.4 GB, not 2.9), and made only from the second step on:
+// it only weighs a correction of the plain step, whose own value is exact,
+// and a difference that is zero (a held vertex's row) stays exactly zero.
 
 #include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
 
@@ -36,18 +40,19 @@ public:
     const Eigen::Map<const Eigen::VectorXd> gv(g.data(), n), xv(x.data(), n);
     const Eigen::VectorXd f = gv - xv;
     if(depth_ == 0) return g;
-    if(dF_.rows() != n) { dF_.resize(n, depth_); dG_.resize(n, depth_); gram_.resize(depth_, depth_); reset(); }
+    if(has_previous_ && f_previous_.size() != n) reset(); // another problem size
     if(has_previous_)
     {
+      if(dF_.rows() != n) { dF_.resize(n, depth_); dG_.resize(n, depth_); gram_.resize(depth_, depth_); }
       const int c = next_column_;
-      dF_.col(c) = f - f_previous_;
-      dG_.col(c) = gv - g_previous_;
+      dF_.col(c) = (f - f_previous_.cast<double>()).cast<float>();
+      dG_.col(c) = (gv - g_previous_).cast<float>();
       next_column_ = (next_column_ + 1) % depth_;
       stored_ = std::min(stored_ + 1, depth_);
       // The Gram matrix dF^T dF, kept: only the new column's entries change.
-      for(int j = 0; j < stored_; ++j) gram_(c, j) = gram_(j, c) = dF_.col(c).dot(dF_.col(j));
+      for(int j = 0; j < stored_; ++j) gram_(c, j) = gram_(j, c) = dF_.col(c).cast<double>().dot(dF_.col(j).cast<double>());
     }
-    f_previous_ = f;
+    f_previous_ = f.cast<float>();
     g_previous_ = gv;
     has_previous_ = true;
     if(stored_ == 0) return g;
@@ -60,7 +65,7 @@ public:
     const Eigen::Index m = stored_;
     const Eigen::MatrixXd N = gram_.topLeftCorner(m, m);
     Eigen::VectorXd b(m);
-    for(Eigen::Index i = 0; i < m; ++i) b[i] = dF_.col(i).dot(f);
+    for(Eigen::Index i = 0; i < m; ++i) b[i] = dF_.col(i).cast<double>().dot(f);
     if(!N.allFinite() || !b.allFinite()) { reset(); return g; }
     Eigen::VectorXd lambda;
     Eigen::MatrixXd V;
@@ -73,7 +78,7 @@ public:
     Eigen::MatrixXd out(g.rows(), g.cols());
     Eigen::Map<Eigen::VectorXd> o(out.data(), n);
     o = gv;
-    for(Eigen::Index k = 0; k < m; ++k) o -= theta[k] * dG_.col(k);
+    for(Eigen::Index k = 0; k < m; ++k) o -= theta[k] * dG_.col(k).cast<double>();
     return out;
   }
 
@@ -81,8 +86,10 @@ private:
   int depth_;
   int stored_ = 0, next_column_ = 0;
   bool has_previous_ = false;
-  Eigen::MatrixXd dF_, dG_, gram_;
-  Eigen::VectorXd f_previous_, g_previous_;
+  Eigen::MatrixXf dF_, dG_;
+  Eigen::MatrixXd gram_;
+  Eigen::VectorXf f_previous_; // the residual's own rounding is below its differences' use
+  Eigen::VectorXd g_previous_;
 };
 
 } // namespace internal

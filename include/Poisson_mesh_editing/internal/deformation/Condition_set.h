@@ -33,20 +33,31 @@ struct Deformation_domain
   Deformation_domain(Point_matrix X, std::vector<Triangle> F) : X0(std::move(X)), faces(std::move(F))
   {
     rings = vertex_ring_lists(size(), faces);
-    normals.assign(size(), Eigen::Vector3d::Zero());
-    for(const Triangle& t : faces)
-    {
-      const Eigen::Vector3d a = X0.row(t[0]), b = X0.row(t[1]), c = X0.row(t[2]);
-      const Eigen::Vector3d area_normal = (b - a).cross(c - a);
-      for(int v : t) normals[std::size_t(v)] += area_normal;
-    }
   }
   std::size_t size() const { return std::size_t(X0.rows()); }
 
+  // The area-weighted normals (not normalized) of some vertices, by one
+  // pass over the faces: only a condition's frames need them, when it is
+  // added, and at ten million vertices all of them would take 240 MB.
+  std::vector<Eigen::Vector3d> vertex_normals(const std::vector<int>& vertices) const
+  {
+    std::vector<int> slot(size(), -1);
+    for(std::size_t k = 0; k < vertices.size(); ++k) slot[std::size_t(vertices[k])] = int(k);
+    std::vector<Eigen::Vector3d> normals(vertices.size(), Eigen::Vector3d::Zero());
+    for(const Triangle& t : faces)
+    {
+      if(slot[std::size_t(t[0])] < 0 && slot[std::size_t(t[1])] < 0 && slot[std::size_t(t[2])] < 0) continue;
+      const Eigen::Vector3d a = X0.row(t[0]), b = X0.row(t[1]), c = X0.row(t[2]);
+      const Eigen::Vector3d area_normal = (b - a).cross(c - a);
+      for(int v : t)
+        if(slot[std::size_t(v)] >= 0) normals[std::size_t(slot[std::size_t(v)])] += area_normal;
+    }
+    return normals;
+  }
+
   Point_matrix X0;
   std::vector<Triangle> faces;
-  Flat_lists rings;                        // sorted neighbours
-  std::vector<Eigen::Vector3d> normals;    // area-weighted, not normalized
+  Flat_lists rings; // sorted neighbours
 };
 
 // One condition: its vertices, their original and current positions,
@@ -449,9 +460,10 @@ private:
     d.F0.resize(m);
     d.arc.assign(m, 0.0);
     double length = 0.0;
+    const std::vector<Eigen::Vector3d> normals = domain_.vertex_normals(d.vertices);
     for(std::size_t k = 0; k < m; ++k)
     {
-      const Eigen::Vector3d nrm = domain_.normals[std::size_t(d.vertices[k])];
+      const Eigen::Vector3d& nrm = normals[k];
       Eigen::Vector3d dir;
       if(curve)
       {

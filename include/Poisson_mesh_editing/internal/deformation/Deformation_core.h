@@ -13,8 +13,7 @@
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
-#include <Poisson_mesh_editing/internal/deformation/Condition_set.h>
-#include <Poisson_mesh_editing/internal/deformation/Propagation.h>
+#include <Poisson_mesh_editing/internal/deformation/Condition_propagation.h>
 #include <Poisson_mesh_editing/internal/deformation/Rigidity_refinement.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
@@ -39,20 +38,20 @@ public:
 
   Deformation_core(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
                    const SolverTraits& traits)
-    : settings_(checked(settings)), domain_(std::move(X0), std::move(F)), conditions_(domain_),
-      propagation_(domain_, settings_), ops_(domain_.X0, domain_.faces), guidance_(ops_),
+    : settings_(checked(settings)), field_(std::move(X0), std::move(F), settings_),
+      ops_(field_.domain().X0, field_.domain().faces), guidance_(ops_),
       refinement_(ops_, guidance_), traits_(traits)
   {
-    if(domain_.faces.empty()) throw Invalid_input("mesh: no face to deform");
+    if(field_.domain().faces.empty()) throw Invalid_input("mesh: no face to deform");
     report_.degenerate_faces = ops_.degenerate_faces().size();
   }
 
   Deformation_core(const Deformation_core&) = delete;
   Deformation_core& operator=(const Deformation_core&) = delete;
 
-  std::size_t number_of_vertices() const { return domain_.size(); }
-  const Point_matrix& original_points() const { return domain_.X0; }
-  const std::vector<Triangle>& triangles() const { return domain_.faces; }
+  std::size_t number_of_vertices() const { return field_.domain().size(); }
+  const Point_matrix& original_points() const { return field_.domain().X0; }
+  const std::vector<Triangle>& triangles() const { return field_.domain().faces; }
   const Deformation_settings& settings() const { return settings_; }
   void set_settings(const Deformation_settings& s)
   {
@@ -61,41 +60,34 @@ public:
     const bool same_pyramid = a.coarse_vertices == b.coarse_vertices && a.coarse_fraction == b.coarse_fraction &&
                               a.levels == b.levels;
     settings_ = s;
+    field_.set_settings(s);
     if(!same_pyramid) drop_pyramid();
     if(coarse_) coarse_->set_settings(coarse_settings());
   }
   const Deformation_report& report() const { return report_; }
-  const std::vector<Eigen::Quaterniond>& vertex_rotations() const { return vertex_q_; }
-  const std::vector<double>& vertex_scales() const { return vertex_s_; }
+  const std::vector<Eigen::Quaterniond>& vertex_rotations() const { return field_.vertex_rotations(); }
+  const std::vector<double>& vertex_scales() const { return field_.vertex_scales(); }
 
   // ---- conditions ----
   Condition add(Condition_kind kind, std::vector<int> vertices, Condition_shape shape, const Propagation_settings& p)
   {
     // Distances are computed when a full-resolution propagation first
     // needs them (multiresolution computes them on the coarse level only).
-    const Condition c = conditions_.add(kind, std::move(vertices), shape, p);
+    const Condition c = field_.add(kind, std::move(vertices), shape, p);
     constrained_set_changed();
     return c;
   }
-  void remove(Condition c) { conditions_.remove(c); constrained_set_changed(); }
+  void remove(Condition c) { field_.remove(c); constrained_set_changed(); }
   void set_propagation(Condition c, const Propagation_settings& p)
   {
-    check_propagation_settings(p);
-    Condition_data& d = conditions_.at(c);
-    d.propagation = p;
-    if(!d.dmin.empty()) propagation_.resolve_propagation(d);
+    field_.set_propagation(c, p);
     if(coarse_) coarse_->set_propagation(coarse_conditions_[c], p);
   }
-  const Condition_data& condition(Condition c) const { return conditions_.at(c); }
+  const Condition_data& condition(Condition c) const { return field_.condition(c); }
   // The condition with its distances and strengths (computed now if needed).
-  const Condition_data& attached(Condition c)
-  {
-    Condition_data& d = conditions_.at(c);
-    if(d.dmin.empty()) propagation_.attach(d);
-    return d;
-  }
-  Condition_set& conditions() { return conditions_; }
-  std::size_t slot_in(Condition c, std::size_t i) const { return conditions_.slot_in(c, i); }
+  const Condition_data& attached(Condition c) { return field_.attached(c); }
+  Condition_set& conditions() { return field_.conditions(); }
+  std::size_t slot_in(Condition c, std::size_t i) const { return field_.conditions().slot_in(c, i); }
 
   // ---- solving ----
 
@@ -123,22 +115,27 @@ public:
   {
     attach_all();
     std::vector<bool> constrained;
-    const Eigen::MatrixXd x = conditions_.constrained_values(constrained);
+    const Eigen::MatrixXd x = field_.conditions().constrained_values(constrained);
     ensure_solver(constrained);
-    report_.conditions = conditions_.live();
+    report_.conditions = field_.conditions().live();
     report_.solves = 0;
     std::vector<Eigen::Quaterniond> qc;
     std::vector<double> sc;
-    conditions_.constrained_changes(qc, sc);
+    field_.conditions().constrained_changes(qc, sc);
     const bool naive = settings_.mode == Editing_mode::Naive;
-    if(!naive && conditions_.any_moved())
+    if(!naive && field_.conditions().any_moved())
     {
       const Point_matrix Y = solve_with(qc, sc, x, false, false);
-      conditions_.refit_moved(Y, qc);
+      field_.conditions().refit_moved(Y, qc);
     }
     report_.level = Solve_level::Full_resolution;
-    report_.solve_vertices = domain_.size();
-    return solve_with(qc, sc, x, naive);
+    report_.solve_vertices = field_.domain().size();
+    if(!naive) field_.propagate(qc, sc);
+    // The constrained changes are in the propagated field now: freed before
+    // the solves (at 10M vertices they take 0.4 GB).
+    std::vector<Eigen::Quaterniond>().swap(qc);
+    std::vector<double>().swap(sc);
+    return solve_with(qc, sc, x, naive, true, true);
   }
 
   // Per vertex, the linear map s R of the deformation X of the last solve
@@ -146,26 +143,23 @@ public:
   // and the propagated scale; what the details of a pyramid follow.
   void vertex_maps(const Point_matrix& X, std::vector<Eigen::Matrix3d>& A)
   {
-    if(face_s_.size() != domain_.faces.size()) face_s_.assign(domain_.faces.size(), 1.0);
+    if(face_s_.size() != field_.domain().faces.size()) face_s_.assign(field_.domain().faces.size(), 1.0);
     Rigidity_refinement::Rotations& R = rotations_;
-    if(R.vertex.size() != domain_.size()) R.vertex = vertex_q_;
+    if(R.vertex.size() != field_.size()) R.vertex = field_.vertex_rotations();
     refinement_.local_step(X, face_s_, R, false);
-    A.resize(domain_.size());
-    for(std::size_t v = 0; v < domain_.size(); ++v)
-      A[v] = (vertex_s_.size() == domain_.size() ? vertex_s_[v] : 1.0) * R.vertex[v].toRotationMatrix();
+    A.resize(field_.domain().size());
+    for(std::size_t v = 0; v < field_.domain().size(); ++v)
+      A[v] = (field_.vertex_scales().size() == field_.size() ? field_.vertex_scales()[v] : 1.0) *
+             R.vertex[v].toRotationMatrix();
   }
 
   // The propagation alone, into vertex_rotations() / vertex_scales().
   void propagate_changes()
   {
     std::vector<bool> constrained;
-    conditions_.constrained_values(constrained); // throws without a condition
-    report_.conditions = conditions_.live();
-    std::vector<Eigen::Quaterniond> qc;
-    std::vector<double> sc;
-    conditions_.constrained_changes(qc, sc);
-    attach_all();
-    propagation_.propagate(conditions_, qc, sc, vertex_q_, vertex_s_);
+    field_.conditions().constrained_values(constrained); // throws without a condition
+    report_.conditions = field_.conditions().live();
+    field_.propagate_changes();
   }
 
   // The factorization for the current constrained set, now (the pyramid
@@ -173,7 +167,7 @@ public:
   void prepare()
   {
     std::vector<bool> constrained;
-    conditions_.constrained_values(constrained);
+    field_.conditions().constrained_values(constrained);
     if(settings_.multiresolution.enabled && ensure_pyramid())
       coarse_->prepare();
     else
@@ -218,17 +212,13 @@ private:
     return fine_factorizations_ + retired_factorizations_ + (coarse_ ? coarse_->report().factorizations : 0);
   }
 
-  void attach_all()
-  {
-    for(Condition_data& d : conditions_.all())
-      if(d.alive && d.dmin.empty()) propagation_.attach(d);
-  }
+  void attach_all() { field_.attach_all(); }
 
   // The coarse size the settings ask for; 0 when the mesh is too small.
   std::size_t coarse_size() const
   {
     const Multiresolution_settings& m = settings_.multiresolution;
-    const std::size_t n = domain_.size();
+    const std::size_t n = field_.domain().size();
     std::size_t target = m.coarse_vertices;
     if(target == 0) target = m.coarse_fraction > 0.0 ? std::size_t(std::ceil(m.coarse_fraction * double(n))) : 3000;
     target = std::max<std::size_t>(target, 4);
@@ -242,17 +232,17 @@ private:
     if(coarse_) return true;
     if(too_small_) return false;
     std::vector<bool> constrained;
-    conditions_.constrained_values(constrained); // throws without a condition
+    field_.conditions().constrained_values(constrained); // throws without a condition
     const std::size_t target = coarse_size();
     if(target == 0) { too_small_ = true; return false; }
     // A vertex condition, and a vertex moved on its own, is on every
     // level; the other conditions' vertices merge only among themselves,
     // along their outlines where these are straight (Mesh_pyramid), so a
     // condition is the same connected set of the same shape there.
-    const std::size_t n = domain_.size();
+    const std::size_t n = field_.domain().size();
     std::vector<int> group(n, -1);
     std::vector<char> pinned(n, 0);
-    const std::vector<Condition_data>& all = conditions_.all();
+    const std::vector<Condition_data>& all = field_.conditions().all();
     for(std::size_t c = 0; c < all.size(); ++c)
     {
       if(!all[c].alive) continue;
@@ -264,13 +254,13 @@ private:
       }
     }
     const Multiresolution_settings& m = settings_.multiresolution;
-    auto pyramid = std::make_unique<Mesh_pyramid>(domain_.X0, domain_.faces, target, m.levels, group, pinned, m.progress);
+    auto pyramid = std::make_unique<Mesh_pyramid>(field_.domain().X0, field_.domain().faces, target, m.levels, group, pinned, m.progress);
     const Mesh_pyramid::Level& top = pyramid->coarsest();
     Point_matrix Xc(Eigen::Index(top.vertices.size()), 3);
     std::vector<int> coarse_of(n, -1);
     for(std::size_t i = 0; i < top.vertices.size(); ++i)
     {
-      Xc.row(Eigen::Index(i)) = domain_.X0.row(top.vertices[i]);
+      Xc.row(Eigen::Index(i)) = field_.domain().X0.row(top.vertices[i]);
       coarse_of[std::size_t(top.vertices[i])] = int(i);
     }
     auto coarse = std::make_unique<Deformation_core>(std::move(Xc), top.faces, coarse_settings(), traits_);
@@ -299,7 +289,7 @@ private:
   // constrained vertices end exactly at their conditions' positions.
   void compute_multiresolution(Point_matrix& X)
   {
-    const std::vector<Condition_data>& all = conditions_.all();
+    const std::vector<Condition_data>& all = field_.conditions().all();
     for(std::size_t c = 0; c < all.size(); ++c)
     {
       if(!all[c].alive) continue;
@@ -334,7 +324,7 @@ private:
       solver_ = std::make_unique<Poisson_solver<SolverTraits>>(ops_, constrained, traits_);
       refinement_.set_constrained(constrained);
       ++fine_factorizations_;
-      const std::size_t n = domain_.size();
+      const std::size_t n = field_.domain().size();
       fine_.constrained_vertices = std::size_t(std::count(constrained.begin(), constrained.end(), true));
       fine_.free_vertices = n - fine_.constrained_vertices;
       fine_.unconstrained_components.clear();
@@ -360,11 +350,12 @@ private:
   // the corners' scales.
   void propagated_face_scales()
   {
-    const std::vector<Triangle>& F = domain_.faces;
+    const std::vector<Triangle>& F = field_.domain().faces;
     face_s_.resize(F.size());
     for_each_index(F.size(), [&](std::size_t f) {
       const Triangle& t = F[f];
-      face_s_[f] = std::cbrt(vertex_s_[std::size_t(t[0])] * vertex_s_[std::size_t(t[1])] * vertex_s_[std::size_t(t[2])]);
+      const std::vector<double>& s = field_.vertex_scales();
+      face_s_[f] = std::cbrt(s[std::size_t(t[0])] * s[std::size_t(t[1])] * s[std::size_t(t[2])]);
     });
   }
 
@@ -373,9 +364,9 @@ private:
   // used once per edit, and at 20M faces it would take 640 MB to keep).
   Eigen::Quaterniond propagated_face_rotation(std::size_t f) const
   {
-    const Triangle& t = domain_.faces[f];
-    const Eigen::Quaterniond q3[3] = {vertex_q_[std::size_t(t[0])], vertex_q_[std::size_t(t[1])],
-                                      vertex_q_[std::size_t(t[2])]};
+    const Triangle& t = field_.domain().faces[f];
+    const std::vector<Eigen::Quaterniond>& q = field_.vertex_rotations();
+    const Eigen::Quaterniond q3[3] = {q[std::size_t(t[0])], q[std::size_t(t[1])], q[std::size_t(t[2])]};
     const bool same = q3[0].coeffs() == q3[1].coeffs() && q3[0].coeffs() == q3[2].coeffs();
     static constexpr double ones[3] = {1.0, 1.0, 1.0};
     return same ? q3[0] : average_rotations(q3, ones, 3, settings_.averaging);
@@ -384,16 +375,14 @@ private:
   // One Poisson solve with the maps of the propagated changes (identity in
   // naive mode), then the as-rigid-as-possible refinement (or the older
   // fixed number of rotation refinements); x holds the Dirichlet values.
+  // `propagated`: the propagation was run already (qc and sc unused).
   Point_matrix solve_with(const std::vector<Eigen::Quaterniond>& qc, const std::vector<double>& sc,
-                          const Eigen::MatrixXd& x_in, bool naive, bool refine = true)
+                          const Eigen::MatrixXd& x_in, bool naive, bool refine = true, bool propagated = false)
   {
     if(naive)
-    {
-      vertex_q_.assign(domain_.size(), Eigen::Quaterniond::Identity());
-      vertex_s_.assign(domain_.size(), 1.0);
-    }
-    else
-      propagation_.propagate(conditions_, qc, sc, vertex_q_, vertex_s_);
+      field_.set_identity();
+    else if(!propagated)
+      field_.propagate(qc, sc);
     propagated_face_scales();
     Eigen::MatrixXd x = refinement_.global_step(
       [&](std::size_t f) -> Eigen::Matrix3d { return face_s_[f] * propagated_face_rotation(f).toRotationMatrix(); },
@@ -418,9 +407,9 @@ private:
       Eigen::MatrixXd x_naive =
         refinement_.global_step([](std::size_t) { return Eigen::Matrix3d::Identity(); }, x_in, *solver_, true);
       ++report_.solves;
-      rotations_.vertex = vertex_q_;
+      rotations_.vertex = field_.vertex_rotations();
       const double E_naive = refinement_.local_step(x_naive, face_s_, rotations_, false, true);
-      rotations_.vertex = vertex_q_;
+      rotations_.vertex = field_.vertex_rotations();
       const double E_propagated = refinement_.local_step(x, face_s_, rotations_, false, true);
       if(r.start == Refinement_start::Naive || (r.start == Refinement_start::Lower_energy && E_naive < E_propagated))
       {
@@ -430,9 +419,9 @@ private:
       if(E_naive > 0.0) trust = std::max(0.0, 1.0 - 2.0 * E_propagated / E_naive);
     }
     report_.rotation_anchoring = refining ? r.rotation_anchoring * trust : 0.0;
-    refinement_.set_anchor(&vertex_q_, report_.rotation_anchoring);
+    refinement_.set_anchor(&field_.vertex_rotations(), report_.rotation_anchoring);
     Rigidity_refinement::Outcome out;
-    rotations_.vertex = vertex_q_; // the propagated rotations start the search
+    rotations_.vertex = field_.vertex_rotations(); // the propagated rotations start the search
     x = refinement_.run(std::move(x), x_in, face_s_, rotations_, r, *solver_, out, fixed_count);
     report_.solves += out.solves;
     report_.refinement_iterations = out.iterations;
@@ -445,16 +434,12 @@ private:
   }
 
   Deformation_settings settings_;
-  Deformation_domain domain_;
-  Condition_set conditions_;
-  Change_propagation propagation_;
+  Condition_propagation field_; // the conditions and their propagation
   Discrete_operators ops_;
   Face_map_guidance guidance_;
   Rigidity_refinement refinement_;
   SolverTraits traits_;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
-  std::vector<Eigen::Quaterniond> vertex_q_;
-  std::vector<double> vertex_s_;
   Rigidity_refinement::Rotations rotations_; // of the result (refined)
   std::vector<double> face_s_;             // per-face scales
   Deformation_report report_;

@@ -50,24 +50,20 @@ public:
     double initial_energy = 0.0, energy = 0.0;
   };
 
-  /// The rotations of one iterate: per vertex (the unknowns of the local
-  /// step, each the start of its next search) and per face (the nearest
-  /// rotation of the face's own gradient, for the fold count). Quaternions:
-  /// at 20M faces a matrix per face and vertex would take 2 GB more.
+  /// The rotations of one iterate: per vertex, the unknowns of the local
+  /// step, each the start of its next search (quaternions: at 10M vertices
+  /// a matrix per vertex would take 0.4 GB more). The faces' own rotations,
+  /// for the fold count, are the object's: one set, of the last iterate
+  /// whose faces were asked for.
   struct Rotations
   {
-    std::vector<Eigen::Quaterniond> vertex, face;
+    std::vector<Eigen::Quaterniond> vertex;
   };
 
   Rigidity_refinement(const Discrete_operators& ops, const Face_map_guidance& guidance)
     : ops_(&ops), guidance_(&guidance), incident_(vertex_face_lists(ops.number_of_vertices(), ops.faces()))
   {
-    vertex_area_.assign(ops.number_of_vertices(), 0.0);
-    for(std::size_t f = 0; f < ops.number_of_faces(); ++f)
-    {
-      total_area_ += ops.area(f);
-      for(int v : ops.faces()[f]) vertex_area_[std::size_t(v)] += ops.area(f) / 3.0;
-    }
+    for(std::size_t f = 0; f < ops.number_of_faces(); ++f) total_area_ += ops.area(f);
     set_constrained(std::vector<bool>());
   }
 
@@ -86,13 +82,13 @@ public:
       bool free = constrained.empty();
       for(int v : t) free = free || !constrained[std::size_t(v)];
       if(!free) continue;
-      active_faces_.push_back(f);
+      active_faces_.push_back(int(f));
       active_area_ += ops_->area(f);
       for(int v : t) vertex_used[std::size_t(v)] = 1;
     }
     active_vertices_.clear();
     for(std::size_t v = 0; v < nv; ++v)
-      if(vertex_used[v]) active_vertices_.push_back(v);
+      if(vertex_used[v]) active_vertices_.push_back(int(v));
   }
 
   /// Draws the local step's rotations toward `target` (per vertex; it must
@@ -118,9 +114,9 @@ public:
     const std::size_t nf = ops_->number_of_faces(), nv = ops_->number_of_vertices();
     const std::size_t n_faces = active_only ? active_faces_.size() : nf;
     const std::size_t n_vertices = active_only ? active_vertices_.size() : nv;
-    auto face_at = [&](std::size_t i) { return active_only ? active_faces_[i] : i; };
-    auto vertex_at = [&](std::size_t i) { return active_only ? active_vertices_[i] : i; };
-    if(face_rotations) own_face_rotations(x, R, active_only);
+    auto face_at = [&](std::size_t i) { return active_only ? std::size_t(active_faces_[i]) : i; };
+    auto vertex_at = [&](std::size_t i) { return active_only ? std::size_t(active_vertices_[i]) : i; };
+    if(face_rotations) own_face_rotations(x, active_only);
     R.vertex.resize(nv, Eigen::Quaterniond::Identity());
     for_each_index(n_vertices, [&](std::size_t i) {
       const std::size_t v = vertex_at(i);
@@ -129,43 +125,55 @@ public:
         if(ops_->area(std::size_t(f)) != 0.0)
           C += (ops_->area(std::size_t(f)) * scales[std::size_t(f)]) * gradient(x, std::size_t(f));
       // The anchor's term is -2 w A_v tr(R^T Rp); the faces' is -2/3 tr(R^T sum A_f s_f J_f).
-      if(anchor_) C += (3.0 * anchor_weight_ * vertex_area_[v]) * (*anchor_)[v].toRotationMatrix();
+      if(anchor_) C += (3.0 * anchor_weight_ * vertex_area(v)) * (*anchor_)[v].toRotationMatrix();
       nearest_rotation(C, R.vertex[v], 4, 1e-8); // warm: from the last iterate's rotation
     });
-    energy_.assign(n_faces, 0.0);
-    for_each_index(n_faces, [&](std::size_t i) {
-      const std::size_t f = face_at(i);
-      const double a = ops_->area(f);
-      if(a == 0.0) return;
-      const double s = scales[f];
-      const Eigen::Matrix3d J = gradient(x, f);
-      energy_[i] = a * (J.squaredNorm() - 2.0 * s * face_map(f, R.vertex).cwiseProduct(J).sum() + 2.0 * s * s);
-    });
+    // Summed block by block in face order (the blocks in parallel), so that
+    // the sum does not depend on the threads and no value is kept per face.
+    constexpr std::size_t block = 4096;
+    const std::size_t blocks = (n_faces + block - 1) / block;
+    energy_.assign(blocks, 0.0);
+    for_each_index(blocks, [&](std::size_t b) {
+      double e = 0.0;
+      for(std::size_t i = b * block; i < std::min(n_faces, (b + 1) * block); ++i)
+      {
+        const std::size_t f = face_at(i);
+        const double a = ops_->area(f);
+        if(a == 0.0) continue;
+        const double s = scales[f];
+        const Eigen::Matrix3d J = gradient(x, f);
+        e += a * (J.squaredNorm() - 2.0 * s * face_map(f, R.vertex).cwiseProduct(J).sum() + 2.0 * s * s);
+      }
+      energy_[b] = e;
+    }, 1, 2);
     double sum = 0.0;
-    for(double v : energy_) sum += v; // in face order: independent of the threads
+    for(double v : energy_) sum += v; // in block order: independent of the threads
     if(anchor_)
       for(std::size_t i = 0; i < n_vertices; ++i)
       {
         // |R - Rp|^2 = 8 (1 - (q . qp)^2) for unit quaternions
         const std::size_t v = vertex_at(i);
         const double c = R.vertex[v].dot((*anchor_)[v]);
-        sum += anchor_weight_ * vertex_area_[v] * 8.0 * (1.0 - c * c);
+        sum += anchor_weight_ * vertex_area(v) * 8.0 * (1.0 - c * c);
       }
     const double area = active_only ? active_area_ : total_area_;
     return area > 0.0 ? std::max(0.0, sum / area) : 0.0;
   }
 
-  /// Each face's own nearest rotation at `x` into `R.face` (sized to every
-  /// face; `active_only`: the faces with a free vertex only).
-  void own_face_rotations(const Eigen::MatrixXd& x, Rotations& R, bool active_only)
+  /// Each face's own nearest rotation at `x` (`active_only`: the faces
+  /// with a free vertex only; the others keep theirs), for folded_faces().
+  /// Single precision: the test against 90 degrees needs no more, and at
+  /// 20M faces it takes 0.3 GB.
+  void own_face_rotations(const Eigen::MatrixXd& x, bool active_only)
   {
     const std::size_t nf = ops_->number_of_faces();
-    R.face.resize(nf, Eigen::Quaterniond::Identity());
+    std::vector<Eigen::Quaternionf>& rotation = face_rotations_;
+    rotation.resize(nf, Eigen::Quaternionf::Identity());
     for_each_index(active_only ? active_faces_.size() : nf, [&](std::size_t i) {
-      const std::size_t f = active_only ? active_faces_[i] : i;
+      const std::size_t f = active_only ? std::size_t(active_faces_[i]) : i;
       if(ops_->area(f) == 0.0)
       {
-        R.face[f].setIdentity();
+        rotation[f].setIdentity();
         return;
       }
       const Triangle& t = ops_->faces()[f];
@@ -174,7 +182,7 @@ public:
       Eigen::Vector3d n1 = (p1 - p0).cross(p2 - p0);
       const double l = n1.norm();
       n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
-      R.face[f] = Eigen::Quaterniond(nearest_face_rotation(gradient(x, f), n0, n1));
+      rotation[f] = Eigen::Quaternionf(Eigen::Matrix3f(nearest_face_rotation(gradient(x, f), n0, n1).cast<float>()));
     });
   }
 
@@ -193,12 +201,36 @@ public:
     return x;
   }
 
-  /// Faces turned by more than 90 degrees from a neighbour (the face
-  /// adjacency is built on the first call).
-  std::size_t folded_faces(const Rotations& R)
+  /// Faces turned by more than 90 degrees from an edge neighbour
+  /// (`count_folded_faces()`; the neighbours found through each vertex's
+  /// faces, no face adjacency kept).
+  std::size_t folded_faces()
   {
-    if(neighbours_.empty()) neighbours_ = face_adjacency_lists(ops_->faces());
-    return count_folded_faces(R.face, neighbours_);
+    const std::vector<Eigen::Quaternionf>& rotation = face_rotations_;
+    const std::vector<Triangle>& F = ops_->faces();
+    auto folded = [&](std::size_t f) {
+      const Triangle& t = F[f];
+      for(int c = 0; c < 3; ++c)
+      {
+        const int a = t[c], b = t[(c + 1) % 3];
+        for(int g : incident_[std::size_t(a)])
+        {
+          if(std::size_t(g) == f) continue;
+          const Triangle& u = F[std::size_t(g)];
+          if((u[0] == b || u[1] == b || u[2] == b) && turned_apart(rotation[f], rotation[std::size_t(g)])) return true;
+        }
+      }
+      return false;
+    };
+    constexpr std::size_t block = 4096;
+    const std::size_t blocks = (F.size() + block - 1) / block;
+    folded_.assign(blocks, 0);
+    for_each_index(blocks, [&](std::size_t b) {
+      for(std::size_t f = b * block; f < std::min(F.size(), (b + 1) * block); ++f) folded_[b] += folded(f) ? 1 : 0;
+    }, 1, 2);
+    std::size_t count = 0;
+    for(std::size_t k : folded_) count += k;
+    return count;
   }
 
   /// Refines `x` (positions meeting the Dirichlet values `x_fixed`); the
@@ -214,12 +246,13 @@ public:
     if(s.max_iterations == 0 && !s.measure) return x;  // out.stop: Not_run
     // Every face's rotation once (the faces without a free vertex keep
     // theirs: their corners are held), then the iterations' region only.
-    own_face_rotations(x, R, false);
-    next_.face = R.face;
+    own_face_rotations(x, false);
     double E = local_step(x, scales, R, false, true);
     out.initial_energy = E;
-    const bool watch_folds = s.stop_before_folding && !exact_count && s.max_iterations > 0 && folded_faces(R) == 0;
-    bool faces_current = true; // whether R.face belongs to x
+    const bool watch_folds = s.stop_before_folding && !exact_count && s.max_iterations > 0 && folded_faces() == 0;
+    // Watching for folds, each candidate's face rotations (of the faces
+    // with a free vertex); otherwise the result's only.
+    bool faces_current = true; // whether the face rotations belong to x
     const double tolerance = exact_count ? -std::numeric_limits<double>::infinity() : s.tolerance;
     const bool accelerated = s.acceleration_depth > 0 && !exact_count;
     Anderson_acceleration accelerate(accelerated ? s.acceleration_depth : 0);
@@ -244,9 +277,10 @@ public:
         next_.vertex = R.vertex;
         E_next = local_step(x_next, scales, next_, watch_folds, true);
       }
-      if(watch_folds && folded_faces(next_) > 0)
+      if(watch_folds && folded_faces() > 0)
       {
         out.stop = Refinement_stop::Folding;
+        faces_current = false; // they are the rejected candidate's
         break;
       }
       x = std::move(x_next);
@@ -268,8 +302,8 @@ public:
       }
     }
     out.energy = E;
-    if(!faces_current) local_step(x, scales, R, true, true); // the same x: its face rotations for the count
-    out.folded_faces = folded_faces(R);
+    if(!faces_current) own_face_rotations(x, true); // the result's, for the count
+    out.folded_faces = folded_faces();
     return x;
   }
 
@@ -284,6 +318,14 @@ private:
            3.0;
   }
 
+  // A third of the areas of vertex v's faces.
+  double vertex_area(std::size_t v) const
+  {
+    double a = 0.0;
+    for(int f : incident_[v]) a += ops_->area(std::size_t(f));
+    return a / 3.0;
+  }
+
   // The gradient of x on face f: J(k, d) = d x_k / d d.
   Eigen::Matrix3d gradient(const Eigen::MatrixXd& x, std::size_t f) const
   {
@@ -296,14 +338,14 @@ private:
   const Discrete_operators* ops_;
   const Face_map_guidance* guidance_;
   Flat_lists incident_; // faces around each vertex
-  std::vector<double> vertex_area_; // a third of the areas of each vertex's faces
-  std::vector<std::size_t> active_faces_, active_vertices_; // with a free vertex; their corners
+  std::vector<int> active_faces_, active_vertices_; // with a free vertex; their corners
   double total_area_ = 0.0, active_area_ = 0.0;
   const std::vector<Eigen::Quaterniond>* anchor_ = nullptr;
   double anchor_weight_ = 0.0;
   // Scratch space of the iterations, kept across them.
-  Flat_lists neighbours_; // built on first use
-  std::vector<double> energy_;
+  std::vector<double> energy_; // per block of faces
+  std::vector<Eigen::Quaternionf> face_rotations_;
+  std::vector<std::size_t> folded_; // per block of faces
   Rotations next_;
   Eigen::MatrixXd rhs_;
   Face_map_guidance::Workspace scratch_;

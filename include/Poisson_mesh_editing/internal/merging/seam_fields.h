@@ -5,12 +5,12 @@
 
 // Merging, step 3 (how merging chooses its per-face maps): the frames of
 // each part's seam turn to those of the placed seam; each part carries the
-// change inward as one editable closed-curve condition of the deformation
-// core, blended with the identity by its strength; a face's map averages
+// change inward as one editable closed-curve condition (the conditions and
+// their propagation, no solver), blended with the identity by its strength; a face's map averages
 // its corners' rotations (quaternion moment) times their mean log-scale.
 
 #include <Poisson_mesh_editing/deformation_settings.h>
-#include <Poisson_mesh_editing/internal/deformation/Deformation_core.h>
+#include <Poisson_mesh_editing/internal/deformation/Condition_propagation.h>
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
@@ -27,12 +27,11 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
-template <class SolverTraits>
 class Seam_fields
 {
 public:
-  // A deformation of each part with its loop as one editable closed curve:
-  // its propagation carries the seam's frame changes inward.
+  // Each part with its loop as one editable closed curve: its propagation
+  // carries the seam's frame changes inward.
   void build(const Merge_data& mg)
   {
     if(mg.settings.mode == Editing_mode::Naive) return;
@@ -44,10 +43,13 @@ public:
       const Merge_part& p = *parts[side];
       Deformation_settings ds;
       ds.distances = mg.settings.distances;
-      pf.deformation = std::make_unique<Part_deformation>(p.X, p.F, ds, SolverTraits());
-      pf.condition = pf.deformation->add(Condition_kind::Editable, *loops[side], Condition_shape::Closed_curve,
+      // The seam's changes vary little between neighbouring samples: the
+      // eigenvector average (the face maps' too) serves, at less cost.
+      ds.averaging = Quaternion_averaging::Order_independent;
+      pf.propagation = std::make_unique<Condition_propagation>(p.X, p.F, ds);
+      pf.condition = pf.propagation->add(Condition_kind::Editable, *loops[side], Condition_shape::Closed_curve,
                                          mg.settings.propagation);
-      const Condition_data& d = pf.deformation->condition(pf.condition);
+      const Condition_data& d = pf.propagation->condition(pf.condition);
       for(std::size_t k = 0; k < d.vertices.size(); ++k) pf.frames.push_back(d.R[k] * d.F0[k]);
     }
     // the borders' frames and leans depend on the rest shapes only
@@ -110,13 +112,13 @@ public:
       for(std::size_t k = 0; k < L.size(); ++k)
       {
         const std::size_t seam = std::size_t(mg.map[side][std::size_t(L[k])]);
-        pf.deformation->conditions().set_frame(pf.condition, std::size_t(L[k]), sq[seam].toRotationMatrix() * pf.frames[k],
+        pf.propagation->conditions().set_frame(pf.condition, std::size_t(L[k]), sq[seam].toRotationMatrix() * pf.frames[k],
                                                ss[seam]);
       }
-      pf.deformation->propagate_changes();
-      const std::vector<Eigen::Quaterniond>& pq = pf.deformation->vertex_rotations();
-      const std::vector<double>& ps = pf.deformation->vertex_scales();
-      const std::vector<double>& strength = pf.deformation->condition(pf.condition).strength;
+      pf.propagation->propagate_changes();
+      const std::vector<Eigen::Quaterniond>& pq = pf.propagation->vertex_rotations();
+      const std::vector<double>& ps = pf.propagation->vertex_scales();
+      const std::vector<double>& strength = pf.propagation->condition(pf.condition).strength;
       for(std::size_t v = 0; v < mg.map[side].size(); ++v)
       {
         const std::size_t m = std::size_t(mg.map[side][v]);
@@ -243,10 +245,9 @@ private:
     return lean;
   }
 
-  using Part_deformation = Deformation_core<SolverTraits>;
   struct Part_field
   {
-    std::unique_ptr<Part_deformation> deformation;
+    std::unique_ptr<Condition_propagation> propagation;
     std::size_t condition = 0;
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
   };
