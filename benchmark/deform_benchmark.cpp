@@ -1,10 +1,12 @@
 // Deformation against CGAL's Surface_mesh_deformation (ARAP), side by side
 // on the same mesh, fixed set, handle set and handle transformation:
 //   ours      Poisson_deformation, default settings: the propagated solve
-//             (linear weighting, linear strength, order-independent
+//             (linear weighting, inverse-distance strength, geodesic
 //             averaging, Dijkstra) then the as-rigid-as-possible refinement
 //             (Anderson-accelerated local-global iterations on the kept
-//             factorization, stopped at a relative energy decrease of 1e-4)
+//             factorization, anchored to the propagated rotations where the
+//             propagation is trusted, stopped at a relative energy decrease
+//             of 1e-3)
 //   ours-LG   the same refinement without acceleration (plain local-global)
 //   paper     the propagated solve alone (refinement off: Yu et al. 2004)
 //   naive     naive Poisson editing (original gradients)

@@ -437,24 +437,24 @@ def ring_outline(V, ring):
 
 
 def fig_turns_and_moves(run):
-    """A turn and a move side by side: the thin tube whose middle is bent
-    onto a quarter circle by its end, and the round bar whose top is shifted
-    sideways, by ours, the paper's method and SR-ARAP after 100 iterations;
-    and each case's middle cross-section by every method (the ring's own
-    plane: a surface rigidity energy flattens the bent tube's)."""
+    """A turn and a move: the thin tube whose middle is bent onto a quarter
+    circle by its end, by ours, the paper's method and SR-ARAP after 100
+    iterations (the round bar whose top is shifted sideways is
+    deformation_shift); and each case's middle cross-section by every
+    method, in the ring's own plane (a surface rigidity energy flattens the
+    bent tube's)."""
     out = run.path("turns")
     os.makedirs(out, exist_ok=True)
     run.tool("benchmark/deform_benchmark", "--bar-around", 24, "--tube-around", 24, "--repeats", 1, "--write", out,
              "--cases", "quarter,shift")
-    methods = [("rest", "rest", GREY), ("ours", "ours", BLUE), ("paper", "paper (no refinement)", BLUE),
-               ("sr_100", "SR-ARAP, 100 it.", GREEN)]
+    methods = [("ours", "ours", BLUE), ("paper", "paper (no refinement)", BLUE), ("sr_100", "SR-ARAP, 100 it.", GREEN)]
     cases = [("tube_bend", "quarter bend"), ("bar_shift", "shift")]
+    # the shifted bar by every method is deformation_shift (fig_deformation)
     panels = []
-    for row, (case, _) in enumerate(cases):
-        for col, (stem, label, color) in enumerate(methods):
-            V, F = read_mesh(os.path.join(out, "%s_%s.off" % (case, stem)))
-            panels.append(Panel(V, F, col, row, label, color, edges=True, flat=True))
-    render("deformation_turn_move", panels, yaw=-60, pitch=12, title_rows=[c[1] for c in cases], width=1250)
+    for col, (stem, label, color) in enumerate([("rest", "rest", GREY)] + methods):
+        V, F = read_mesh(os.path.join(out, "tube_bend_%s.off" % stem))
+        panels.append(Panel(V, F, col, 0, label, color, edges=True, flat=True))
+    render("deformation_turn", panels, yaw=-60, pitch=12, width=1000, gap=0.45)
     # the middle cross-sections
     work = tempfile.mkdtemp(prefix="pme_plot_")
     styles = {"rest": "lc rgb '#999999' lw 2 dt 2", "ours": "lc rgb '#1f5fbf' lw 3",
@@ -467,7 +467,7 @@ def fig_turns_and_moves(run):
         with open(os.path.join(out, case + "_ring.txt")) as f:
             ring = [int(x) for x in f.read().split()]
         plots = []
-        for stem, _, _ in methods:
+        for stem, _, _ in [("rest", "", GREY)] + methods:
             V, _ = read_mesh(os.path.join(out, "%s_%s.off" % (case, stem)))
             data = os.path.join(work, "%s_%s.dat" % (case, stem))
             with open(data, "w") as f:

@@ -217,7 +217,13 @@ int run(int argc, char** argv)
       static const char* const why[] = {"not run", "converged", "iteration limit", "stopped before a fold"};
       std::cerr << "pme_deform: refinement: " << report.refinement_iterations << " iterations ("
                 << why[int(report.refinement_stop)] << "), rigidity energy " << report.initial_energy << " -> "
-                << report.energy << ", " << report.folded_faces << " folded faces";
+                << report.energy << ", ";
+      if(report.level == PME::Solve_level::Coarse_level) // the report's count is the coarse level's
+        std::cerr << PME::folded_faces(deformation.original_points(), PME::read_indexed_mesh(mesh).points,
+                                       deformation.triangles())
+                  << " folded faces in the written mesh (" << report.folded_faces << " on the coarse level)";
+      else
+        std::cerr << report.folded_faces << " folded faces";
       if(report.rotation_anchoring > 0.0)
         std::cerr << ", rotations anchored to the propagation (weight " << report.rotation_anchoring << ")";
       std::cerr << "\n";

@@ -114,14 +114,19 @@ enum class Refinement_start
 
 /// \ingroup PkgPoissonMeshEditingDeformation
 /// Our addition to the paper: the as-rigid-as-possible refinement that
-/// follows the propagated solve. It minimizes `E = sum_f A_f |J_f - s_f R_f|^2`
-/// (`J_f` the face's deformation gradient in its tangent plane, `s_f` the
-/// propagated scale, `R_f` a rotation) by local-global steps on the kept
-/// factorization: each face's `R_f` is the rotation nearest to `J_f`, then
-/// one back-substitution gives new positions; Anderson acceleration combines
+/// follows the propagated solve. It minimizes
+/// `E = sum_f A_f / 3 sum_{v of f} |J_f - s_f R_v P_f|^2 + w sum_v A_v |R_v - Rp_v|^2`
+/// (`J_f` the face's deformation gradient, `P_f` its tangent projector,
+/// `s_f` the propagated scale, one rotation `R_v` per vertex, `Rp_v` the
+/// propagated one and `w` the anchor's weight, see `rotation_anchoring`) by
+/// local-global steps on the kept factorization: each vertex's `R_v` is the
+/// rotation nearest to its faces' gradients (and its anchor), then one
+/// back-substitution gives new positions; Anderson acceleration combines
 /// the last steps (a step that raises `E` is replaced by the plain one). A
 /// handle that is moved rather than turned thereby turns the faces it
-/// drags, which the propagation alone cannot (see the manual).
+/// drags, which the propagation alone cannot; a turned handle keeps the
+/// propagated rotations, and with them round sections and the volume (see
+/// the manual).
 struct Refinement_settings
 {
   /// The most local-global iterations per edit; 0 switches the refinement

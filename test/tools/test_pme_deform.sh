@@ -76,6 +76,23 @@ expect_ok "compare the paper's shift with naive editing's" "$compare" shift_pape
 expect_true "without refinement a moved handle gives naive editing" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 1e-6) }'
 expect_ok "compare the refined shift with naive editing's" "$compare" shift_ours.off shift_naive.off
 expect_true "the refinement changes the shape" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d > 0.05) }'
+expect_true "a moved handle: no anchor to the propagation" bash -c "! grep -q 'anchored' '$work/err.txt'"
+# A turned handle: the top bent onto the quarter circle (the top centre to
+# (rho, 0, rho), rho = 8 / (pi / 2)); the propagation is trusted and the
+# refinement keeps it, which the refinement line says.
+printf '0 0 1 -2.907042\n0 1 0 0\n-1 0 0 5.092958\n0 0 0 1\n' >"$work/bend.def"
+expect_ok "bend, refined (default)" "$deform" bar.off --sel bar.sel --def bend.def -o bend_ours.off
+expect_true "the anchor is reported" grep -Eq '^pme_deform: refinement: .*, rotations anchored to the propagation \(weight [0-9.]+\)$' "$work/err.txt"
+expect_ok "bend, no anchor" "$deform" bar.off --sel bar.sel --def bend.def -o bend_plain.off --anchoring 0
+expect_true "--anchoring 0: no anchor" bash -c "! grep -q 'anchored' '$work/err.txt'"
+expect_ok "bend, the round-2 propagation" "$deform" bar.off --sel bar.sel --def bend.def -o bend_old.off --strength linear \
+  --averaging eigen --anchoring 0
+expect_ok "bend, every propagation default named" "$deform" bar.off --sel bar.sel --def bend.def -o bend_named.off \
+  --strength inverse --averaging geodesic --anchoring 2
+expect_ok "compare the named defaults with the defaults" "$compare" bend_named.off bend_ours.off
+expect_true "the defaults are inverse, geodesic, 2" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d == 0) }'
+expect_error "a negative anchor" out.off "$deform" bar.off --sel bar.sel --def bend.def -o out.off --anchoring -1
+expect_true "the anchor's setting is named" grep -q 'rotation_anchoring' "$work/err.txt"
 expect_ok "refinement options" "$deform" bar.off --sel bar.sel --def shift.def -o shift_opts.off --refine 5 \
   --refine-tolerance 0 --acceleration 0 --allow-folds
 expect_true "the iteration cap is honoured" grep -q 'refinement: 5 iterations (iteration limit)' "$work/err.txt"
@@ -86,6 +103,7 @@ expect_ok "compare the sequence's last edit with the twist alone" "$compare" seq
 expect_true "the output is the last edit's" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 0.01) }'
 expect_ok "multiresolution, 100 coarse vertices" "$deform" bar.off --sel bar.sel --def twist.def -o multi.off --multires 100
 expect_true "solved on the coarse level" grep -Eq '^pme_deform: multiresolution: solved on [0-9]+ of 302 vertices \(1 coarser level\)$' "$work/err.txt"
+expect_true "the fold count is the written mesh's" grep -Eq '^pme_deform: refinement: .* [0-9]+ folded faces in the written mesh \([0-9]+ on the coarse level\)' "$work/err.txt"
 expect_ok "compare the multiresolution twist with the analytic one" "$compare" multi.off twisted.off
 expect_true "within 0.1 of the analytic twist" awk -v d="$(field max_vertex_distance)" 'BEGIN { exit !(d != "" && d < 0.1) }'
 expect_ok "multiresolution, automatic size" "$deform" bar.off --sel bar.sel --def twist.def -o multi_auto.off --multires
