@@ -896,6 +896,55 @@ TEST_CASE("a tube bent by its end keeps round sections and its volume, near the 
   CHECK(plain_volume < -0.025);
 }
 
+TEST_CASE("deformation at scales 1e-6 and 1e6 and an offset of 1e8 is the scale-1 result placed alike",
+          "[deformation][refinement][scale]")
+{
+  // A move (the refinement iterates) and a turn (the anchor holds), with
+  // the default settings and with multiresolution: every tolerance of the
+  // propagation, the refinement and the solve is relative to the mesh.
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(3, 40, 0.5, 4.0);
+  for(int edit = 0; edit < 2; ++edit)
+  {
+    auto run = [&](const pme_test::Placement& p) {
+      Mesh mesh = pme_test::make_mesh<Mesh>(pme_test::transformed(bar.soup, p.scale, p.offset));
+      Deformation<Mesh> d(mesh);
+      std::vector<int> bottom, top;
+      for(std::size_t i = 0; i < bar.soup.points.size(); ++i)
+      {
+        const double z = bar.soup.points[i].z();
+        if(z <= 0.4 + 1e-9) bottom.push_back(int(i));
+        if(z >= 3.6 - 1e-9) top.push_back(int(i));
+      }
+      d.add_fixed(descriptors(d, bottom));
+      const auto h = d.add_editable(descriptors(d, top));
+      if(edit == 0)
+        d.translate(h, p.scale * Vector3d(1.0, 0, 0));
+      else
+      {
+        const double rho = 3.2 / (M_PI / 2);
+        const Vector3d end = p.scale * Vector3d(0, 0, 3.6) + p.offset;
+        d.rotate(h, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix(), end);
+        d.translate(h, p.scale * (Vector3d(rho, 0, 0.4 + rho) - Vector3d(0, 0, 3.6)));
+      }
+      Point_matrix X = d.compute();
+      return std::make_pair(X, d.report());
+    };
+    const auto one = run({1.0, Vector3d::Zero()});
+    INFO((edit ? "bend" : "shift") << ": " << one.second.refinement_iterations << " refinement iterations at scale 1");
+    CHECK(one.second.refinement_iterations >= (edit ? 1u : 5u));
+    for(const pme_test::Placement& p : pme_test::placements())
+    {
+      const auto placed = run(p);
+      INFO("scale " << p.scale << ", offset " << p.offset.transpose() << ": " << placed.second.refinement_iterations
+                    << " iterations, anchor " << placed.second.rotation_anchoring);
+      CHECK(placed.second.refinement_iterations == one.second.refinement_iterations);
+      CHECK(placed.second.refinement_stop == one.second.refinement_stop);
+      CHECK(pme_test::placed_distance(one.first, placed.first, p) < 1e-6);
+    }
+  }
+}
+
 TEST_CASE("the refinement stops before folding a sheet pushed past its fixed edge, unless allowed",
           "[deformation][refinement]")
 {

@@ -41,6 +41,33 @@ std::vector<double> crease_angles(const PME::Point_matrix& X, const PME::Point_m
 
 } // namespace
 
+TEST_CASE("denoising and smoothing at scales 1e-6 and 1e6 and an offset of 1e8 are the scale-1 results placed alike",
+          "[denoising][scale]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const PME::Triangle_soup noisy = PME::with_normal_noise(PME::make_cube(10), 0.2 * 0.1, 3);
+  for(int smooth = 0; smooth < 2; ++smooth)
+  {
+    auto run = [&](const pme_test::Placement& p) {
+      Mesh m = make_mesh<Mesh>(pme_test::transformed(noisy, p.scale, p.offset));
+      PME::Normal_filter_settings s;
+      s.bilateral = smooth == 0;
+      const PME::Filter_report r = PME::denoise_by_normals(m, PME::parameters::filter_settings(s));
+      return std::make_pair(points_of(m), r);
+    };
+    const auto one = run({1.0, Eigen::Vector3d::Zero()});
+    CHECK(!one.second.clean_input);
+    for(const pme_test::Placement& p : pme_test::placements())
+    {
+      INFO((smooth ? "smoothing" : "denoising") << ", scale " << p.scale << ", offset " << p.offset.transpose());
+      const auto placed = run(p);
+      CHECK(placed.second.iterations == one.second.iterations);
+      CHECK(placed.second.clean_input == one.second.clean_input);
+      CHECK(pme_test::placed_distance(one.first, placed.first, p) < 1e-6);
+    }
+  }
+}
+
 TEMPLATE_TEST_CASE("a clean plane and a clean cube are fixed points of denoising", "[denoising]", PME_TEST_MESH_TYPES)
 {
   for(const PME::Triangle_soup& s : {PME::make_grid(12, 9, 1.2, 0.9), PME::make_cube(8)})

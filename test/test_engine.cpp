@@ -216,6 +216,46 @@ TEMPLATE_TEST_CASE("solver: Dirichlet values are met and the rigid motion they i
   CHECK(max_row_distance(X2.rightCols(3), X0) < exact_tolerance<TestType>() * bbox_diagonal(X0));
 }
 
+TEST_CASE("solver: values far from the origin lose no digits; the engine at every scale", "[engine][scale]")
+{
+  // Dirichlet and screening values moved by 1e8: the solution is the one at
+  // the origin moved alike, to the rounding of the values themselves (the
+  // system is solved for x - t, t the values' mean), where solving for x
+  // directly loses the digits of b_F - L_FC x_C (1e-5 of the diagonal here).
+  using Mesh = pme_test::Surface_mesh;
+  const Mesh m = make_mesh<Mesh>(PME::make_capped_tube(20, 12, 0.5, 3.0));
+  const PME::Point_matrix X0 = points_of(m);
+  const PME::Discrete_operators ops = PME::make_discrete_operators(m);
+  const Matrix3d R = Eigen::AngleAxisd(0.8, Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::MatrixXd rhs = PME::guidance_divergence(ops, X0, std::vector<Matrix3d>(ops.number_of_faces(), R));
+  std::vector<bool> fixed(ops.number_of_vertices(), false);
+  for(int k = 0; k < 20; ++k) fixed[std::size_t(k)] = true;
+  const Eigen::RowVector3d far(1e8, -2e8, 3e8);
+  for(int screened = 0; screened < 2; ++screened)
+  {
+    const std::vector<double> weights(screened ? ops.number_of_vertices() : 0, 0.05);
+    PME::Poisson_solver<> solver(ops, fixed, weights);
+    Eigen::MatrixXd near = X0, moved = X0.rowwise() + far;
+    solver.solve(rhs, near);
+    solver.solve(rhs, moved);
+    INFO((screened ? "screened" : "Dirichlet") << ": " << max_row_distance(moved.rowwise() - far, near));
+    CHECK(max_row_distance(moved.rowwise() - far, near) < 1e-7 * bbox_diagonal(X0));
+  }
+  // The one-call engine at the issue's scales and offset.
+  auto run = [&](const pme_test::Placement& p) {
+    Mesh placed = make_mesh<Mesh>(pme_test::transformed(PME::make_capped_tube(20, 12, 0.5, 3.0), p.scale, p.offset));
+    auto maps = placed.add_property_map<Mesh::Face_index, Matrix3d>("f:map", R).first;
+    PME::reconstruct_from_face_maps(placed, maps);
+    return points_of(placed);
+  };
+  const PME::Point_matrix one = run({1.0, Vector3d::Zero()});
+  for(const pme_test::Placement& p : pme_test::placements())
+  {
+    INFO("scale " << p.scale << ", offset " << p.offset.transpose());
+    CHECK(pme_test::placed_distance(one, run(p), p) < 1e-6);
+  }
+}
+
 TEMPLATE_TEST_CASE("solver: components without constraint keep the requested barycentre", "[engine]", PME_TEST_MESH_TYPES)
 {
   TestType m = make_mesh<TestType>(two_component_soup());

@@ -79,6 +79,25 @@ TEMPLATE_TEST_CASE("interpolation: end points reproduce source and target", "[in
   CHECK(PME::max_vertex_distance(PME::read_indexed_mesh(poly_out).points, B) < 1e-8 * diag);
 }
 
+TEST_CASE("interpolation at scales 1e-6 and 1e6 and an offset of 1e8 is the scale-1 result placed alike",
+          "[interpolation][scale]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const PME::Triangle_soup a = straight_tube(), b = PME::bent_copy(straight_tube(), 0.75 * M_PI, kLength);
+  auto run = [&](const pme_test::Placement& p) {
+    const Mesh ma = make_mesh<Mesh>(pme_test::transformed(a, p.scale, p.offset));
+    const Mesh mb = make_mesh<Mesh>(pme_test::transformed(b, p.scale, p.offset));
+    const PME::Poisson_shape_interpolator<Mesh> psi(ma, mb);
+    return psi.interpolate(0.4);
+  };
+  const PME::Point_matrix one = run({1.0, Eigen::Vector3d::Zero()});
+  for(const pme_test::Placement& p : pme_test::placements())
+  {
+    INFO("scale " << p.scale << ", offset " << p.offset.transpose());
+    CHECK(pme_test::placed_distance(one, run(p), p) < 1e-6);
+  }
+}
+
 TEMPLATE_TEST_CASE("interpolation: identical key shapes give the source at every t", "[interpolation]",
                    pme_test::Surface_mesh, pme_test::Polyhedron)
 {

@@ -121,6 +121,36 @@ inline double max_row_distance(const Poisson_mesh_editing::Point_matrix& A,
   return (A - B).rowwise().norm().maxCoeff();
 }
 
+// The soup scaled by `s` about the origin, then moved by `offset`.
+inline Poisson_mesh_editing::Triangle_soup transformed(Poisson_mesh_editing::Triangle_soup soup, double s,
+                                                       const Eigen::Vector3d& offset)
+{
+  for(Eigen::Vector3d& p : soup.points) p = s * p + offset;
+  return soup;
+}
+
+// The scales and offsets every algorithm is checked at (the issue's:
+// 1e-6, 1e6, and an offset of 1e8 at scale 1).
+struct Placement
+{
+  double scale;
+  Eigen::Vector3d offset;
+};
+inline std::vector<Placement> placements()
+{
+  return {{1e-6, Eigen::Vector3d::Zero()}, {1e6, Eigen::Vector3d::Zero()}, {1.0, Eigen::Vector3d(1e8, -2e8, 3e8)}};
+}
+
+// How far Y (a result computed on the placed input) is from the scale-1
+// result X placed the same way, over the placed diagonal.
+inline double placed_distance(const Poisson_mesh_editing::Point_matrix& X, const Poisson_mesh_editing::Point_matrix& Y,
+                              const Placement& p)
+{
+  Poisson_mesh_editing::Point_matrix Xp = p.scale * X;
+  Xp.rowwise() += p.offset.transpose();
+  return max_row_distance(Xp, Y) / (p.scale * bbox_diagonal(X));
+}
+
 // Two components in one soup: a sphere and a grid beside it.
 inline Poisson_mesh_editing::Triangle_soup two_component_soup()
 {

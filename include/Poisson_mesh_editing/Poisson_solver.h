@@ -189,19 +189,30 @@ public:
                           std::to_string(n_) + " vertices");
     const Eigen::Index k = rhs.cols();
     const Eigen::MatrixXd target_mean = gauge_component_sums(x);
+    // The system is solved for x - t, t the column means of the values
+    // passed in: the solution is the same in exact arithmetic (the rows of
+    // L sum to zero, so a constant moves the Dirichlet and screening terms
+    // alike), and values far from the origin (a mesh at 1e8) lose no
+    // digits in b_F - L_FC x_C.
+    const Eigen::RowVectorXd t = n_ > 0 ? Eigen::RowVectorXd(x.colwise().mean()) : Eigen::RowVectorXd::Zero(k);
     Eigen::MatrixXd& b = buffers.b;
     internal::resize_large(b, Eigen::Index(free_list_.size()), k);
     internal::resize_large(buffers.xf, Eigen::Index(free_list_.size()), k);
-    reduced_rhs(rhs, x, b);
+    reduced_rhs(rhs, x, b, t);
     // The values passed in, as a starting guess for an iterative model (a
     // factorization ignores them).
     Eigen::MatrixXd& xf = buffers.xf;
     xf = x(free_list_, Eigen::all);
+    xf.rowwise() -= t;
     if(!free_list_.empty() && (!traits_.solve(b, xf) || !xf.allFinite()))
       throw Solver_failure(std::string("Poisson_solver::solve: the ") + std::string(traits_.name()) +
                            " back-substitution failed");
     // Nothing can fail from here on: x is written in place.
-    if(!free_list_.empty()) x(free_list_, Eigen::all) = xf;
+    if(!free_list_.empty())
+    {
+      xf.rowwise() += t;
+      x(free_list_, Eigen::all) = xf;
+    }
     if(gauge_vertices_.empty()) return;
     Eigen::MatrixXd shift = target_mean - gauge_component_sums(x);
     for(std::size_t g = 0; g < gauge_vertices_.size(); ++g)
@@ -226,12 +237,29 @@ public:
   }
 
   /// `reduced_rhs(rhs, x)` written into `b` (its storage reused when it has
-  /// the size already).
-  void reduced_rhs(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& x, Eigen::MatrixXd& b) const
+  /// the size already); with `t` (one value per column), for the unknowns
+  /// `x_F - t` (the values `x - t`).
+  void reduced_rhs(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& x, Eigen::MatrixXd& b,
+                   const Eigen::RowVectorXd& t = Eigen::RowVectorXd()) const
   {
     b = rhs(free_list_, Eigen::all);
-    if(B_.nonZeros() > 0) b.noalias() -= B_ * x(fixed_list_, Eigen::all);
-    if(screening_.size() > 0) b += screening_.asDiagonal() * x(free_list_, Eigen::all);
+    const bool shifted = t.size() == x.cols() && !t.isZero(0.0);
+    if(B_.nonZeros() > 0)
+    {
+      if(shifted)
+      {
+        Eigen::MatrixXd xc = x(fixed_list_, Eigen::all);
+        xc.rowwise() -= t;
+        b.noalias() -= B_ * xc;
+      }
+      else
+        b.noalias() -= B_ * x(fixed_list_, Eigen::all);
+    }
+    if(screening_.size() > 0)
+    {
+      if(shifted) b += screening_.asDiagonal() * (x(free_list_, Eigen::all).rowwise() - t);
+      else b += screening_.asDiagonal() * x(free_list_, Eigen::all);
+    }
   }
 
   /// Number of vertices of the domain.

@@ -37,6 +37,7 @@
 #include <array>
 #include <map>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <unordered_map>
@@ -91,10 +92,12 @@ public:
     : traits_(internal::solver_traits_from<SolverTraits>(np_a))
   {
     internal::check_merge_settings(settings);
+    settings_ = settings;
     m_.settings = settings;
     int ua = -1, va = -1, ub = -1, vb = -1;
     read_part(a, a_border, np_a, "mesh A", m_.A, ua, va);
     read_part(b, b_border, np_b, "mesh B", m_.B, ub, vb);
+    normalize();
     build(ua, va, ub, vb);
   }
 
@@ -164,7 +167,7 @@ public:
     Point_matrix X = x;
     if(m_.settings.seam_smoothing_rings > 0) X = smooth_seam(X);
     m_.report.weight = m_.weight;
-    return X;
+    return placed(X);
   }
 
   /// Computes the merge and writes it into `out` (cleared first), a model
@@ -206,7 +209,7 @@ public:
     for(std::size_t v = 0; v < points.size(); ++v)
       put(vpm, vs[v], construct(points[v].x(), points[v].y(), points[v].z()));
     out = std::move(result);
-    return m_.report;
+    return report();
   }
 
   /// The merged triangles (seam vertices first: `0 .. seam_vertices - 1`).
@@ -222,18 +225,23 @@ public:
   int merged_vertex(int part, std::size_t v) const { return part == 0 ? m_.map[0].at(v) : b_input_map(v); }
   /// Rest positions of the merged vertices in their own part (for a seam
   /// vertex, on boundary A), one row per vertex.
-  const Point_matrix& rest_points() const { return m_.rest_guess; }
+  Point_matrix rest_points() const { return placed(m_.rest_guess); }
   /// The seam's vertices' positions on boundary A (`part` 0) or B (1).
   Point_matrix seam_points(int part) const
   {
     Point_matrix P(Eigen::Index(m_.seam.size()), 3);
     for(std::size_t s = 0; s < m_.seam.size(); ++s) P.row(Eigen::Index(s)) = m_.seam[s].rest[part != 0].transpose();
-    return P;
+    return placed(P);
   }
-  /// What the construction and the last `compute()` did.
-  const Merge_report& report() const { return m_.report; }
+  /// What the construction and the last `compute()` did (lengths in mesh units).
+  Merge_report report() const
+  {
+    Merge_report r = m_.report;
+    r.max_seam_gap *= unit_;
+    return r;
+  }
   /// The settings in use.
-  const Merge_settings& settings() const { return m_.settings; }
+  const Merge_settings& settings() const { return settings_; }
 
 private:
   template <class Mesh, class NP>
@@ -251,6 +259,38 @@ private:
       u = int(im.index(source(h, m)));
       v = int(im.index(target(h, m)));
     }
+  }
+
+  // The merge runs on both parts moved to their common bounding box's
+  // centre and divided by its diagonal: every tolerance of the
+  // correspondence, the cut, the stitching and the unfolding then sees the
+  // same numbers (to rounding) at any scale and position, and the results
+  // are the normalized ones placed back.
+  void normalize()
+  {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for(const internal::Merge_part* p : {&m_.A, &m_.B})
+      for(Eigen::Index i = 0; i < p->X.rows(); ++i)
+      {
+        lo = lo.cwiseMin(p->X.row(i).transpose());
+        hi = hi.cwiseMax(p->X.row(i).transpose());
+      }
+    const double diagonal = (hi - lo).norm();
+    if(!(diagonal > 0.0) || !std::isfinite(diagonal)) return;
+    origin_ = 0.5 * (lo + hi);
+    unit_ = diagonal;
+    for(internal::Merge_part* p : {&m_.A, &m_.B})
+      p->X = ((p->X.rowwise() - origin_.transpose()) / unit_).eval();
+    m_.settings.axis_point = (m_.settings.axis_point - origin_) / unit_;
+    Propagation_settings& prop = m_.settings.propagation;
+    if(prop.influence_radius > 0.0 && std::isfinite(prop.influence_radius)) prop.influence_radius /= unit_;
+    if(prop.sigma_d > 0.0) prop.sigma_d /= unit_;
+  }
+
+  // Positions of the normalized merge in mesh units.
+  Point_matrix placed(const Point_matrix& X) const
+  {
+    return ((X * unit_).rowwise() + origin_.transpose()).eval();
   }
 
   int b_input_map(std::size_t v) const
@@ -392,6 +432,9 @@ private:
   internal::Merge_data m_;
   SolverTraits traits_;
   internal::Seam_fields fields_;
+  Merge_settings settings_;                          // as given (m_.settings: normalized)
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero(); // normalize()
+  double unit_ = 1.0;
   System base_;                     // the stitching of the construction
   std::unique_ptr<System> variant_; // with the last weight's turn ears
   const System* current_ = &base_;  // whose faces m_ holds

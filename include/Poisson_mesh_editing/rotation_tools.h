@@ -110,6 +110,10 @@ inline int nearest_rotation(const Eigen::Matrix3d& H, Eigen::Quaterniond& q, int
                             double tolerance = 1e-9)
 {
   int step = 0;
+  // Every threshold relative to H's size: the answer does not depend on
+  // the scale of H (a face gradient summed over areas scales with them).
+  const double size = H.norm();
+  if(!(size > 0.0)) return 0; // no information: q stays
   for(; step < max_steps; ++step)
   {
     const Eigen::Matrix3d M = q.toRotationMatrix().transpose() * H;
@@ -119,13 +123,13 @@ inline int nearest_rotation(const Eigen::Matrix3d& H, Eigen::Quaterniond& q, int
     // A is symmetric: positive definite when its leading minors are (then
     // Eigen inverts the 3 x 3 by cofactors).
     const double m1 = A(0, 0), m2 = A(0, 0) * A(1, 1) - A(0, 1) * A(0, 1), det = A.determinant();
-    const double small = 1e-12 * (1.0 + std::abs(S.trace()));
+    const double small = 1e-12 * (size + std::abs(S.trace()));
     const bool newton = m1 > small && m2 > small * small && det > small * small * small;
     Eigen::Vector3d omega;
     if(newton)
       omega = A.inverse() * v;
     else
-      omega = v / (std::abs(M.trace()) + 1e-12);
+      omega = v / (std::abs(M.trace()) + 1e-12 * size);
     const double angle = omega.norm();
     if(!(angle > tolerance)) break; // also stops on a NaN
     // The turn's quaternion (cos(a/2), sin(a/2) axis); by its Taylor series

@@ -89,8 +89,9 @@ inline Eigen::Matrix3d orthonormal_frame(Eigen::Vector3d nrm, Eigen::Vector3d di
 {
   if(!(nrm.norm() > 0.0)) nrm = Eigen::Vector3d::UnitZ();
   nrm.normalize();
+  const double length = dir.norm();
   dir -= dir.dot(nrm) * nrm;
-  if(!(dir.norm() > 1e-12 * (1.0 + dir.norm())))
+  if(!(dir.norm() > 1e-12 * length)) // along the normal (or zero), at any scale
   {
     Eigen::Index k;
     nrm.cwiseAbs().minCoeff(&k);
