@@ -207,7 +207,9 @@ public:
   {
     Condition_data& d = editable(c, "translate");
     check_finite(t, "translate: the translation");
-    for(Eigen::Vector3d& p : d.P) p += t;
+    std::vector<Eigen::Vector3d> P = d.P;
+    for(Eigen::Vector3d& p : P) p += t;
+    set_positions(d, std::move(P), "translate");
   }
 
   void rotate(Condition c, const Eigen::Matrix3d& R, const Eigen::Vector3d& centre)
@@ -215,11 +217,10 @@ public:
     Condition_data& d = editable(c, "rotate");
     check_rotation(R, "rotate");
     check_finite(centre, "rotate: the centre");
-    for(std::size_t k = 0; k < d.P.size(); ++k)
-    {
-      d.P[k] = centre + R * (d.P[k] - centre);
-      d.R[k] = R * d.R[k];
-    }
+    std::vector<Eigen::Vector3d> P = d.P;
+    for(Eigen::Vector3d& p : P) p = centre + R * (p - centre);
+    set_positions(d, std::move(P), "rotate");
+    for(Eigen::Matrix3d& r : d.R) r = R * r;
   }
 
   void scale(Condition c, double s, const Eigen::Vector3d& centre)
@@ -227,11 +228,10 @@ public:
     Condition_data& d = editable(c, "scale");
     if(!(s > 0.0) || !std::isfinite(s)) throw Invalid_input("scale: the factor must be positive and finite");
     check_finite(centre, "scale: the centre");
-    for(std::size_t k = 0; k < d.P.size(); ++k)
-    {
-      d.P[k] = centre + s * (d.P[k] - centre);
-      d.s[k] *= s;
-    }
+    std::vector<Eigen::Vector3d> P = d.P;
+    for(Eigen::Vector3d& p : P) p = centre + s * (p - centre);
+    set_positions(d, std::move(P), "scale");
+    for(double& x : d.s) x *= s;
   }
 
   void transform(Condition c, const Eigen::Matrix4d& T)
@@ -242,9 +242,11 @@ public:
     similarity_parts(T, s, R);
     const Eigen::Matrix3d A = T.topLeftCorner<3, 3>();
     const Eigen::Vector3d t = T.topRightCorner<3, 1>();
+    std::vector<Eigen::Vector3d> P = d.P;
+    for(Eigen::Vector3d& p : P) p = A * p + t;
+    set_positions(d, std::move(P), "transform");
     for(std::size_t k = 0; k < d.P.size(); ++k)
     {
-      d.P[k] = A * d.P[k] + t;
       d.R[k] = R * d.R[k];
       d.s[k] *= s;
     }
@@ -271,6 +273,7 @@ public:
   {
     Condition_data& d = editable(c, "move_vertex");
     check_finite(p, "move_vertex: the position");
+    check_magnitude(p, i, "move_vertex");
     const std::size_t k = slot_in(c, i);
     d.P[k] = p;
     d.moved[k] = 1;
@@ -365,6 +368,23 @@ private:
   static void check_finite(const Eigen::Vector3d& v, const std::string& what)
   {
     if(!v.allFinite()) throw Invalid_input(what + " is not finite");
+  }
+
+  // A condition's vertex may not be moved beyond the coordinates a mesh
+  // may have (check_coordinates()): the solve would overflow.
+  static void check_magnitude(const Eigen::Vector3d& p, std::size_t vertex, const char* what)
+  {
+    for(int c = 0; c < 3; ++c)
+      if(!std::isfinite(p[c]) || std::abs(p[c]) > max_coordinate_magnitude)
+        throw Invalid_input(std::string(what) + ": vertex " + std::to_string(vertex) + " would move to the coordinate " +
+                            internal::number_text(p[c]) + ", beyond the supported magnitude 1e70 (a smaller move)");
+  }
+
+  // The condition's new positions, if every one is in range (else none).
+  static void set_positions(Condition_data& d, std::vector<Eigen::Vector3d>&& P, const char* what)
+  {
+    for(std::size_t k = 0; k < P.size(); ++k) check_magnitude(P[k], std::size_t(d.vertices[k]), what);
+    d.P = std::move(P);
   }
 
   static void check_scale(double s)
