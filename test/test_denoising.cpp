@@ -132,38 +132,48 @@ TEST_CASE("coarse clean solids come back unchanged; noise or smoothing are not c
                     Catch::Contains("clean_feature_angle must be in [0, pi], got 4"));
 }
 
-TEST_CASE("the report counts the faces a run flips", "[denoising]")
+TEST_CASE("the report counts the folds a run makes, not the faces it turns back", "[denoising]")
 {
   using Mesh = pme_test::Surface_mesh;
-  // Heavy noise and many iterations of a wide filter: some faces fold.
-  const PME::Triangle_soup noisy = PME::with_gaussian_noise(PME::make_cube(6), 0.6 / 6.0, 11);
-  Mesh m = make_mesh<Mesh>(noisy);
-  const PME::Point_matrix X0 = points_of(m);
-  PME::Normal_filter_settings s;
-  s.sigma_f = 3.0;
-  s.iterations = 20;
-  const PME::Normal_driven_filter<Mesh> filter(m, PME::parameters::filter_settings(s));
-  const PME::Filter_report r = filter.apply(m);
-  const auto a = PME::face_normals(X0, noisy.triangles), b = PME::face_normals(points_of(m), noisy.triangles);
-  std::size_t flipped = 0;
-  for(std::size_t f = 0; f < a.size(); ++f) flipped += a[f].dot(b[f]) < 0.0 ? 1 : 0;
-  CHECK(r.flipped_faces == flipped);  // an independent count
-  CHECK(filter.flipped_faces(X0) == 0);
-  // A known case: the clean sharpsphere of the shared data, denoised with
-  // the defaults (it is not piecewise planar), gets 9 folded faces.
+  auto facing_down = [](const PME::Point_matrix& X, const std::vector<PME::Triangle>& F) {
+    std::size_t n = 0;
+    for(const Eigen::Vector3d& v : PME::face_normals(X, F)) n += v.z() < 0.0 ? 1 : 0;
+    return n;
+  };
+  // A plane with one inner vertex pushed sideways past its neighbour: the
+  // faces it turns over face down, and they are the faces that disagree
+  // with their filtered normals (the count on the input). After the run,
+  // the report counts exactly the faces still facing down.
+  PME::Triangle_soup plane = PME::make_grid(8, 8, 1.0, 1.0);
+  plane.points[std::size_t(4 * 9 + 4)].x() += 0.2; // spacing 0.125
+  Mesh p = make_mesh<Mesh>(plane);
+  const PME::Point_matrix P0 = points_of(p);
+  const std::size_t down_before = facing_down(P0, plane.triangles);
+  REQUIRE(down_before > 0);
+  const PME::Normal_driven_filter<Mesh> filter(p);
+  CHECK(filter.flipped_faces(P0) == down_before);
+  const PME::Filter_report rp = filter.apply(p);
+  const std::size_t down_after = facing_down(points_of(p), plane.triangles);
+  INFO("faces facing down: " << down_before << " before, " << down_after << " after");
+  CHECK(rp.flipped_faces == down_after);
+  // A flat plane has none.
+  CHECK(filter.flipped_faces(points_of(make_mesh<Mesh>(PME::make_grid(8, 8, 1.0, 1.0)))) == 0);
+  // The shared data's noisy block: the noise turns faces over; the run
+  // turns them back, and its sharp right-angled edges are no folds.
   const std::string dir = data_dir();
   if(dir.empty()) return;
-  Mesh sphere;
-  if(!read_mesh(dir + "/denoise/sharpsphere/clean.obj", sphere)) return;
-  const PME::Point_matrix S0 = points_of(sphere);
-  const PME::Filter_report rs = PME::denoise_by_normals(sphere);
-  CHECK(!rs.clean_input);
-  const auto sa = PME::face_normals(S0, PME::read_indexed_mesh(sphere).triangles),
-             sb = PME::face_normals(points_of(sphere), PME::read_indexed_mesh(sphere).triangles);
-  std::size_t sphere_flipped = 0;
-  for(std::size_t f = 0; f < sa.size(); ++f) sphere_flipped += sa[f].dot(sb[f]) < 0.0 ? 1 : 0;
-  CHECK(rs.flipped_faces == sphere_flipped);
-  CHECK(rs.flipped_faces == 9);
+  Mesh block;
+  if(!read_mesh(dir + "/denoise/block/noisy_0.4.obj", block)) return;
+  const PME::Normal_driven_filter<Mesh> fb(block);
+  const PME::Point_matrix B0 = points_of(block);
+  const std::size_t turned_by_noise = fb.flipped_faces(B0);
+  const PME::Filter_report rb = fb.apply(block);
+  INFO("faces the noise turned " << turned_by_noise << ", folds after the run " << rb.flipped_faces);
+  CHECK(turned_by_noise > 0);
+  // the run turns back most of them; the block's right-angled edges (576
+  // faces under the earlier neighbour-angle rule) are no folds
+  CHECK(rb.flipped_faces < turned_by_noise);
+  CHECK(rb.flipped_faces <= 2);
 }
 
 TEMPLATE_TEST_CASE("a noisy plane becomes flat", "[denoising]", PME_TEST_MESH_TYPES)

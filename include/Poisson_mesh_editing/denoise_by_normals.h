@@ -153,16 +153,12 @@ public:
     return r;
   }
 
-  /// The faces whose normal in `X` (one row per vertex index) makes more
-  /// than 90 degrees with the input's: folds a run made.
-  std::size_t flipped_faces(const Point_matrix& X) const
-  {
-    const std::vector<Eigen::Vector3d> a = face_normals(core_->input_points(), triangles()), b = face_normals(X, triangles());
-    std::size_t flipped = 0;
-    for(std::size_t f = 0; f < a.size(); ++f)
-      if(a[f].dot(b[f]) < 0.0) ++flipped;
-    return flipped;
-  }
+  /// The faces that `X` (one row per vertex index) folds: more than 90
+  /// degrees from the normal that one more pass of the filter gives them on
+  /// `X`. On the result of a run, the folds it made (a face the noise had
+  /// turned over and the run turned back is not one); on the noisy input,
+  /// the faces the noise turned over.
+  std::size_t flipped_faces(const Point_matrix& X) const { return core_->folded_faces(X); }
 
   /// The filtered normals of the shape `X` (one row per vertex index), by
   /// `settings().normal_iterations` passes of the filter; one unit vector

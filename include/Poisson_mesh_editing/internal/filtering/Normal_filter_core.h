@@ -201,6 +201,20 @@ public:
   bool clean() const { return report_.clean_input; }
   const Point_matrix& input_points() const { return X0_; }
 
+  // The faces that X folds: those whose normal is more than 90 degrees from
+  // the normal one more pass of the filter gives them on X, so that the
+  // filter itself would turn them over. A face the noise had turned over
+  // and the run turned back agrees with its filtered normal, and so do the
+  // two sides of a sharp crease, whatever its angle in the input.
+  std::size_t folded_faces(const Point_matrix& X) const
+  {
+    const std::vector<Eigen::Vector3d> filtered = filter_normals(X), n = face_normals(X, F_);
+    std::size_t folded = 0;
+    for(std::size_t f = 0; f < F_.size(); ++f)
+      if(n[f].dot(filtered[f]) < 0.0) ++folded;
+    return folded;
+  }
+
 private:
   // What a neighbour's distance test and weight read of a face.
   struct Face_site
