@@ -22,7 +22,7 @@ get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/dat
 option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
 # In this order the two batches take about as long to compile.
 set(pme_test_sources test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp
-                     test_engine.cpp test_denoising.cpp test_deformation.cpp)
+                     test_engine.cpp test_denoising.cpp test_deformation.cpp test_files.cpp)
 # The CGAL Lab check's comparisons (hidden test cases that
 # test/tools/test_cgal_lab.sh runs around the session; no ctest entry of
 # their own): in the second batch, whose algorithms they call.
@@ -66,6 +66,10 @@ if(PME_BUILD_EXAMPLES)
     add_test(NAME tool_petsc_mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_petsc_mpi.sh
              $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_compare> $<TARGET_FILE:pme_generate> ${MPIEXEC_EXECUTABLE})
   endif()
+  add_test(NAME tool_real_files COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_real_files.sh
+           $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_morph> $<TARGET_FILE:pme_compare> $<TARGET_FILE:pme_generate>
+           $<TARGET_FILE:pme_merge> $<TARGET_FILE:pme_deform>)
+  set_tests_properties(tool_real_files PROPERTIES ENVIRONMENT "PME_DATA_DIR=${PME_DEFAULT_DATA_DIR}")
   add_test(NAME tool_hostile_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_hostile_inputs.sh
            $<TARGET_FILE:pme_denoise> $<TARGET_FILE:pme_morph> $<TARGET_FILE:pme_compare> $<TARGET_FILE:pme_generate>
            $<TARGET_FILE:pme_merge> $<TARGET_FILE:pme_deform>)

@@ -407,8 +407,24 @@ inline std::vector<int> choose_border(std::size_t n, const std::vector<Triangle>
   if(u < 0)
   {
     if(cycles.size() > 1)
-      throw Invalid_input(name + ": the mesh has " + std::to_string(cycles.size()) +
-                          " borders; choose one (a halfedge on it)");
+    {
+      // the borders, longest first, each by an edge on it
+      std::vector<std::size_t> order(cycles.size());
+      for(std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](std::size_t a, std::size_t b) { return cycles[a].size() > cycles[b].size(); });
+      std::string list;
+      const std::size_t shown = std::min<std::size_t>(order.size(), 6);
+      for(std::size_t k = 0; k < shown; ++k)
+      {
+        const std::vector<int>& c = cycles[order[k]];
+        list += (k ? "; " : "") + std::to_string(c.size()) + " edges at edge " + std::to_string(c[0]) + "," +
+                std::to_string(c[1 % c.size()]);
+      }
+      if(shown < order.size()) list += "; and " + std::to_string(order.size() - shown) + " more";
+      throw Invalid_input(name + ": the mesh has " + std::to_string(cycles.size()) + " borders (" + list +
+                          "); choose one by an edge on it");
+    }
     return cycles.front();
   }
   const bool in_range = std::size_t(u) < n && v >= 0 && std::size_t(v) < n;
