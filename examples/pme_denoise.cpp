@@ -28,7 +28,8 @@ int run(int argc, char** argv)
   po::options_description opts("pme_denoise: normal-driven denoising and smoothing (Yu et al. 2004)\n\n"
                                "  pme_denoise IN -o OUT [options]\n\n"
                                "Options");
-  opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&out), "output file (.off, .obj, .ply)")(
+  pme_tool::Io_options io;
+  opts.add_options()("help,h", "show this help")("output,o", po::value<std::string>(&out), "output file (.off, .obj, .ply, .stl)")(
     "sigma-f", po::value<double>(&st.sigma_f)->default_value(st.sigma_f), "spatial sigma, in mean edge lengths")(
     "sigma-g", po::value<double>(&sigma_g_pi)->default_value(sigma_g_pi), "normal-angle sigma, in units of pi")(
     "iterations", po::value<int>(&st.iterations)->default_value(st.iterations), "Poisson solves")(
@@ -41,13 +42,15 @@ int run(int argc, char** argv)
     "screening-weight", po::value<double>(&st.screening_weight)->default_value(st.screening_weight),
     "pull toward the previous positions (screened anchoring)")(
     "smooth", "Gaussian on distance only (rounds sharp features off)");
+  io.add_to(opts);
   pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
   if(inputs.size() != 1) throw Tool_error("expected one input mesh, got " + std::to_string(inputs.size()) + " (see --help)");
   if(out.empty()) throw Tool_error("give the output file with -o OUT");
-  if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
+  if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj, .ply or .stl)");
+  const pme_tool::Write_options write = io.write_options();
   st.bilateral = vm.count("smooth") == 0;
   // Bounds on the work a command line can ask for (each iteration is a
   // normal filter and a Poisson solve; a progress bar shows on a terminal).
@@ -74,7 +77,8 @@ int run(int argc, char** argv)
 
   const PME::Automatic_solver_traits traits = pme_tool::solver_from_option(solver);
 
-  Mesh mesh = pme_tool::read_triangle_mesh(inputs[0]);
+  pme_tool::Input_mesh input = pme_tool::read_input_mesh(inputs[0], "pme_denoise", !io.no_repair);
+  Mesh& mesh = input.mesh;
   PME::Filter_report report;
   try
   {
@@ -87,13 +91,17 @@ int run(int argc, char** argv)
     throw Tool_error(inputs[0] + ": " + e.what());
   }
   if(!pme_tool::output_process()) return 0;
-  pme_tool::write_mesh(out, mesh);
+  pme_tool::write_result(out, input, mesh, write, "pme_denoise");
   pme_tool::tell_solver("pme_denoise", report.solver);
   std::cerr << "pme_denoise: wrote " << out << " (" << (st.bilateral ? "denoised" : "smoothed") << ", "
-            << report.iterations << " iterations, " << num_vertices(mesh) << " vertices";
-  if(report.degenerate_faces) std::cerr << ", " << report.degenerate_faces << " degenerate faces left as they were";
+            << report.iterations << (report.iterations == 1 ? " iteration, " : " iterations, ")
+            << input.prepared.file.number_of_vertices() << " vertices";
+  if(report.degenerate_faces)
+    std::cerr << ", " << report.degenerate_faces << (report.degenerate_faces == 1 ? " degenerate face left as it was" : " degenerate faces left as they were");
   if(report.clean_input) std::cerr << ", clean piecewise-planar input: returned unchanged";
-  if(report.flipped_faces) std::cerr << "; warning: " << report.flipped_faces << " faces flipped (folds; try fewer iterations or a smaller sigma-f)";
+  if(report.flipped_faces)
+    std::cerr << "; warning: " << report.flipped_faces << (report.flipped_faces == 1 ? " face" : " faces")
+              << " folded by the filter (turned against a neighbour; try fewer iterations or a smaller sigma-f)";
   std::cerr << ")\n";
   return 0;
 }

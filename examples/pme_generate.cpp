@@ -11,6 +11,14 @@
 //   hemisphere N_LAT N_LON RADIUS upper|lower  make_uv_sphere, the faces above (below) z = 0
 //   bumps N HALF_WIDTH AMPLITUDE               make_height_field, z = A sin(2.2 x) cos(1.7 y)
 //   sphere N RADIUS                            make_cube_sphere (closed, no poles, 6 N^2 + 2 vertices)
+//   mesh IN                                    a mesh file (repaired as the other tools repair it)
+//   noise IN SIGMA                             the same as: mesh IN --noise SIGMA
+//
+// From a mesh file the output keeps the input's polygons and attributes
+// (texture coordinates, colours, groups, PLY properties), with only the
+// positions changed, as the editing tools write their results; --no-repair
+// refuses a file that needs a repair. --ascii / --binary choose PLY or
+// STL's encoding (by default binary, or a text input's).
 //
 // The options apply in that order (angles of --bend and --twist in
 // radians, as bent_copy and twisted_copy take them; --rotate in degrees
@@ -29,6 +37,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -123,7 +132,7 @@ PME::Triangle_soup make_shape(const std::vector<std::string>& a)
     need(2);
     return PME::make_cube_sphere(count(a[1], "N"), positive(a[2], "RADIUS"));
   }
-  throw Tool_error("unknown shape '" + shape + "' (bar, tube, open-tube, hemisphere, bumps, sphere)");
+  throw Tool_error("unknown shape '" + shape + "' (bar, tube, open-tube, hemisphere, bumps, sphere, mesh, noise)");
 }
 
 } // namespace
@@ -133,6 +142,8 @@ int main(int argc, char** argv)
   return pme_tool::run_tool("pme_generate", [&]() -> int {
     std::vector<std::string> shape;
     std::string out, bend, twist, rotate, translate, noise, seed;
+    bool repair = true;
+    pme_tool::Write_options write;
     for(int i = 1; i < argc; ++i)
     {
       const std::string arg = argv[i];
@@ -145,7 +156,9 @@ int main(int argc, char** argv)
         std::cout << "pme_generate SHAPE ARGS... [--bend ANGLE,LENGTH] [--twist ANGLE,LENGTH] [--rotate AXIS,DEGREES]"
                      " [--translate X,Y,Z] [--noise SIGMA [--seed S]] -o OUT\n  shapes: bar N_SIDE N_ALONG WIDTH LENGTH | tube N_AROUND N_ALONG "
                      "RADIUS LENGTH | open-tube N_AROUND N_ALONG RADIUS Z0 LENGTH CAP | hemisphere N_LAT N_LON RADIUS "
-                     "upper|lower | bumps N HALF_WIDTH AMPLITUDE | sphere N RADIUS\n";
+                     "upper|lower | bumps N HALF_WIDTH AMPLITUDE | sphere N RADIUS | mesh IN | noise IN SIGMA\n"
+                     "  a mesh file keeps its polygons and attributes; --no-repair refuses one that needs a repair;\n"
+                     "  --ascii / --binary: PLY or STL encoding\n";
         return 0;
       }
       if(arg == "-o" || arg == "--output") value(out);
@@ -155,14 +168,44 @@ int main(int argc, char** argv)
       else if(arg == "--translate") value(translate);
       else if(arg == "--noise") value(noise);
       else if(arg == "--seed") value(seed);
+      else if(arg == "--no-repair") repair = false;
+      else if(arg == "--ascii" || arg == "--binary")
+      {
+        const int b = arg == "--binary";
+        if(write.binary >= 0 && write.binary != b) throw Tool_error("--ascii and --binary cannot both be given");
+        write.binary = b;
+      }
       else if(arg.size() > 1 && arg[0] == '-' && !std::isdigit(static_cast<unsigned char>(arg[1])))
         throw Tool_error("unknown option " + arg);
       else shape.push_back(arg);
     }
     if(shape.empty()) throw Tool_error("expected a shape (see --help)");
     if(out.empty()) throw Tool_error("expected -o OUT");
-    if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
-    PME::Triangle_soup s = make_shape(shape);  // the generators' own errors name the parameter
+    if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj, .ply or .stl)");
+    // a user's mesh: "mesh IN", or "noise IN SIGMA"
+    std::unique_ptr<pme_tool::Input_mesh> input;
+    PME::Triangle_soup s;
+    if(shape[0] == "mesh" || shape[0] == "noise")
+    {
+      const std::size_t n = shape[0] == "mesh" ? 1 : 2;
+      if(shape.size() != n + 1)
+        throw Tool_error(shape[0] + ": expected " + std::string(n == 1 ? "IN" : "IN SIGMA") + ", got " +
+                         std::to_string(shape.size() - 1) + " arguments");
+      if(n == 2)
+      {
+        if(!noise.empty()) throw Tool_error("noise IN SIGMA: give the noise once (not also --noise)");
+        noise = shape[2];
+      }
+      input = std::make_unique<pme_tool::Input_mesh>(pme_tool::read_input_mesh(shape[1], "pme_generate", repair));
+      const PME::Point_matrix X = pme_tool::points_of(input->mesh);
+      for(Eigen::Index i = 0; i < X.rows(); ++i) s.points.push_back(X.row(i).transpose());
+      s.triangles = input->prepared.mesh.triangles;
+    }
+    else
+    {
+      if(!repair) throw Tool_error("--no-repair: only with a mesh file (mesh IN, noise IN SIGMA)");
+      s = make_shape(shape); // the generators' own errors name the parameter
+    }
     if(!bend.empty())
     {
       const std::vector<double> v = numbers(bend, 2, "--bend");
@@ -203,7 +246,8 @@ int main(int argc, char** argv)
     }
     pme_tool::Mesh m;
     PME::soup_to_mesh(s, m);
-    pme_tool::write_mesh(out, m);
+    if(input) pme_tool::write_result(out, *input, m, write, "pme_generate");
+    else pme_tool::write_mesh(out, m, write, "pme_generate");
     std::printf("pme_generate: wrote %s (%zu vertices, %zu faces)\n", out.c_str(), s.points.size(), s.triangles.size());
     return 0;
   });

@@ -36,11 +36,36 @@ void set_points(Mesh& m, const PME::Point_matrix& X)
     m.point(v) = pme_tool::Point(X(Eigen::Index(v.idx()), 0), X(Eigen::Index(v.idx()), 1), X(Eigen::Index(v.idx()), 2));
 }
 
-std::string frame_name(std::size_t i, std::size_t n)
+std::string frame_name(std::size_t i, std::size_t n, const std::string& format)
 {
   std::ostringstream s;
-  s << "frame_" << std::setw(std::max<int>(3, int(std::to_string(n - 1).size()))) << std::setfill('0') << i << ".off";
+  s << "frame_" << std::setw(std::max<int>(3, int(std::to_string(n - 1).size()))) << std::setfill('0') << i << "."
+    << format;
   return s.str();
+}
+
+// SOURCE and TARGET read and repaired the same way: the repairs are made
+// on the source (and said), and the target, which must have the same faces
+// in the file, takes the same ones (its merged points must coincide too).
+void read_pair(const std::string& a, const std::string& b, bool repair, pme_tool::Input_mesh& source, Mesh& target)
+{
+  PME::Mesh_file first = pme_tool::read_file(a);
+  const PME::Mesh_file other = pme_tool::read_file(b);
+  if(other.number_of_vertices() != first.number_of_vertices())
+    throw Tool_error(a + ", " + b + ": the meshes are not compatible: " + std::to_string(first.number_of_vertices()) +
+                     " and " + std::to_string(other.number_of_vertices()) + " vertices");
+  if(!pme_tool::same_polygons(first, other))
+  {
+    std::size_t f = 0;
+    while(f + 1 < first.face_start.size() && f + 1 < other.face_start.size() && first.face_start[f + 1] == other.face_start[f + 1] &&
+          std::equal(first.corners.begin() + first.face_start[f], first.corners.begin() + first.face_start[f + 1],
+                     other.corners.begin() + other.face_start[f]))
+      ++f;
+    throw Tool_error(a + ", " + b + ": the meshes are not compatible: face " + std::to_string(f) +
+                     " differs (a morph needs the same faces, with the same corners in the same order)");
+  }
+  source = pme_tool::prepare_input(std::move(first), a, "pme_morph", repair);
+  target = pme_tool::with_positions_of(source, other, b, repair);
 }
 
 int run(int argc, char** argv)
@@ -53,21 +78,30 @@ int run(int argc, char** argv)
   double t = -1.0;
   int frames = 0;
   long anchor = -1;
-  std::string out, out_dir, solver = "auto";
+  std::string out, out_dir, solver = "auto", format;
+  pme_tool::Io_options io;
   opts.add_options()("help,h", "show this help")("time,t", po::value<double>(&t), "one in-between at T in [0, 1]")(
-    "output,o", po::value<std::string>(&out), "output file for -t (.off, .obj, .ply)")(
+    "output,o", po::value<std::string>(&out), "output file for -t (.off, .obj, .ply, .stl)")(
     "frames", po::value<int>(&frames), "write N >= 2 frames at t = i/(N-1)")(
     "out-dir", po::value<std::string>(&out_dir), "folder for --frames (created if missing)")(
+    "format", po::value<std::string>(&format), "the frames' format: off, obj, ply or stl (default: the source's)")(
     "linear", "linear vertex interpolation instead (for comparison)")(
     "anchor", po::value<long>(&anchor), "vertex index that moves linearly (default: the barycentre does)");
+  io.add_to(opts);
   pme_tool::add_solver_option(opts, solver);
   std::vector<std::string> inputs;
   po::variables_map vm;
   if(!pme_tool::parse_command_line(argc, argv, opts, inputs, vm)) return 0;
   const PME::Automatic_solver_traits traits = pme_tool::solver_from_option(solver);
   const bool linear = vm.count("linear") > 0;
+  const pme_tool::Write_options write = io.write_options();
+  if(vm.count("format") && PME::internal::mesh_format_of("x." + format).empty())
+    throw Tool_error("--format must be off, obj, ply or stl, got '" + format + "'");
+  if(vm.count("format") && vm.count("frames") == 0) throw Tool_error("--format is for --frames (with -t, name the format by -o's extension)");
 
-  Mesh source, target;
+  pme_tool::Input_mesh input;
+  Mesh& source = input.mesh;
+  Mesh target;
   bool builtin = false;
   bool want_time = vm.count("time") > 0, want_frames = vm.count("frames") > 0;
   if(inputs.empty())
@@ -76,6 +110,11 @@ int run(int argc, char** argv)
     const PME::Triangle_soup tube = PME::make_capped_tube(32, 80, 0.25, 4.0);
     PME::soup_to_mesh(tube, source);
     PME::soup_to_mesh(PME::bent_copy(PME::twisted_copy(tube, 1.5 * M_PI, 4.0), M_PI, 4.0), target);
+    // as a file of its own faces, for the writer
+    input.prepared.file = pme_tool::file_of(source);
+    input.prepared.file.format = "off";
+    for(std::size_t v = 0; v < num_vertices(source); ++v) input.prepared.vertex_of.push_back(int(v));
+    input.prepared.merged_vertex_of = input.prepared.vertex_of;
     if(!want_time && !want_frames)
     {
       frames = 11;
@@ -85,8 +124,7 @@ int run(int argc, char** argv)
   }
   else if(inputs.size() == 2)
   {
-    source = pme_tool::read_triangle_mesh(inputs[0]);
-    target = pme_tool::read_triangle_mesh(inputs[1]);
+    read_pair(inputs[0], inputs[1], !io.no_repair, input, target);
   }
   else
     throw Tool_error("expected SOURCE and TARGET, got " + std::to_string(inputs.size()) + " file(s) (see --help)");
@@ -97,7 +135,7 @@ int run(int argc, char** argv)
   {
     if(!(t >= 0.0 && t <= 1.0)) throw Tool_error("-t must be in [0, 1], got " + pme_tool::number_text(t));
     if(out.empty()) throw Tool_error("-t needs -o OUT");
-    if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj or .ply)");
+    if(!pme_tool::has_mesh_extension(out)) throw Tool_error(out + ": unsupported output type (use .off, .obj, .ply or .stl)");
   }
   else
   {
@@ -135,7 +173,7 @@ int run(int argc, char** argv)
     Mesh result = source;
     set_points(result, shape_at(t));
     if(!pme_tool::output_process()) return 0;
-    pme_tool::write_mesh(out, result);
+    pme_tool::write_result(out, input, result, write, "pme_morph");
     pme_tool::tell_solver("pme_morph", psi->report().solver);
     std::cerr << "pme_morph: wrote " << out << " (t = " << t << (linear ? ", linear" : "") << ")\n";
     return 0;
@@ -156,13 +194,17 @@ int run(int argc, char** argv)
   for(int i = 0; i < frames; ++i) times.push_back(double(i) / double(frames - 1));
   pme_tool::Progress_bar bar("pme_morph");
   const double v0 = PME::enclosed_volume(A, psi->triangles());
+  if(format.empty()) format = input.prepared.file.format.empty() ? "off" : input.prepared.file.format;
+  const PME::Mesh_write_options frame_options = write.for_file("frame." + format, input.prepared.file);
   try
   {
     pme_tool::Staged_meshes staged;
     Mesh result = source;
     auto write_frame = [&](std::size_t i, const PME::Point_matrix& X) {
       set_points(result, X);
-      if(pme_tool::output_process()) staged.add((fs::path(out_dir) / frame_name(i, times.size())).string(), result);
+      if(pme_tool::output_process())
+        staged.add((fs::path(out_dir) / frame_name(i, times.size(), format)).string(),
+                   pme_tool::written_file(input, result), frame_options, "pme_morph");
     };
     if(linear)
       for(std::size_t i = 0; i < times.size(); ++i)

@@ -45,6 +45,30 @@ inline bool parse_command_line(int argc, char** argv, const boost::program_optio
   return true;
 }
 
+// The input and output options of the tools that read a mesh and write
+// one: --no-repair (refuse a file that needs a repair instead of repairing
+// it), --ascii / --binary (PLY and STL output).
+struct Io_options
+{
+  bool no_repair = false, ascii = false, binary = false;
+  void add_to(boost::program_options::options_description& opts)
+  {
+    opts.add_options()("no-repair", boost::program_options::bool_switch(&no_repair),
+                       "refuse a mesh that needs a repair (coincident points, degenerate or turned faces, "
+                       "non-manifold vertices, polygons) instead of repairing it")(
+      "ascii", boost::program_options::bool_switch(&ascii), "write PLY or STL as text")(
+      "binary", boost::program_options::bool_switch(&binary),
+      "write PLY or STL as binary (the default unless the input was text of the same format)");
+  }
+  Write_options write_options() const
+  {
+    if(ascii && binary) throw Tool_error("--ascii and --binary cannot both be given");
+    Write_options w;
+    w.binary = ascii ? 0 : binary ? 1 : -1;
+    return w;
+  }
+};
+
 // The option --solver NAME of the tools that solve: the default
 // (automatic) solver or one named.
 inline void add_solver_option(boost::program_options::options_description& opts, std::string& name)

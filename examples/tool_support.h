@@ -5,15 +5,14 @@
 #define PME_TOOL_SUPPORT_H
 
 #include <Poisson_mesh_editing/IO/mesh_file.h>
+#include <Poisson_mesh_editing/IO/write_mesh_file.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/prepare_mesh.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/OBJ.h>
-#include <CGAL/boost/graph/IO/OFF.h>
-#include <CGAL/boost/graph/IO/PLY.h>
 
 #include <algorithm>
 #include <array>
@@ -56,11 +55,7 @@ inline std::string number_text(double x)
 
 inline bool has_mesh_extension(const std::string& path)
 {
-  const auto dot = path.find_last_of('.');
-  if(dot == std::string::npos) return false;
-  std::string ext = path.substr(dot + 1);
-  for(char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return ext == "off" || ext == "obj" || ext == "ply";
+  return !Poisson_mesh_editing::internal::mesh_format_of(path).empty();
 }
 
 // Whether triangles over n vertices form an oriented manifold mesh (as
@@ -126,43 +121,166 @@ inline long first_non_manifold_vertex(const std::vector<Poisson_mesh_editing::Tr
   return -1;
 }
 
-// Reads a triangle mesh, keeping the file's vertex and face order (so two
-// files with the same face lists give compatible meshes), with the
-// library's strict reader: every error names the file, the line or element
-// and the cause.
-inline Mesh read_triangle_mesh(const std::string& path)
+// A mesh as a tool reads it: the triangle mesh the algorithm gets and the
+// repaired file it came from, into which the result is written back (its
+// own polygons, vertices and attributes).
+struct Input_mesh
 {
-  if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported file type (use .off, .obj or .ply)");
-  Poisson_mesh_editing::Indexed_shape s;
+  std::string path;
+  Mesh mesh;
+  Poisson_mesh_editing::Prepared_mesh prepared;
+};
+
+// The Surface_mesh of index arrays, vertex i the i-th (the order the
+// algorithms' results come back in).
+inline Mesh mesh_of(const Poisson_mesh_editing::Indexed_shape& s, const std::string& path)
+{
+  std::vector<Point> points;
+  points.reserve(std::size_t(s.points.rows()));
+  for(Eigen::Index i = 0; i < s.points.rows(); ++i) points.emplace_back(s.points(i, 0), s.points(i, 1), s.points(i, 2));
+  // Fixed-size polygons: no allocation per face (a 10M-vertex mesh has 20M faces).
+  std::vector<std::array<std::size_t, 3>> polygons;
+  polygons.reserve(s.triangles.size());
+  for(const auto& t : s.triangles) polygons.push_back({{std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])}});
+  const long bad = first_non_manifold_vertex(s.triangles, points.size());
+  if(bad >= 0)
+    throw Tool_error(path + ": the faces do not form an oriented manifold mesh at vertex " + std::to_string(bad) +
+                     " (please report this: the repairs should have made one)");
+  Mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
+  return m;
+}
+
+// Reads a mesh file with the library's strict reader (every error names
+// the file, the line or element and the cause), then repairs it
+// (prepare_mesh(): coincident points merged, degenerate faces removed,
+// faces oriented, non-manifold vertices split, polygons triangulated),
+// saying each repair on stderr as "TOOL: repaired: ...". Without `repair`
+// (--no-repair) a file that needs one is refused, naming the fault and the
+// option. The mesh keeps the file's vertex and face order where nothing was
+// repaired (two files with the same face lists give compatible meshes).
+inline Poisson_mesh_editing::Mesh_file read_file(const std::string& path)
+{
+  if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported file type (use .off, .obj, .ply or .stl)");
   try
   {
-    s = Poisson_mesh_editing::read_triangle_mesh_file(path);
-    Poisson_mesh_editing::check_coordinates(s.points, path);
+    Poisson_mesh_editing::Mesh_file file = Poisson_mesh_editing::read_mesh_file(path);
+    Poisson_mesh_editing::check_coordinates(file.points, path);
+    return file;
   }
   catch(const Poisson_mesh_editing::Invalid_input& e)
   {
     throw Tool_error(e.what());
   }
-  std::vector<Point> points;
-  points.reserve(std::size_t(s.points.rows()));
-  for(Eigen::Index i = 0; i < s.points.rows(); ++i) points.emplace_back(s.points(i, 0), s.points(i, 1), s.points(i, 2));
-  s.points.resize(0, 3); // one copy of the positions at a time
-  // Fixed-size polygons: no allocation per face (a 10M-vertex mesh has 20M faces).
-  std::vector<std::array<std::size_t, 3>> polygons;
-  polygons.reserve(s.triangles.size());
-  for(const auto& t : s.triangles) polygons.push_back({{std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])}});
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    if(polygons[f][0] == polygons[f][1] || polygons[f][1] == polygons[f][2] || polygons[f][0] == polygons[f][2])
-      throw Tool_error(path + ": face " + std::to_string(f) + " names a vertex twice");
-  const long bad = first_non_manifold_vertex(s.triangles, points.size());
-  if(bad >= 0)
-    throw Tool_error(path + ": the faces do not form an oriented manifold mesh (at vertex " + std::to_string(bad) +
-                     ": an edge used twice in one direction, or two fans of faces)");
-  std::vector<Poisson_mesh_editing::Triangle>().swap(s.triangles);
-  Mesh m;
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
+}
+
+// A file read (read_file()) prepared as read_input_mesh() does.
+inline Input_mesh prepare_input(Poisson_mesh_editing::Mesh_file file, const std::string& path, const char* tool,
+                                bool repair = true)
+{
+  Input_mesh in;
+  in.path = path;
+  try
+  {
+    Poisson_mesh_editing::Mesh_preparation_settings settings;
+    if(!repair) settings = {false, false, false, false};
+    in.prepared = Poisson_mesh_editing::prepare_mesh(std::move(file), settings, path);
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(std::string(e.what()) + (repair ? "" : " (repaired without --no-repair)"));
+  }
+  for(const std::string& line : in.prepared.report.lines())
+    std::cerr << tool << ": repaired " << path << ": " << line << "\n";
+  in.mesh = mesh_of(in.prepared.mesh, path);
+  Poisson_mesh_editing::Point_matrix().swap(in.prepared.mesh.points); // the Surface_mesh holds them now
+  return in;
+}
+
+inline Input_mesh read_input_mesh(const std::string& path, const char* tool, bool repair = true)
+{
+  return prepare_input(read_file(path), path, tool, repair);
+}
+
+// Whether two files have the same vertex count and the same polygons,
+// corner for corner (two poses of one mesh).
+inline bool same_polygons(const Poisson_mesh_editing::Mesh_file& a, const Poisson_mesh_editing::Mesh_file& b)
+{
+  return a.number_of_vertices() == b.number_of_vertices() && a.face_start == b.face_start && a.corners == b.corners;
+}
+
+// `in.mesh` with the positions of `other` (a file with the same polygons,
+// same_polygons()): the repairs made on `in` made on `other` the same way,
+// so that the two meshes have the same triangles.
+inline Mesh with_positions_of(const Input_mesh& in, const Poisson_mesh_editing::Mesh_file& other, const std::string& path,
+                              bool repair)
+{
+  Poisson_mesh_editing::Point_matrix X;
+  try
+  {
+    X = Poisson_mesh_editing::prepared_positions(in.prepared, other, path);
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(std::string(e.what()) + (repair ? "" : " (repaired without --no-repair)"));
+  }
+  Mesh m = in.mesh;
+  for(Mesh::Vertex_index v : m.vertices())
+    m.point(v) = Point(X(Eigen::Index(v.idx()), 0), X(Eigen::Index(v.idx()), 1), X(Eigen::Index(v.idx()), 2));
   return m;
 }
+
+// The vertex of `in.mesh` that vertex `k` of the file read became (its
+// first copy if it was split), or -1 if it is on no face.
+inline long mesh_vertex(const Input_mesh& in, std::size_t k)
+{
+  const std::vector<int>& merged = in.prepared.merged_vertex_of;
+  if(k >= merged.size()) return -1;
+  const std::vector<int>& of = in.prepared.vertex_of;
+  const auto it = std::find(of.begin(), of.end(), merged[k]);
+  return it == of.end() ? -1 : long(it - of.begin());
+}
+
+// The positions of a mesh, in vertex order.
+inline Poisson_mesh_editing::Point_matrix points_of(const Mesh& m)
+{
+  Poisson_mesh_editing::Point_matrix X(Eigen::Index(m.number_of_vertices()), 3);
+  Eigen::Index i = 0;
+  for(Mesh::Vertex_index v : m.vertices())
+  {
+    const Point& p = m.point(v);
+    X.row(i++) = Eigen::RowVector3d(p.x(), p.y(), p.z());
+  }
+  return X;
+}
+
+// A mesh as a file with no attributes (the tools' results that have no
+// input file's connectivity: a merge, a generated shape).
+inline Poisson_mesh_editing::Mesh_file file_of(const Mesh& m)
+{
+  Poisson_mesh_editing::Mesh_file f;
+  f.points = points_of(m);
+  for(Mesh::Face_index face : m.faces())
+  {
+    for(Mesh::Vertex_index v : vertices_around_face(m.halfedge(face), m)) f.corners.push_back(int(v.idx()));
+    f.face_start.push_back(std::uint32_t(f.corners.size()));
+  }
+  return f;
+}
+
+// How a tool writes its output: --ascii / --binary for PLY and STL (by
+// default the input's encoding when it was of the same format, else binary).
+struct Write_options
+{
+  int binary = -1; // -1: as the input (or binary), 0: ASCII, 1: binary
+  Poisson_mesh_editing::Mesh_write_options for_file(const std::string& path, const Poisson_mesh_editing::Mesh_file& input) const
+  {
+    Poisson_mesh_editing::Mesh_write_options o;
+    const std::string format = Poisson_mesh_editing::internal::mesh_format_of(path);
+    o.binary = binary >= 0 ? binary == 1 : (input.format == format ? input.binary || (format != "ply" && format != "stl") : true);
+    return o;
+  }
+};
 
 // A tool's main: runs `body` and turns any exception into one line on
 // stderr, "NAME: message", and exit code 1.
@@ -290,67 +408,89 @@ inline std::string lower_extension(const std::string& path)
   return ext;
 }
 
-// Writes `m` into a staged file in the format of the target's extension
-// (binary PLY, as CGAL writes it by file name); finish() is the caller's.
-inline void write_mesh_to(Staged_file& file, const Mesh& m)
-{
-  const std::string ext = lower_extension(file.target());
-  std::ostream& os = file.stream();
-  bool ok = false;
-  if(ext == "off")
-  {
-    os.precision(17);
-    ok = CGAL::IO::write_OFF(os, m, CGAL::parameters::stream_precision(17));
-  }
-  else if(ext == "obj")
-  {
-    os.precision(17);
-    ok = CGAL::IO::write_OBJ(os, m, CGAL::parameters::stream_precision(17));
-  }
-  else
-  {
-    CGAL::IO::set_mode(os, CGAL::IO::BINARY);
-    ok = CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17));
-  }
-  if(!ok)
-  {
-    file.finish(); // throws with the stream's failure, if that was the cause
-    throw Tool_error(file.target() + ": cannot write the file");
-  }
-}
-
-// Writes `m` to `path` (format by extension), atomically: the file at
-// `path` is either the whole new mesh or what it was before.
 // A result with a coordinate that is not finite, or beyond what the tools
 // read back, is refused before anything is written; so is an empty one.
-inline void check_finite_result(const std::string& path, const Mesh& m)
+inline void check_finite_result(const std::string& path, const Poisson_mesh_editing::Mesh_file& f)
 {
-  Poisson_mesh_editing::Point_matrix X(Eigen::Index(m.number_of_vertices()), 3);
-  Eigen::Index i = 0;
-  for(Mesh::Vertex_index v : m.vertices())
-  {
-    const Point& p = m.point(v);
-    X.row(i++) = Eigen::RowVector3d(p.x(), p.y(), p.z());
-  }
   try
   {
-    Poisson_mesh_editing::check_coordinates(X, path + ": the result");
+    Poisson_mesh_editing::check_coordinates(f.points, path + ": the result");
   }
   catch(const Poisson_mesh_editing::Invalid_input& e)
   {
     throw Tool_error(std::string(e.what()) + "; nothing written");
   }
-  if(m.number_of_faces() == 0) throw Tool_error(path + ": the result has no face; nothing written");
+  if(f.number_of_faces() == 0) throw Tool_error(path + ": the result has no face; nothing written");
 }
 
-inline void write_mesh(const std::string& path, const Mesh& m)
+// Writes `f` into a staged file in the format of the target's extension,
+// saying on stderr what the format cannot hold; finish() is the caller's.
+inline void write_file_to(Staged_file& file, const Poisson_mesh_editing::Mesh_file& f,
+                          const Poisson_mesh_editing::Mesh_write_options& options, const char* tool)
 {
-  if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported output type (use .off, .obj or .ply)");
-  check_finite_result(path, m);
+  Poisson_mesh_editing::Mesh_write_report report;
+  try
+  {
+    report = Poisson_mesh_editing::write_mesh(file.stream(), f, lower_extension(file.target()), options);
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(file.target() + ": " + e.what());
+  }
+  if(!file.stream())
+  {
+    file.finish(); // throws with the stream's failure
+    throw Tool_error(file.target() + ": cannot write the file");
+  }
+  static std::vector<std::string> said; // once per run (a morph writes many frames)
+  for(const std::string& line : report.dropped)
+    if(std::find(said.begin(), said.end(), line) == said.end())
+    {
+      said.push_back(line);
+      std::cerr << tool << ": " << line << "\n";
+    }
+}
+
+// Writes `f` to `path` (format by extension), atomically: the file at
+// `path` is either the whole new mesh or what it was before.
+inline void write_file(const std::string& path, const Poisson_mesh_editing::Mesh_file& f,
+                       const Poisson_mesh_editing::Mesh_write_options& options, const char* tool)
+{
+  if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported output type (use .off, .obj, .ply or .stl)");
+  check_finite_result(path, f);
   Staged_file file(path);
-  write_mesh_to(file, m);
+  write_file_to(file, f, options, tool);
   file.finish();
   file.publish();
+}
+
+// The result of a tool that keeps its input's connectivity (morph, deform,
+// denoise), written back into the input's file: its polygons, vertices and
+// attributes, the positions of `result` (whose vertices are `in.mesh`'s).
+inline Poisson_mesh_editing::Mesh_file written_file(const Input_mesh& in, const Mesh& result)
+{
+  try
+  {
+    return in.prepared.written(points_of(result));
+  }
+  catch(const Poisson_mesh_editing::Invalid_input& e)
+  {
+    throw Tool_error(in.path + ": " + e.what());
+  }
+}
+
+inline void write_result(const std::string& path, const Input_mesh& in, const Mesh& result, const Write_options& w,
+                         const char* tool)
+{
+  const Poisson_mesh_editing::Mesh_file f = written_file(in, result);
+  write_file(path, f, w.for_file(path, in.prepared.file), tool);
+}
+
+// A mesh without an input file (a merge, a generated shape).
+inline void write_mesh(const std::string& path, const Mesh& m, const Write_options& w = Write_options(),
+                       const char* tool = "")
+{
+  write_file(path, file_of(m), w.for_file(path, Poisson_mesh_editing::Mesh_file()), tool);
 }
 
 // Several meshes written all or nothing: every file is staged and finished
@@ -358,12 +498,13 @@ inline void write_mesh(const std::string& path, const Mesh& m)
 class Staged_meshes
 {
 public:
-  void add(const std::string& path, const Mesh& m)
+  void add(const std::string& path, const Poisson_mesh_editing::Mesh_file& f,
+           const Poisson_mesh_editing::Mesh_write_options& options, const char* tool)
   {
-    if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported output type (use .off, .obj or .ply)");
-    check_finite_result(path, m);
+    if(!has_mesh_extension(path)) throw Tool_error(path + ": unsupported output type (use .off, .obj, .ply or .stl)");
+    check_finite_result(path, f);
     files_.push_back(std::make_unique<Staged_file>(path));
-    write_mesh_to(*files_.back(), m);
+    write_file_to(*files_.back(), f, options, tool);
     files_.back()->finish();
   }
   // Publishes all; if a rename fails, says which files were replaced.

@@ -98,7 +98,11 @@ refused_with "binary PLY index out of range" far.ply "far.ply: face 0 refers to 
   printf '\x03\0\0\0\0\x01\0\0\0\xff\xff\xff\xff'; } >"$work/neg.ply"
 refused_with "binary PLY index -1" neg.ply "neg.ply: face 0 refers to vertex -1, a negative index"
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e400 0\n3 0 1 2\n' >"$work/overflow.off"
-refused_with "a coordinate beyond double precision" overflow.off "overflow.off:5: coordinate '1e400' is not a finite number"
+refused_with "a coordinate beyond double precision" overflow.off "overflow.off:5: coordinate '1e400' is beyond the largest double (about 1.8e308)"
+# Below the smallest normal double a coordinate is finite: read as the
+# subnormal (here, next to 0 in a unit triangle), not refused.
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 1e-320\n3 0 1 2\n' >"$work/subnormal.off"
+expect_ok "a subnormal coordinate is read" "$compare" subnormal.off subnormal.off
 mkdir -p "$work/folder.off"
 refused_with "a folder as input" folder.off "folder.off: is a folder"
 

@@ -128,7 +128,7 @@ else
 fi
 
 expect_error "unreadable mesh" out.off "$deform" missing.off --sel bar.sel --def twist.def -o out.off
-expect_error "non-triangle face" out.off "$deform" quad.off --sel quad.sel --def twist.def -o out.off
+expect_error "non-triangle face" out.off "$deform" quad.off --sel quad.sel --def twist.def -o out.off --no-repair
 expect_error "unreadable sel" out.off "$deform" bar.off --sel missing.sel --def twist.def -o out.off
 expect_error "unreadable def" out.off "$deform" bar.off --sel bar.sel --def missing.def -o out.off
 expect_error "sel one status short" out.off "$deform" bar.off --sel short.sel --def twist.def -o out.off

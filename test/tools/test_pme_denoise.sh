@@ -109,13 +109,14 @@ expect_true "itself: volume ratio 1" test "$(field volume_ratio)" = 1
 
 expect_error "unreadable file" out.off "$denoise" missing.off -o out.off
 expect_error "garbage file" out.off "$denoise" garbage.off -o out.off
-expect_error "non-triangle face" out.off "$denoise" quad.off -o out.off
+expect_error "non-triangle face" out.off "$denoise" quad.off -o out.off --no-repair
 expect_error "NaN coordinate" out.off "$denoise" nan.obj -o out.off
-expect_error "non-manifold edge" out.off "$denoise" fin.off -o out.off
-expect_error "two fans at a vertex" out.off "$denoise" bowtie.off -o out.off
-expect_true "bowtie: vertex 0 named" grep -q "at vertex 0:" "$work/err.txt"
-expect_error "an edge used twice in one direction" out.off "$denoise" flipped.off -o out.off
-expect_true "flipped: vertex 0 named" grep -q "at vertex 0:" "$work/err.txt"
+expect_error "non-manifold edge" out.off "$denoise" fin.off -o out.off --no-repair
+expect_true "fin: edge 0,1 named" grep -q "edge 0,1 has 3 faces" "$work/err.txt"
+expect_error "two fans at a vertex" out.off "$denoise" bowtie.off -o out.off --no-repair
+expect_true "bowtie: vertex 0 named" grep -q "at vertex 0 form 2 fans" "$work/err.txt"
+expect_error "an edge used twice in one direction" out.off "$denoise" flipped.off -o out.off --no-repair
+expect_true "flipped: the edge named" grep -q "run edge 0,1 the same way" "$work/err.txt"
 expect_ok "an open fan is a manifold mesh" "$denoise" fan.off -o fan_out.off
 expect_ok "a closed tetrahedron too" "$denoise" tet.off -o tet_out.off
 expect_error "no output" "" "$denoise" bumpy.off
@@ -128,11 +129,14 @@ expect_error "bad anchoring" out.off "$denoise" bumpy.off -o out.off --anchoring
 expect_error "bad guidance" out.off "$denoise" bumpy.off -o out.off --guidance none
 expect_error "two inputs" out.off "$denoise" bumpy.off flat.off -o out.off
 expect_error "unknown option" out.off "$denoise" bumpy.off -o out.off --bogus
-expect_error "compare: different connectivity" "" "$compare" tet.off tet_other.off
-expect_error "compare: different sizes" "" "$compare" tet.off flat.off
+expect_ok "compare: different connectivity, by the surfaces" "$compare" tet.off tet_other.off
+expect_true "compare: the surface line" grep -q "mean_surface_distance" "$work/out.txt"
+expect_ok "compare: different sizes, by the surfaces" "$compare" tet.off flat.off
+expect_true "compare: a Hausdorff distance" grep -q "hausdorff_distance" "$work/out.txt"
 expect_error "compare: unreadable" "" "$compare" missing.off flat.off
 expect_error "compare: one file" "" "$compare" flat.off
-expect_error "compare: angles of incompatible meshes" angles_bad.txt "$compare" tet.off flat.off --face-angles angles_bad.txt
+expect_ok "compare: angles of other meshes, by the nearest face" "$compare" tet.off flat.off --face-angles angles_other.txt
+expect_true "compare: one angle per face of A" bash -c "[ \$(wc -l <'$work/angles_other.txt') -eq 4 ]"
 expect_error "compare: unwritable angles file" "" "$compare" bumpy.off flat.off --face-angles no_such_dir/a.txt
 expect_error "compare: unknown option" "" "$compare" bumpy.off flat.off --bogus x
 finish

@@ -114,7 +114,7 @@ expect_error "closed mesh A" merged.off "$merge" tet.off lower.off -o merged.off
 expect_error "two borders and none chosen" merged.off "$merge" upper.off band.off -o merged.off
 expect_error "border-a not an edge" merged.off "$merge" upper.off lower.off -o merged.off --border-a 0,50
 expect_error "border-a not on the border" merged.off "$merge" upper.off lower.off -o merged.off --border-a 16,17
-expect_error "quad face" merged.off "$merge" quad.off lower.off -o merged.off
+expect_error "quad face" merged.off "$merge" quad.off lower.off -o merged.off --no-repair
 expect_error "NaN vertex" merged.off "$merge" upper.off nan.obj -o merged.off
 expect_error "unreadable mesh" merged.off "$merge" garbage.off lower.off -o merged.off
 expect_error "missing mesh" merged.off "$merge" nowhere.off lower.off -o merged.off

@@ -21,7 +21,7 @@ expect_ok "anchor" "$tool" tet.off tet_moved.off -t 0.5 -o anchored.off --anchor
 
 expect_error "unreadable file" out.off "$tool" missing.off tet.off -t 0.5 -o out.off
 expect_error "garbage file" out.off "$tool" garbage.off tet.off -t 0.5 -o out.off
-expect_error "non-triangle face" out.off "$tool" quad.off quad.off -t 0.5 -o out.off
+expect_error "non-triangle face" out.off "$tool" quad.off quad.off -t 0.5 -o out.off --no-repair
 expect_error "different connectivity" out.off "$tool" tet.off tet_other.off -t 0.5 -o out.off
 expect_error "NaN coordinate" out.off "$tool" nan.obj tet.off -t 0.5 -o out.off
 expect_error "t out of range" out.off "$tool" tet.off tet_moved.off -t 1.5 -o out.off
