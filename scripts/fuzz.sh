@@ -3,7 +3,8 @@
 # UndefinedBehaviorSanitizer): builds the targets in fuzz/, replays every
 # input that ever crashed (fuzz/regressions/TARGET/, each must now pass),
 # then fuzzes each target for a bounded time from its seeds
-# (fuzz/corpus/TARGET/). A crash, a sanitizer report, a hang (10 s), an
+# (fuzz/corpus/TARGET/, and the shared data's mesh files for the readers).
+# A crash, a sanitizer report, a hang (10 s), an
 # allocation above 64 MB or an uncaught exception fails the script; the
 # input is saved under build/fuzz/artifacts/ (add it to the regressions).
 # The targets are built side by side and fuzzed side by side (each is one
@@ -54,6 +55,19 @@ fuzz_target() {
   fi
   local corpus
   corpus=$(mktemp -d)
+  # The readers' seeds also come from the shared data's real files when the
+  # folder is there (never committed: see its SOURCES.md): the small ones
+  # whole, the first 4 kB of the others (a file cut short must be refused).
+  local data=${PME_DATA_DIR:-../shared/data}
+  if [ "$target" = fuzz_readers ] && [ -d "$data" ]; then
+    local f code k=0
+    while IFS= read -r f; do
+      case "$f" in *.off) code='\x00' ;; *.obj) code='\x01' ;; *.ply) code='\x02' ;; *.stl) code='\x03' ;; *) continue ;; esac
+      { printf "$code"; head -c 4000 "$f"; } > "$corpus/real_$k"
+      k=$((k + 1))
+    done < <(find "$data" -type f \( -name '*.off' -o -name '*.obj' -o -name '*.ply' -o -name '*.stl' \) | sort)
+    echo "=== $target: $k seeds from $data" >> "$summary"
+  fi
   echo "=== $target: fuzzing for $seconds s" >> "$summary"
   "$exe" -max_total_time="$seconds" -timeout=10 -malloc_limit_mb=64 -max_len=4096 -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/" "$corpus" "fuzz/corpus/$target" 2>"$out/$target.log" ||

@@ -169,22 +169,55 @@ struct Orientation_visitor : CGAL::Polygon_mesh_processing::Default_orientation_
   void non_manifold_vertex(std::size_t, std::size_t) { ++record->non_manifold_vertices; }
 };
 
-// The triangulation's visitor: the polygon each new face comes from.
-template <class Mesh>
-struct Triangulation_visitor
+// Whether a polygon, seen along its Newell normal, is simple (no two
+// edges meet but at their shared corner, a non-zero area): what CGAL's
+// triangulation needs of a face (on a self-crossing one it can leave the
+// mesh broken).
+template <class Point>
+bool is_simple_in_its_plane(const std::vector<Point>& q)
 {
-  using face_descriptor = typename boost::graph_traits<Mesh>::face_descriptor;
-  std::vector<int>* origin;
-  int current = -1;
-  explicit Triangulation_visitor(std::vector<int>* o) : origin(o) {}
-  void before_subface_creations(face_descriptor f) { current = (*origin)[std::size_t(f.idx())]; }
-  void after_subface_created(face_descriptor f)
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  const std::size_t m = q.size();
+  for(std::size_t k = 0; k < m; ++k)
   {
-    if(origin->size() <= std::size_t(f.idx())) origin->resize(std::size_t(f.idx()) + 1, -1);
-    (*origin)[std::size_t(f.idx())] = current;
+    const Point& a = q[k];
+    const Point& b = q[(k + 1) % m];
+    n += Eigen::Vector3d((a.y() - b.y()) * (a.z() + b.z()), (a.z() - b.z()) * (a.x() + b.x()),
+                         (a.x() - b.x()) * (a.y() + b.y()));
   }
-  void after_subface_creations() {}
-};
+  if(!(n.norm() > 0.0)) return false;
+  n.normalize();
+  const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+  std::vector<K::Point_2> p;
+  p.reserve(m);
+  for(const Point& a : q)
+  {
+    const Eigen::Vector3d x(a.x(), a.y(), a.z());
+    p.emplace_back(x.dot(u), x.dot(v));
+  }
+  for(std::size_t i = 0; i < m; ++i)
+  {
+    const K::Segment_2 e(p[i], p[(i + 1) % m]);
+    if(e.is_degenerate()) return false;
+    for(std::size_t j = i + 1; j < m; ++j)
+    {
+      const bool next = j == i + 1, wraps = i == 0 && j == m - 1;
+      const K::Segment_2 f(p[j], p[(j + 1) % m]);
+      if(next || wraps)
+      {
+        // neighbours share one corner: they must not overlap beyond it
+        const K::Point_2& shared = next ? p[j] : p[i];
+        const K::Point_2& a = next ? p[i] : p[(i + 1) % m];
+        const K::Point_2& b = next ? p[(j + 1) % m] : p[j];
+        if(CGAL::collinear(a, shared, b) && !CGAL::collinear_are_strictly_ordered_along_line(a, shared, b)) return false;
+        continue;
+      }
+      if(CGAL::do_intersect(e, f)) return false;
+    }
+  }
+  return true;
+}
 
 inline void reverse_polygon(Mesh_file& m, std::size_t f)
 {
@@ -468,41 +501,71 @@ inline Prepared_mesh prepare_mesh(Mesh_file input, const Mesh_preparation_settin
   std::vector<std::array<int, 4>>& origin = out.triangle_origin;
   if(polygons_left)
   {
-    // vertex i of the mesh is point i, face p polygon p (the soup is an
-    // oriented manifold now)
+    // Each polygon cut by CGAL's triangulation in a mesh of its own (in the
+    // whole mesh, a diagonal that is already an edge elsewhere would break
+    // the halfedge structure).
     using Mesh = CGAL::Surface_mesh<K::Point_3>;
-    Mesh m;
-    for(const K::Point_3& q : points) m.add_vertex(q);
-    std::vector<Mesh::Vertex_index> corners;
-    for(const std::vector<std::size_t>& p : polygons)
-    {
-      corners.clear();
-      for(std::size_t v : p) corners.push_back(Mesh::Vertex_index(static_cast<Mesh::size_type>(v)));
-      if(m.add_face(corners) == Mesh::null_face())
-        throw Invalid_input(name + ": the repaired faces do not form a mesh (please report this)");
-    }
-    std::vector<int> face_origin(m.number_of_faces());
-    for(std::size_t f = 0; f < face_origin.size(); ++f) face_origin[f] = int(f);
     for(std::size_t p = 0; p < polygons.size(); ++p)
-      if(polygons[p].size() > 3)
-      {
-        ++r.triangulated_faces;
-        const Mesh::Face_index f(static_cast<Mesh::size_type>(p));
-        if(!PMP::triangulate_face(f, m, CGAL::parameters::visitor(internal::Triangulation_visitor<Mesh>(&face_origin))))
-          throw Invalid_input(name + ": face " + std::to_string(kept_faces[p]) + " (" + std::to_string(polygons[p].size()) +
-                              " corners) could not be triangulated");
-      }
-    for(Mesh::Face_index f : m.faces())
     {
-      const int p = face_origin[std::size_t(f.idx())];
-      std::array<int, 4> o{{p, -1, -1, -1}};
-      int c = 0;
-      for(Mesh::Vertex_index v : vertices_around_face(m.halfedge(f), m))
+      const std::vector<std::size_t>& corners_of = polygons[p];
+      if(corners_of.size() == 3)
       {
-        const auto it = std::find(polygons[std::size_t(p)].begin(), polygons[std::size_t(p)].end(), std::size_t(v.idx()));
-        o[std::size_t(1 + c++)] = int(it - polygons[std::size_t(p)].begin());
+        origin.push_back({{int(p), 0, 1, 2}});
+        continue;
       }
-      origin.push_back(o);
+      ++r.triangulated_faces;
+      {
+        std::vector<K::Point_3> q;
+        for(std::size_t v : corners_of) q.push_back(points[v]);
+        if(!internal::is_simple_in_its_plane(q))
+          throw Invalid_input(name + ": face " + std::to_string(kept_faces[p]) + " (" + std::to_string(corners_of.size()) +
+                              " corners) could not be cut into triangles (seen in its plane, its edges cross or overlap)");
+      }
+      Mesh m;
+      std::vector<Mesh::Vertex_index> corners;
+      for(std::size_t v : corners_of) corners.push_back(m.add_vertex(points[v]));
+      const Mesh::Face_index f = m.add_face(corners);
+      auto refuse = [&](const char* why) {
+        return Invalid_input(name + ": face " + std::to_string(kept_faces[p]) + " (" + std::to_string(corners_of.size()) +
+                             " corners) could not be cut into triangles (" + why + ")");
+      };
+      if(f == Mesh::null_face()) throw refuse("its corners do not make a polygon");
+      if(!PMP::triangulate_face(f, m)) throw refuse("its corners fold over in its plane");
+      const std::size_t first = origin.size();
+      for(Mesh::Face_index t : m.faces())
+      {
+        if(m.degree(t) != 3) throw refuse("its corners fold over in its plane");
+        std::array<int, 4> o{{int(p), -1, -1, -1}};
+        int c = 0;
+        for(Mesh::Vertex_index v : vertices_around_face(m.halfedge(t), m)) o[std::size_t(1 + c++)] = int(v.idx());
+        origin.push_back(o);
+      }
+      if(origin.size() - first != corners_of.size() - 2) throw refuse("not every corner is on a triangle");
+    }
+    // A diagonal may repeat an edge of another face: refused, named.
+    std::vector<std::vector<std::size_t>> cut;
+    cut.reserve(origin.size());
+    for(const std::array<int, 4>& o : origin)
+    {
+      const std::vector<std::size_t>& q = polygons[std::size_t(o[0])];
+      cut.push_back({q[std::size_t(o[1])], q[std::size_t(o[2])], q[std::size_t(o[3])]});
+    }
+    if(!PMP::is_polygon_soup_a_polygon_mesh(cut))
+    {
+      std::map<std::pair<std::size_t, std::size_t>, std::size_t> directed;
+      for(const std::vector<std::size_t>& t : cut)
+        for(int k = 0; k < 3; ++k) ++directed[{t[std::size_t(k)], t[std::size_t((k + 1) % 3)]}];
+      for(std::size_t k = 0; k < cut.size(); ++k)
+        if(polygons[std::size_t(origin[k][0])].size() > 3)
+          for(int e = 0; e < 3; ++e)
+          {
+            const std::size_t a = cut[k][std::size_t(e)], b = cut[k][std::size_t((e + 1) % 3)];
+            if(directed[{a, b}] > 1 || (directed.count({b, a}) && directed[{b, a}] > 1))
+              throw Invalid_input(name + ": face " + std::to_string(kept_faces[std::size_t(origin[k][0])]) +
+                                  " cannot be cut into triangles: its diagonal " + std::to_string(vertex_of[a]) + "," +
+                                  std::to_string(vertex_of[b]) + " is already an edge of another face");
+          }
+      throw Invalid_input(name + ": the polygons cut into triangles do not form a manifold mesh");
     }
   }
   else
