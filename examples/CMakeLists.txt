@@ -22,7 +22,7 @@ option(PME_PROGRAM_BATCH "Compile the examples and tools as one translation unit
 option(PME_BUILD_MANUAL_EXAMPLES "Build the user manual's example programs" ON)
 set(pme_programs pme_morph pme_denoise pme_compare pme_generate pme_deform pme_merge)
 if(PME_BUILD_MANUAL_EXAMPLES)
-  list(APPEND pme_programs engine_reconstruct interpolate_two_shapes local_morph denoise_mesh deform_bar merge_parts)
+  list(APPEND pme_programs engine_reconstruct interpolate_two_shapes local_morph denoise_mesh deform_bar merge_parts real_files)
 endif()
 
 # pme_program_requirements(target scope with_petsc): what a program (or the
