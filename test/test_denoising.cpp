@@ -141,9 +141,10 @@ TEST_CASE("the report counts the folds a run makes, not the faces it turns back"
     return n;
   };
   // A plane with one inner vertex pushed sideways past its neighbour: the
-  // faces it turns over face down, and they are the faces that disagree
-  // with their filtered normals (the count on the input). After the run,
-  // the report counts exactly the faces still facing down.
+  // faces it turns over face down, and they are exactly the faces that
+  // disagree with their filtered normals. They are the noise's folds, not
+  // the run's: the report counts none of them, whether the run turned
+  // them back or not.
   PME::Triangle_soup plane = PME::make_grid(8, 8, 1.0, 1.0);
   plane.points[std::size_t(4 * 9 + 4)].x() += 0.2; // spacing 0.125
   Mesh p = make_mesh<Mesh>(plane);
@@ -151,29 +152,38 @@ TEST_CASE("the report counts the folds a run makes, not the faces it turns back"
   const std::size_t down_before = facing_down(P0, plane.triangles);
   REQUIRE(down_before > 0);
   const PME::Normal_driven_filter<Mesh> filter(p);
-  CHECK(filter.flipped_faces(P0) == down_before);
+  {
+    const std::vector<char> d = filter.disagreeing_faces(P0);
+    const auto n = PME::face_normals(P0, plane.triangles);
+    for(std::size_t f = 0; f < n.size(); ++f) CHECK(bool(d[f]) == (n[f].z() < 0.0));
+  }
+  CHECK(filter.flipped_faces(P0) == 0);
   const PME::Filter_report rp = filter.apply(p);
-  const std::size_t down_after = facing_down(points_of(p), plane.triangles);
-  INFO("faces facing down: " << down_before << " before, " << down_after << " after");
-  CHECK(rp.flipped_faces == down_after);
+  INFO("faces facing down: " << down_before << " before, " << facing_down(points_of(p), plane.triangles) << " after");
+  CHECK(rp.flipped_faces == 0);
+  // A fold the report must see: a shape with faces turned over elsewhere.
+  PME::Point_matrix folded = P0;
+  folded(4 * 9 + 4, 0) -= 0.2; // the pushed vertex back in place
+  folded(2 * 9 + 2, 1) += 0.2; // another one pushed past its neighbour
+  CHECK(facing_down(folded, plane.triangles) > 0);
+  CHECK(filter.flipped_faces(folded) == facing_down(folded, plane.triangles));
   // A flat plane has none.
   CHECK(filter.flipped_faces(points_of(make_mesh<Mesh>(PME::make_grid(8, 8, 1.0, 1.0)))) == 0);
-  // The shared data's noisy block: the noise turns faces over; the run
-  // turns them back, and its sharp right-angled edges are no folds.
+  // The shared data's noisy block: the noise turns faces over, the run
+  // makes no fold of its own, and the sharp right-angled edges are none
+  // (576 faces there under a rule comparing neighbour angles before and
+  // after the run).
   const std::string dir = data_dir();
   if(dir.empty()) return;
   Mesh block;
   if(!read_mesh(dir + "/denoise/block/noisy_0.4.obj", block)) return;
   const PME::Normal_driven_filter<Mesh> fb(block);
-  const PME::Point_matrix B0 = points_of(block);
-  const std::size_t turned_by_noise = fb.flipped_faces(B0);
+  const std::vector<char> turned = fb.disagreeing_faces(points_of(block));
   const PME::Filter_report rb = fb.apply(block);
-  INFO("faces the noise turned " << turned_by_noise << ", folds after the run " << rb.flipped_faces);
-  CHECK(turned_by_noise > 0);
-  // the run turns back most of them; the block's right-angled edges (576
-  // faces under the earlier neighbour-angle rule) are no folds
-  CHECK(rb.flipped_faces < turned_by_noise);
-  CHECK(rb.flipped_faces <= 2);
+  INFO("faces the noise turned " << std::count(turned.begin(), turned.end(), char(1)) << ", folds of the run "
+                                 << rb.flipped_faces);
+  CHECK(std::count(turned.begin(), turned.end(), char(1)) > 0);
+  CHECK(rb.flipped_faces == 0);
 }
 
 TEMPLATE_TEST_CASE("a noisy plane becomes flat", "[denoising]", PME_TEST_MESH_TYPES)

@@ -153,12 +153,17 @@ public:
     return r;
   }
 
-  /// The faces that `X` (one row per vertex index) folds: more than 90
-  /// degrees from the normal that one more pass of the filter gives them on
-  /// `X`. On the result of a run, the folds it made (a face the noise had
-  /// turned over and the run turned back is not one); on the noisy input,
-  /// the faces the noise turned over.
+  /// The faces that `X` (one row per vertex index) folds and the input did
+  /// not: more than 90 degrees from the normal that one more pass of the
+  /// filter gives them on `X`, and not so in the input. On the result of a
+  /// run, the folds it made (a face the noise had turned over is not one).
+  /// `disagreeing_faces(X)` gives the per-face test itself.
   std::size_t flipped_faces(const Point_matrix& X) const { return core_->folded_faces(X); }
+
+  /// Per face of `X` (one row per vertex index), 1 where its normal is more
+  /// than 90 degrees from the normal one more pass of the filter gives it:
+  /// on a noisy input, the faces the noise turned over.
+  std::vector<char> disagreeing_faces(const Point_matrix& X) const { return core_->disagreeing_faces(X); }
 
   /// The filtered normals of the shape `X` (one row per vertex index), by
   /// `settings().normal_iterations` passes of the filter; one unit vector

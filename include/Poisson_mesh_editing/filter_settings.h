@@ -97,12 +97,12 @@ struct Filter_report
   /// The input is clean and piecewise planar (see
   /// `Normal_filter_settings::clean_feature_angle`): a run returns it unchanged.
   bool clean_input = false;
-  /// Faces the result folds: those more than 90 degrees from the normal
-  /// one more pass of the filter gives them on the result, so the filter
-  /// itself would turn them over (filled by `Normal_driven_filter::apply()`
-  /// and the one-call functions; the tools warn about them). A face the
-  /// noise had turned over and the run turned back is not counted, nor are
-  /// the two sides of a sharp crease.
+  /// Faces the run folded: more than 90 degrees from the normal one more
+  /// pass of the filter gives them on the result (the filter itself would
+  /// turn them over), and not so in the input (filled by
+  /// `Normal_driven_filter::apply()` and the one-call functions; the tools
+  /// warn about them). A face the noise had turned over is not counted,
+  /// nor are the two sides of a sharp crease.
   std::size_t flipped_faces = 0;
   /// The solver that ran (`Poisson_solver::solver_description()`: with the
   /// default `Automatic_solver_traits`, what it chose and why).

@@ -126,6 +126,7 @@ f 3/1/1 4/2/1 8/3/1 7/4/1
 f 4/1/1 1/2/1 5/3/1 8/4/1
 MESH
 expect_ok "OBJ with colours, texture coordinates, groups and materials" "$denoise" textured.obj -o textured_out.obj --smooth --iterations 1
+expect_stderr "... one iteration said in the singular" "smoothed, 1 iteration, "
 for line in "mtllib box.mtl" "g lid" "usemtl red" "g sides" "usemtl blue" "s 1" "vt 1 1" "f 5/1/5 6/2/6 7/3/7 8/4/8"; do
   expect_true "kept: $line" grep -q -x -F "$line" "$work/textured_out.obj"
 done

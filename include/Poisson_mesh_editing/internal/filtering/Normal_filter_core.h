@@ -202,17 +202,28 @@ public:
   const Point_matrix& input_points() const { return X0_; }
 
   // The faces that X folds: those whose normal is more than 90 degrees from
-  // the normal one more pass of the filter gives them on X, so that the
-  // filter itself would turn them over. A face the noise had turned over
-  // and the run turned back agrees with its filtered normal, and so do the
-  // two sides of a sharp crease, whatever its angle in the input.
+  // the normal one more pass of the filter gives them on X (the filter
+  // itself would turn them over), and that were not so in the input: folds
+  // a run made. A face the noise had turned over is not one, whether the
+  // run turned it back or not, nor are the two sides of a sharp crease.
   std::size_t folded_faces(const Point_matrix& X) const
   {
-    const std::vector<Eigen::Vector3d> filtered = filter_normals(X), n = face_normals(X, F_);
+    const std::vector<char> now = disagreeing_faces(X);
+    if(std::find(now.begin(), now.end(), char(1)) == now.end()) return 0;
+    const std::vector<char> before = disagreeing_faces(X0_);
     std::size_t folded = 0;
-    for(std::size_t f = 0; f < F_.size(); ++f)
-      if(n[f].dot(filtered[f]) < 0.0) ++folded;
+    for(std::size_t f = 0; f < now.size(); ++f) folded += now[f] && !before[f] ? 1 : 0;
     return folded;
+  }
+
+  // Per face, whether its normal in X is more than 90 degrees from its
+  // filtered normal.
+  std::vector<char> disagreeing_faces(const Point_matrix& X) const
+  {
+    const std::vector<Eigen::Vector3d> filtered = filter_normals(X), n = face_normals(X, F_);
+    std::vector<char> out(F_.size(), 0);
+    for(std::size_t f = 0; f < F_.size(); ++f) out[f] = n[f].dot(filtered[f]) < 0.0 ? 1 : 0;
+    return out;
   }
 
 private:
