@@ -1032,6 +1032,27 @@ TEST_CASE("CGAL's form: (mesh, np) with the settings as a named parameter equals
     m.write(o2);
     REQUIRE(o1.number_of_vertices() == o2.number_of_vertices());
     CHECK(pme_test::max_row_distance(live_points(o1), live_points(o2)) == 0.0);
+    // The output's own maps: a point map of the output mesh itself, in
+    // write() and in the one-call function (a segfault when the result
+    // was built in a temporary and moved in), into a mesh that was not
+    // empty (emptied with its maps kept).
+    using P = SM::Point;
+    for(int one_call = 0; one_call < 2; ++one_call)
+    {
+      SM o3 = a;
+      auto other = o3.add_property_map<SM::Vertex_index, P>("v:other", P(9, 9, 9)).first;
+      if(one_call)
+        PME::merge_at_boundaries(a, b, o3, PME::parameters::merge_settings(s), CGAL::parameters::default_values(),
+                                 CGAL::parameters::vertex_point_map(other));
+      else
+        m.write(o3, CGAL::parameters::vertex_point_map(other));
+      REQUIRE(o3.number_of_vertices() == o2.number_of_vertices());
+      REQUIRE(o3.property_map<SM::Vertex_index, P>("v:other").second);
+      double d = 0.0;
+      for(SM::Vertex_index v : o2.vertices())
+        d = std::max(d, std::sqrt(CGAL::squared_distance(other[SM::Vertex_index(v.idx())], o2.point(v))));
+      CHECK(d == 0.0);
+    }
   }
 }
 

@@ -46,6 +46,29 @@
 
 namespace Poisson_mesh_editing {
 
+namespace internal {
+
+// Empties a mesh and keeps its property maps (Surface_mesh's clear()
+// removes those a user added; its clear_without_removing_property_maps()
+// does not); any other FaceGraph by CGAL::clear().
+template <class Mesh>
+auto clear_keeping_property_maps_impl(Mesh& m, int) -> decltype(m.clear_without_removing_property_maps(), void())
+{
+  m.clear_without_removing_property_maps();
+}
+template <class Mesh>
+void clear_keeping_property_maps_impl(Mesh& m, long)
+{
+  CGAL::clear(m);
+}
+template <class Mesh>
+void clear_keeping_property_maps(Mesh& m)
+{
+  clear_keeping_property_maps_impl(m, 0);
+}
+
+} // namespace internal
+
 /// \ingroup PkgPoissonMeshEditingMerging
 /// Merges two triangle meshes at open boundaries (Yu et al. 2004, 4.2):
 /// the correspondence and the stitched connectivity are made once by the
@@ -170,10 +193,11 @@ public:
     return placed(X);
   }
 
-  /// Computes the merge and writes it into `out` (cleared first), a model
-  /// of `MutableFaceGraph`, through the named parameter `vertex_point_map`
-  /// of `np_out` (default: its internal point map). On failure `out` is
-  /// left as it was.
+  /// Computes the merge and writes it into `out` (emptied first, its
+  /// property maps kept), a model of `MutableFaceGraph`, through the named
+  /// parameter `vertex_point_map` of `np_out` (default: its internal point
+  /// map; a property map of `out` itself may be given). On failure `out`
+  /// is left as it was.
   template <class OutputMesh, class NPOut = CGAL::parameters::Default_named_parameters>
   Merge_report write(OutputMesh& out, const NPOut& np_out = CGAL::parameters::default_values())
   {
@@ -197,18 +221,19 @@ public:
                           std::size_t(id[std::size_t(t[2])])});
     if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
       throw Invalid_input("merge: the stitched faces do not form a manifold mesh (please report this)");
-    OutputMesh result;
+    // Built in `out` itself, emptied with its property maps kept, so that a
+    // point map of `out` given in `np_out` stays valid.
+    internal::clear_keeping_property_maps(out);
     using GT = boost::graph_traits<OutputMesh>;
     std::vector<typename GT::vertex_descriptor> vs;
     vs.reserve(points.size());
-    for(std::size_t v = 0; v < points.size(); ++v) vs.push_back(add_vertex(result));
+    for(std::size_t v = 0; v < points.size(); ++v) vs.push_back(add_vertex(out));
     for(const std::vector<std::size_t>& p : polygons)
-      CGAL::Euler::add_face(std::vector<typename GT::vertex_descriptor>{vs[p[0]], vs[p[1]], vs[p[2]]}, result);
-    auto vpm = vertex_point_map_of(result, np_out);
+      CGAL::Euler::add_face(std::vector<typename GT::vertex_descriptor>{vs[p[0]], vs[p[1]], vs[p[2]]}, out);
+    auto vpm = vertex_point_map_of(out, np_out);
     const auto construct = point_construction_of<decltype(vpm)>(np_out);
     for(std::size_t v = 0; v < points.size(); ++v)
       put(vpm, vs[v], construct(points[v].x(), points[v].y(), points[v].z()));
-    out = std::move(result);
     return report();
   }
 
@@ -444,15 +469,19 @@ private:
 /// \ingroup PkgPoissonMeshEditingMerging
 /// Merges `mesh_a` and `mesh_b` at the borders through `border_a` and
 /// `border_b` (`null_halfedge()`: the mesh's only border) into `output`
-/// (cleared first), in one call. Named parameters: `merge_settings` (a
-/// `Merge_settings`) and the maps of `mesh_a` in `np_a`; the maps of
-/// `mesh_b` in `np_b`. On failure it throws and `output` is left as it was.
+/// (emptied first, its property maps kept), in one call. Named parameters:
+/// `merge_settings` (a `Merge_settings`) and the maps of `mesh_a` in
+/// `np_a`; the maps of `mesh_b` in `np_b`; the output's `vertex_point_map`
+/// (a map of `output` itself may be given) and `geom_traits` in `np_out`.
+/// On failure it throws and `output` is left as it was.
 template <class MeshA, class MeshB, class OutputMesh, class NPA = CGAL::parameters::Default_named_parameters,
-          class NPB = CGAL::parameters::Default_named_parameters>
+          class NPB = CGAL::parameters::Default_named_parameters,
+          class NPOut = CGAL::parameters::Default_named_parameters>
 Merge_report merge_at_boundaries(const MeshA& mesh_a, typename boost::graph_traits<MeshA>::halfedge_descriptor border_a,
                                  const MeshB& mesh_b, typename boost::graph_traits<MeshB>::halfedge_descriptor border_b,
                                  OutputMesh& output, const NPA& np_a = CGAL::parameters::default_values(),
-                                 const NPB& np_b = CGAL::parameters::default_values())
+                                 const NPB& np_b = CGAL::parameters::default_values(),
+                                 const NPOut& np_out = CGAL::parameters::default_values())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -460,22 +489,26 @@ Merge_report merge_at_boundaries(const MeshA& mesh_a, typename boost::graph_trai
     choose_parameter(get_parameter(np_a, internal_np::merge_settings), Merge_settings());
   Poisson_merger<internal::Solver_traits_of<NPA, Default_solver_traits>> merger(mesh_a, border_a, mesh_b, border_b,
                                                                                settings, np_a, np_b);
-  return merger.write(output);
+  return merger.write(output, np_out);
 }
 
 /// \ingroup PkgPoissonMeshEditingMerging
 /// `merge_at_boundaries()` at the only border of each mesh (or, with a
-/// cutting correspondence, the only border of `mesh_a`); `np_a`, `np_b` as there.
+/// cutting correspondence, the only border of `mesh_a`); `np_a`, `np_b`,
+/// `np_out` as there.
 // (The packs are spelled as CGAL's class so that a call with halfedges,
 // the form above, can never match this one.)
 template <class MeshA, class MeshB, class OutputMesh, typename CGAL_NP_TEMPLATE_PARAMETERS_1,
-          typename CGAL_NP_TEMPLATE_PARAMETERS_2>
+          typename CGAL_NP_TEMPLATE_PARAMETERS_2, typename NP_T3 = bool,
+          typename NP_Tag3 = CGAL::internal_np::all_default_t, typename NP_Base3 = CGAL::internal_np::No_property>
 Merge_report merge_at_boundaries(const MeshA& mesh_a, const MeshB& mesh_b, OutputMesh& output,
                                  const CGAL_NP_CLASS_1& np_a = CGAL::parameters::default_values(),
-                                 const CGAL_NP_CLASS_2& np_b = CGAL::parameters::default_values())
+                                 const CGAL_NP_CLASS_2& np_b = CGAL::parameters::default_values(),
+                                 const CGAL::Named_function_parameters<NP_T3, NP_Tag3, NP_Base3>& np_out =
+                                   CGAL::parameters::default_values())
 {
   return merge_at_boundaries(mesh_a, boost::graph_traits<MeshA>::null_halfedge(), mesh_b,
-                             boost::graph_traits<MeshB>::null_halfedge(), output, np_a, np_b);
+                             boost::graph_traits<MeshB>::null_halfedge(), output, np_a, np_b, np_out);
 }
 
 } // namespace Poisson_mesh_editing
