@@ -503,7 +503,11 @@ int run(int argc, char** argv)
       k = {std::size_t(u), std::size_t(w)};
     }
   }
-  const Mesh::Halfedge_index ha = border_edge("border-a", border_a, in_a), hb = border_edge("border-b", border_b, in_b);
+  // With a cut (--project, --cylinder) B's border is not used: B is cut
+  // where A's border lands, so several borders of B need no choice.
+  const bool b_is_cut = !project.empty() || !cylinder.empty();
+  const Mesh::Halfedge_index ha = border_edge("border-a", border_a, in_a),
+                             hb = b_is_cut && border_b.empty() ? Mesh::null_halfedge() : border_edge("border-b", border_b, in_b);
   try
   {
     const auto t0 = std::chrono::steady_clock::now();

@@ -107,6 +107,18 @@ TEST_CASE("files: a triangle soup is welded into a closed mesh, and written back
   REQUIRE(p.report.lines().size() == 1);
   CHECK_THAT(p.report.lines()[0], Contains("welded 144 points into 26 vertices"));
   CHECK(volume(p) == Approx(1.0));
+  // a closed mesh touching itself (two cubes sharing a corner's position)
+  // keeps its connectivity: only border points are merged
+  {
+    PME::Triangle_soup two = cube;
+    for(const Eigen::Vector3d& q : cube.points) two.points.push_back(q + Eigen::Vector3d(1.0, 1.0, 1.0));
+    for(const PME::Triangle& t : cube.triangles)
+      two.triangles.push_back({{t[0] + int(cube.points.size()), t[1] + int(cube.points.size()), t[2] + int(cube.points.size())}});
+    const PME::Prepared_mesh q = PME::prepare_mesh(file_of(two, false), PME::Mesh_preparation_settings(), "touching");
+    CHECK_FALSE(q.report.changed());
+    CHECK(q.mesh.points.rows() == Eigen::Index(two.points.size()));
+    CHECK(q.mesh.triangles.size() == two.triangles.size());
+  }
   // a soup is refused without the merge, saying so
   PME::Mesh_preparation_settings none{false, false, false, false};
   CHECK_THROWS_WITH(PME::prepare_mesh(soup, none, "soup"), Contains("soup"));

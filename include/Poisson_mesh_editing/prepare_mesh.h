@@ -16,7 +16,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -39,9 +38,12 @@ namespace Poisson_mesh_editing {
 /// faces form several fans, a polygon cut into triangles in its own place.
 struct Mesh_preparation_settings
 {
-  /// Merge points at exactly the same position (CGAL's
-  /// `merge_duplicate_points_in_polygon_soup()`): a triangle soup (STL, or
-  /// a file with a vertex per corner) becomes a mesh.
+  /// Merge border points at exactly the same position: a triangle soup
+  /// (STL, or a file with a vertex per corner; every edge of a soup is a
+  /// border edge) becomes a mesh, a seam cut for texturing is closed.
+  /// Coincident points inside the surface are left apart (a mesh that
+  /// touches itself keeps its connectivity), which CGAL's
+  /// `merge_duplicate_points_in_polygon_soup()` would weld.
   bool merge_duplicate_points = true;
   /// Drop a corner that repeats the vertex before it, and a face left with
   /// fewer than three vertices (a face with no area, which no mesh has).
@@ -323,45 +325,72 @@ inline Prepared_mesh prepare_mesh(Mesh_file input, const Mesh_preparation_settin
     for(std::uint32_t k = input.face_start[f]; k < input.face_start[f + 1]; ++k)
       polygons[f].push_back(std::size_t(input.corners[k]));
 
-  // 1. Coincident points merged (CGAL keeps the first of each, in order).
-  // Point j of the merged soup stands for vertex file_vertex[j] of the
-  // file, the first at its position.
+  // 1. Coincident points on the border merged: a soup's corners (every
+  // edge of a soup is a border edge), the two sides of a seam. Points
+  // inside the surface are not merged: a valid mesh that touches itself
+  // (a bent tube, a morph's frame) keeps its connectivity. Point j of the
+  // merged soup stands for vertex file_vertex[j] of the file, the first
+  // border point at its position.
   std::vector<int>& first_at = out.merged_vertex_of;
   first_at.resize(points.size());
   for(std::size_t i = 0; i < first_at.size(); ++i) first_at[i] = int(i);
   std::vector<int> file_vertex = first_at;
-  if(settings.merge_duplicate_points)
   {
-    // The same mapping CGAL's merge makes (the first point at a position,
-    // numbered in order of first appearance).
+    std::vector<char> on_border(points.size(), 0);
+    {
+      std::vector<std::pair<std::size_t, std::size_t>> edges;
+      for(const std::vector<std::size_t>& p : polygons)
+        for(std::size_t k = 0; k < p.size(); ++k)
+          if(p[k] != p[(k + 1) % p.size()]) edges.push_back(std::minmax(p[k], p[(k + 1) % p.size()]));
+      std::sort(edges.begin(), edges.end());
+      for(std::size_t k = 0; k < edges.size();)
+      {
+        std::size_t e = k;
+        while(e < edges.size() && edges[e] == edges[k]) ++e;
+        if(e - k == 1) on_border[edges[k].first] = on_border[edges[k].second] = 1;
+        k = e;
+      }
+    }
     std::vector<std::size_t> order(points.size());
     for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
-    for(std::size_t k = 1; k < order.size(); ++k)
-      if(points[order[k]] == points[order[k - 1]]) first_at[order[k]] = first_at[order[k - 1]];
+    for(std::size_t k = 0; k < order.size();)
+    {
+      std::size_t e = k;
+      while(e < order.size() && points[order[e]] == points[order[k]]) ++e;
+      // a run of coincident points, in file order: its first border point
+      // takes the others on the border
+      long first = -1;
+      for(std::size_t j = k; j < e; ++j)
+        if(on_border[order[j]])
+        {
+          if(first < 0) first = long(order[j]);
+          else if(settings.merge_duplicate_points) first_at[order[j]] = int(first);
+          else
+            throw Invalid_input(name + ": vertices " + std::to_string(first) + " and " + std::to_string(order[j]) +
+                                " are at the same position on the border (a triangle soup, or a mesh cut along a "
+                                "seam); merging coincident points repairs it");
+        }
+      k = e;
+    }
     file_vertex.clear();
+    std::vector<std::size_t> number(points.size());
     for(std::size_t i = 0; i < points.size(); ++i)
-      if(first_at[i] == int(i)) file_vertex.push_back(int(i));
-    r.merged_points = PMP::merge_duplicate_points_in_polygon_soup(points, polygons);
-    if(points.size() != file_vertex.size())
-      throw Invalid_input(name + ": merging coincident points went wrong (please report this)");
-  }
-  else
-  {
-    // Refused rather than misread: faces that meet at coincident points
-    // would be separate pieces (a soup) or cut along a seam.
-    std::vector<std::size_t> order(points.size());
-    for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a] < points[b]; });
-    std::vector<char> used(points.size(), 0);
-    for(const std::vector<std::size_t>& p : polygons)
-      for(std::size_t v : p) used[v] = 1;
-    for(std::size_t k = 1; k < order.size(); ++k)
-      if(points[order[k]] == points[order[k - 1]] && used[order[k]] && used[order[k - 1]])
-        throw Invalid_input(name + ": vertices " + std::to_string(std::min(order[k], order[k - 1])) + " and " +
-                            std::to_string(std::max(order[k], order[k - 1])) +
-                            " are at the same position (a triangle soup, or a mesh cut along a seam); merging "
-                            "coincident points repairs it");
+      if(first_at[i] == int(i))
+      {
+        number[i] = file_vertex.size();
+        file_vertex.push_back(int(i));
+      }
+    r.merged_points = points.size() - file_vertex.size();
+    if(r.merged_points > 0)
+    {
+      std::vector<K::Point_3> kept;
+      kept.reserve(file_vertex.size());
+      for(int i : file_vertex) kept.push_back(points[std::size_t(i)]);
+      points.swap(kept);
+      for(std::vector<std::size_t>& p : polygons)
+        for(std::size_t& v : p) v = number[std::size_t(first_at[v])];
+    }
   }
 
   // The repaired file: the vertices of the file read, with their attributes.
