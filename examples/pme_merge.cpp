@@ -69,20 +69,8 @@ Mesh::Halfedge_index border_edge(const std::string& option, const std::string& t
     const std::vector<std::vector<int>> cycles = PME::border_cycles(
       PME::border_successors(num_vertices(m), in.prepared.mesh.triangles, in.path));
     if(cycles.size() < 2) return Mesh::null_halfedge();
-    std::vector<std::size_t> order(cycles.size());
-    for(std::size_t c = 0; c < order.size(); ++c) order[c] = c;
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::size_t x, std::size_t y) { return cycles[x].size() > cycles[y].size(); });
-    std::string list;
-    const std::size_t shown = std::min<std::size_t>(order.size(), 6);
-    for(std::size_t k = 0; k < shown; ++k)
-    {
-      const std::vector<int>& c = cycles[order[k]];
-      list += (k ? "; " : "") + std::to_string(c.size()) + " edges, edge " +
-              std::to_string(in.prepared.vertex_of[std::size_t(c[0])]) + "," +
-              std::to_string(in.prepared.vertex_of[std::size_t(c[1 % c.size()])]);
-    }
-    if(shown < order.size()) list += "; and " + std::to_string(order.size() - shown) + " more";
+    const std::string list =
+      PME::describe_borders(cycles, [&](int v) { return in.prepared.vertex_of[std::size_t(v)]; });
     throw Tool_error(in.path + ": the mesh has " + std::to_string(cycles.size()) + " borders (" + list +
                      "); choose one with --" + option + " U,V");
   }

@@ -394,6 +394,30 @@ inline std::vector<std::vector<int>> border_cycles(const std::vector<int>& succe
 }
 
 /// \ingroup PkgPoissonMeshEditingTopology
+/// The border cycles `cycles` (of `border_cycles()`) listed for a message,
+/// longest first, each by its length and an edge on it, the vertices named
+/// by `vertex_name(v)` (e.g. a file's numbering); at most six, then how
+/// many more: "12 edges, edge 0,11; 12 edges, edge 72,73".
+template <class VertexName>
+std::string describe_borders(const std::vector<std::vector<int>>& cycles, VertexName vertex_name)
+{
+  std::vector<std::size_t> order(cycles.size());
+  for(std::size_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cycles[a].size() > cycles[b].size(); });
+  std::string list;
+  const std::size_t shown = std::min<std::size_t>(order.size(), 6);
+  for(std::size_t k = 0; k < shown; ++k)
+  {
+    const std::vector<int>& c = cycles[order[k]];
+    list += (k ? "; " : "") + std::to_string(c.size()) + " edges, edge " + std::to_string(vertex_name(c[0])) + "," +
+            std::to_string(vertex_name(c[1 % c.size()]));
+  }
+  if(shown < order.size()) list += "; and " + std::to_string(order.size() - shown) + " more";
+  return list;
+}
+
+/// \ingroup PkgPoissonMeshEditingTopology
 /// The border cycle through the edge `(u, v)` (either direction), or the
 /// only border cycle when `u < 0`.
 /// \throws Invalid_input naming the mesh if it has no border, several and
@@ -408,20 +432,7 @@ inline std::vector<int> choose_border(std::size_t n, const std::vector<Triangle>
   {
     if(cycles.size() > 1)
     {
-      // the borders, longest first, each by an edge on it
-      std::vector<std::size_t> order(cycles.size());
-      for(std::size_t c = 0; c < order.size(); ++c) order[c] = c;
-      std::stable_sort(order.begin(), order.end(),
-                       [&](std::size_t a, std::size_t b) { return cycles[a].size() > cycles[b].size(); });
-      std::string list;
-      const std::size_t shown = std::min<std::size_t>(order.size(), 6);
-      for(std::size_t k = 0; k < shown; ++k)
-      {
-        const std::vector<int>& c = cycles[order[k]];
-        list += (k ? "; " : "") + std::to_string(c.size()) + " edges at edge " + std::to_string(c[0]) + "," +
-                std::to_string(c[1 % c.size()]);
-      }
-      if(shown < order.size()) list += "; and " + std::to_string(order.size() - shown) + " more";
+      const std::string list = describe_borders(cycles, [](int w) { return w; });
       throw Invalid_input(name + ": the mesh has " + std::to_string(cycles.size()) + " borders (" + list +
                           "); choose one by an edge on it");
     }
