@@ -60,7 +60,11 @@ struct Ply_property
 /// empty when none was given).
 struct Obj_face_style
 {
-  std::string group, object, material, smoothing;
+  std::string group;     ///< the `g` line in force
+  std::string object;    ///< the `o` line in force
+  std::string material;  ///< the `usemtl` line in force
+  std::string smoothing; ///< the `s` line in force
+  /// Whether the four statements are the same.
   bool operator==(const Obj_face_style& o) const
   {
     return group == o.group && object == o.object && material == o.material && smoothing == o.smoothing;
@@ -101,12 +105,15 @@ struct Mesh_file
   std::vector<Obj_face_style> styles;        ///< OBJ: the distinct styles, in order of first use
   std::vector<std::string> material_libraries; ///< OBJ: the `mtllib` lines, in order
 
-  /// PLY: the vertex and face properties kept as they are, and their
-  /// values (per element, the scalar properties in order, then each list
-  /// property's values; `*_value_start` gives each element's range).
-  std::vector<Ply_property> vertex_properties, face_properties;
-  std::vector<double> vertex_values, face_values;
-  std::vector<std::uint32_t> vertex_value_start, face_value_start;
+  // PLY: the vertex and face properties kept as they are, and their
+  // values (per element, the scalar properties in order, then each list
+  // property's values; `*_value_start` gives each element's range).
+  std::vector<Ply_property> vertex_properties;  ///< PLY: the vertex properties kept as they are
+  std::vector<Ply_property> face_properties;    ///< PLY: the face properties kept as they are
+  std::vector<double> vertex_values;            ///< PLY: per vertex, its kept properties' values in order (lists: their values)
+  std::vector<double> face_values;              ///< PLY: per face, idem
+  std::vector<std::uint32_t> vertex_value_start; ///< vertex `v`'s values are `vertex_value_start[v] .. [v + 1] - 1` (or empty)
+  std::vector<std::uint32_t> face_value_start;   ///< face `f`'s values, idem
   std::vector<std::string> comments;         ///< PLY `comment` lines (without the keyword)
 
   /// Number of vertices.
