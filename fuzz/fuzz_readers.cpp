@@ -85,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::abort(); // what we write, we read
       }
       if(which != 3 && again.number_of_vertices() != w.number_of_vertices()) std::abort(); // STL: a soup
-      if(again.number_of_faces() != (which == 3 ? p.mesh.triangles.size() : w.number_of_faces()) && which != 3) std::abort();
+      if(which != 3 && again.number_of_faces() != w.number_of_faces()) std::abort();
     }
     else
     {

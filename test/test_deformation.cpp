@@ -61,6 +61,17 @@ struct Bar
   }
   std::vector<int> bottom() const { auto v = ring_vertices(0); v.push_back(bottom_centre()); return v; }
   std::vector<int> top() const { auto v = ring_vertices(n_along); v.push_back(top_centre()); return v; }
+  // The vertices at heights z <= below or z >= above (to 1e-9).
+  std::vector<int> at_height(double below, double above) const
+  {
+    std::vector<int> v;
+    for(std::size_t i = 0; i < soup.points.size(); ++i)
+    {
+      const double z = soup.points[i].z();
+      if(z <= below + 1e-9 || z >= above - 1e-9) v.push_back(int(i));
+    }
+    return v;
+  }
 };
 
 // The area of the polygon through one ring of X (vector area).
@@ -744,13 +755,7 @@ Shifted_bar_result shift_bar(const PME::Refinement_settings& r, double shift = 1
   PME::Deformation_settings s;
   s.refinement = r;
   Deformation<Mesh> d(mesh, s);
-  std::vector<int> bottom, top;
-  for(std::size_t i = 0; i < bar.soup.points.size(); ++i)
-  {
-    const double z = bar.soup.points[i].z();
-    if(z <= 0.4 + 1e-9) bottom.push_back(int(i));
-    if(z >= 3.6 - 1e-9) top.push_back(int(i));
-  }
+  const std::vector<int> bottom = bar.at_height(0.4, 1e300), top = bar.at_height(-1e300, 3.6);
   d.add_fixed(descriptors(d, bottom));
   const auto h = d.add_editable(descriptors(d, top));
   d.translate(h, Vector3d(shift, 0, 0));
@@ -909,13 +914,7 @@ TEST_CASE("deformation at scales 1e-6 and 1e6 and an offset of 1e8 is the scale-
     auto run = [&](const pme_test::Placement& p) {
       Mesh mesh = pme_test::make_mesh<Mesh>(pme_test::transformed(bar.soup, p.scale, p.offset));
       Deformation<Mesh> d(mesh);
-      std::vector<int> bottom, top;
-      for(std::size_t i = 0; i < bar.soup.points.size(); ++i)
-      {
-        const double z = bar.soup.points[i].z();
-        if(z <= 0.4 + 1e-9) bottom.push_back(int(i));
-        if(z >= 3.6 - 1e-9) top.push_back(int(i));
-      }
+      const std::vector<int> bottom = bar.at_height(0.4, 1e300), top = bar.at_height(-1e300, 3.6);
       d.add_fixed(descriptors(d, bottom));
       const auto h = d.add_editable(descriptors(d, top));
       if(edit == 0)
