@@ -39,6 +39,29 @@ if(OpenMesh_FOUND AND PME_MESHSDFILTER_INCLUDE)
 else()
   message(STATUS "denoise_benchmark: MeshSDFilter or OpenMesh not found, racing smooth_shape only")
 endif()
+# The normal-filter peers: the Guided Denoising code (github.com/bldeng/GuidedDenoising,
+# LGPL-3.0; not packaged): give its src/Denoising folder as PME_GUIDED_DENOISING_SOURCE and
+# its algorithm classes are built headless (QtCore, OpenMesh) into the benchmark, which
+# then races bilateral normal filtering, guided normal filtering and L0 minimization.
+set(PME_GUIDED_DENOISING_SOURCE "" CACHE PATH "src/Denoising of a GuidedDenoising checkout (optional)")
+if(PME_GUIDED_DENOISING_SOURCE)
+  find_package(Qt5 COMPONENTS Core QUIET)
+  if(OpenMesh_FOUND AND Qt5Core_FOUND AND EXISTS "${PME_GUIDED_DENOISING_SOURCE}/Algorithms/GuidedMeshNormalFiltering.cpp")
+    set(gd "${PME_GUIDED_DENOISING_SOURCE}")
+    add_library(pme_guided_denoising_peer STATIC EXCLUDE_FROM_ALL guided_denoising_peer.cpp
+      ${gd}/datamanager.cpp ${gd}/parameterset.cpp ${gd}/Algorithms/MeshDenoisingBase.cpp
+      ${gd}/Algorithms/BilateralNormalFilteringForMeshDenoising.cpp ${gd}/Algorithms/GuidedMeshNormalFiltering.cpp
+      ${gd}/Algorithms/MeshDenoisingViaL0Minimization.cpp)
+    target_include_directories(pme_guided_denoising_peer PRIVATE ${gd})
+    target_link_libraries(pme_guided_denoising_peer PRIVATE Qt5::Core OpenMeshCore Eigen3::Eigen)
+    target_compile_options(pme_guided_denoising_peer PRIVATE -w) # their code, their warnings
+    target_compile_definitions(denoise_benchmark PRIVATE PME_HAVE_GUIDED_DENOISING)
+    target_link_libraries(denoise_benchmark PRIVATE pme_guided_denoising_peer)
+    message(STATUS "denoise_benchmark: racing the Guided Denoising code (BNF, GNF, L0)")
+  else()
+    message(WARNING "PME_GUIDED_DENOISING_SOURCE: needs OpenMesh, Qt5 Core and the code's src/Denoising folder")
+  endif()
+endif()
 if(NOT denoise_benchmark_openmp)
   pme_precompiled_headers(denoise_benchmark)
 endif()

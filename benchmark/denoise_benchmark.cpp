@@ -1,17 +1,23 @@
 // Denoising against the peers, on every noisy / ground-truth pair of the
 // data folder (denoise/<name>/clean.obj + noisy_<level>.obj) and on a
-// generated noisy cube:
+// generated noisy cube, Gaussian and impulsive:
 //   ours      denoise_by_normals, default settings (screened anchoring)
 //   ours-C    the same with constrained anchoring (nothing constrained: the
 //             barycentre is kept), for the anchoring comparison
-//   ours-O    the paper's range weight (own normals) at its best setting:
-//             sigma_g 0.1 pi, sigma_f 1.5, 10 iterations
+//   ours-R    the same filter with the paper's face maps (minimal rotations)
+//   ours-O    the paper's range weight (own normals: Bilateral_normal_filter)
+//             at its best setting: sigma_r 0.1 pi, sigma_s 1.5, 10 iterations
 //   SDF-it    MeshSDFilter, MeshNormalDenoising, its default parameters,
 //             iterative vertex update (as its own denoising program: the
 //             mesh normalized to a unit bounding-box diagonal, then restored)
 //   SDF-P     the same with its Poisson vertex update
 //   SDFo-it, SDFo-P  the same with its denoising program's options as
 //             AliceVision ships them (lambda 2, eta 1.5, mu 1.5, nu 0.3)
+//   BNF, GNF, L0  the Guided Denoising code (bilateral normal filtering,
+//             guided mesh normal filtering, L0 minimization) at its default
+//             parameters, L0's alpha and lambda from the unsigned mean
+//             dihedral angle (guided_denoising_peer.cpp), when configured
+//             with PME_GUIDED_DENOISING_SOURCE
 //   smooth    CGAL smooth_shape with a direct solver (SimplicialLDLT), the
 //             best of a few time steps (in mean edge length squared)
 // For each: mean normal error (degrees), mean vertex distance (mean edge
@@ -30,7 +36,7 @@
 //
 // With --write DIR, every case's noisy, clean and result meshes are written
 // there as OFF files (<case>_noisy.off, _clean.off, _ours.off, _sdf_it.off,
-// _sdf_p.off, _sdfo_it.off, _sdfo_p.off, _smooth.off), for the figure
+// _sdf_p.off, _sdfo_it.off, _sdfo_p.off, _bnf.off, _gnf.off, _l0.off, _smooth.off), for the figure
 // script; --sizes "" runs no sphere.
 //
 //   denoise_benchmark [--data DIR] [--repeats K] [--sizes N1,N2,...] [--peers-up-to N] [--smooth-up-to N]
@@ -41,6 +47,8 @@
 #include <Poisson_mesh_editing/compare_meshes.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
 #include <Poisson_mesh_editing/shape_generators.h>
+#include <Poisson_mesh_editing/shape_measures.h>
+#include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -52,6 +60,9 @@
 #ifdef PME_HAVE_MESHSDFILTER
 #include <MeshSDFilter/MeshNormalDenoising.h>
 #endif
+#ifdef PME_HAVE_GUIDED_DENOISING
+#include "guided_denoising_peer.h"
+#endif
 
 #include <Eigen/SparseCholesky>
 
@@ -60,6 +71,8 @@
 #include <filesystem>
 #include <functional>
 #include <iostream>
+#include <memory>
+#include <random>
 #include <sstream>
 #include <string>
 #include <type_traits>
@@ -158,7 +171,10 @@ Result run_ours(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean,
 {
   std::string solver;
   Result r = time_on_copies(noisy, clean, repeats,
-                            [&](Mesh& m) { solver = PME::denoise_by_normals(m, PME::parameters::filter_settings(st)).solver; });
+                            [&](Mesh& m) {
+                              const PME::Filter_report rep = PME::denoise_by_normals(m, PME::parameters::filter_settings(st));
+                              solver = rep.filter + "; " + rep.solver;
+                            });
   r.solver = solver;
   return r;
 }
@@ -231,11 +247,44 @@ Result run_sdfilter(const PME::Triangle_soup& noisy, const PME::Point_matrix& cl
 }
 #endif
 
+#ifdef PME_HAVE_GUIDED_DENOISING
+// The Guided Denoising code's method at its defaults (guided_denoising_peer.cpp).
+Result run_guided_denoising(const PME::Triangle_soup& noisy, const PME::Point_matrix& clean,
+                            pme_peer::Guided_denoising_method method, int repeats)
+{
+  std::vector<double> xyz;
+  std::vector<int> tri;
+  for(const Eigen::Vector3d& p : noisy.points) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
+  for(const PME::Triangle& t : noisy.triangles) tri.insert(tri.end(), {t[0], t[1], t[2]});
+  std::vector<double> out;
+  Result r;
+  r.seconds = pme_bench::best_time(repeats, [&] { out = pme_peer::guided_denoising(xyz, tri, method); });
+  if(out.size() != xyz.size()) return r;
+  PME::Point_matrix X(Eigen::Index(noisy.points.size()), 3);
+  for(Eigen::Index i = 0; i < X.rows(); ++i) X.row(i) << out[std::size_t(3 * i)], out[std::size_t(3 * i + 1)], out[std::size_t(3 * i + 2)];
+  r.c = PME::compare_shapes(X, clean, noisy.triangles);
+  r.ok = X.allFinite();
+  r.X = X;
+  return r;
+}
+#endif
+
+// The case being printed: the volume column compares with its clean shape.
+const PME::Triangle_soup* case_soup = nullptr;
+const PME::Point_matrix* case_clean = nullptr;
+
+// The volume change from the clean shape, percent (0 for an open mesh).
+double volume_change(const PME::Point_matrix& X)
+{
+  const double v = PME::enclosed_volume(*case_clean, case_soup->triangles);
+  return v == 0.0 || X.rows() != case_clean->rows() ? 0.0 : 100.0 * (PME::enclosed_volume(X, case_soup->triangles) / v - 1.0);
+}
+
 void print_row(const char* who, const Result& r, const Result& ours, double edge)
 {
   if(!r.ok) { std::printf("  %-8s failed\n", who); return; }
-  std::printf("  %-8s %8.2f %9.3f %7zu %8.3f %9.0f   %6.2f %6.2f %6.2f\n", who, r.c.mean_normal_angle,
-              r.c.mean_vertex_distance / edge, r.c.flipped_faces, r.seconds, r.peak,
+  std::printf("  %-8s %8.2f %9.3f %+7.2f %7zu %8.3f %9.0f   %6.2f %6.2f %6.2f\n", who, r.c.mean_normal_angle,
+              r.c.mean_vertex_distance / edge, volume_change(r.X), r.c.flipped_faces, r.seconds, r.peak,
               r.c.mean_normal_angle / ours.c.mean_normal_angle, r.c.mean_vertex_distance / ours.c.mean_vertex_distance,
               r.seconds / ours.seconds);
 }
@@ -253,12 +302,15 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
 {
   write_result(name, "noisy", PME::soup_points(noisy), noisy);
   write_result(name, "clean", clean, noisy);
+  case_soup = &noisy;
+  case_clean = &clean;
   const PME::Point_matrix N = PME::soup_points(noisy);
   const PME::Mesh_comparison start = PME::compare_shapes(N, clean, noisy.triangles);
   const double edge = start.mean_edge_length;
-  std::printf("%s: %zu vertices, %zu faces; noisy: normal error %.2f deg, distance %.3f edges\n", name.c_str(),
-              noisy.points.size(), noisy.triangles.size(), start.mean_normal_angle, start.mean_vertex_distance / edge);
-  std::printf("  %-8s %8s %9s %7s %8s %9s   %6s %6s %6s\n", "method", "err deg", "dist edge", "flipped", "time s",
+  std::printf("%s: %zu vertices, %zu faces; noisy: normal error %.2f deg, distance %.3f edges, volume %+.2f%%\n",
+              name.c_str(), noisy.points.size(), noisy.triangles.size(), start.mean_normal_angle,
+              start.mean_vertex_distance / edge, volume_change(N));
+  std::printf("  %-8s %8s %9s %7s %7s %8s %9s   %6s %6s %6s\n", "method", "err deg", "dist edge", "vol %", "flipped", "time s",
               "peak MiB", "err/us", "dst/us", "t/us");
   const Result ours = isolated([&] { return run_ours(noisy, clean, PME::Normal_filter_settings(), repeats); });
   print_row("ours", ours, ours, edge);
@@ -276,10 +328,14 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
   PME::Normal_filter_settings constrained;
   constrained.anchoring = PME::Anchoring::Constrained;
   print_row("ours-C", isolated([&] { return run_ours(noisy, clean, constrained, repeats); }), ours, edge);
-  PME::Normal_filter_settings own; // the paper's range weight, at its best setting
-  own.guidance = PME::Range_guidance::Own_normals;
-  own.sigma_g = 0.1 * 3.14159265358979323846;
-  own.sigma_f = 1.5;
+  PME::Normal_filter_settings rotation; // the paper's face maps, the same filter
+  rotation.face_map = PME::Face_map::Rotation;
+  print_row("ours-R", isolated([&] { return run_ours(noisy, clean, rotation, repeats); }), ours, edge);
+  PME::Normal_filter_settings own; // the paper's range weight (bilateral, own normals), at its best setting
+  PME::Bilateral_normal_filter::Parameters bp;
+  bp.sigma_r = 0.1 * 3.14159265358979323846;
+  bp.sigma_s = 1.5;
+  own.filter = std::make_shared<PME::Bilateral_normal_filter>(bp);
   own.iterations = 10;
   print_row("ours-O", isolated([&] { return run_ours(noisy, clean, own, repeats); }), ours, edge);
 #ifdef PME_HAVE_MESHSDFILTER
@@ -289,6 +345,18 @@ void run_case(const std::string& name, const PME::Triangle_soup& noisy, const PM
     const Result sdf = isolated([&] { return run_sdfilter(noisy, clean, (k & 1) != 0, k >= 2, repeats); });
     print_row(sdf_names[k][0], sdf, ours, edge);
     write_result(name, sdf_names[k][1], sdf.X, noisy);
+  }
+#endif
+#ifdef PME_HAVE_GUIDED_DENOISING
+  const pme_peer::Guided_denoising_method gd_method[3] = {pme_peer::Guided_denoising_method::Bilateral,
+                                                          pme_peer::Guided_denoising_method::Guided,
+                                                          pme_peer::Guided_denoising_method::L0};
+  const char* gd_names[3][2] = {{"BNF", "bnf"}, {"GNF", "gnf"}, {"L0", "l0"}};
+  for(int k = 0; k < 3; ++k)
+  {
+    const Result peer = isolated([&] { return run_guided_denoising(noisy, clean, gd_method[k], repeats); });
+    print_row(gd_names[k][0], peer, ours, edge);
+    write_result(name, gd_names[k][1], peer.X, noisy);
   }
 #endif
   const Result smooth = isolated([&] { return run_smooth_shape(noisy, clean, edge, repeats, sweep); });
@@ -327,18 +395,32 @@ int main(int argc, char** argv)
     }
   }
   PME::Normal_filter_settings st;
-  std::printf("ours: sigma_f %.2f edges, sigma_g %.3f pi, %d iterations x %d normal pass(es), %s guidance, "
-              "screening weight %.2f\n",
-              st.sigma_f, st.sigma_g / 3.14159265358979323846, st.iterations, st.normal_iterations,
-              st.guidance == PME::Range_guidance::Patch_normals ? "patch" : "own-normal", st.screening_weight);
+  std::printf("ours: the automatic filter (guided, its range sigma and solves chosen per mesh: the chosen filter is "
+              "printed per case), projection face maps, screening weight %.2f\n", st.screening_weight);
 #ifndef PME_HAVE_MESHSDFILTER
   std::printf("(MeshSDFilter not found at configure time: its rows are left out)\n");
+#endif
+#ifndef PME_HAVE_GUIDED_DENOISING
+  std::printf("(the Guided Denoising code not given at configure time, PME_GUIDED_DENOISING_SOURCE: "
+              "the BNF, GNF and L0 rows are left out)\n");
 #endif
 
   {
     const PME::Triangle_soup clean = PME::make_cube(20);
     const PME::Triangle_soup noisy = PME::with_gaussian_noise(clean, 0.3 / 20.0, 42);
     run_case("cube (generated, sigma 0.3 edge)", noisy, PME::soup_points(clean), repeats);
+  }
+  {
+    // Impulsive noise: 30% of the vertices, chosen by std::mt19937(8) in
+    // order, moved along their normals by a Gaussian of 0.8 edge lengths.
+    const PME::Triangle_soup clean = PME::make_cube(20);
+    const PME::Triangle_soup moved = PME::with_normal_noise(clean, 0.8 / 20.0, 7);
+    PME::Triangle_soup noisy = clean;
+    std::mt19937 pick(8);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for(std::size_t i = 0; i < noisy.points.size(); ++i)
+      if(u(pick) < 0.3) noisy.points[i] = moved.points[i];
+    run_case("cube-impulsive (generated, 30% of the vertices, sigma 0.8 edge)", noisy, PME::soup_points(clean), repeats);
   }
 
   namespace fs = std::filesystem;

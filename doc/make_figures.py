@@ -506,6 +506,35 @@ def fig_denoising(run):
     panels.append(Panel(clean[0], clean[1], 4, 0, "ground truth", GREY, flat=True))
     render("denoising_cube", panels, yaw=35, pitch=28, colorbar=("0 deg", "20+ deg"))
 
+    # The hardest kind of noise, impulsive (30% of the vertices moved by 0.8
+    # edge lengths), for every method the benchmark ran: the normal-filter
+    # peers only when it was configured with the Guided Denoising code.
+    clean_file = os.path.join(out, "cube-impulsive_clean.off")
+    clean = read_mesh(clean_file)
+    results = {}
+    for stem in ("noisy", "ours", "bnf", "gnf", "l0", "sdf_it", "sdf_p", "sdfo_it", "sdfo_p", "smooth"):
+        mesh_file = os.path.join(out, "cube-impulsive_%s.off" % stem)
+        if not os.path.exists(mesh_file):
+            continue
+        c = run.compare(mesh_file, clean_file, run.path("angles_imp_%s.txt" % stem))
+        results[stem] = read_mesh(mesh_file) + (c["face_angles"], c["mean_normal_angle_deg"])
+    shown = [("noisy", "noisy"), ("ours", "ours"), ("bnf", "BNF"), ("gnf", "GNF"), ("l0", "L0")]
+    sdfs = [k for k in ("sdf_it", "sdf_p", "sdfo_it", "sdfo_p") if k in results]
+    if sdfs:
+        shown.append((min(sdfs, key=lambda k: results[k][3]), "MeshSDFilter"))
+    shown.append(("smooth", "smooth_shape"))
+    panels = []
+    col = 0
+    for stem, label in shown:
+        if stem not in results:
+            print("  %s: not run (left out)" % label)
+            continue
+        V, F, err, mean = results[stem]
+        panels.append(Panel(V, F, col % 4, col // 4, "%s %.1f deg" % (label, mean), face_values=err, vmax=vmax, flat=True))
+        col += 1
+    panels.append(Panel(clean[0], clean[1], col % 4, col // 4, "ground truth", GREY, flat=True))
+    render("denoising_impulsive", panels, yaw=35, pitch=28, colorbar=("0 deg", "20+ deg"), width=1200)
+
 
 def write_height_field(path, n, height):
     """An n x n grid on [-1, 1]^2 lifted to z = height(x, y), two triangles

@@ -8,6 +8,7 @@
 // denoised_more.off and smoothed_region.off.
 #include <Poisson_mesh_editing/compare_meshes.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -51,16 +52,22 @@ int main(int argc, char** argv)
     };
     report("noisy", noisy);
 
-    // One call, the defaults (sigma_f 1 edge length, sigma_g 0.2 pi, 5 iterations).
+    // One call, the defaults: the automatic filter decides from the input
+    // (this cube is piecewise flat) and the report says what it chose.
     Mesh denoised = noisy;
-    PME::denoise_by_normals(denoised);
+    const PME::Filter_report chosen = PME::denoise_by_normals(denoised);
     CGAL::IO::write_polygon_mesh("denoised.off", denoised, CGAL::parameters::stream_precision(17));
+    std::cout << "filter: " << chosen.filter << "\n";
     report("denoised (defaults)", denoised);
 
-    // The same with named parameters: a narrower normal-angle weight.
-    Mesh sharper = noisy;
-    PME::denoise_by_normals(sharper, PME::parameters::sigma_g(0.1 * M_PI, CGAL::parameters::number_of_iterations(10)));
-    report("denoised (sigma_g 0.1 pi, 10 iterations)", sharper);
+    // Another filter by named parameter: the paper's bilateral filter (its
+    // range weight on the faces' own normals), 10 iterations.
+    Mesh bilateral = noisy;
+    PME::Bilateral_normal_filter::Parameters bp;
+    bp.sigma_r = 0.1 * M_PI;
+    PME::denoise_by_normals(bilateral, PME::parameters::normal_filter(PME::Bilateral_normal_filter(bp),
+                                                                      CGAL::parameters::number_of_iterations(10)));
+    report("denoised (bilateral, sigma_r 0.1 pi, 10 iterations)", bilateral);
 
     // The class: factored once; the settings that are not in the matrix can
     // change between runs without refactoring.

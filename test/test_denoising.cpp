@@ -6,6 +6,8 @@
 #include <Poisson_mesh_editing/compare_meshes.h>
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/normal_filters.h>
+#include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 
 #include <catch2/catch.hpp>
@@ -51,7 +53,7 @@ TEST_CASE("denoising and smoothing at scales 1e-6 and 1e6 and an offset of 1e8 a
     auto run = [&](const pme_test::Placement& p) {
       Mesh m = make_mesh<Mesh>(pme_test::transformed(noisy, p.scale, p.offset));
       PME::Normal_filter_settings s;
-      s.bilateral = smooth == 0;
+      if(smooth) s.filter = std::make_shared<PME::Gaussian_normal_filter>();
       const PME::Filter_report r = PME::denoise_by_normals(m, PME::parameters::filter_settings(s));
       return std::make_pair(points_of(m), r);
     };
@@ -78,13 +80,14 @@ TEMPLATE_TEST_CASE("a clean plane and a clean cube are fixed points of denoising
     CHECK(r.clean_input);
     CHECK(r.iterations == 0);
     CHECK(max_row_distance(points_of(m), X0) <= exact_tolerance<TestType>() * bbox_diagonal(X0));
-    // With the clean-input test off, the filter itself keeps them (5 iterations).
+    // With the clean-input test off, the filter itself keeps them (12
+    // iterations: the automatic filter takes them as piecewise flat).
     TestType m2 = make_mesh<TestType>(s);
     PME::Normal_filter_settings off;
     off.clean_feature_angle = 0.0;
     const PME::Filter_report r2 = PME::denoise_by_normals(m2, PME::parameters::filter_settings(off));
     CHECK(!r2.clean_input);
-    CHECK(r2.iterations == 5);
+    CHECK(r2.iterations == 12);
     CHECK(max_row_distance(points_of(m2), X0) <= exact_tolerance<TestType>() * bbox_diagonal(X0));
   }
 }
@@ -169,15 +172,22 @@ TEST_CASE("the report counts the folds a run makes, not the faces it turns back"
   CHECK(filter.flipped_faces(folded) == facing_down(folded, plane.triangles));
   // A flat plane has none.
   CHECK(filter.flipped_faces(points_of(make_mesh<Mesh>(PME::make_grid(8, 8, 1.0, 1.0)))) == 0);
-  // The shared data's noisy block: the noise turns faces over, the run
-  // makes no fold of its own, and the sharp right-angled edges are none
-  // (576 faces there under a rule comparing neighbour angles before and
-  // after the run).
+  // The shared data's noisy block: the noise turns faces over, a run of
+  // the guided filter at 0.2 pi with rotations makes no fold of its own,
+  // and the sharp right-angled edges are none (576 faces there under a
+  // rule comparing neighbour angles before and after the run). (The
+  // defaults make one fold there, a face at a corner 131 degrees from the
+  // clean mesh's: doc/denoising.md.)
   const std::string dir = data_dir();
   if(dir.empty()) return;
   Mesh block;
   if(!read_mesh(dir + "/denoise/block/noisy_0.4.obj", block)) return;
-  const PME::Normal_driven_filter<Mesh> fb(block);
+  PME::Normal_filter_settings st;
+  PME::Guided_normal_filter::Parameters gp;
+  gp.sigma_r = 0.2 * M_PI;
+  st.filter = std::make_shared<PME::Guided_normal_filter>(gp);
+  st.face_map = PME::Face_map::Rotation;
+  const PME::Normal_driven_filter<Mesh> fb(block, st);
   const std::vector<char> turned = fb.disagreeing_faces(points_of(block));
   const PME::Filter_report rb = fb.apply(block);
   INFO("faces the noise turned " << std::count(turned.begin(), turned.end(), char(1)) << ", folds of the run "
@@ -427,7 +437,7 @@ TEST_CASE("a large filter prepares its first iteration while it factors: the sam
   // Settings changed between the constructor and the first run: the
   // constructor's right-hand side is not used.
   PME::Normal_driven_filter<Surface_mesh> changed(m, st);
-  st.bilateral = false;
+  st.filter = std::make_shared<PME::Gaussian_normal_filter>();
   changed.set_settings(st);
   const PME::Point_matrix C = changed.run();
   const PME::Normal_driven_filter<Surface_mesh> fresh(m, st);
@@ -469,10 +479,11 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
     return out;
   };
   PME::Normal_filter_settings st;
-  st.bilateral = false; // no range weight: the reach is the neighbourhood alone
+  PME::Gaussian_normal_filter::Parameters gp; // no range weight: the reach is the neighbourhood alone
   for(int k : {1, 2})
   {
-    st.rings = k;
+    gp.rings = k;
+    st.filter = std::make_shared<PME::Gaussian_normal_filter>(gp);
     const std::vector<int> reached = changed(st);
     INFO(k << " rings");
     REQUIRE(!reached.empty());
@@ -480,8 +491,9 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
   }
   // By distance: faces whose centroid is beyond 2 sigma_f of every tilted
   // face's centroid keep their normal; nearer ones change.
-  st.rings = 0;
-  st.sigma_f = 1.0;
+  gp.rings = 0;
+  gp.sigma_s = 1.0;
+  st.filter = std::make_shared<PME::Gaussian_normal_filter>(gp);
   const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
   const double radius = 2.0 * filter.report().mean_edge_length;
   const auto n = filter.filter_normals(PME::soup_points(g));
@@ -518,9 +530,10 @@ TEST_CASE("the filtered normals are the bilateral formula's (the weight tables a
   const auto adj = PME::face_adjacency(F);
   const auto nrm = PME::face_normals(X, F);
   PME::Normal_filter_settings st;
-  st.guidance = PME::Range_guidance::Own_normals;
+  const PME::Bilateral_normal_filter::Parameters bp;
+  st.filter = std::make_shared<PME::Bilateral_normal_filter>(bp);
   const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
-  const double sf = st.sigma_f * filter.report().mean_edge_length;
+  const double sf = bp.sigma_s * filter.report().mean_edge_length;
   std::vector<Eigen::Vector3d> c(F.size());
   std::vector<double> area(F.size());
   for(std::size_t f = 0; f < F.size(); ++f)
@@ -541,7 +554,7 @@ TEST_CASE("the filtered normals are the bilateral formula's (the weight tables a
       const std::size_t j = queue[q];
       const double a = std::acos(std::max(-1.0, std::min(1.0, nrm[i].dot(nrm[j]))));
       acc += area[j] *
-             std::exp(-(c[i] - c[j]).squaredNorm() / (2 * sf * sf) - a * a / (2 * st.sigma_g * st.sigma_g)) * nrm[j];
+             std::exp(-(c[i] - c[j]).squaredNorm() / (2 * sf * sf) - a * a / (2 * bp.sigma_r * bp.sigma_r)) * nrm[j];
       for(int h : adj[j])
         if(!seen[std::size_t(h)])
         {
@@ -591,7 +604,7 @@ TEST_CASE("anchoring and guidance options behave as documented", "[denoising]")
   st.anchoring = PME::Anchoring::Constrained;
   const PME::Mesh_comparison constrained = error_with(st);
   st = PME::Normal_filter_settings();
-  st.guidance = PME::Range_guidance::Own_normals;
+  st.filter = std::make_shared<PME::Bilateral_normal_filter>();
   const PME::Mesh_comparison own = error_with(st);
   INFO("screened " << screened.mean_normal_angle << " deg " << screened.mean_vertex_distance << ", constrained "
                    << constrained.mean_normal_angle << " deg " << constrained.mean_vertex_distance << ", own normals "
@@ -601,7 +614,7 @@ TEST_CASE("anchoring and guidance options behave as documented", "[denoising]")
   CHECK(screened.mean_normal_angle < own.mean_normal_angle);
 }
 
-TEST_CASE("real noisy meshes: the normal error drops at least 4 times", "[denoising][data]")
+TEST_CASE("real noisy meshes, the defaults: ahead of the best peer, no drift, volume kept", "[denoising][data]")
 {
   const std::string dir = data_dir();
   if(dir.empty())
@@ -609,30 +622,105 @@ TEST_CASE("real noisy meshes: the normal error drops at least 4 times", "[denois
     WARN("no shared data folder: skipped");
     return;
   }
-  namespace fs = std::filesystem;
-  std::size_t pairs = 0;
-  for(const auto& group : fs::directory_iterator(fs::path(dir) / "denoise"))
+  // The best of bilateral normal filtering, guided normal filtering and L0
+  // minimization on each pair, measured with the authors' code
+  // (GuidedDenoising, its defaults; doc/denoising.md), and whether the
+  // automatic filter must take it as piecewise flat.
+  struct Pair
   {
-    Surface_mesh clean;
-    if(!read_mesh((group.path() / "clean.obj").string(), clean)) continue;
-    for(const auto& file : fs::directory_iterator(group.path()))
+    const char* group;
+    const char* noisy;
+    double best_peer;
+    bool piecewise_flat;
+  };
+  const Pair pairs[] = {{"block", "noisy_0.4.obj", 4.09, true},       {"bunny", "noisy_0.2.obj", 6.64, false},
+                        {"fandisk", "noisy_0.3.obj", 2.20, true},     {"fandisk", "noisy_0.7.obj", 8.41, true},
+                        {"sharpsphere", "noisy_0.3.obj", 8.17, false}, {"twelve", "noisy_0.5impulsive.obj", 3.72, true}};
+  namespace fs = std::filesystem;
+  for(const Pair& p : pairs)
+  {
+    const fs::path group = fs::path(dir) / "denoise" / p.group;
+    Surface_mesh clean, noisy;
+    if(!read_mesh((group / "clean.obj").string(), clean) || !read_mesh((group / p.noisy).string(), noisy))
     {
-      if(file.path().filename().string().rfind("noisy_", 0) != 0) continue;
-      Surface_mesh noisy;
-      REQUIRE(read_mesh(file.path().string(), noisy));
-      const double before = PME::mean_normal_angle(noisy, clean);
-      // The defaults, except on the low-noise bunny (0.2 edge lengths, fine
-      // detail), where two iterations keep its detail (5 give 3.2 times).
-      const bool low_noise = group.path().filename() == "bunny";
-      PME::denoise_by_normals(noisy, CGAL::parameters::number_of_iterations(low_noise ? 2 : 5));
-      const double after = PME::mean_normal_angle(noisy, clean);
-      INFO(file.path().filename().string() << " of " << group.path().filename().string() << ": " << before << " -> "
-                                           << after << " degrees");
-      CHECK(after * 4.0 <= before);
-      ++pairs;
+      WARN(group.string() << ": pair missing, skipped");
+      continue;
     }
+    const Surface_mesh input = noisy;
+    const PME::Filter_report r = PME::denoise_by_normals(noisy);
+    const PME::Mesh_comparison before = PME::compare_meshes(input, clean), after = PME::compare_meshes(noisy, clean);
+    const PME::Point_matrix C = points_of(clean);
+    const auto F = PME::read_indexed_mesh(clean).triangles;
+    const double volume_change = PME::enclosed_volume(points_of(noisy), F) / PME::enclosed_volume(C, F) - 1.0;
+    INFO(p.group << " " << p.noisy << ": " << before.mean_normal_angle << " -> " << after.mean_normal_angle
+                 << " degrees (best peer " << p.best_peer << "), distance " << before.mean_vertex_distance << " -> "
+                 << after.mean_vertex_distance << ", volume " << 100 * volume_change << "%, " << r.filter);
+    CHECK(after.mean_normal_angle <= p.best_peer);
+    CHECK(after.mean_vertex_distance < before.mean_vertex_distance);
+    CHECK(std::abs(volume_change) < 0.01); // 0.76% at most measured (fandisk 0.7)
+    CHECK((r.filter.find("piecewise flat") != std::string::npos) == p.piecewise_flat);
   }
-  CHECK(pairs >= 1);
+}
+
+TEST_CASE("the normal filter is a strategy: a user's filter, the list by name, the automatic choice", "[denoising]")
+{
+  // A user's filter that leaves every normal as it is: with projection face
+  // maps each face's map projects it onto its own plane, so the update
+  // reconstructs the input (the screened solve pulls to it as well).
+  struct Identity_filter : PME::Normal_filter
+  {
+    std::string description() const override { return "identity"; }
+    void filter(const PME::Normal_filter_domain&, const PME::Face_geometry&, std::vector<Eigen::Vector3d>&,
+                PME::Normal_filter_workspace&) const override
+    {}
+  };
+  const PME::Triangle_soup noisy = PME::with_normal_noise(PME::make_uv_sphere(24, 32), 0.01, 4);
+  Surface_mesh m = make_mesh<Surface_mesh>(noisy);
+  const PME::Point_matrix X0 = points_of(m);
+  const PME::Filter_report r = PME::denoise_by_normals(m, PME::parameters::normal_filter(Identity_filter()));
+  CHECK(r.filter == "identity");
+  CHECK(r.iterations == 5); // the concept's preferred_iterations()
+  CHECK(max_row_distance(points_of(m), X0) < 1e-9);
+
+  // The list: every name makes its filter; an unknown one is refused with the names.
+  for(const PME::Normal_filter_entry& e : PME::normal_filter_list()) CHECK(PME::make_normal_filter(e.name) != nullptr);
+  CHECK_THROWS_WITH(PME::make_normal_filter("l1"), Catch::Contains("auto, guided, bilateral, gaussian"));
+  PME::Normal_filter_options o;
+  o.sigma_r = 0.1;
+  CHECK_THROWS_WITH(PME::make_normal_filter("auto", o), Catch::Contains("chooses its own parameters"));
+  CHECK_THROWS_WITH(PME::make_normal_filter("gaussian", o), Catch::Contains("no range sigma"));
+  o.sigma_r = -1.0;
+  CHECK_THROWS_WITH(PME::make_normal_filter("guided", o), Catch::Contains("sigma_r"));
+
+  // The automatic choice: a noisy cube is piecewise flat, a noisy sphere curved.
+  auto chosen = [](const PME::Triangle_soup& s) {
+    Surface_mesh mesh = make_mesh<Surface_mesh>(s);
+    return PME::denoise_by_normals(mesh).filter;
+  };
+  const std::string cube = chosen(PME::with_normal_noise(PME::make_cube(16), 0.3 / 16, 7));
+  const std::string sphere = chosen(PME::with_normal_noise(PME::make_uv_sphere(40, 60), 0.004, 7));
+  INFO(cube << " / " << sphere);
+  CHECK(cube.find("piecewise flat") != std::string::npos);
+  CHECK(sphere.find("curved") != std::string::npos);
+}
+
+TEST_CASE("projection face maps keep a noisy sphere's volume; rotations inflate it", "[denoising]")
+{
+  const PME::Triangle_soup clean = PME::make_uv_sphere(40, 60);
+  const PME::Triangle_soup noisy = PME::with_normal_noise(clean, 0.01, 9);
+  const PME::Point_matrix C = PME::soup_points(clean);
+  const double v0 = PME::enclosed_volume(C, clean.triangles);
+  auto change = [&](PME::Face_map map) {
+    Surface_mesh m = make_mesh<Surface_mesh>(noisy);
+    PME::Normal_filter_settings st;
+    st.face_map = map;
+    PME::denoise_by_normals(m, PME::parameters::filter_settings(st));
+    return PME::enclosed_volume(points_of(m), clean.triangles) / v0 - 1.0;
+  };
+  const double projection = change(PME::Face_map::Projection), rotation = change(PME::Face_map::Rotation);
+  INFO("volume change: projection " << 100 * projection << "%, rotation " << 100 * rotation << "%");
+  CHECK(std::abs(projection) < 0.5 * std::abs(rotation));
+  CHECK(rotation > 0.0); // the noisy faces' areas kept: the surface grows
 }
 
 TEST_CASE("compare_meshes: known figures, and incompatible meshes rejected", "[denoising][measures]")

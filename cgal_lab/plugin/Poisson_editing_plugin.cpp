@@ -1100,17 +1100,17 @@ private:
     // Filtering
     auto* tf = new QWidget;
     auto* lf = new QFormLayout(tf);
-    const PME::Normal_filter_settings fs;
+    const PME::Guided_normal_filter::Parameters fs;
     filter_kind_ = new QComboBox;
-    filter_kind_->addItems({tr("Denoise (bilateral)"), tr("Smooth (Gaussian)")});
+    filter_kind_->addItems({tr("Denoise (guided)"), tr("Smooth (Gaussian)")});
     lf->addRow(tr("Filter"), filter_kind_);
     sigma_g_ = new QDoubleSpinBox;
     sigma_g_->setRange(0.1, 180.0);
-    sigma_g_->setValue(fs.sigma_g * 180.0 / M_PI);
+    sigma_g_->setValue(fs.sigma_r * 180.0 / M_PI);
     lf->addRow(tr("Normal sigma (degrees)"), sigma_g_);
     sigma_f_ = new QDoubleSpinBox;
     sigma_f_->setRange(0.05, 20.0);
-    sigma_f_->setValue(fs.sigma_f);
+    sigma_f_->setValue(fs.sigma_s);
     lf->addRow(tr("Spatial sigma (mean edges)"), sigma_f_);
     iterations_ = new QSpinBox;
     iterations_->setRange(1, 200);

@@ -19,6 +19,9 @@
 #include <Poisson_mesh_editing/filter_settings.h>
 #include <Poisson_mesh_editing/internal/filtering/Normal_filter_core.h>
 #include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/normal_filters/Automatic_normal_filter.h>
+#include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
+#include <Poisson_mesh_editing/normal_filters/Guided_normal_filter.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/types.h>
@@ -32,6 +35,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -232,20 +236,60 @@ private:
 
 namespace internal {
 
+// A `normal_filter` parameter as a shared pointer: a model by value is copied.
+template <class Filter>
+std::shared_ptr<const Normal_filter> shared_filter(const std::shared_ptr<Filter>& f)
+{
+  return f;
+}
+template <class Filter>
+std::shared_ptr<const Normal_filter> shared_filter(const Filter& f)
+{
+  static_assert(std::is_base_of<Normal_filter, Filter>::value, "normal_filter: a model of Normal_filter");
+  return std::make_shared<Filter>(f);
+}
+
 // The settings a one-call function reads from its named parameters:
 // `PME::parameters::filter_settings(s)` as the base, then CGAL's
-// `number_of_iterations` and our `sigma_f`, `sigma_g`, `neighborhood_rings`.
+// `number_of_iterations` and our `normal_filter`; `sigma_f`, `sigma_g` and
+// `neighborhood_rings` choose the guided filter (smoothing: the Gaussian)
+// with those parameters, the others at their defaults.
 template <class NamedParameters>
-Normal_filter_settings settings_from(const NamedParameters& np, bool bilateral)
+Normal_filter_settings settings_from(const NamedParameters& np, bool smoothing)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
   Normal_filter_settings s = choose_parameter(get_parameter(np, internal_np::filter_settings), Normal_filter_settings());
-  s.bilateral = bilateral;
-  s.iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), s.iterations);
-  s.sigma_f = choose_parameter(get_parameter(np, internal_np::sigma_f), s.sigma_f);
-  s.sigma_g = choose_parameter(get_parameter(np, internal_np::sigma_g), s.sigma_g);
-  s.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), s.rings);
+  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::number_of_iterations_t>::value)
+  {
+    s.iterations = get_parameter(np, CGAL::internal_np::number_of_iterations);
+    if(s.iterations < 1)
+      throw Invalid_input("normal filter: number_of_iterations must be at least 1, got " + std::to_string(s.iterations));
+  }
+  constexpr bool sigma_f_given = !is_default_parameter<NamedParameters, internal_np::sigma_f_t>::value;
+  constexpr bool sigma_g_given = !is_default_parameter<NamedParameters, internal_np::sigma_g_t>::value;
+  constexpr bool rings_given = !is_default_parameter<NamedParameters, internal_np::neighborhood_rings_t>::value;
+  constexpr bool filter_given = !is_default_parameter<NamedParameters, internal_np::normal_filter_t>::value;
+  if constexpr(filter_given) s.filter = internal::shared_filter(get_parameter(np, internal_np::normal_filter));
+  if(smoothing && !filter_given)
+  {
+    Gaussian_normal_filter::Parameters p;
+    p.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_f), p.sigma_s);
+    p.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), p.rings);
+    s.filter = std::make_shared<Gaussian_normal_filter>(p);
+  }
+  else if(sigma_f_given || sigma_g_given || rings_given)
+  {
+    if(filter_given)
+      throw Invalid_input("normal filter: sigma_f, sigma_g and neighborhood_rings set the guided filter's parameters; "
+                          "with normal_filter, give them to its constructor");
+    Guided_normal_filter::Parameters p;
+    p.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_f), p.sigma_s);
+    p.sigma_r = choose_parameter(get_parameter(np, internal_np::sigma_g), p.sigma_r);
+    p.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), p.rings);
+    s.filter = std::make_shared<Guided_normal_filter>(p);
+  }
   return s;
 }
 
@@ -255,10 +299,10 @@ using Filter_solver_traits = Solver_traits_of<NamedParameters, Default_solver_tr
 // The one-call functions: build the filter (on a region when `region` is
 // given), run it and write the result into `tm`.
 template <class TriangleMesh, class NamedParameters, class... Region>
-Filter_report filter_in_place(TriangleMesh& tm, const NamedParameters& np, bool bilateral, const Region&... region)
+Filter_report filter_in_place(TriangleMesh& tm, const NamedParameters& np, bool smoothing, const Region&... region)
 {
   const Normal_driven_filter<TriangleMesh, Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
-    region..., tm, settings_from(np, bilateral), np);
+    region..., tm, settings_from(np, smoothing), np);
   return filter.apply(tm, np);
 }
 
@@ -290,7 +334,7 @@ template <class FaceRange, class TriangleMesh, class NamedParameters = CGAL::par
 Filter_report denoise_by_normals(const FaceRange& faces, TriangleMesh& tm,
                                  const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::filter_in_place(tm, np, true, faces);
+  return internal::filter_in_place(tm, np, false, faces);
 }
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -300,7 +344,7 @@ Filter_report denoise_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGA
 {
   // (The pack's type is spelled out so that a call with a face range and a
   // mesh picks the region overload.)
-  return internal::filter_in_place(tm, np, true);
+  return internal::filter_in_place(tm, np, false);
 }
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -311,7 +355,7 @@ template <class FaceRange, class TriangleMesh, class NamedParameters = CGAL::par
 Filter_report smooth_by_normals(const FaceRange& faces, TriangleMesh& tm,
                                 const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::filter_in_place(tm, np, false, faces);
+  return internal::filter_in_place(tm, np, true, faces);
 }
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -319,7 +363,7 @@ Filter_report smooth_by_normals(const FaceRange& faces, TriangleMesh& tm,
 template <class TriangleMesh, typename CGAL_NP_TEMPLATE_PARAMETERS>
 Filter_report smooth_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGAL::parameters::default_values())
 {
-  return internal::filter_in_place(tm, np, false);
+  return internal::filter_in_place(tm, np, true);
 }
 
 } // namespace Poisson_mesh_editing

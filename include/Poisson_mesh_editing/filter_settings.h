@@ -12,9 +12,12 @@
 
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 namespace Poisson_mesh_editing {
+
+class Normal_filter; // Normal_filter.h
 
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// How a filtered mesh is held in place; the paper is silent. Measured on
@@ -34,19 +37,21 @@ enum class Anchoring
 };
 
 /// \ingroup PkgPoissonMeshEditingDenoising
-/// What the range weight of the bilateral filter compares.
-enum class Range_guidance
+/// Each face's linear map, from its normal `n` in the current shape and its
+/// filtered normal `n'`.
+enum class Face_map
 {
-  /// The paper's bilateral filter: the angle between the two faces' own
-  /// normals. A face whose normal the noise has flipped sees all its
-  /// neighbours as "across an edge" and keeps its wrong normal.
-  Own_normals,
-  /// Our addition (after Zhang et al. 2015): the angle between the two
-  /// faces' guidance normals, each the mean normal of the most consistent
-  /// patch (the faces sharing a vertex with one face) containing the face.
-  /// Near a sharp edge a face's most consistent patch lies on its own side,
-  /// so edges stay sharp, and a flipped face takes its neighbours' normal.
-  Patch_normals
+  /// Our default: the projection `I - n' n'^T` onto the plane of `n'`
+  /// (where `n` and `n'` are less than 45 degrees apart; from 60 degrees
+  /// on, the rotation; in between, the two blended linearly in the cosine,
+  /// so that the map is continuous): the least change of the face's edges that makes them
+  /// orthogonal to `n'`. A face the noise tilted by `t` has its area
+  /// grown by `1 / cos t`; the projection gives it back the area it had,
+  /// where the rotation keeps the noisy area, and the closed meshes of the
+  /// denoising pairs came out 0.4 to 3.3% larger in volume.
+  Projection,
+  /// The paper's: the minimal rotation taking `n` onto `n'` (axis `n x n'`).
+  Rotation
 };
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -54,28 +59,21 @@ enum class Range_guidance
 /// in doc/denoising.md).
 struct Normal_filter_settings
 {
-  /// `false`: Gaussian on distance only (`smooth_by_normals`).
-  bool bilateral = true;
-  /// Spatial Gaussian sigma, in units of the mean edge length of the input.
-  double sigma_f = 1.0;
-  /// Normal-angle Gaussian sigma, radians (bilateral only); with patch
-  /// guidance the weight is zero beyond `2 sigma_g`.
-  double sigma_g = 0.2 * 3.14159265358979323846;
-  /// `0`: the neighbourhood of a face is every face whose centroid lies within
-  /// `2 sigma_f` of its centroid (the spatial weight is cut off there), reached over shared edges; `k > 0`: the faces
-  /// within `k` edge-rings.
-  int rings = 0;
-  /// Normal-filter passes per Poisson solve.
-  int normal_iterations = 1;
-  /// Poisson solves (outer iterations).
-  int iterations = 5;
-  /// What the range weight compares (bilateral only).
-  Range_guidance guidance = Range_guidance::Patch_normals;
+  /// The normal filter (a model of `Normal_filter`, see
+  /// `normal_filters.h`); null, the default: `Automatic_normal_filter`,
+  /// which chooses one from the input.
+  std::shared_ptr<const Normal_filter> filter;
+  /// Poisson solves (outer iterations); 0, the default: the filter's
+  /// `preferred_iterations()`.
+  int iterations = 0;
+  /// Each face's map from its filtered normal.
+  Face_map face_map = Face_map::Projection;
   /// How the mesh is held in place.
   Anchoring anchoring = Anchoring::Screened;
   /// See `Anchoring::Screened`; dimensionless.
   double screening_weight = 0.1;
-  /// Our addition: with the bilateral filter, an input whose every edge
+  /// Our addition: with a filter that keeps sharp features (all but
+  /// Gaussian smoothing), an input whose every edge
   /// (within the region) is flat (its two faces' normals within 1e-9
   /// radians) or at least this sharp (radians) is a clean, piecewise-planar
   /// mesh: it has nothing to denoise and is returned unchanged (the report's
@@ -90,6 +88,7 @@ struct Normal_filter_settings
 struct Filter_report
 {
   std::size_t iterations = 0;        ///< Poisson solves a run makes
+  std::string filter;                ///< the normal filter in use (its `description()`)
   std::size_t degenerate_faces = 0;  ///< zero-area faces of the input (identity map, zero weight)
   std::size_t components = 0;        ///< connected components
   std::size_t moved_vertices = 0;    ///< vertices free to move (not constrained, on a region face)
@@ -114,12 +113,7 @@ struct Filter_report
 inline void check_filter_settings(const Normal_filter_settings& s)
 {
   auto bad = [](const std::string& what) { throw Invalid_input("normal filter: " + what); };
-  if(!(s.sigma_f > 0.0 && std::isfinite(s.sigma_f))) bad("sigma_f must be positive and finite, got " + internal::number_text(s.sigma_f));
-  if(s.bilateral && !(s.sigma_g > 0.0 && std::isfinite(s.sigma_g)))
-    bad("sigma_g must be positive and finite, got " + internal::number_text(s.sigma_g));
-  if(s.rings < 0) bad("rings must be 0 (neighbourhood by distance) or positive, got " + std::to_string(s.rings));
-  if(s.normal_iterations < 1) bad("normal_iterations must be at least 1, got " + std::to_string(s.normal_iterations));
-  if(s.iterations < 1) bad("number_of_iterations must be at least 1, got " + std::to_string(s.iterations));
+  if(s.iterations < 0) bad("number_of_iterations must be at least 1 (or 0: the filter's choice), got " + std::to_string(s.iterations));
   if(!(s.clean_feature_angle >= 0.0 && s.clean_feature_angle <= 3.14159265358979323846))
     bad("clean_feature_angle must be in [0, pi], got " + internal::number_text(s.clean_feature_angle));
   if(s.anchoring == Anchoring::Screened && !(s.screening_weight > 0.0 && std::isfinite(s.screening_weight)))

@@ -21,6 +21,7 @@
 #include <Poisson_mesh_editing/internal/named_parameters.h>
 #include <Poisson_mesh_editing/internal/unfolding.h>
 #include <Poisson_mesh_editing/merge_settings.h>
+#include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -445,7 +446,8 @@ private:
       region[f] = depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 || depth[std::size_t(t[2])] >= 0;
     }
     Normal_filter_settings fs;
-    fs.bilateral = false;
+    fs.filter = std::make_shared<Gaussian_normal_filter>();
+    fs.face_map = Face_map::Rotation; // as measured in doc/merging.md
     fs.iterations = m_.settings.seam_smoothing_iterations;
     fs.anchoring = Anchoring::Constrained;
     m_.report.smoothed_faces = std::size_t(std::count(region.begin(), region.end(), 1));

@@ -84,7 +84,10 @@ expect_ok "compare the result" "$compare" denoised.off flat.off
 expect_true "normal error 4 times lower" awk -v a="$(field mean_normal_angle_deg)" -v b="$noisy_error" 'BEGIN { exit !(4 * a < b) }'
 expect_ok "smooth, OBJ out" "$denoise" bumpy.off -o smoothed.obj --smooth --iterations 3
 expect_true "smoothed file written" test -s "$work/smoothed.obj"
-expect_ok "every option" "$denoise" bumpy.off -o opts.ply --sigma-f 1.5 --sigma-g 0.1 --iterations 2 --normal-passes 2 --rings 2 --guidance own --anchoring constrained
+expect_ok "every option" "$denoise" bumpy.off -o opts.ply --filter bilateral --sigma-f 1.5 --sigma-g 0.1 --iterations 2 --normal-passes 2 --rings 2 --face-map rotation --anchoring constrained
+expect_true "every option: the filter said" grep -q "^pme_denoise: filter bilateral (sigma_s 1.5, sigma_r 0.1 pi, 2 passes)$" "$work/err.txt"
+expect_ok "the default filter says what it chose" "$denoise" bumpy.off -o auto.off
+expect_true "automatic: the choice and its reason" grep -q "^pme_denoise: filter automatic: guided .*iterations: .*% of edges flat)$" "$work/err.txt"
 # The solvers by name: conjugate gradients say so on stderr, and every
 # solver gives the default's result (to the CG tolerance; the grid is the
 # unit square).
@@ -123,10 +126,15 @@ expect_error "no output" "" "$denoise" bumpy.off
 expect_error "unknown output type" out.xyz "$denoise" bumpy.off -o out.xyz
 expect_error "sigma-f zero" out.off "$denoise" bumpy.off -o out.off --sigma-f 0
 expect_error "sigma-g negative" out.off "$denoise" bumpy.off -o out.off --sigma-g -0.2
-expect_error "zero iterations" out.off "$denoise" bumpy.off -o out.off --iterations 0
+expect_error "negative iterations" out.off "$denoise" bumpy.off -o out.off --iterations -1
 expect_error "not a number" out.off "$denoise" bumpy.off -o out.off --sigma-f abc
 expect_error "bad anchoring" out.off "$denoise" bumpy.off -o out.off --anchoring pinned
-expect_error "bad guidance" out.off "$denoise" bumpy.off -o out.off --guidance none
+expect_error "unknown filter" out.off "$denoise" bumpy.off -o out.off --filter l1
+expect_true "unknown filter: the names listed" grep -q "unknown filter 'l1' (the filters: auto, guided, bilateral, gaussian)" "$work/err.txt"
+expect_error "the automatic filter takes no sigma" out.off "$denoise" bumpy.off -o out.off --sigma-g 0.1
+expect_true "automatic: the option to use" grep -q "use --filter guided, bilateral or gaussian" "$work/err.txt"
+expect_error "--smooth with another filter" out.off "$denoise" bumpy.off -o out.off --smooth --filter guided
+expect_error "bad face map" out.off "$denoise" bumpy.off -o out.off --face-map shear
 expect_error "two inputs" out.off "$denoise" bumpy.off flat.off -o out.off
 expect_error "unknown option" out.off "$denoise" bumpy.off -o out.off --bogus
 expect_ok "compare: different connectivity, by the surfaces" "$compare" tet.off tet_other.off

@@ -26,6 +26,7 @@ enum sigma_f_t { sigma_f };
 enum sigma_g_t { sigma_g };
 enum neighborhood_rings_t { neighborhood_rings };
 enum filter_settings_t { filter_settings };
+enum normal_filter_t { normal_filter };
 enum deformation_settings_t { deformation_settings };
 enum propagation_settings_t { propagation_settings };
 enum merge_settings_t { merge_settings };
@@ -81,20 +82,27 @@ PME_ADD_NAMED_PARAMETER(anchor_vertex)
 PME_ADD_NAMED_PARAMETER(domain_mesh)
 /// \ingroup PkgPoissonMeshEditingNamedParameters
 /// `sigma_f(x)`: the spatial sigma of the normal filter, in units of the
-/// mean edge length (`denoise_by_normals`, `smooth_by_normals`).
+/// mean edge length (`denoise_by_normals`, `smooth_by_normals`); given to
+/// `denoise_by_normals`, it chooses `Guided_normal_filter` with it.
 PME_ADD_NAMED_PARAMETER(sigma_f)
 /// \ingroup PkgPoissonMeshEditingNamedParameters
-/// `sigma_g(x)`: the normal-angle sigma of the bilateral normal filter, in
-/// radians (`denoise_by_normals`).
+/// `sigma_g(x)`: the normal-angle (range) sigma of the guided normal filter, in
+/// radians (`denoise_by_normals`; it chooses `Guided_normal_filter` with it).
 PME_ADD_NAMED_PARAMETER(sigma_g)
 /// \ingroup PkgPoissonMeshEditingNamedParameters
 /// `neighborhood_rings(k)`: filter over the faces within `k` edge-rings
 /// instead of within a distance (`denoise_by_normals`, `smooth_by_normals`).
 PME_ADD_NAMED_PARAMETER(neighborhood_rings)
 /// \ingroup PkgPoissonMeshEditingNamedParameters
-/// `filter_settings(s)`: a whole `Normal_filter_settings` (anchoring,
-/// guidance, passes ...); the other filter parameters override its fields.
+/// `filter_settings(s)`: a whole `Normal_filter_settings` (filter,
+/// iterations, anchoring ...); the other filter parameters override its fields.
 PME_ADD_NAMED_PARAMETER(filter_settings)
+/// \ingroup PkgPoissonMeshEditingNamedParameters
+/// `normal_filter(f)`: the normal filter of `denoise_by_normals` and
+/// `smooth_by_normals`, a model of `Normal_filter` (by value) or a
+/// `std::shared_ptr` to one (default: `Automatic_normal_filter` for
+/// denoising, `Gaussian_normal_filter` for smoothing).
+PME_ADD_NAMED_PARAMETER(normal_filter)
 /// \ingroup PkgPoissonMeshEditingNamedParameters
 /// `deformation_settings(s)`: a `Deformation_settings` (editing mode,
 /// quaternion averaging, distance method) for `deform_by_boundary_conditions`.

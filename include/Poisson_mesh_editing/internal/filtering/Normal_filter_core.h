@@ -6,9 +6,10 @@
 // The normal filter on index arrays (Yu et al. 2004, 4.3): it knows no mesh
 // type. `Normal_driven_filter` reads a mesh into it; merging runs it on the
 // stitched arrays to smooth the seam. How it chooses its per-face maps:
-// filter the face normals (bilateral, or Gaussian on distance only), then
-// each face's map is the minimal rotation taking its normal onto the
-// filtered one; one Poisson solve per iteration puts the faces together.
+// filter the face normals (by any `Normal_filter`), then each face's map is
+// its projection onto the plane of its filtered normal (or the paper's
+// minimal rotation taking its normal onto the filtered one); one Poisson
+// solve per iteration puts the faces together.
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
@@ -17,18 +18,13 @@
 #include <Poisson_mesh_editing/filter_settings.h>
 #include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/normal_filters/Automatic_normal_filter.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <Eigen/Core>
-
-#ifdef PME_HAS_TBB
-#include <tbb/blocked_range.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -102,11 +98,20 @@ public:
     auto prepare_filter = [this] {
       adjacency_ = face_adjacency_lists(F_);
       build_patches();
-      report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
+      domain_.faces = &F_;
+      domain_.edge_neighbours = &adjacency_;
+      domain_.vertex_neighbours = &patches_;
+      domain_.in_region = &in_region_;
+      domain_.mean_edge_length = mean_edge_;
+      // The automatic filter's test runs in the buffers the first iteration
+      // then uses (its geometry is the first iteration's): no second set
+      // of per-face buffers beside them.
+      auto ws = std::make_unique<Prepared_buffers>();
+      choose_filter(ws->filter);
+      report_.clean_input = is_clean_input();
       if(clean()) return;
       // Its buffers are kept for the first run(), which would otherwise
       // allocate them again and fault their pages in anew.
-      auto ws = std::make_unique<Prepared_buffers>();
       iteration_rhs(X0_, ws->filter, ws->guidance, first_rhs_);
       prepared_buffers_ = std::move(ws);
     };
@@ -124,6 +129,7 @@ public:
     report_.mean_edge_length = mean_edge_;
     report_.solver = solver_->solver_description();
     report_.moved_vertices = std::size_t(std::count(fixed.begin(), fixed.end(), false));
+    report_.filter = filter_->description();
   }
 
   Normal_filter_core(const Normal_filter_core&) = delete;
@@ -136,7 +142,7 @@ public:
     Point_matrix X;
     internal::resize_large(X, X0_.rows(), 3);
     X = X0_;
-    const std::size_t total = std::size_t(settings_.iterations);
+    const std::size_t total = iterations();
     if(clean())
     {
       if(progress) progress(total, total);
@@ -165,11 +171,15 @@ public:
   std::vector<Eigen::Vector3d> filter_normals(const Point_matrix& X) const
   {
     Workspace ws;
-    face_normals(X, F_, ws.input);
-    std::vector<Eigen::Vector3d> filtered;
-    filter_from(X, ws.input, ws, filtered);
+    ws.geometry.compute(X, F_);
+    std::vector<Eigen::Vector3d> filtered = ws.geometry.normal;
+    filter_->filter(domain_, ws.geometry, filtered, ws.filter);
     return filtered;
   }
+
+  // The filter in use (the settings' or, if they leave it, the one chosen
+  // from the input).
+  const Normal_filter& normal_filter() const { return *filter_; }
 
   const Normal_filter_settings& settings() const { return settings_; }
 
@@ -185,13 +195,16 @@ public:
       first_rhs_.resize(0, 0); // computed with the old settings
     }
     settings_ = s;
-    report_.clean_input = settings_.bilateral && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
+    Workspace ws;
+    choose_filter(ws);
+    report_.filter = filter_->description();
+    report_.clean_input = is_clean_input();
   }
 
   Filter_report report() const
   {
     Filter_report r = report_;
-    r.iterations = clean() ? 0 : std::size_t(settings_.iterations);
+    r.iterations = clean() ? 0 : iterations();
     return r;
   }
 
@@ -227,62 +240,34 @@ public:
   }
 
 private:
-  // What a neighbour's distance test and weight read of a face.
-  struct Face_site
-  {
-    double x, y, z, area; // centroid, area
-  };
-  struct Face_normals
-  {
-    double nx, ny, nz; // the normal, summed
-    double rx, ry, rz; // the normal its range weight compares (the patch guidance, or itself)
-  };
-
-  // A thread's scratch space for the neighbourhood search: the members
-  // gathered and their scaled squared distances.
-  struct Face_scratch
-  {
-    std::vector<std::uint32_t> stamp;
-    std::vector<int> member;
-    std::vector<double> scaled;
-    std::uint32_t tag = 0;
-    std::uint32_t next_tag()
-    {
-      if(++tag == 0)
-      {
-        std::fill(stamp.begin(), stamp.end(), 0u);
-        tag = 1;
-      }
-      return tag;
-    }
-    void push(std::size_t& count, int face, double d2)
-    {
-      if(count == member.size())
-      {
-        member.resize(2 * count + 64);
-        scaled.resize(2 * count + 64);
-      }
-      member[count] = face;
-      scaled[count] = d2;
-      ++count;
-    }
-  };
-
-  // The buffers of filter_from(), kept by a caller that filters again.
+  // The buffers of an iteration, kept by a caller that filters again.
   struct Workspace
   {
-    std::vector<Face_site> site;
-    std::vector<Face_normals> normals;
-    // an iteration's face normals and their filtered values (kept, as the
-    // rest, so that a later iteration finds their pages in place)
-    std::vector<Eigen::Vector3d> input, filtered;
-    std::vector<Eigen::Vector3d> next, guide, mean, small_mean;
-    std::vector<double> spread, small_spread;
-#ifdef PME_HAS_TBB
-    std::unique_ptr<tbb::enumerable_thread_specific<Face_scratch>> scratch; // per thread
-#endif
-    Face_scratch serial;
+    Face_geometry geometry;
+    std::vector<Eigen::Vector3d> filtered;
+    Normal_filter_workspace filter;
   };
+
+  std::size_t iterations() const
+  {
+    return std::size_t(settings_.iterations > 0 ? settings_.iterations : filter_->preferred_iterations());
+  }
+
+  // The filter: the settings', or the default automatic one; then the one
+  // it chooses for this input (in the buffers `ws`).
+  void choose_filter(Workspace& ws)
+  {
+    std::shared_ptr<const Normal_filter> f = settings_.filter;
+    if(!f) f = std::make_shared<Automatic_normal_filter>();
+    ws.geometry.compute(X0_, F_);
+    std::shared_ptr<const Normal_filter> chosen = f->choose(domain_, ws.geometry, ws.filter);
+    filter_ = chosen ? chosen : f;
+  }
+
+  bool is_clean_input() const
+  {
+    return filter_->keeps_sharp_features() && settings_.clean_feature_angle > 0.0 && is_clean_piecewise_planar();
+  }
 
   std::size_t n() const { return std::size_t(X0_.rows()); }
 
@@ -292,16 +277,29 @@ private:
   void iteration_rhs(const Point_matrix& X, Workspace& ws, Face_map_guidance::Workspace& guidance,
                      Eigen::MatrixXd& rhs) const
   {
-    face_normals(X, F_, ws.input);
-    filter_from(X, ws.input, ws, ws.filtered);
-    const std::vector<Eigen::Vector3d>& n0 = ws.input;
+    ws.geometry.compute(X, F_);
+    ws.filtered = ws.geometry.normal;
+    filter_->filter(domain_, ws.geometry, ws.filtered, ws.filter);
+    const std::vector<Eigen::Vector3d>& n0 = ws.geometry.normal;
     const std::vector<Eigen::Vector3d>& target = ws.filtered;
     internal::resize_large(rhs, Eigen::Index(n()), 3);
     rhs.setZero();
     add_guidance_divergence(*ops_, X, [&](std::size_t f) -> Eigen::Matrix3d {
       if(!in_region_[f] || n0[f].squaredNorm() == 0.0 || target[f].squaredNorm() == 0.0)
         return Eigen::Matrix3d::Identity();
-      return minimal_rotation(n0[f], target[f]);
+      // Projection onto the plane of the filtered normal (our default; see
+      // Face_map): the least change of the face's edges that makes them
+      // orthogonal to it, and the area the face had before noise tilted it.
+      // Between 60 and 45 degrees apart the map goes from the rotation to
+      // the projection linearly, so that it is continuous in the normals
+      // (a switch made results depend on rounding: a face near the switch
+      // took either map).
+      const double d = n0[f].dot(target[f]);
+      if(settings_.face_map == Face_map::Rotation || d <= 0.5) return minimal_rotation(n0[f], target[f]);
+      const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - target[f] * target[f].transpose();
+      const double w = std::min(1.0, (d - 0.5) / (std::sqrt(0.5) - 0.5));
+      if(w >= 1.0) return P;
+      return Eigen::Matrix3d(w * P + (1.0 - w) * minimal_rotation(n0[f], target[f]));
     }, rhs, 0, guidance);
   }
 
@@ -360,188 +358,6 @@ private:
     return true;
   }
 
-  // filter_normals(X) from the unit normals `input` of X, already
-  // computed, into `normals` (which may be ws.filtered, but no other of
-  // ws's buffers: the passes swap it with ws.next).
-  void filter_from(const Point_matrix& X, const std::vector<Eigen::Vector3d>& input, Workspace& ws,
-                   std::vector<Eigen::Vector3d>& normals) const
-  {
-    internal::reserve_large(normals, input.size());
-    normals.assign(input.begin(), input.end());
-    const std::vector<Triangle>& F = F_;
-    const std::size_t nf = F.size();
-    // Per face, what a neighbour's test and weight read, packed: the
-    // centroid and area in one 32-byte record (the normal and its range
-    // reference in another, below): one or two cache lines per neighbour.
-    std::vector<Face_site>& site = ws.site;
-    internal::resize_large(site, nf);
-    for_each_face(nf, [&](std::size_t f) {
-      const Triangle& t = F[f];
-      const Eigen::Vector3d c = (X.row(t[0]) + X.row(t[1]) + X.row(t[2])).transpose() / 3.0;
-      site[f] = {c.x(), c.y(), c.z(), 0.5 * (X.row(t[1]) - X.row(t[0])).cross(X.row(t[2]) - X.row(t[0])).norm()};
-    });
-    const double sf = settings_.sigma_f * mean_edge_;
-    const double radius2 = 4.0 * sf * sf; // the neighbourhood: centroids within 2 sigma_f
-    const double inv2f = 1.0 / (2.0 * sf * sf);
-    const double inv2g = 1.0 / (2.0 * settings_.sigma_g * settings_.sigma_g);
-    const bool patch = settings_.bilateral && settings_.guidance == Range_guidance::Patch_normals;
-    // With patch guidance both Gaussians are cut off at two sigmas: a face
-    // then ignores the faces across a feature sharper than 2 sigma_g (72
-    // degrees by default), and a clean mesh with such features is a fixed
-    // point of the filter. With the faces' own normals the range Gaussian
-    // is the paper's, not cut: on strong noise nearly every neighbour is
-    // beyond 2 sigma_g, and a cut would leave the noise in place.
-    const double cutoff_angle = patch ? 2.0 * settings_.sigma_g : 4.0;
-    const double min_cosine = cutoff_angle >= 3.14159265358979323846 ? -2.0 : std::cos(cutoff_angle);
-    // The weights by table: exp(-x) for the spatial term (x <= 2 inside the
-    // radius) and exp(-acos(c)^2 / 2 sigma_g^2) for the range term, both
-    // smooth where they matter (acos(c)^2 is analytic at c = 1), linearly
-    // interpolated between 8,192 samples: error below 1e-7 on a filtered normal, in
-    // place of an acos and an exp per pair (about 40 pairs per face).
-    const Weight_table spatial(0.0, 2.0, [](double x) { return std::exp(-x); });
-    // (a dot product of unit vectors may pass 1 or -1 by rounding: it is
-    // clamped, not given a margin, since the weight has a kink there and
-    // an interval across it would be off by 1e-4 for the nearest normals)
-    const Weight_table range(-1.0, 1.0, [inv2g](double c) {
-      const double a = std::acos(std::max(-1.0, std::min(1.0, c)));
-      return std::exp(-a * a * inv2g);
-    });
-
-    std::vector<Face_normals>& nr = ws.normals;
-    std::vector<Eigen::Vector3d>& next = ws.next;
-    internal::resize_large(nr, nf);
-    internal::resize_large(next, nf);
-    for(int pass = 0; pass < settings_.normal_iterations; ++pass)
-    {
-      if(patch) patch_guidance(normals, ws);
-      const std::vector<Eigen::Vector3d>& ref = patch ? ws.guide : normals;
-      for_each_face(nf, [&](std::size_t f) {
-        nr[f] = {normals[f].x(), normals[f].y(), normals[f].z(), ref[f].x(), ref[f].y(), ref[f].z()};
-      });
-      // Each face gathers its neighbourhood (within `rings` edge-rings, or
-      // the faces whose centroid lies within the radius, grown over shared
-      // edges, so a facing sheet nearby in space but far along the surface
-      // does not count), keeping each member's scaled squared distance;
-      // then sums the members' weighted normals in the order gathered.
-      // `stamp` marks the faces seen (per thread).
-      const bool bilateral = settings_.bilateral;
-      const int rings = settings_.rings;
-      const std::uint32_t* adj_start = adjacency_.start.data();
-      const int* adj_items = adjacency_.items.data();
-      const char* in_region = in_region_.data();
-      const Face_site* S = site.data();
-      const Face_normals* N = nr.data();
-      for_each_face_with_scratch(nf, ws, [&, S, N, adj_start, adj_items, in_region, bilateral, rings, radius2, inv2f,
-                                      min_cosine](std::size_t i, Face_scratch& scratch) {
-        next[i] = normals[i];
-        if(normals[i].squaredNorm() == 0.0 || !in_region[i]) return;
-        const std::uint32_t tag = scratch.next_tag();
-        std::uint32_t* stamp = scratch.stamp.data();
-        const double cx = S[i].x, cy = S[i].y, cz = S[i].z;
-        std::size_t count = 0;
-        scratch.push(count, int(i), 0.0);
-        stamp[i] = tag;
-        std::size_t ring_begin = 0;
-        for(int ring = 1; ring_begin < count; ++ring)
-        {
-          const std::size_t ring_end = count;
-          if(rings != 0 && ring > rings) break; // the last ring is in; it does not grow
-          for(std::size_t q = ring_begin; q < ring_end; ++q)
-          {
-            const std::size_t j = std::size_t(scratch.member[q]);
-            for(std::uint32_t k = adj_start[j]; k < adj_start[j + 1]; ++k)
-            {
-              const std::size_t g = std::size_t(adj_items[k]);
-              if(stamp[g] == tag) continue;
-              stamp[g] = tag;
-              const double dx = S[g].x - cx, dy = S[g].y - cy, dz = S[g].z - cz;
-              const double r2 = dx * dx + dy * dy + dz * dz;
-              if(rings == 0 && r2 > radius2) continue;
-              scratch.push(count, int(g), r2 * inv2f);
-            }
-          }
-          ring_begin = ring_end;
-        }
-        const int* member = scratch.member.data();
-        const double* scaled = scratch.scaled.data();
-        const double rx = N[i].rx, ry = N[i].ry, rz = N[i].rz;
-        double ax = 0.0, ay = 0.0, az = 0.0;
-        for(std::size_t q = 0; q < count; ++q)
-        {
-          const std::size_t j = std::size_t(member[q]);
-          const double d2 = scaled[q];
-          double w = S[j].area * (d2 <= 2.0 ? spatial(d2) : std::exp(-d2));
-          const Face_normals& m = N[j];
-          if(bilateral)
-          {
-            const double c = rx * m.rx + ry * m.ry + rz * m.rz;
-            w = c < min_cosine ? 0.0 : w * range(std::max(-1.0, std::min(1.0, c)));
-          }
-          ax += w * m.nx;
-          ay += w * m.ny;
-          az += w * m.nz;
-        }
-        const Eigen::Vector3d acc(ax, ay, az);
-        const double l = acc.norm();
-        if(l > 0.0) next[i] = acc / l;
-      });
-      normals.swap(next);
-    }
-  }
-
-  // A function on [lo, hi] sampled at 8,193 points, linearly interpolated.
-  class Weight_table
-  {
-  public:
-    template <class Function>
-    Weight_table(double lo, double hi, const Function& f) : lo_(lo), scale_(double(size) / (hi - lo)), value_(size + 2)
-    {
-      for(std::size_t k = 0; k <= size; ++k) value_[k] = f(lo + double(k) / scale_);
-      value_[size + 1] = value_[size];
-    }
-    // x in [lo, hi] (not checked: the callers' arguments are in range by construction)
-    double operator()(double x) const
-    {
-      const double u = (x - lo_) * scale_;
-      const int k = int(u);
-      const double r = u - double(k);
-      const double* v = value_.data() + k;
-      return v[0] + r * (v[1] - v[0]);
-    }
-
-  private:
-    static constexpr std::size_t size = 8192;
-    double lo_, scale_;
-    std::vector<double> value_;
-  };
-
-  // body(i, scratch) for every face, in parallel on large meshes, with one
-  // scratch space per thread (kept in `ws`).
-  template <class Body>
-  void for_each_face_with_scratch(std::size_t nf, Workspace& ws, const Body& body) const
-  {
-    auto make = [nf] {
-      Face_scratch s;
-      internal::assign_large(s.stamp, nf, 0u);
-      s.member.resize(256);
-      s.scaled.resize(256);
-      return s;
-    };
-#ifdef PME_HAS_TBB
-    if(nf >= internal::parallel_threshold)
-    {
-      if(!ws.scratch) ws.scratch = std::make_unique<tbb::enumerable_thread_specific<Face_scratch>>(make);
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nf, 1024), [&](const tbb::blocked_range<std::size_t>& r) {
-        Face_scratch& s = ws.scratch->local();
-        for(std::size_t i = r.begin(); i != r.end(); ++i) body(i, s);
-      });
-      return;
-    }
-#endif
-    if(ws.serial.stamp.size() != nf) ws.serial = make();
-    for(std::size_t i = 0; i < nf; ++i) body(i, ws.serial);
-  }
-
   // Patch of face f: the faces sharing a vertex with f (f included), in
   // one array.
   void build_patches()
@@ -565,57 +381,6 @@ private:
     patches_.sort_unique();
   }
 
-  // Guidance normal of each face: the area-weighted mean normal of the
-  // most consistent patch (smallest spread of normals) among the
-  // patches containing the face. Candidates: the vertex-ring patches of the
-  // faces it shares a vertex with, and the edge-ring patches (a face and its
-  // edge neighbours) of the face and its edge neighbours. The second kind
-  // matters where all three corners of a face lie on a sharp edge (a cube's
-  // corner triangles): every vertex-ring patch through it then straddles the
-  // edge, but an edge-ring patch on its own side does not. Being smaller, an
-  // edge-ring patch is used only when it is far more consistent.
-  // The result is ws.guide; the areas are ws.site's.
-  void patch_guidance(const std::vector<Eigen::Vector3d>& normals, Workspace& ws) const
-  {
-    const std::size_t nf = normals.size();
-    const std::vector<Face_site>& site = ws.site;
-    std::vector<double>& spread = ws.spread;
-    std::vector<double>& small_spread = ws.small_spread;
-    std::vector<Eigen::Vector3d>& mean = ws.mean;
-    std::vector<Eigen::Vector3d>& small_mean = ws.small_mean;
-    std::vector<Eigen::Vector3d>& guide = ws.guide;
-    for(std::vector<double>* v : {&spread, &small_spread}) internal::resize_large(*v, nf);
-    for(std::vector<Eigen::Vector3d>* v : {&mean, &small_mean, &guide}) internal::resize_large(*v, nf);
-    // Spread of a patch: the largest squared distance of a member's normal
-    // from the patch's mean normal (linear in the patch size, so a vertex of
-    // high valence costs no more than its faces).
-    auto measure = [&](std::size_t k, const Flat_lists::Range& P, double& worst, Eigen::Vector3d& m) {
-      m = site[k].area * normals[k];
-      for(int q : P)
-        if(std::size_t(q) != k) m += site[std::size_t(q)].area * normals[std::size_t(q)];
-      const double l = m.norm();
-      m = l > 0.0 ? Eigen::Vector3d(m / l) : normals[k];
-      worst = (normals[k] - m).squaredNorm();
-      for(int q : P) worst = std::max(worst, (normals[std::size_t(q)] - m).squaredNorm());
-    };
-    for_each_face(nf, [&](std::size_t k) {
-      measure(k, patches_[k], spread[k], mean[k]);
-      measure(k, adjacency_[k], small_spread[k], small_mean[k]);
-    });
-    for_each_face(nf, [&](std::size_t i) {
-      std::size_t best = i;
-      for(int k : patches_[i])
-        if(spread[std::size_t(k)] < spread[best]) best = std::size_t(k);
-      guide[i] = mean[best];
-      // A smaller patch has a smaller spread by its size alone; it is taken
-      // only if it is much more consistent (a quarter of the squared spread).
-      std::size_t small = i;
-      for(int k : adjacency_[i])
-        if(small_spread[std::size_t(k)] < small_spread[small]) small = std::size_t(k);
-      if(small_spread[small] < 0.25 * spread[best]) guide[i] = small_mean[small];
-    });
-  }
-
   // body(i) for every face, in parallel on large meshes; each body writes
   // only its own face's entries, so results do not depend on the threads.
   template <class Body>
@@ -628,6 +393,8 @@ private:
   std::unique_ptr<Discrete_operators> ops_;
   Flat_lists adjacency_; // the faces sharing an edge with each face
   Flat_lists patches_;   // the faces sharing a vertex with each face
+  Normal_filter_domain domain_;
+  std::shared_ptr<const Normal_filter> filter_;
   double mean_edge_ = 0.0;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
   Filter_report report_;
