@@ -682,6 +682,23 @@ TEST_CASE("the normal filter is a strategy: a user's filter, the list by name, t
   CHECK(r.iterations == 5); // the concept's preferred_iterations()
   CHECK(max_row_distance(points_of(m), X0) < 1e-9);
 
+  // The class honours the one-call functions' parameters too; a fractional
+  // count is refused, not truncated.
+  {
+    const Surface_mesh n = make_mesh<Surface_mesh>(noisy);
+    const PME::Normal_driven_filter<Surface_mesh> by_np(
+      n, PME::parameters::normal_filter(Identity_filter(), CGAL::parameters::number_of_iterations(3)));
+    CHECK(by_np.report().iterations == 3);
+    CHECK(by_np.report().filter == "identity");
+    const PME::Normal_driven_filter<Surface_mesh> guided(n, PME::parameters::sigma_g(0.1));
+    CHECK(guided.report().filter.find("guided (sigma_s 1, sigma_r 0.0318") == 0);
+    CHECK_THROWS_WITH(PME::Normal_driven_filter<Surface_mesh>(n, CGAL::parameters::number_of_iterations(2.7)),
+                      Catch::Contains("whole number"));
+    Surface_mesh w = n;
+    CHECK_THROWS_WITH(PME::denoise_by_normals(w, CGAL::parameters::number_of_iterations(2.7)),
+                      Catch::Contains("whole number of at least 1, got 2.7"));
+  }
+
   // The list: every name makes its filter; an unknown one is refused with the names.
   for(const PME::Normal_filter_entry& e : PME::normal_filter_list()) CHECK(PME::make_normal_filter(e.name) != nullptr);
   CHECK_THROWS_WITH(PME::make_normal_filter("l1"), Catch::Contains("auto, guided, bilateral, gaussian"));

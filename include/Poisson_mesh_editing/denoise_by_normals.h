@@ -32,6 +32,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,6 +41,70 @@
 #include <vector>
 
 namespace Poisson_mesh_editing {
+
+namespace internal {
+
+// A `normal_filter` parameter as a shared pointer: a model by value is copied.
+template <class Filter>
+std::shared_ptr<const Normal_filter> shared_filter(const std::shared_ptr<Filter>& f)
+{
+  return f;
+}
+template <class Filter>
+std::shared_ptr<const Normal_filter> shared_filter(const Filter& f)
+{
+  static_assert(std::is_base_of<Normal_filter, Filter>::value, "normal_filter: a model of Normal_filter");
+  return std::make_shared<Filter>(f);
+}
+
+// The settings a one-call function reads from its named parameters:
+// `PME::parameters::filter_settings(s)` as the base, then CGAL's
+// `number_of_iterations` and our `normal_filter`; `sigma_f`, `sigma_g` and
+// `neighborhood_rings` choose the guided filter (smoothing: the Gaussian)
+// with those parameters, the others at their defaults.
+template <class NamedParameters>
+Normal_filter_settings settings_from(const NamedParameters& np, bool smoothing)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  Normal_filter_settings s = choose_parameter(get_parameter(np, internal_np::filter_settings), Normal_filter_settings());
+  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::number_of_iterations_t>::value)
+  {
+    // Taken as given: a fractional count is refused, not truncated.
+    const double k = double(get_parameter(np, CGAL::internal_np::number_of_iterations));
+    if(!(k >= 1.0 && k <= 1e9 && k == std::floor(k)))
+      throw Invalid_input("normal filter: number_of_iterations must be a whole number of at least 1, got " +
+                          internal::number_text(k));
+    s.iterations = int(k);
+  }
+  constexpr bool sigma_f_given = !is_default_parameter<NamedParameters, internal_np::sigma_f_t>::value;
+  constexpr bool sigma_g_given = !is_default_parameter<NamedParameters, internal_np::sigma_g_t>::value;
+  constexpr bool rings_given = !is_default_parameter<NamedParameters, internal_np::neighborhood_rings_t>::value;
+  constexpr bool filter_given = !is_default_parameter<NamedParameters, internal_np::normal_filter_t>::value;
+  if constexpr(filter_given) s.filter = internal::shared_filter(get_parameter(np, internal_np::normal_filter));
+  if(smoothing && !filter_given)
+  {
+    Gaussian_normal_filter::Parameters p;
+    p.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_f), p.sigma_s);
+    p.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), p.rings);
+    s.filter = std::make_shared<Gaussian_normal_filter>(p);
+  }
+  else if(sigma_f_given || sigma_g_given || rings_given)
+  {
+    if(filter_given)
+      throw Invalid_input("normal filter: sigma_f, sigma_g and neighborhood_rings set the guided filter's parameters; "
+                          "with normal_filter, give them to its constructor");
+    Guided_normal_filter::Parameters p;
+    p.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_f), p.sigma_s);
+    p.sigma_r = choose_parameter(get_parameter(np, internal_np::sigma_g), p.sigma_r);
+    p.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), p.rings);
+    s.filter = std::make_shared<Guided_normal_filter>(p);
+  }
+  return s;
+}
+
+} // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// Normal-driven filtering of one triangle mesh, keeping its factorization
@@ -69,7 +134,9 @@ public:
 
   /// Reads the whole of `tm` and factors the system, in CGAL's form: the
   /// settings as the named parameter `PME::parameters::filter_settings(s)`
-  /// (default `Normal_filter_settings()`) beside the maps below.
+  /// (default `Normal_filter_settings()`), and the parameters of
+  /// `denoise_by_normals()` (`normal_filter`, `number_of_iterations`,
+  /// `sigma_f`, `sigma_g`, `neighborhood_rings`) over it, beside the maps below.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Normal_driven_filter(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
     : Normal_driven_filter(tm, settings_of(np), np)
@@ -196,11 +263,13 @@ public:
   static void check_settings(const Normal_filter_settings& s) { check_filter_settings(s); }
 
 private:
+  // The settings of a pack: `filter_settings(s)`, then the filter
+  // parameters the one-call functions take (`normal_filter`,
+  // `number_of_iterations`, `sigma_f`, `sigma_g`, `neighborhood_rings`).
   template <class NamedParameters>
   static Normal_filter_settings settings_of(const NamedParameters& np)
   {
-    return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::filter_settings),
-                                              Normal_filter_settings());
+    return internal::settings_from(np, false);
   }
 
   template <class NamedParameters>
@@ -235,63 +304,6 @@ private:
 };
 
 namespace internal {
-
-// A `normal_filter` parameter as a shared pointer: a model by value is copied.
-template <class Filter>
-std::shared_ptr<const Normal_filter> shared_filter(const std::shared_ptr<Filter>& f)
-{
-  return f;
-}
-template <class Filter>
-std::shared_ptr<const Normal_filter> shared_filter(const Filter& f)
-{
-  static_assert(std::is_base_of<Normal_filter, Filter>::value, "normal_filter: a model of Normal_filter");
-  return std::make_shared<Filter>(f);
-}
-
-// The settings a one-call function reads from its named parameters:
-// `PME::parameters::filter_settings(s)` as the base, then CGAL's
-// `number_of_iterations` and our `normal_filter`; `sigma_f`, `sigma_g` and
-// `neighborhood_rings` choose the guided filter (smoothing: the Gaussian)
-// with those parameters, the others at their defaults.
-template <class NamedParameters>
-Normal_filter_settings settings_from(const NamedParameters& np, bool smoothing)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
-  Normal_filter_settings s = choose_parameter(get_parameter(np, internal_np::filter_settings), Normal_filter_settings());
-  if constexpr(!is_default_parameter<NamedParameters, CGAL::internal_np::number_of_iterations_t>::value)
-  {
-    s.iterations = get_parameter(np, CGAL::internal_np::number_of_iterations);
-    if(s.iterations < 1)
-      throw Invalid_input("normal filter: number_of_iterations must be at least 1, got " + std::to_string(s.iterations));
-  }
-  constexpr bool sigma_f_given = !is_default_parameter<NamedParameters, internal_np::sigma_f_t>::value;
-  constexpr bool sigma_g_given = !is_default_parameter<NamedParameters, internal_np::sigma_g_t>::value;
-  constexpr bool rings_given = !is_default_parameter<NamedParameters, internal_np::neighborhood_rings_t>::value;
-  constexpr bool filter_given = !is_default_parameter<NamedParameters, internal_np::normal_filter_t>::value;
-  if constexpr(filter_given) s.filter = internal::shared_filter(get_parameter(np, internal_np::normal_filter));
-  if(smoothing && !filter_given)
-  {
-    Gaussian_normal_filter::Parameters p;
-    p.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_f), p.sigma_s);
-    p.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), p.rings);
-    s.filter = std::make_shared<Gaussian_normal_filter>(p);
-  }
-  else if(sigma_f_given || sigma_g_given || rings_given)
-  {
-    if(filter_given)
-      throw Invalid_input("normal filter: sigma_f, sigma_g and neighborhood_rings set the guided filter's parameters; "
-                          "with normal_filter, give them to its constructor");
-    Guided_normal_filter::Parameters p;
-    p.sigma_s = choose_parameter(get_parameter(np, internal_np::sigma_f), p.sigma_s);
-    p.sigma_r = choose_parameter(get_parameter(np, internal_np::sigma_g), p.sigma_r);
-    p.rings = choose_parameter(get_parameter(np, internal_np::neighborhood_rings), p.rings);
-    s.filter = std::make_shared<Guided_normal_filter>(p);
-  }
-  return s;
-}
 
 template <class TriangleMesh, class NamedParameters>
 using Filter_solver_traits = Solver_traits_of<NamedParameters, Default_solver_traits>;
