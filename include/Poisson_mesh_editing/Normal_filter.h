@@ -396,6 +396,18 @@ inline void self_guided_passes(const Normal_filter_domain& domain, const Face_ge
 
 namespace internal {
 
+// The weights of a filter whose parameters have sigma_s, sigma_r and rings.
+template <class Parameters>
+Joint_bilateral_weights joint_weights(const Parameters& p, double sigma_r, double range_cutoff)
+{
+  Joint_bilateral_weights w;
+  w.sigma_s = p.sigma_s;
+  w.sigma_r = sigma_r;
+  w.range_cutoff = range_cutoff;
+  w.rings = p.rings;
+  return w;
+}
+
 // "NAME (sigma_s S[, sigma_r R pi], P pass[es])", a joint filter's description.
 inline std::string joint_filter_description(const std::string& name, double sigma_s, double sigma_r, int passes)
 {

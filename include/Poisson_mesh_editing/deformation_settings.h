@@ -9,8 +9,7 @@
 /// `Poisson_deformation` and merging.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/geodesic_distances.h>
-#include <Poisson_mesh_editing/rotation_tools.h>
+#include <Poisson_mesh_editing/method_choices.h>
 
 #include <cmath>
 #include <cstddef>

@@ -12,8 +12,9 @@
 // al. (2013) on the engine's operators and factorization.
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
-#include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
+#include <Poisson_mesh_editing/method_choices.h>
+#include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -34,20 +35,6 @@
 
 namespace Poisson_mesh_editing {
 
-/// \ingroup PkgPoissonMeshEditingDeformation
-/// How distances along the mesh are measured.
-enum class Distance_method
-{
-  /// Shortest paths over the mesh edges, weighted by their lengths (Boost
-  /// Graph's Dijkstra): exact on the edge graph, longer than the true
-  /// geodesic by up to about 8% on regular triangulations.
-  Dijkstra,
-  /// The heat method (Crane, Weischedel and Wardetzky 2013), in the form
-  /// of CGAL's `Heat_method_3` direct mode: a smooth approximation of the
-  /// true geodesic distance, two back-substitutions of factorizations
-  /// made once per mesh (with the engine's operators and default solver).
-  Heat_method
-};
 
 /// \ingroup PkgPoissonMeshEditingDeformation
 /// Distances along a triangle mesh given as index arrays, from any set of

@@ -11,6 +11,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
+#include <Poisson_mesh_editing/method_choices.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -315,25 +316,6 @@ inline Eigen::Quaterniond quaternion_average_from_moment(const Eigen::Matrix4d& 
   return out;
 }
 
-/// \ingroup PkgPoissonMeshEditingRotations
-/// How weighted rotations are averaged (within a condition, across
-/// conditions, and over a face's three corners).
-enum class Quaternion_averaging
-{
-  /// The dominant eigenvector of the weighted quaternion moment
-  /// (`weighted_quaternion_average`): independent of order and signs.
-  Order_independent,
-  /// The paper's sequence of slerps in a fixed order (condition order,
-  /// sample order, corner order; `sequential_slerp_average`).
-  Sequential_slerp,
-  /// The weighted geodesic (Karcher) mean (`geodesic_quaternion_average`):
-  /// the rotation minimizing the weighted sum of squared rotation angles to
-  /// the inputs; independent of order and signs. Between two rotations it
-  /// turns in proportion to the weights (their slerp), where the
-  /// eigenvector average leans toward the heavier one: with weights 3/4 and
-  /// 1/4 and 135 degrees apart, it gives 17.1 degrees instead of 33.75.
-  Geodesic
-};
 
 
 namespace internal {

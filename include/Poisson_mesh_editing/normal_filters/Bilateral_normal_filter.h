@@ -57,11 +57,7 @@ public:
   void filter(const Normal_filter_domain& domain, const Face_geometry& geometry, std::vector<Eigen::Vector3d>& normals,
               Normal_filter_workspace& workspace) const override
   {
-    Joint_bilateral_weights w;
-    w.sigma_s = p_.sigma_s;
-    w.sigma_r = p_.sigma_r;
-    w.rings = p_.rings;
-    self_guided_passes(domain, geometry, normals, w, p_.passes, workspace);
+    self_guided_passes(domain, geometry, normals, internal::joint_weights(p_, p_.sigma_r, 4.0), p_.passes, workspace);
   }
 
 private:
@@ -106,11 +102,7 @@ public:
   void filter(const Normal_filter_domain& domain, const Face_geometry& geometry, std::vector<Eigen::Vector3d>& normals,
               Normal_filter_workspace& workspace) const override
   {
-    Joint_bilateral_weights w;
-    w.sigma_s = p_.sigma_s;
-    w.sigma_r = 0.0;
-    w.rings = p_.rings;
-    self_guided_passes(domain, geometry, normals, w, p_.passes, workspace);
+    self_guided_passes(domain, geometry, normals, internal::joint_weights(p_, 0.0, 4.0), p_.passes, workspace);
   }
 
 private:

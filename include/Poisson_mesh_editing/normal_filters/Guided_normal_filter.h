@@ -77,11 +77,8 @@ public:
   void filter(const Normal_filter_domain& domain, const Face_geometry& geometry, std::vector<Eigen::Vector3d>& normals,
               Normal_filter_workspace& workspace) const override
   {
-    Joint_bilateral_weights w;
-    w.sigma_s = p_.sigma_s;
-    w.sigma_r = p_.sigma_r;
-    w.range_cutoff = 2.0 * p_.sigma_r;
-    w.rings = p_.rings;
+    // The range weight cut at two sigmas (see Parameters::sigma_r).
+    const Joint_bilateral_weights w = internal::joint_weights(p_, p_.sigma_r, 2.0 * p_.sigma_r);
     std::vector<Eigen::Vector3d>& guide = workspace.vectors(0);
     std::vector<Eigen::Vector3d>& next = workspace.vectors(1);
     for(int pass = 0; pass < p_.passes; ++pass)
