@@ -9,6 +9,7 @@
 /// the geometry it hands it, and the tools every filter shares (the
 /// neighbourhood of a face, the joint bilateral sum).
 
+#include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/topology.h>
@@ -395,6 +396,21 @@ inline void self_guided_passes(const Normal_filter_domain& domain, const Face_ge
 }
 
 namespace internal {
+
+// Throws Invalid_input naming the first of a joint bilateral filter's
+// parameters out of range (`what`: the filter's name).
+inline void check_joint_parameters(const std::string& what, double sigma_s, double sigma_r, int passes, int rings,
+                                   int iterations)
+{
+  auto bad = [&](const std::string& m) { throw Invalid_input(what + " normal filter: " + m); };
+  if(!(sigma_s > 0.0 && std::isfinite(sigma_s)))
+    bad("sigma_s (sigma_f) must be positive and finite, got " + number_text(sigma_s));
+  if(!(sigma_r > 0.0 && std::isfinite(sigma_r)))
+    bad("sigma_r (sigma_g) must be positive and finite, got " + number_text(sigma_r));
+  if(passes < 1) bad("passes must be at least 1, got " + std::to_string(passes));
+  if(rings < 0) bad("rings must be 0 (neighbourhood by distance) or positive, got " + std::to_string(rings));
+  if(iterations < 1) bad("iterations must be at least 1, got " + std::to_string(iterations));
+}
 
 // The weights of a filter whose parameters have sigma_s, sigma_r and rings.
 template <class Parameters>

@@ -8,7 +8,6 @@
 /// 2011, and Gaussian smoothing of normals: models of `Normal_filter`.
 
 #include <Poisson_mesh_editing/Normal_filter.h>
-#include <Poisson_mesh_editing/normal_filters/Guided_normal_filter.h>
 
 #include <string>
 
@@ -39,8 +38,7 @@ public:
   /// A filter with the parameters `p` (checked: `Invalid_input` naming the first one out of range).
   explicit Bilateral_normal_filter(const Parameters& p) : p_(p)
   {
-    Guided_normal_filter::check_joint_parameters("bilateral", p_.sigma_s, p_.sigma_r, p_.passes, p_.rings,
-                                                 p_.iterations);
+    internal::check_joint_parameters("bilateral", p_.sigma_s, p_.sigma_r, p_.passes, p_.rings, p_.iterations);
   }
 
   /// The parameters.
@@ -84,7 +82,7 @@ public:
   /// A filter with the parameters `p` (checked: `Invalid_input` naming the first one out of range).
   explicit Gaussian_normal_filter(const Parameters& p) : p_(p)
   {
-    Guided_normal_filter::check_joint_parameters("gaussian", p_.sigma_s, 1.0, p_.passes, p_.rings, p_.iterations);
+    internal::check_joint_parameters("gaussian", p_.sigma_s, 1.0, p_.passes, p_.rings, p_.iterations);
   }
 
   /// The parameters.

@@ -58,7 +58,7 @@ public:
   /// A filter with the parameters `p` (checked: `Invalid_input` naming the first one out of range).
   explicit Guided_normal_filter(const Parameters& p) : p_(p)
   {
-    check_joint_parameters("guided", p_.sigma_s, p_.sigma_r, p_.passes, p_.rings, p_.iterations);
+    internal::check_joint_parameters("guided", p_.sigma_s, p_.sigma_r, p_.passes, p_.rings, p_.iterations);
   }
 
   /// The parameters.
@@ -136,19 +136,6 @@ public:
         if(small_score[std::size_t(k)] < small_score[small]) small = std::size_t(k);
       if(small_score[small] < 0.25 * score[best]) guide[i] = small_mean[small];
     });
-  }
-
-  /// Throws `Invalid_input` naming the first of a joint bilateral filter's
-  /// parameters out of range (`what`: the filter's name).
-  static void check_joint_parameters(const std::string& what, double sigma_s, double sigma_r, int passes, int rings,
-                                     int iterations)
-  {
-    auto bad = [&](const std::string& m) { throw Invalid_input(what + " normal filter: " + m); };
-    if(!(sigma_s > 0.0 && std::isfinite(sigma_s))) bad("sigma_s (sigma_f) must be positive and finite, got " + internal::number_text(sigma_s));
-    if(!(sigma_r > 0.0 && std::isfinite(sigma_r))) bad("sigma_r (sigma_g) must be positive and finite, got " + internal::number_text(sigma_r));
-    if(passes < 1) bad("passes must be at least 1, got " + std::to_string(passes));
-    if(rings < 0) bad("rings must be 0 (neighbourhood by distance) or positive, got " + std::to_string(rings));
-    if(iterations < 1) bad("iterations must be at least 1, got " + std::to_string(iterations));
   }
 
 private:

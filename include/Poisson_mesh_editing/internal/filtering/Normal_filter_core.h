@@ -177,10 +177,6 @@ public:
     return filtered;
   }
 
-  // The filter in use (the settings' or, if they leave it, the one chosen
-  // from the input).
-  const Normal_filter& normal_filter() const { return *filter_; }
-
   const Normal_filter_settings& settings() const { return settings_; }
 
   void set_settings(const Normal_filter_settings& s)
@@ -194,10 +190,16 @@ public:
       const std::lock_guard<std::mutex> lock(first_rhs_mutex_);
       first_rhs_.resize(0, 0); // computed with the old settings
     }
+    // The automatic filter's test (five passes) is run again only for
+    // another filter: the iterations or the face maps do not change its choice.
+    const bool same_filter = s.filter == settings_.filter;
     settings_ = s;
-    Workspace ws;
-    choose_filter(ws);
-    report_.filter = filter_->description();
+    if(!same_filter)
+    {
+      Workspace ws;
+      choose_filter(ws);
+      report_.filter = filter_->description();
+    }
     report_.clean_input = is_clean_input();
   }
 
