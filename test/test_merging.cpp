@@ -398,17 +398,28 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   for(const Triangle& t : exact.triangles()) smallest = std::min(smallest, PME::smallest_angle(X.row(t[0]), X.row(t[1]), X.row(t[2])));
   CHECK(smallest > 14.9 * M_PI / 180.0);
   // the vertices added in A's faces (refinement, centres) lie on A's rest
-  // surface, the 24-gon prism: the refinement keeps A's shape
+  // surface, the 24-gon prism, and those added in B's faces on the field:
+  // the refinement keeps both parts' shapes
   std::vector<char> from_input(std::size_t(X.rows()), 0);
   for(std::size_t v = 0; v < tube.points.size(); ++v) from_input[std::size_t(exact.merged_vertex(0, v))] = 1;
   for(std::size_t v = 0; v < field.points.size(); ++v)
     if(exact.merged_vertex(1, v) >= 0) from_input[std::size_t(exact.merged_vertex(1, v))] = 1;
-  std::size_t added = 0;
+  std::vector<int> part_of(std::size_t(X.rows()), -1);
+  for(std::size_t f = 0; f < exact.triangles().size(); ++f)
+    for(int c = 0; c < 3; ++c) part_of[std::size_t(exact.triangles()[f][c])] = exact.face_parts()[f];
+  std::size_t added = 0, added_b = 0;
   for(std::size_t v = exact.report().seam_vertices; v < from_input.size(); ++v)
   {
     if(from_input[v]) continue;
     ++added;
     const Eigen::Vector3d p = exact.rest_points().row(Eigen::Index(v));
+    if(part_of[v] == 1)
+    {
+      ++added_b;
+      CHECK(std::abs(p.z() - height(p.x(), p.y())) < 2e-3); // the field's faces are 0.025 wide
+      CHECK(std::hypot(p.x(), p.y()) > 0.27 * std::cos(M_PI / 24) - 1e-9); // outside the tube's footprint
+      continue;
+    }
     const double r = std::hypot(p.x(), p.y());
     CHECK(r <= 0.27 + 1e-9);
     CHECK(r >= 0.27 * std::cos(M_PI / 24) - 1e-9);
@@ -419,6 +430,7 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
     CHECK(p.z() >= 0.15 - 1e-9);
   }
   CHECK(added == exact.report().refined_vertices + exact.report().centre_vertices);
+  CHECK(added_b > 0); // B's faces are refined too where the seam is denser than B
   // CGAL's corefinement numbers its new vertices by memory address: the result must not depend on it
   std::vector<std::vector<double>> noise;
   for(int k = 0; k < 100; ++k) noise.emplace_back(std::size_t(17 * k + 1), 1.0);
@@ -490,7 +502,10 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
     {
       // on a plane the surfaces meet the same way all around: nothing to follow, the same result
       CHECK(pme_test::max_row_distance(X, Y) < 1e-9);
-      CHECK(lean[1] < 0.1);
+      // (0.06 degrees before the exact cut moved crossings onto B's vertices:
+      // four of its 106 seam vertices stay off the landing curve by a tenth
+      // of an edge, where moving them back would flatten a face)
+      CHECK(lean[1] < 1.0);
     }
     else
     {

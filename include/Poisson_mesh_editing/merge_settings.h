@@ -139,7 +139,7 @@ struct Merge_report
   std::size_t seam_vertices = 0;         ///< vertices of the seam in the result
   std::size_t snapped_pairs = 0;         ///< boundary vertex pairs made one seam vertex
   std::size_t centre_vertices = 0;       ///< vertices added inside faces with several split edges
-  std::size_t refined_vertices = 0;      ///< vertices added by the graded refinement of A's faces at the seam
+  std::size_t refined_vertices = 0;      ///< vertices added by the graded refinement of both parts' faces at the seam
   std::size_t pockets_removed = 0;       ///< face pairs of A and B on the same three seam vertices, removed
   std::size_t cut_faces = 0;             ///< faces of B removed by the cut
   bool exact_cut = false;                ///< B's faces were split along the landing curve

@@ -11,8 +11,10 @@
 // edges. Ours: the band, the removal of the points its diagonals add (one
 // per band quad, not on B's edges), and the sliver snapping (a vertex of B
 // within a fraction of its edge length from the curve, or a crossing that
-// close to the next one, is merged into it by an edge collapse that folds
-// no face). The cut itself is cut_along (seam_tools.h) along this curve.
+// close to the next one or to a vertex of B, is merged into it by an edge
+// collapse that folds no face; a vertex of B that took a crossing's place
+// then goes back onto the curve). The cut itself is cut_along
+// (seam_tools.h) along this curve.
 
 #include <Poisson_mesh_editing/internal/merging/line_casting.h>
 #include <Poisson_mesh_editing/internal/seam_tools.h>
@@ -29,6 +31,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <queue>
 #include <utility>
@@ -389,7 +392,57 @@ private:
         const V w = (pos(n[0]) - pos(c)).norm() <= (pos(n[1]) - pos(c)).norm() ? n[0] : n[1];
         if(collapse_into(c, w) || collapse_into(c, w == n[0] ? n[1] : n[0])) changed = true;
       }
+      // a crossing next to a vertex of B (closer than a fraction of its
+      // curve edges too) merged into that vertex: the curve moves onto B's
+      // vertex, which stays where it is (where a curve passes close by a
+      // vertex, it crosses several of its edges close to it, and moving the
+      // vertex onto one crossing, above, folds its faces over the others)
+      for(V c : curve_vertices())
+      {
+        if(mesh_.is_removed(c) || land_[c] >= 0 || mesh_.is_border(c)) continue;
+        std::vector<std::pair<double, V>> near;
+        double along = std::numeric_limits<double>::infinity();
+        for(V o : curve_neighbours(c)) along = std::min(along, (pos(o) - pos(c)).norm());
+        for(V w : CGAL::vertices_around_target(mesh_.halfedge(c), mesh_))
+          if(!on_curve(w) && !mesh_.is_border(w) && old_[w] >= 0)
+          {
+            const double d = (pos(w) - pos(c)).norm();
+            if(d < snap * std::min(local_h(w), along)) near.emplace_back(d / local_h(w), w);
+          }
+        std::sort(near.begin(), near.end(), [this](const std::pair<double, V>& x, const std::pair<double, V>& y) {
+          return x.first != y.first ? x.first < y.first : before(x.second, y.second);
+        });
+        const Eigen::Vector3d exact = pos(c);
+        for(const auto& n : near)
+          if(collapse_into(c, n.second))
+          {
+            changed = true;
+            if(!back_.count(n.second)) back_[n.second] = exact;
+            break;
+          }
+      }
       if(!changed) break;
+    }
+    // The vertices of B that took a crossing's place go to where it was (on
+    // the landing curve), or part of the way, when that folds no face: the
+    // curve stays where A's border landed, and B's vertex moves by less than
+    // a fraction of its edges, along B's surface. (Where the curve is
+    // straight through such a vertex, a landing and another such vertex, the
+    // face of the three would flatten: that vertex stays off the curve, by
+    // less than a tenth of an edge in the benchmark's cases.)
+    std::vector<std::pair<V, Eigen::Vector3d>> moves(back_.begin(), back_.end());
+    std::sort(moves.begin(), moves.end(), [this](const auto& x, const auto& y) { return before(x.first, y.first); });
+    for(const auto& m : moves)
+    {
+      if(mesh_.is_removed(m.first) || !on_curve(m.first)) continue;
+      const Eigen::Vector3d from = pos(m.first);
+      for(double f : {1.0, 0.5, 0.25}) // all the way if possible
+      {
+        const Eigen::Vector3d q = from + f * (m.second - from);
+        if(folds(m.first, m.first, q)) continue;
+        mesh_.point(m.first) = K::Point_3(q.x(), q.y(), q.z());
+        break;
+      }
     }
   }
 
@@ -482,6 +535,7 @@ private:
   double h_mean_ = 0.0;
   std::vector<V> where_, landing_;
   std::map<V, V> forward_;
+  std::map<V, Eigen::Vector3d> back_; // a vertex of B that took a crossing's place: where the crossing was
   std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> diagonals_;
   std::size_t snapped_ = 0;
 };

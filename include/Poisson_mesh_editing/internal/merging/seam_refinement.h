@@ -3,20 +3,25 @@
 #ifndef PME_INTERNAL_MERGING_SEAM_REFINEMENT_H
 #define PME_INTERNAL_MERGING_SEAM_REFINEMENT_H
 
-// Merging, step 2b (ours): graded refinement of one part's faces at the
-// seam. After an exact cut, boundary A's edges receive the crossings of a
-// denser B: the fans onto them are thin however they are flipped. Here the
-// part's faces are refined, in its rest shape, towards the seam's spacing:
-// an edge longer than `ratio` times the size wanted at its midpoint is split
-// there (the size at a point: the seam's local edge length plus `grading`
-// times the distance to that seam vertex, the least over the seam), the
-// faces are flipped for their smallest angle where they are coplanar, and
-// the new vertices are moved towards their neighbours' mean within their
-// plane where that raises the smallest angle of their faces. Every vertex
-// stays on the part's rest surface (midpoints of its edges, moves within
-// flat regions), the seam and the part's own vertices stay where they are,
-// and each new vertex takes its rotation from the vertices it was made
-// from (a Centre).
+// Merging, step 2b (ours): graded refinement of each part's faces at the
+// seam. After an exact cut the seam has A's landings and the crossings of
+// B's edges: denser than the coarser part, whose fans onto it are thin
+// however they are flipped (A's side when B is denser, B's side when A is).
+// Here a part's faces within some rings of the seam are refined, in its
+// rest shape, towards the seam's spacing: an edge longer than `ratio` times
+// the size wanted at its midpoint is split there (the size at a point: the
+// seam's local edge length plus `grading` times the distance to that seam
+// vertex, the least over the seam); faces are flipped for their smallest
+// angle where they are coplanar (or, on a curved part, where the new
+// diagonal is within 1% of its length from the old one); new vertices are
+// moved towards their neighbours' mean within their plane where their
+// faces are flat, else along the edge they were made on, where that raises
+// the smallest angle of their faces; and a new vertex with one edge much
+// shorter than its others (two midpoints made close together) is merged
+// into that edge's other end where its faces are flat. Every vertex stays
+// on the part's rest surface, the seam and the part's own vertices stay
+// where they are, and each new vertex takes its rotation from the vertices
+// it was made from (a Centre).
 
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
 #include <Poisson_mesh_editing/shape_measures.h>
@@ -38,12 +43,30 @@ class Seam_refiner
 {
 public:
   // `rest`: the rest positions of the merged vertices so far (seam vertices
-  // excepted); new vertices are appended to it.
-  Seam_refiner(Merge_data& mg, std::vector<Eigen::Vector3d>& rest, int side)
+  // excepted); new vertices are appended to it. The faces of the part with
+  // a corner within `rings` vertex rings of the seam are refined (the
+  // edges to the others stay, as if they were borders).
+  Seam_refiner(Merge_data& mg, std::vector<Eigen::Vector3d>& rest, int side, int rings = 8)
       : mg_(mg), rest_(rest), side_(side), S_(mg.seam.size()), first_(rest.size())
   {
+    const std::vector<std::vector<int>> ring = vertex_rings(rest.size(), mg_.faces);
+    std::vector<int> depth(rest.size(), -1), frontier;
+    for(std::size_t s = 0; s < S_; ++s) { depth[s] = 0; frontier.push_back(int(s)); }
+    for(int d = 1; d <= rings && !frontier.empty(); ++d)
+    {
+      std::vector<int> next;
+      for(int v : frontier)
+        for(int w : ring[std::size_t(v)])
+          if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
+      frontier = std::move(next);
+    }
     for(std::size_t f = 0; f < mg_.faces.size(); ++f)
-      if(mg_.face_part[f] == side_) index(int(f));
+    {
+      const Triangle& t = mg_.faces[f];
+      if(mg_.face_part[f] == side_ && (depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 ||
+                                       depth[std::size_t(t[2])] >= 0))
+        index(int(f));
+    }
   }
 
   // Refines; returns the vertices added.
@@ -60,10 +83,15 @@ public:
         relax();
       }
     }
+    for(int k = 0; k < 2 && collapse_short_edges() > 0; ++k)
+    {
+      flip_for_shape();
+      relax();
+    }
     flip_for_shape();
-    for(std::size_t f = 0; f < mg_.faces.size(); ++f)
-      if(mg_.face_part[f] == side_)
-        for(int c = 0; c < 3; ++c) mg_.corners[f].row(c) = P(mg_.faces[f][c]).transpose();
+    for(const auto& e : face_of_) // the refined faces' corners anew
+      for(int c = 0; c < 3; ++c) mg_.corners[std::size_t(e.second)].row(c) = P(mg_.faces[std::size_t(e.second)][c]).transpose();
+    compact();
     return rest_.size() - first_;
   }
 
@@ -88,7 +116,11 @@ private:
   void index(int f)
   {
     const Triangle& t = mg_.faces[std::size_t(f)];
-    for(int c = 0; c < 3; ++c) face_of_[edge_key(t[c], t[(c + 1) % 3])] = f;
+    for(int c = 0; c < 3; ++c)
+    {
+      face_of_[edge_key(t[c], t[(c + 1) % 3])] = f;
+      if(is_new(t[c])) first_face_[t[c]] = f;
+    }
   }
   void unindex(int f)
   {
@@ -117,10 +149,10 @@ private:
     const Triangle& t = mg_.faces[std::size_t(f)];
     return (P(t[1]) - P(t[0])).cross(P(t[2]) - P(t[0]));
   }
-  static bool coplanar(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2)
+  static bool coplanar(const Eigen::Vector3d& n1, const Eigen::Vector3d& n2, double degrees = 1.0)
   {
     const double l = n1.norm() * n2.norm();
-    return l > 0.0 && n1.dot(n2) >= std::cos(1.0 * M_PI / 180.0) * l;
+    return l > 0.0 && n1.dot(n2) >= std::cos(degrees * M_PI / 180.0) * l;
   }
 
   // The seam vertices of this part's border and their local edge lengths.
@@ -136,9 +168,23 @@ private:
     }
     for(const auto& s : sum) seam_.emplace_back(s.first, s.second.first / s.second.second);
     std::sort(seam_.begin(), seam_.end());
+    lo_ = Eigen::Vector3d::Constant(HUGE_VAL);
+    hi_ = -lo_;
+    h_min_ = HUGE_VAL;
+    for(const auto& s : seam_)
+    {
+      lo_ = lo_.cwiseMin(P(s.first));
+      hi_ = hi_.cwiseMax(P(s.first));
+      h_min_ = std::min(h_min_, s.second);
+    }
   }
+  // The size wanted at p; at least `floor` when p is far from the seam's
+  // bounding box (no seam vertex is nearer than the box).
   double size_at(const Eigen::Vector3d& p, double grading) const
   {
+    const double outside = (p - p.cwiseMax(lo_).cwiseMin(hi_)).norm();
+    const double floor = h_min_ + grading * outside;
+    if(floor > size_cap_) return floor;
     double h = HUGE_VAL;
     for(const auto& s : seam_) h = std::min(h, s.second + grading * (p - P(s.first)).norm());
     return h;
@@ -147,6 +193,12 @@ private:
   std::size_t split_long_edges(double ratio, double grading)
   {
     std::vector<std::tuple<double, int, int>> longer;
+    size_cap_ = 0.0; // the longest edge over the ratio: no size above it can split an edge
+    for(const auto& e : face_of_)
+    {
+      const int a = int(e.first >> 32), b = int(std::uint32_t(e.first));
+      if(a < b && face_at(b, a) >= 0) size_cap_ = std::max(size_cap_, (P(a) - P(b)).norm() / ratio);
+    }
     for(const auto& e : face_of_)
     {
       const int a = int(e.first >> 32), b = int(std::uint32_t(e.first));
@@ -164,6 +216,7 @@ private:
       const int c = third(f1, a, b), d = third(f2, b, a);
       const int m = int(rest_.size());
       rest_.push_back(0.5 * (P(a) + P(b)));
+      made_on_.push_back({P(a), P(b)});
       mg_.centres.push_back({m, side_, {a, b}});
       assign(f1, a, m, c);
       add(m, b, c);
@@ -172,6 +225,181 @@ private:
       ++splits;
     }
     return splits;
+  }
+
+  // The faces around v in order, starting with the face on edge v -> w
+  // (empty if v is on the region's border or w is not a neighbour).
+  std::vector<int> fan(int v, int w) const
+  {
+    std::vector<int> fs;
+    int f = face_at(v, w);
+    while(f >= 0)
+    {
+      fs.push_back(f);
+      const Triangle& t = mg_.faces[std::size_t(f)];
+      int y = -1;
+      for(int j = 0; j < 3; ++j)
+        if(t[j] == v) y = t[(j + 2) % 3];
+      f = face_at(v, y);
+      if(f == fs.front()) return fs;
+      if(fs.size() > 64) break;
+    }
+    return {};
+  }
+
+  // A new vertex with an edge much shorter than its others (two midpoints
+  // made close together, which no flip separates) is merged into the
+  // vertex at that edge's other end, when its faces are flat (so the part's
+  // surface stays), no face folds, and the smallest angle of its faces
+  // rises. Returns the merges.
+  std::size_t collapse_short_edges()
+  {
+    std::size_t merged = 0;
+    for(int v = int(first_); v < int(rest_.size()); ++v)
+    {
+      if(dead_.size() > std::size_t(v) - first_ && dead_[std::size_t(v) - first_]) continue;
+      // its neighbours, nearest first
+      std::vector<std::pair<double, int>> nb;
+      for(const auto& e : out_edges(v)) nb.emplace_back((P(e) - P(v)).norm(), e);
+      if(nb.size() < 3) continue;
+      std::sort(nb.begin(), nb.end());
+      const int w = nb.front().second;
+      if(std::size_t(w) < S_ || !(nb.front().first < 0.4 * nb.back().first)) continue;
+      const std::vector<int> fs = fan(v, w);
+      if(fs.size() < 3) continue;
+      const Eigen::Vector3d n0 = normal(fs[0]);
+      bool flat = true;
+      double before = M_PI;
+      for(int f : fs)
+      {
+        flat = flat && coplanar(n0, normal(f));
+        const Triangle& t = mg_.faces[std::size_t(f)];
+        before = std::min(before, smallest_angle(P(t[0]), P(t[1]), P(t[2])));
+      }
+      if(!flat) continue;
+      // the link condition: v and w share only the two faces' third corners
+      const int c = third(fs.front(), v, w), d = third(face_at(w, v), w, v);
+      std::vector<int> nv = out_edges(v), nw = out_edges(w);
+      std::sort(nv.begin(), nv.end());
+      std::sort(nw.begin(), nw.end());
+      std::vector<int> common;
+      std::set_intersection(nv.begin(), nv.end(), nw.begin(), nw.end(), std::back_inserter(common));
+      if(common.size() != 2 || c < 0 || d < 0 || std::count(common.begin(), common.end(), c) != 1 ||
+         std::count(common.begin(), common.end(), d) != 1)
+        continue;
+      const int f_vw = fs.front(), f_wv = face_at(w, v);
+      double after = M_PI;
+      bool folds = false;
+      for(int f : fs)
+      {
+        if(f == f_vw || f == f_wv) continue;
+        const Triangle& t = mg_.faces[std::size_t(f)];
+        Eigen::Vector3d q[3];
+        for(int j = 0; j < 3; ++j) q[j] = t[j] == v ? P(w) : P(t[j]);
+        const Eigen::Vector3d m = (q[1] - q[0]).cross(q[2] - q[0]);
+        if(!(m.dot(normal(f)) > 0.0)) folds = true;
+        after = std::min(after, smallest_angle(q[0], q[1], q[2]));
+      }
+      if(folds || !(after > before + 1e-9)) continue;
+      unindex(f_vw);
+      unindex(f_wv);
+      dead_faces_.push_back(f_vw);
+      dead_faces_.push_back(f_wv);
+      for(int f : fs)
+      {
+        if(f == f_vw || f == f_wv) continue;
+        Triangle t = mg_.faces[std::size_t(f)];
+        for(int j = 0; j < 3; ++j)
+          if(t[j] == v) t[j] = w;
+        assign(f, t[0], t[1], t[2]);
+      }
+      dead_.resize(rest_.size() - first_, 0);
+      dead_[std::size_t(v) - first_] = 1;
+      into_[v] = w;
+      ++merged;
+    }
+    return merged;
+  }
+
+  // The vertices at the other end of v's edges.
+  std::vector<int> out_edges(int v) const
+  {
+    std::vector<int> out;
+    const std::vector<int> fs = fan_any(v);
+    for(int f : fs)
+    {
+      const Triangle& t = mg_.faces[std::size_t(f)];
+      for(int j = 0; j < 3; ++j)
+        if(t[j] == v) out.push_back(t[(j + 1) % 3]);
+    }
+    return out;
+  }
+  // The faces around v from any of its edges (v a new vertex: interior to the region).
+  std::vector<int> fan_any(int v) const
+  {
+    const auto it = first_face_.find(v);
+    if(it == first_face_.end()) return {};
+    const Triangle& t = mg_.faces[std::size_t(it->second)];
+    for(int j = 0; j < 3; ++j)
+      if(t[j] == v) return fan(v, t[(j + 1) % 3]);
+    return {};
+  }
+
+  // Merged vertices and the faces they removed taken out of the numbering.
+  void compact()
+  {
+    if(dead_faces_.empty()) return;
+    dead_.resize(rest_.size() - first_, 0);
+    std::vector<int> id(rest_.size(), -1);
+    int next = int(first_);
+    for(std::size_t v = 0; v < first_; ++v) id[v] = int(v);
+    std::vector<Eigen::Vector3d> kept(rest_.begin(), rest_.begin() + std::ptrdiff_t(first_));
+    for(std::size_t v = first_; v < rest_.size(); ++v)
+      if(!dead_[v - first_]) { id[v] = next++; kept.push_back(rest_[v]); }
+    auto final_of = [&](int v) {
+      for(auto it = into_.find(v); it != into_.end(); it = into_.find(v)) v = it->second;
+      return id[std::size_t(v)];
+    };
+    std::vector<char> gone(mg_.faces.size(), 0);
+    for(int f : dead_faces_) gone[std::size_t(f)] = 1;
+    std::size_t out = 0;
+    for(std::size_t f = 0; f < mg_.faces.size(); ++f)
+    {
+      if(gone[f]) continue;
+      Triangle t = mg_.faces[f];
+      for(int j = 0; j < 3; ++j) t[j] = final_of(t[j]);
+      mg_.faces[out] = t;
+      mg_.face_part[out] = mg_.face_part[f];
+      mg_.corners[out] = mg_.corners[f];
+      ++out;
+    }
+    mg_.faces.resize(out);
+    mg_.face_part.resize(out);
+    mg_.corners.resize(out);
+    std::vector<Centre> centres;
+    for(Centre c : mg_.centres)
+    {
+      if(std::size_t(c.vertex) >= first_ && dead_[std::size_t(c.vertex) - first_]) continue;
+      c.vertex = final_of(c.vertex);
+      for(int& k : c.corners) k = final_of(k);
+      centres.push_back(c);
+    }
+    mg_.centres = std::move(centres);
+    rest_ = std::move(kept);
+  }
+
+  // The distance between segments pq and rs (a flip from diagonal pq to rs
+  // moves the surface by no more).
+  static double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
+                                 const Eigen::Vector3d& s)
+  {
+    const Eigen::Vector3d u = q - p, v = s - r, w = p - r;
+    const double a = u.dot(u), b = u.dot(v), c = v.dot(v), d = u.dot(w), e = v.dot(w);
+    const double den = a * c - b * b;
+    double sc = den > 1e-300 ? std::clamp((b * e - c * d) / den, 0.0, 1.0) : 0.0;
+    double tc = c > 0.0 ? std::clamp((b * sc + e) / c, 0.0, 1.0) : 0.0;
+    sc = a > 0.0 ? std::clamp((b * tc - d) / a, 0.0, 1.0) : 0.0;
+    return (w + sc * u - tc * v).norm();
   }
 
   // Max-min angle flips of coplanar face pairs touching a new or seam vertex.
@@ -199,7 +427,11 @@ private:
       if(std::size_t(c) < S_ && std::size_t(d) < S_) continue; // no face of three seam corners
       const Eigen::Vector3d pa = P(a), pb = P(b), pc = P(c), pd = P(d);
       const Eigen::Vector3d n1 = normal(f1), n2 = normal(f2);
-      if(!coplanar(n1, n2)) continue;
+      // coplanar, or (a curved part) the new diagonal within 1% of its
+      // length from the old one (and the faces within 10 degrees)
+      if(!coplanar(n1, n2) &&
+         !(coplanar(n1, n2, 10.0) && segment_distance(pa, pb, pc, pd) <= 0.01 * (pc - pd).norm()))
+        continue;
       const Eigen::Vector3d m1 = (pd - pa).cross(pc - pa), m2 = (pb - pd).cross(pc - pd);
       if(!(m1.dot(n1) > 0.0 && m2.dot(n1) > 0.0)) continue; // the quad is convex
       const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
@@ -212,8 +444,10 @@ private:
     }
   }
 
-  // New vertices moved towards their neighbours' mean, within their plane,
-  // where that raises the smallest angle of their faces.
+  // New vertices moved towards their neighbours' mean where that raises the
+  // smallest angle of their faces: within their plane where their faces
+  // are flat, else along the edge they were made on (a crease of the part:
+  // a tube's facets), so that they stay on the part's surface.
   void relax()
   {
     std::vector<std::vector<int>> around(rest_.size() - first_);
@@ -231,25 +465,32 @@ private:
       const Eigen::Vector3d n0 = normal(fs[0]);
       Eigen::Vector3d n = Eigen::Vector3d::Zero(), mean = Eigen::Vector3d::Zero();
       bool flat = true;
+      std::vector<Eigen::Vector3d> before;
       for(int f : fs)
       {
         flat = flat && coplanar(n0, normal(f));
         n += normal(f);
+        before.push_back(normal(f));
         for(int c = 0; c < 3; ++c)
           if(mg_.faces[std::size_t(f)][c] != v) mean += P(mg_.faces[std::size_t(f)][c]) / double(2 * fs.size());
       }
-      if(!flat || !(n.norm() > 0.0)) continue;
+      if(!(n.norm() > 0.0)) continue;
       n.normalize();
       const Eigen::Vector3d p = P(v);
-      const Eigen::Vector3d step = (mean - p) - (mean - p).dot(n) * n;
+      const Eigen::Vector3d& ea = made_on_[i].first;
+      const Eigen::Vector3d& eb = made_on_[i].second;
+      const Eigen::Vector3d along = (eb - ea).normalized();
+      const Eigen::Vector3d step =
+        flat ? Eigen::Vector3d((mean - p) - (mean - p).dot(n) * n) : Eigen::Vector3d(along * along.dot(mean - p));
       auto worst = [&](const Eigen::Vector3d& q, bool& folds) {
         double w = M_PI;
-        for(int f : fs)
+        for(std::size_t k = 0; k < fs.size(); ++k)
         {
-          const Triangle& t = mg_.faces[std::size_t(f)];
+          const Triangle& t = mg_.faces[std::size_t(fs[k])];
           Eigen::Vector3d c[3];
-          for(int k = 0; k < 3; ++k) c[k] = t[k] == v ? q : P(t[k]);
-          if(!((c[1] - c[0]).cross(c[2] - c[0]).dot(n) > 0.0)) folds = true;
+          for(int j = 0; j < 3; ++j) c[j] = t[j] == v ? q : P(t[j]);
+          const Eigen::Vector3d m = (c[1] - c[0]).cross(c[2] - c[0]);
+          if(!(m.dot(flat ? n : before[k]) > 0.0) || (!flat && !coplanar(m, before[k], 5.0))) folds = true;
           w = std::min(w, smallest_angle(c[0], c[1], c[2]));
         }
         return w;
@@ -260,6 +501,9 @@ private:
       {
         bool f = false;
         const Eigen::Vector3d q = p + s * step;
+        // on the edge: between its 20% and 80%
+        const double t = (q - ea).dot(eb - ea) / (eb - ea).squaredNorm();
+        if(!flat && !(t >= 0.2 && t <= 0.8)) continue;
         if(worst(q, f) > now + 1e-9 && !f) { rest_[std::size_t(v)] = q; break; }
       }
     }
@@ -270,7 +514,14 @@ private:
   int side_;
   std::size_t S_, first_;
   std::unordered_map<std::uint64_t, int> face_of_; // directed edge of this part's faces -> face
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> made_on_; // per new vertex: the edge it split
+  std::unordered_map<int, int> first_face_;         // per new vertex: a face around it (the last indexed)
+  std::vector<char> dead_;                          // per new vertex: merged into another
+  std::unordered_map<int, int> into_;               // merged vertex -> the vertex it went into
+  std::vector<int> dead_faces_;                     // faces the merges removed
   std::vector<std::pair<int, double>> seam_;       // seam vertex, local edge length
+  Eigen::Vector3d lo_, hi_;                         // the seam's bounding box
+  double h_min_ = 0.0, size_cap_ = HUGE_VAL;         // its shortest local length; see split_long_edges
 };
 
 } // namespace internal

@@ -517,7 +517,10 @@ inline void stitch(Merge_data& mg)
   }
   remove_pockets(mg, S);
   if(mg.report.exact_cut)
+  {
     mg.report.refined_vertices = Seam_refiner(mg, rest, 0).run();
+    mg.report.refined_vertices += Seam_refiner(mg, rest, 1).run();
+  }
   next = rest.size();
   mg.n = next;
   mg.rest_guess.resize(Eigen::Index(mg.n), 3);
