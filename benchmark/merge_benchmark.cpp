@@ -37,6 +37,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <cmath>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -157,7 +158,8 @@ void run_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_setting
 }
 
 // Shape of the merged faces: the smallest angle at the seam (faces with a
-// seam vertex) and overall, and how many faces have an angle under 10 degrees.
+// seam vertex) and overall, and how many faces at the seam have an angle
+// under 10 degrees.
 struct Face_shapes
 {
   double seam_min = 180.0, all_min = 180.0;
@@ -178,23 +180,28 @@ Face_shapes face_shapes(const PME::Poisson_merger<>& m, const Point_matrix& X)
       q.seam_min = std::min(q.seam_min, smallest);
       double& pm = q.part_min[m.face_parts()[std::size_t(&t - m.triangles().data())] != 0];
       pm = std::min(pm, smallest);
+      q.under_10 += smallest < 10.0; // at the seam: faces the inputs did not have
     }
-    q.under_10 += smallest < 10.0;
   }
   return q;
 }
 
-// Seam quality of one case at the given weights (negative: the automatic weight), propagated mode.
+// Seam quality of one case at the given weights (negative: the automatic
+// weight), propagated mode; the time of the construction and the first compute.
 void quality_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_settings s, const std::vector<double>& weights)
 {
+  const auto start = std::chrono::steady_clock::now();
   PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
   for(double w : weights)
   {
     if(w >= 0.0) m.set_weight(w);
     const Point_matrix X = m.compute();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Face_shapes q = face_shapes(m, X);
-    std::printf("%-9s %6.2f %8zu %7zu | %9.2f %7.2f %7.2f %9.2f %8zu %8zu  %s\n", name, m.weight(), m.report().vertices,
-                m.report().seam_vertices, q.seam_min, q.part_min[0], q.part_min[1], q.all_min, q.under_10, m.report().flipped_faces,
+    const Seam_quality c = seam_quality(m, X);
+    std::printf("%-10s %6.2f %8zu %7zu | %9.2f %7.2f %7.2f %9.2f %8zu %8zu | %7.1f %7.1f | %7.3f  %s\n", name, m.weight(),
+                m.report().vertices, m.report().seam_vertices, q.seam_min, q.part_min[0], q.part_min[1], q.all_min,
+                q.under_10, m.report().flipped_faces, c.crease_mean, c.crease_max, seconds,
                 m.report().exact_cut ? "exact cut" : (s.correspondence == PME::Seam_correspondence::Projection ||
                                                       s.correspondence == PME::Seam_correspondence::Cylindrical_mapping
                                                         ? "edges" : ""));
@@ -222,8 +229,24 @@ void projection_quality(const char* name, const Mesh& a, const Mesh& b, double r
 // The seam-quality cases, with and without the exact cut and flips: seconds in all.
 void quality_table()
 {
-  std::printf("\n%-9s %6s %8s %7s | %9s %7s %7s %9s %8s %8s\n", "case", "weight", "vertices", "seam", "seam min", "of A",
-              "of B", "all min", "< 10 deg", "folded");
+  std::printf("\n%-10s %6s %8s %7s | %9s %7s %7s %9s %8s %8s | %7s %7s | %7s\n", "case", "weight", "vertices", "seam",
+              "seam min", "of A", "of B", "all min", "< 10 deg", "folded", "crease", "crease", "time");
+  std::printf("%-10s %6s %8s %7s | %9s %7s %7s %9s %8s %8s | %7s %7s | %7s\n", "", "", "", "", "deg", "deg", "deg", "deg",
+              "at seam", "", "mean", "max", "s");
+  {
+    // the density pairs: an open tube (radius 0.31, capped) cast down onto a
+    // bumpy plane, denser than B, coarser than B, and both dense
+    auto tube = [](int around, int along) { return to_mesh(PME::make_open_tube(around, along, 0.31, 0.15, 0.6)); };
+    auto bumps = [](int n) {
+      return to_mesh(PME::make_height_field(n, 1.0, [](double x, double y) { return 0.06 * std::sin(2.2 * x) * std::cos(1.7 * y); }));
+    };
+    PME::Merge_settings s;
+    s.correspondence = PME::Seam_correspondence::Projection;
+    s.propagation.influence_radius = 0.5;
+    quality_case("120x30/40", tube(120, 30), bumps(40), s, {-1.0});
+    quality_case("16x12/160", tube(16, 12), bumps(160), s, {-1.0});
+    quality_case("120x30/160", tube(120, 30), bumps(160), s, {-1.0});
+  }
   // a 24-gon tube of radius 0.27 cast down onto an 80 x 80 bumpy plane
   projection_quality("tube24", to_mesh(PME::make_open_tube(24, 8, 0.27, 0.15, 0.6)),
                      to_mesh(PME::make_height_field(80, 1.0, [](double x, double y) { return 0.05 * std::sin(2.2 * x) * std::cos(1.7 * y); })),

@@ -465,6 +465,17 @@ int run(int argc, char** argv)
     if(!(s.axis_direction.norm() > 0.0)) throw Tool_error("--cylinder: the axis direction is zero");
   }
 
+  // Options are checked before the meshes are read, so that a bad option is
+  // not reported as a fault of a mesh file.
+  try
+  {
+    PME::check_merge_settings(s);
+  }
+  catch(const PME::Invalid_input& e)
+  {
+    throw Tool_error(e.what());
+  }
+
   const pme_tool::Input_mesh in_a = pme_tool::read_input_mesh(inputs[0], "pme_merge", !io.no_repair);
   const pme_tool::Input_mesh in_b = pme_tool::read_input_mesh(inputs[1], "pme_merge", !io.no_repair);
   const Mesh& a = in_a.mesh;

@@ -7,13 +7,19 @@
 #include <Poisson_mesh_editing/merge_at_boundaries.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/IO/OFF.h>
 
 #include <catch2/catch.hpp>
+
+#ifdef PME_HAS_TBB
+#include <tbb/global_control.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 // In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
 namespace pme_test_merging {
@@ -439,6 +445,25 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   REQUIRE(Z.rows() == X.rows());
   CHECK((Z - X).cwiseAbs().maxCoeff() == 0.0);
   CHECK(again.triangles() == exact.triangles());
+  // nor on the number of threads: the same output bytes with one thread
+  // (the merged mesh has more faces than a parallel loop's threshold)
+  auto written = [&](const Mesh& ma, const Mesh& mb) {
+    Mesh out;
+    PME::merge_at_boundaries(ma, mb, out, PME::parameters::merge_settings(s));
+    std::ostringstream text;
+    CGAL::IO::write_OFF(text, out, CGAL::parameters::stream_precision(17));
+    return text.str();
+  };
+  const std::string many = written(a, b);
+  CHECK(exact.triangles().size() > PME::internal::parallel_threshold);
+#ifdef PME_HAS_TBB
+  {
+    const tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    CHECK(written(a, b) == many);
+  }
+#endif
+  noise.emplace_back(std::size_t(4099), 2.0); // the heap moved again
+  CHECK(written(a, b) == many);
 }
 
 namespace {
@@ -827,6 +852,17 @@ TEMPLATE_TEST_CASE("bad merge input is refused, naming the culprit; the output s
   s = PME::Merge_settings();
   s.correspondence = PME::Seam_correspondence::Key_pairs;
   fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "without key pairs");
+  // the public check (a tool's, before it reads a mesh) refuses the same, and the propagation's settings
+  s = PME::Merge_settings();
+  s.cut_snap = 0.7;
+  CHECK_THROWS_WITH(PME::check_merge_settings(s), Catch::Contains("cut_snap must be in [0, 0.5]"));
+  s = PME::Merge_settings();
+  s.propagation.sigma_d = -1.0;
+  CHECK_THROWS_WITH(PME::check_merge_settings(s), Catch::Contains("sigma_d"));
+  fails([&] { PME::merge_at_boundaries(upper, lower, out, with(s)); }, "sigma_d");
+  CHECK_NOTHROW(PME::check_merge_settings(PME::Merge_settings()));
+  s = PME::Merge_settings();
+  s.correspondence = PME::Seam_correspondence::Key_pairs;
   // key pairs: not on the boundary, out of range, out of order, twice
   const std::vector<int> la = PME::choose_border(num_vertices(upper), triangles_of(upper), -1, -1),
                          lb = PME::choose_border(num_vertices(lower), triangles_of(lower), -1, -1);

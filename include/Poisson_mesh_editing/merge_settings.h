@@ -159,8 +159,10 @@ struct Merge_report
   std::string solver;
 };
 
-namespace internal {
-
+/// \ingroup PkgPoissonMeshEditingMerging
+/// Throws `Invalid_input` naming the first setting of `s` out of range (the
+/// check `Poisson_merger` makes before it reads a mesh; a tool calls it to
+/// refuse bad options before reading its input files).
 inline void check_merge_settings(const Merge_settings& s)
 {
   if(!(s.weight <= 1.0) || std::isnan(s.weight))
@@ -181,8 +183,11 @@ inline void check_merge_settings(const Merge_settings& s)
     throw Invalid_input("merge: the cylinder axis must be finite with a non-zero direction");
   if(s.correspondence == Seam_correspondence::Key_pairs && s.key_pairs.empty())
     throw Invalid_input("merge: key-pair correspondence without key pairs");
+  check_propagation_settings(s.propagation);
 }
 
+namespace internal {
+using Poisson_mesh_editing::check_merge_settings;
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
