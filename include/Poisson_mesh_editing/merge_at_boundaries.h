@@ -121,6 +121,17 @@ public:
     int ua = -1, va = -1, ub = -1, vb = -1;
     read_part(a, a_border, np_a, "mesh A", m_.A, ua, va);
     read_part(b, b_border, np_b, "mesh B", m_.B, ub, vb);
+    // The borders checked in the caller's numbering (so that errors name
+    // the caller's vertices), then both parts numbered by position: the
+    // result does not depend on the caller's numbering.
+    internal::choose_border(m_.A, ua, va);
+    if(!cutting(settings)) internal::choose_border(m_.B, ub, vb);
+    for(int side = 0; side < 2; ++side)
+    {
+      input_index_[side] = internal::number_by_position(side == 0 ? m_.A : m_.B);
+      for(int* v : side == 0 ? std::array<int*, 2>{&ua, &va} : std::array<int*, 2>{&ub, &vb})
+        if(*v >= 0) *v = input_index_[side][std::size_t(*v)];
+    }
     normalize();
     build(ua, va, ub, vb);
   }
@@ -248,7 +259,11 @@ public:
   const std::vector<int>& face_parts() const { return m_.face_part; }
   /// The merged vertex of vertex `v` of mesh A (`part` 0, input indices) or
   /// of mesh B after any cut (`part` 1); -1 if the cut removed it.
-  int merged_vertex(int part, std::size_t v) const { return part == 0 ? m_.map[0].at(v) : b_input_map(v); }
+  int merged_vertex(int part, std::size_t v) const
+  {
+    const std::size_t w = std::size_t(input_index_[part != 0].at(v));
+    return part == 0 ? m_.map[0].at(w) : b_input_map(w);
+  }
   /// Rest positions of the merged vertices in their own part (for a seam
   /// vertex, on boundary A), one row per vertex.
   Point_matrix rest_points() const { return placed(m_.rest_guess); }
@@ -319,20 +334,26 @@ private:
     return ((X * unit_).rowwise() + origin_.transpose()).eval();
   }
 
+  // Mesh B's vertex v (numbered by position) in the merged mesh.
   int b_input_map(std::size_t v) const
   {
     const int w = m_.b_cut_index.empty() ? int(v) : m_.b_cut_index.at(v);
     return w < 0 ? -1 : m_.map[1].at(std::size_t(w));
   }
 
+  static bool cutting(const Merge_settings& s)
+  {
+    return s.correspondence == Seam_correspondence::Projection ||
+           s.correspondence == Seam_correspondence::Cylindrical_mapping;
+  }
+
   void build(int ua, int va, int ub, int vb)
   {
     m_.LA = internal::choose_border(m_.A, ua, va);
     if(const int w = internal::vertex_outside_component(m_.A, m_.LA.front()); w >= 0)
-      throw Invalid_input("mesh A: vertex " + std::to_string(w) + " is not connected to the chosen border");
+      throw Invalid_input("mesh A: vertex " + std::to_string(m_.A.user(w)) + " is not connected to the chosen border");
     m_.report.boundary_a_vertices = m_.LA.size();
-    const bool cutting = m_.settings.correspondence == Seam_correspondence::Projection ||
-                         m_.settings.correspondence == Seam_correspondence::Cylindrical_mapping;
+    const bool cutting = Poisson_merger::cutting(m_.settings);
     m_.weight = m_.settings.weight >= 0.0 ? m_.settings.weight : (cutting ? 1.0 : 0.5);
 
     std::vector<std::pair<int, int>> keys; // (vertex of A, vertex of B)
@@ -344,12 +365,12 @@ private:
           throw Invalid_input("key pairs: vertex " + std::to_string(k.first) + " is not a vertex of mesh A");
         if(k.second >= std::size_t(m_.B.X.rows()))
           throw Invalid_input("key pairs: vertex " + std::to_string(k.second) + " is not a vertex of mesh B");
-        keys.emplace_back(int(k.first), int(k.second));
+        keys.emplace_back(input_index_[0][k.first], input_index_[1][k.second]);
       }
     const std::vector<int> LB =
       cutting ? internal::border_through(m_.B, keys.front().second) : internal::choose_border(m_.B, ub, vb);
     if(const int w = internal::vertex_outside_component(m_.B, LB.front()); w >= 0)
-      throw Invalid_input("mesh B: vertex " + std::to_string(w) + " is not connected to the chosen border");
+      throw Invalid_input("mesh B: vertex " + std::to_string(m_.B.user(w)) + " is not connected to the chosen border");
     m_.report.boundary_b_vertices = LB.size();
     if(m_.LA.size() < 3 || LB.size() < 3) throw Invalid_input("merge: a boundary has fewer than 3 vertices");
 
@@ -457,6 +478,7 @@ private:
   }
 
   internal::Merge_data m_;
+  std::array<std::vector<int>, 2> input_index_; // per part: the index by position of each of the caller's vertices
   SolverTraits traits_;
   internal::Seam_fields fields_;
   Merge_settings settings_;                          // as given (m_.settings: normalized)

@@ -33,7 +33,43 @@ struct Merge_part
   std::string name;
   Point_matrix X;
   std::vector<Triangle> F;
+  std::vector<int> input; // per vertex: the caller's index (empty: the same numbering)
+  // The caller's index of vertex v, for messages.
+  int user(int v) const { return input.empty() || v < 0 || std::size_t(v) >= input.size() ? v : input[std::size_t(v)]; }
 };
+
+// Renumbers a part's vertices by position (lexicographically; coincident
+// points by the caller's index) and orders its faces (each starting at its
+// smallest vertex, then sorted), so that nothing the merge does depends on
+// how the caller numbered the mesh. Returns the new index of each of the
+// caller's vertices; `input` keeps the way back.
+inline std::vector<int> number_by_position(Merge_part& p)
+{
+  const std::size_t n = std::size_t(p.X.rows());
+  std::vector<int> order(n);
+  for(std::size_t v = 0; v < n; ++v) order[v] = int(v);
+  std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
+    for(Eigen::Index c = 0; c < 3; ++c)
+      if(p.X(a, c) != p.X(b, c)) return p.X(a, c) < p.X(b, c);
+    return false;
+  });
+  std::vector<int> index(n);
+  Point_matrix X(p.X.rows(), 3);
+  for(std::size_t k = 0; k < n; ++k)
+  {
+    index[std::size_t(order[k])] = int(k);
+    X.row(Eigen::Index(k)) = p.X.row(order[k]);
+  }
+  for(Triangle& t : p.F)
+  {
+    for(int& v : t) v = index[std::size_t(v)];
+    std::rotate(t.begin(), std::min_element(t.begin(), t.end()), t.end());
+  }
+  std::sort(p.F.begin(), p.F.end());
+  p.X = std::move(X);
+  p.input = std::move(order);
+  return index;
+}
 
 using Poisson_mesh_editing::border_cycles;
 
@@ -213,7 +249,7 @@ inline std::vector<int> closed_simple_path(const Merge_part& p, const std::vecto
     if(a == b) continue;
     const std::vector<int> seg = edges.shortest_path(a, b);
     if(seg.empty())
-      throw Invalid_input(p.name + ": vertices " + std::to_string(a) + " and " + std::to_string(b) +
+      throw Invalid_input(p.name + ": vertices " + std::to_string(p.user(a)) + " and " + std::to_string(p.user(b)) +
                           ", where consecutive boundary vertices of the other mesh land, are not connected");
     walk.insert(walk.end(), seg.begin(), seg.end() - 1);
   }
@@ -282,12 +318,18 @@ inline std::size_t cut_along(Merge_part& p, const std::vector<int>& cycle, int i
     for(int c = 0; c < 3; ++c)
       if(new_index[std::size_t(t[c])] < 0) new_index[std::size_t(t[c])] = next++;
   Point_matrix Y(next, 3);
+  std::vector<int> input(std::size_t(next), -1);
   for(std::size_t v = 0; v < new_index.size(); ++v)
-    if(new_index[v] >= 0) Y.row(new_index[v]) = p.X.row(Eigen::Index(v));
+    if(new_index[v] >= 0)
+    {
+      Y.row(new_index[v]) = p.X.row(Eigen::Index(v));
+      input[std::size_t(new_index[v])] = p.user(int(v));
+    }
   for(Triangle& t : kept)
     for(int c = 0; c < 3; ++c) t[c] = new_index[std::size_t(t[c])];
   p.X = Y;
   p.F = std::move(kept);
+  p.input = std::move(input);
   return removed;
 }
 

@@ -83,7 +83,7 @@ inline std::vector<int> border_through(const internal::Merge_part& p, int v)
 {
   for(const std::vector<int>& c : internal::border_cycles(internal::border_successors(p)))
     if(std::find(c.begin(), c.end(), v) != c.end()) return c;
-  throw Invalid_input(p.name + ": vertex " + std::to_string(v) + " is not on the cut's border");
+  throw Invalid_input(p.name + ": vertex " + std::to_string(p.user(v)) + " is not on the cut's border");
 }
 
 // Smoothing passes of a loop of n vertices before its arc length is taken

@@ -90,7 +90,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
   {
     hits[i] = caster.cast(origin[i], dir[i], prefer[i], min_s);
     if(hits[i].face < 0)
-      throw Invalid_input("merge: the line from boundary vertex " + std::to_string(mg.LA[i]) +
+      throw Invalid_input("merge: the line from boundary vertex " + std::to_string(mg.A.user(mg.LA[i])) +
                           " of mesh A misses mesh B");
     mg.landing.row(mg.LA[i]) = hits[i].point.transpose();
   }
@@ -206,23 +206,23 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
   for(const auto& k : keys)
   {
     if(pos_a[std::size_t(k.first)] < 0)
-      throw Invalid_input("key pairs: vertex " + std::to_string(k.first) + " of mesh A is not on boundary A");
+      throw Invalid_input("key pairs: vertex " + std::to_string(mg.A.user(k.first)) + " of mesh A is not on boundary A");
     if(pos_b[std::size_t(k.second)] < 0)
-      throw Invalid_input("key pairs: vertex " + std::to_string(k.second) + " of mesh B is not on boundary B");
+      throw Invalid_input("key pairs: vertex " + std::to_string(mg.B.user(k.second)) + " of mesh B is not on boundary B");
   }
   std::sort(keys.begin(), keys.end(), [&](const auto& x, const auto& y) {
     return pos_a[std::size_t(x.first)] < pos_a[std::size_t(y.first)];
   });
   for(std::size_t k = 1; k < keys.size(); ++k)
     if(keys[k].first == keys[k - 1].first)
-      throw Invalid_input("key pairs: vertex " + std::to_string(keys[k].first) + " of mesh A is in two pairs");
+      throw Invalid_input("key pairs: vertex " + std::to_string(mg.A.user(keys[k].first)) + " of mesh A is in two pairs");
   {
     std::vector<int> bs;
     for(const auto& k : keys) bs.push_back(k.second);
     std::sort(bs.begin(), bs.end());
     for(std::size_t k = 1; k < bs.size(); ++k)
       if(bs[k] == bs[k - 1])
-        throw Invalid_input("key pairs: vertex " + std::to_string(bs[k]) + " of mesh B is in two pairs");
+        throw Invalid_input("key pairs: vertex " + std::to_string(mg.B.user(bs[k])) + " of mesh B is in two pairs");
   }
   const std::size_t K = keys.size();
   if(direction == 0 && K >= 3)
@@ -251,9 +251,10 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
       {
         const int d = (pos_b[std::size_t(keys[k + 1].second)] - pos_b[std::size_t(keys[k].second)] + int(nb)) % int(nb);
         if((2 * d < int(nb)) != (up >= 0))
-          throw Invalid_input("key pairs out of order: pair (" + std::to_string(keys[k + 1].first) + ", " +
-                              std::to_string(keys[k + 1].second) + ") goes back along boundary B after pair (" +
-                              std::to_string(keys[k].first) + ", " + std::to_string(keys[k].second) + ")");
+          throw Invalid_input("key pairs out of order: pair (" + std::to_string(mg.A.user(keys[k + 1].first)) + ", " +
+                              std::to_string(mg.B.user(keys[k + 1].second)) +
+                              ") goes back along boundary B after pair (" + std::to_string(mg.A.user(keys[k].first)) +
+                              ", " + std::to_string(mg.B.user(keys[k].second)) + ")");
       }
       throw Invalid_input("key pairs out of order: the B vertices turn around boundary B more than once");
     }
