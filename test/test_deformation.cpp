@@ -575,6 +575,28 @@ TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", PM
   CHECK(r.conditions == 2);
   CHECK(PME::max_vertex_distance(pme_test::points_of(b), Xa) < 1e-12);
   CHECK(PME::max_vertex_distance(Xa, X0) > 0.1);
+  // CGAL's number_of_iterations is the refinement's max_iterations (as
+  // CGAL's deform(iterations)): 0 is the settings' max_iterations = 0
+  TestType c = pme_test::make_mesh<TestType>(bar.soup), e = pme_test::make_mesh<TestType>(bar.soup);
+  auto region = [](const TestType& m, const std::vector<int>& ids) {
+    const std::vector<typename boost::graph_traits<TestType>::vertex_descriptor> vs(vertices(m).begin(), vertices(m).end());
+    std::vector<typename boost::graph_traits<TestType>::vertex_descriptor> out;
+    for(int v : ids) out.push_back(vs[std::size_t(v)]);
+    return out;
+  };
+  auto fixed_of = [&](const TestType& m, const Bar& s) { return region(m, s.bottom()); };
+  auto top_of = [&](const TestType& m, const Bar& s) { return region(m, s.top()); };
+  const PME::Deformation_report r0 =
+    PME::deform_by_boundary_conditions(c, fixed_of(c, bar), top_of(c, bar), T, CGAL::parameters::number_of_iterations(0));
+  PME::Deformation_settings none;
+  none.refinement.max_iterations = 0;
+  PME::deform_by_boundary_conditions(e, fixed_of(e, bar), top_of(e, bar), T, PME::parameters::deformation_settings(none));
+  CHECK(r0.refinement_iterations == 0);
+  CHECK(PME::max_vertex_distance(pme_test::points_of(c), pme_test::points_of(e)) < 1e-12);
+  CHECK(PME::max_vertex_distance(pme_test::points_of(c), Xa) > 1e-6); // the refinement ran by default
+  CHECK_THROWS_WITH(PME::deform_by_boundary_conditions(c, fixed_of(c, bar), top_of(c, bar), T,
+                                                       CGAL::parameters::number_of_iterations(2.7)),
+                    Catch::Contains("number_of_iterations must be a whole number"));
 }
 
 TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the culprit; nothing is written",

@@ -424,6 +424,10 @@ TEST_CASE("named parameters of our own chain with CGAL's")
   const PME::Point_matrix X = psi.interpolate(0.5);
   const Eigen::RowVector3d expect = 0.5 * (psi.key_shapes()[0].row(3 * kAround) + psi.key_shapes()[1].row(3 * kAround));
   CHECK((X.row(3 * kAround) - expect).norm() < 1e-12);
+  // A CGAL tag after ours, with a dot: both read.
+  const auto dotted = PME::parameters::anchor_vertex(v).vertex_point_map(a.points());
+  const PME::Poisson_shape_interpolator<Surface_mesh> psi_dotted(a, b, dotted);
+  CHECK((psi_dotted.interpolate(0.5).row(3 * kAround) - expect).norm() < 1e-12);
   // Without the anchor, the vertex is elsewhere: the parameter was read.
   const PME::Poisson_shape_interpolator<Surface_mesh> free_psi(a, b);
   CHECK((free_psi.interpolate(0.5).row(3 * kAround) - expect).norm() > 1e-4);

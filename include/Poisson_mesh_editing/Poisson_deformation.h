@@ -32,6 +32,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <type_traits>
@@ -331,7 +332,9 @@ private:
 /// writes the result into `tm`. Both ranges are regions (connected
 /// vertex sets); a range may be empty for `fixed_vertices`. Named
 /// parameters: `vertex_point_map`, `vertex_index_map`, `face_index_map`,
-/// `sparse_linear_solver`, and `PME::parameters::deformation_settings`,
+/// `sparse_linear_solver`, `number_of_iterations` (the refinement's
+/// `max_iterations`, as CGAL's `deform(iterations)`; a whole number from 0
+/// to 100000), and `PME::parameters::deformation_settings`,
 /// `propagation_settings` (applied to both conditions). Throws as
 /// `Poisson_deformation` does; `tm` is then unchanged.
 template <class TriangleMesh, class FixedRange, class HandleRange,
@@ -344,8 +347,19 @@ Deformation_report deform_by_boundary_conditions(TriangleMesh& tm, const FixedRa
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   using Traits = internal::Solver_traits_of<NamedParameters, Default_solver_traits>;
-  const Deformation_settings settings =
+  Deformation_settings settings =
     choose_parameter(get_parameter(np, internal_np::deformation_settings), Deformation_settings());
+  if constexpr(!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                       CGAL::internal_np::number_of_iterations_t>::value)
+  {
+    // CGAL's deform(iterations): the refinement's local-global iterations,
+    // taken as given (a fractional count is refused, not truncated).
+    const double k = double(get_parameter(np, CGAL::internal_np::number_of_iterations));
+    if(!(k >= 0.0 && k <= 100000.0 && k == std::floor(k)))
+      throw Invalid_input("deformation: number_of_iterations must be a whole number from 0 to 100000, got " +
+                          internal::number_text(k));
+    settings.refinement.max_iterations = int(k);
+  }
   const Propagation_settings propagation =
     choose_parameter(get_parameter(np, internal_np::propagation_settings), Propagation_settings());
   Poisson_deformation<TriangleMesh, Traits> deformation(tm, settings, np);
