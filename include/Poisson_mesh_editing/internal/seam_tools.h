@@ -38,21 +38,43 @@ struct Merge_part
   int user(int v) const { return input.empty() || v < 0 || std::size_t(v) >= input.size() ? v : input[std::size_t(v)]; }
 };
 
-// Renumbers a part's vertices by position (lexicographically; coincident
-// points by the caller's index) and orders its faces (each starting at its
-// smallest vertex, then sorted), so that nothing the merge does depends on
-// how the caller numbered the mesh. Returns the new index of each of the
-// caller's vertices; `input` keeps the way back.
+// Renumbers a part's vertices in an order of positions only, and orders
+// its faces (each starting at its smallest vertex, then sorted), so that
+// nothing the merge does depends on how the caller numbered the mesh. The
+// order is breadth first over the edges, from the lexicographically least
+// vertex of each component, neighbours by position (coincident points by
+// the caller's index): it keeps neighbours near in the numbering, which the
+// factorization's ordering and the caches want (a lexicographic numbering
+// made the hemispheres' construction 40% slower). Returns the new index of
+// each of the caller's vertices; `input` keeps the way back.
 inline std::vector<int> number_by_position(Merge_part& p)
 {
   const std::size_t n = std::size_t(p.X.rows());
-  std::vector<int> order(n);
-  for(std::size_t v = 0; v < n; ++v) order[v] = int(v);
-  std::stable_sort(order.begin(), order.end(), [&p](int a, int b) {
+  std::vector<int> by_position(n);
+  for(std::size_t v = 0; v < n; ++v) by_position[v] = int(v);
+  std::stable_sort(by_position.begin(), by_position.end(), [&p](int a, int b) {
     for(Eigen::Index c = 0; c < 3; ++c)
       if(p.X(a, c) != p.X(b, c)) return p.X(a, c) < p.X(b, c);
     return false;
   });
+  std::vector<int> rank(n);
+  for(std::size_t k = 0; k < n; ++k) rank[std::size_t(by_position[k])] = int(k);
+  std::vector<std::vector<int>> ring = vertex_rings(n, p.F);
+  for(std::vector<int>& r : ring)
+    std::sort(r.begin(), r.end(), [&rank](int a, int b) { return rank[std::size_t(a)] < rank[std::size_t(b)]; });
+  std::vector<int> order;
+  order.reserve(n);
+  std::vector<char> seen(n, 0);
+  for(int start : by_position)
+  {
+    if(seen[std::size_t(start)]) continue;
+    seen[std::size_t(start)] = 1;
+    const std::size_t head = order.size();
+    order.push_back(start);
+    for(std::size_t k = head; k < order.size(); ++k)
+      for(int w : ring[std::size_t(order[k])])
+        if(!seen[std::size_t(w)]) { seen[std::size_t(w)] = 1; order.push_back(w); }
+  }
   std::vector<int> index(n);
   Point_matrix X(p.X.rows(), 3);
   for(std::size_t k = 0; k < n; ++k)

@@ -78,6 +78,41 @@ inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const Me
   return normals;
 }
 
+// Each of n vertices' distance in vertex rings over `faces` from the
+// vertices 0 .. sources - 1 (0 on them), up to `rings`; -1 beyond.
+inline std::vector<int> ring_depths(std::size_t n, const std::vector<Triangle>& faces, std::size_t sources, int rings)
+{
+  const std::vector<std::vector<int>> ring = vertex_rings(n, faces);
+  std::vector<int> depth(n, -1), frontier;
+  for(std::size_t s = 0; s < sources && s < n; ++s) { depth[s] = 0; frontier.push_back(int(s)); }
+  for(int d = 1; d <= rings && !frontier.empty(); ++d)
+  {
+    std::vector<int> next;
+    for(int v : frontier)
+      for(int w : ring[std::size_t(v)])
+        if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
+    frontier = std::move(next);
+  }
+  return depth;
+}
+
+// Removes the merged faces marked in `drop` (with their parts and corners).
+inline void remove_faces(Merge_data& mg, const std::vector<char>& drop)
+{
+  std::size_t k = 0;
+  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+    if(!drop[f])
+    {
+      mg.faces[k] = mg.faces[f];
+      mg.face_part[k] = mg.face_part[f];
+      mg.corners[k] = mg.corners[f];
+      ++k;
+    }
+  mg.faces.resize(k);
+  mg.face_part.resize(k);
+  mg.corners.resize(k);
+}
+
 // The border cycle of B through vertex v.
 inline std::vector<int> border_through(const internal::Merge_part& p, int v)
 {

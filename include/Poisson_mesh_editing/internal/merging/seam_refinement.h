@@ -49,17 +49,7 @@ public:
   Seam_refiner(Merge_data& mg, std::vector<Eigen::Vector3d>& rest, int side, int rings = 8)
       : mg_(mg), rest_(rest), side_(side), S_(mg.seam.size()), first_(rest.size())
   {
-    const std::vector<std::vector<int>> ring = vertex_rings(rest.size(), mg_.faces);
-    std::vector<int> depth(rest.size(), -1), frontier;
-    for(std::size_t s = 0; s < S_; ++s) { depth[s] = 0; frontier.push_back(int(s)); }
-    for(int d = 1; d <= rings && !frontier.empty(); ++d)
-    {
-      std::vector<int> next;
-      for(int v : frontier)
-        for(int w : ring[std::size_t(v)])
-          if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
-      frontier = std::move(next);
-    }
+    const std::vector<int> depth = ring_depths(rest.size(), mg_.faces, S_, rings);
     for(std::size_t f = 0; f < mg_.faces.size(); ++f)
     {
       const Triangle& t = mg_.faces[f];
@@ -362,20 +352,9 @@ private:
     };
     std::vector<char> gone(mg_.faces.size(), 0);
     for(int f : dead_faces_) gone[std::size_t(f)] = 1;
-    std::size_t out = 0;
-    for(std::size_t f = 0; f < mg_.faces.size(); ++f)
-    {
-      if(gone[f]) continue;
-      Triangle t = mg_.faces[f];
-      for(int j = 0; j < 3; ++j) t[j] = final_of(t[j]);
-      mg_.faces[out] = t;
-      mg_.face_part[out] = mg_.face_part[f];
-      mg_.corners[out] = mg_.corners[f];
-      ++out;
-    }
-    mg_.faces.resize(out);
-    mg_.face_part.resize(out);
-    mg_.corners.resize(out);
+    for(Triangle& t : mg_.faces)
+      for(int& v : t) v = final_of(v);
+    remove_faces(mg_, gone);
     std::vector<Centre> centres;
     for(Centre c : mg_.centres)
     {

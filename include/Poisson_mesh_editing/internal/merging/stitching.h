@@ -107,37 +107,14 @@ inline void remove_pockets(Merge_data& mg, std::size_t S)
       drop[e.second[0]] = drop[e.second[1]] = 1;
       ++mg.report.pockets_removed;
     }
-  if(mg.report.pockets_removed == 0) return;
-  std::size_t k = 0;
-  for(std::size_t f = 0; f < mg.faces.size(); ++f)
-    if(!drop[f])
-    {
-      mg.faces[k] = mg.faces[f];
-      mg.face_part[k] = mg.face_part[f];
-      mg.corners[k] = mg.corners[f];
-      ++k;
-    }
-  mg.faces.resize(k);
-  mg.face_part.resize(k);
-  mg.corners.resize(k);
+  if(mg.report.pockets_removed > 0) remove_faces(mg, drop);
 }
 
 // Each merged vertex's distance in vertex rings from the seam (0 on it),
 // up to `rings`; -1 beyond.
 inline std::vector<int> seam_depths(const Merge_data& mg, int rings)
 {
-  const std::vector<std::vector<int>> ring = vertex_rings(mg.n, mg.faces);
-  std::vector<int> depth(mg.n, -1), frontier;
-  for(std::size_t s = 0; s < mg.seam.size(); ++s) { depth[s] = 0; frontier.push_back(int(s)); }
-  for(int d = 1; d <= rings && !frontier.empty(); ++d)
-  {
-    std::vector<int> next;
-    for(int v : frontier)
-      for(int w : ring[std::size_t(v)])
-        if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
-    frontier = std::move(next);
-  }
-  return depth;
+  return ring_depths(mg.n, mg.faces, mg.seam.size(), rings);
 }
 
 // The merged faces' edges (undirected) and the up to two faces at each.
