@@ -8,7 +8,7 @@
 // the seam and the stitched faces (stitching.h). Each step is a function
 // of this record; the front end (merge_at_boundaries.h) runs them in order.
 
-#include <Poisson_mesh_editing/internal/seam_tools.h>
+#include <Poisson_mesh_editing/internal/merging/seam_tools.h>
 #include <Poisson_mesh_editing/merge_settings.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>

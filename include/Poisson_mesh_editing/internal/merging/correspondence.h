@@ -12,7 +12,7 @@
 #include <Poisson_mesh_editing/internal/merging/Merge_data.h>
 #include <Poisson_mesh_editing/internal/merging/exact_cut.h>
 #include <Poisson_mesh_editing/internal/merging/line_casting.h>
-#include <Poisson_mesh_editing/internal/seam_tools.h>
+#include <Poisson_mesh_editing/internal/merging/seam_tools.h>
 #include <Poisson_mesh_editing/topology.h>
 
 #include <Eigen/Core>

@@ -17,7 +17,7 @@
 // (seam_tools.h) along this curve.
 
 #include <Poisson_mesh_editing/internal/merging/line_casting.h>
-#include <Poisson_mesh_editing/internal/seam_tools.h>
+#include <Poisson_mesh_editing/internal/merging/seam_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/types.h>
 

@@ -7,7 +7,7 @@
 // Yu et al. 2004, 4.2): CGAL's AABB tree finds the faces a line crosses,
 // so a cast costs O(log F + hits) instead of a test of every face.
 
-#include <Poisson_mesh_editing/internal/seam_tools.h>
+#include <Poisson_mesh_editing/internal/merging/seam_tools.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/AABB_traits.h>

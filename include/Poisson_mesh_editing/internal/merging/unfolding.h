@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_UNFOLDING_H
-#define PME_INTERNAL_UNFOLDING_H
+#ifndef PME_INTERNAL_MERGING_UNFOLDING_H
+#define PME_INTERNAL_MERGING_UNFOLDING_H
 
 // Unfolding (ours): a Poisson solve can leave a face facing against the
 // way its map turns it (its free corner on the wrong side of the opposite
@@ -263,4 +263,4 @@ private:
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_UNFOLDING_H
+#endif // PME_INTERNAL_MERGING_UNFOLDING_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_SEAM_TOOLS_H
-#define PME_INTERNAL_SEAM_TOOLS_H
+#ifndef PME_INTERNAL_MERGING_SEAM_TOOLS_H
+#define PME_INTERNAL_MERGING_SEAM_TOOLS_H
 
 // Index-level tools of merging (Yu et al. 2004, 4.2): border cycles, seam
 // parameters from key pairs, and cutting a mesh along a
@@ -358,4 +358,4 @@ inline std::size_t cut_along(Merge_part& p, const std::vector<int>& cycle, int i
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_SEAM_TOOLS_H
+#endif // PME_INTERNAL_MERGING_SEAM_TOOLS_H
