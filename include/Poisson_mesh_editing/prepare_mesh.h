@@ -563,7 +563,18 @@ inline Prepared_mesh prepare_mesh(Mesh_file input, const Mesh_preparation_settin
       const std::size_t first = origin.size();
       for(Mesh::Face_index t : m.faces())
       {
-        if(m.degree(t) != 3) throw refuse("its corners fold over in its plane");
+        // Counted with a bound: on some degenerate polygons CGAL's
+        // triangulation leaves a face whose halfedges do not cycle back
+        // (found by fuzzing), where Surface_mesh::degree() never returns.
+        std::size_t degree = 0;
+        const Mesh::Halfedge_index h0 = m.halfedge(t);
+        Mesh::Halfedge_index h = h0;
+        do
+        {
+          h = m.next(h);
+          ++degree;
+        } while(h != h0 && degree <= corners_of.size());
+        if(degree != 3) throw refuse("its corners fold over in its plane");
         std::array<int, 4> o{{int(p), -1, -1, -1}};
         int c = 0;
         for(Mesh::Vertex_index v : vertices_around_face(m.halfedge(t), m)) o[std::size_t(1 + c++)] = int(v.idx());
