@@ -158,23 +158,9 @@ private:
     }
     for(const auto& s : sum) seam_.emplace_back(s.first, s.second.first / s.second.second);
     std::sort(seam_.begin(), seam_.end());
-    lo_ = Eigen::Vector3d::Constant(HUGE_VAL);
-    hi_ = -lo_;
-    h_min_ = HUGE_VAL;
-    for(const auto& s : seam_)
-    {
-      lo_ = lo_.cwiseMin(P(s.first));
-      hi_ = hi_.cwiseMax(P(s.first));
-      h_min_ = std::min(h_min_, s.second);
-    }
   }
-  // The size wanted at p; at least `floor` when p is far from the seam's
-  // bounding box (no seam vertex is nearer than the box).
   double size_at(const Eigen::Vector3d& p, double grading) const
   {
-    const double outside = (p - p.cwiseMax(lo_).cwiseMin(hi_)).norm();
-    const double floor = h_min_ + grading * outside;
-    if(floor > size_cap_) return floor;
     double h = HUGE_VAL;
     for(const auto& s : seam_) h = std::min(h, s.second + grading * (p - P(s.first)).norm());
     return h;
@@ -183,12 +169,6 @@ private:
   std::size_t split_long_edges(double ratio, double grading)
   {
     std::vector<std::tuple<double, int, int>> longer;
-    size_cap_ = 0.0; // the longest edge over the ratio: no size above it can split an edge
-    for(const auto& e : face_of_)
-    {
-      const int a = int(e.first >> 32), b = int(std::uint32_t(e.first));
-      if(a < b && face_at(b, a) >= 0) size_cap_ = std::max(size_cap_, (P(a) - P(b)).norm() / ratio);
-    }
     for(const auto& e : face_of_)
     {
       const int a = int(e.first >> 32), b = int(std::uint32_t(e.first));
@@ -244,10 +224,11 @@ private:
   // rises. Returns the merges.
   std::size_t collapse_short_edges()
   {
+    dead_.resize(rest_.size() - first_, 0); // (no vertex is added after the splits)
     std::size_t merged = 0;
     for(int v = int(first_); v < int(rest_.size()); ++v)
     {
-      if(dead_.size() > std::size_t(v) - first_ && dead_[std::size_t(v) - first_]) continue;
+      if(dead_[std::size_t(v) - first_]) continue;
       // its neighbours, nearest first
       std::vector<std::pair<double, int>> nb;
       for(const auto& e : out_edges(v)) nb.emplace_back((P(e) - P(v)).norm(), e);
@@ -303,7 +284,6 @@ private:
           if(t[j] == v) t[j] = w;
         assign(f, t[0], t[1], t[2]);
       }
-      dead_.resize(rest_.size() - first_, 0);
       dead_[std::size_t(v) - first_] = 1;
       into_[v] = w;
       ++merged;
@@ -499,8 +479,6 @@ private:
   std::unordered_map<int, int> into_;               // merged vertex -> the vertex it went into
   std::vector<int> dead_faces_;                     // faces the merges removed
   std::vector<std::pair<int, double>> seam_;       // seam vertex, local edge length
-  Eigen::Vector3d lo_, hi_;                         // the seam's bounding box
-  double h_min_ = 0.0, size_cap_ = HUGE_VAL;         // its shortest local length; see split_long_edges
 };
 
 } // namespace internal
