@@ -9,7 +9,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <iterator>
 #include <limits>
+#include <map>
 
 // In its own namespace: the tests are compiled as unity batches (test/CMakeLists.txt).
 namespace pme_test_engine_errors {
@@ -82,6 +84,49 @@ TEMPLATE_TEST_CASE("errors: a non-triangle face is named, nothing is written", "
     const Point p = get(CGAL::vertex_point, m, v);
     CHECK(Eigen::RowVector3d(p.x(), p.y(), p.z()) == before.row(Eigen::Index(i++)));
   }
+}
+
+TEMPLATE_TEST_CASE("errors: a given index map that is not a bijection is refused the same way in every build type",
+                   "[errors]", PME_TEST_MESH_TYPES)
+{
+  // CGAL's get_initialized_vertex_index_map asserts on such a map in debug
+  // builds only; ours is read as given and checked in every build type.
+  using vd = typename boost::graph_traits<TestType>::vertex_descriptor;
+  using fd = typename boost::graph_traits<TestType>::face_descriptor;
+  TestType m = make_mesh<TestType>(PME::make_grid(4, 4));
+  const PME::Point_matrix X0 = points_of(m);
+  std::map<vd, std::size_t> vi;
+  std::map<fd, std::size_t> fi;
+  std::size_t k = 0;
+  for(vd v : vertices(m)) vi[v] = k++;
+  k = 0;
+  for(fd f : faces(m)) fi[f] = k++;
+  const auto identity = Identity_map<TestType>{};
+  // A valid permutation is accepted and gives the same positions.
+  std::map<vd, std::size_t> reversed = vi;
+  for(auto& e : reversed) e.second = vi.size() - 1 - e.second;
+  PME::reconstruct_from_face_maps(m, identity, CGAL::parameters::vertex_index_map(boost::make_assoc_property_map(reversed)));
+  const PME::Point_matrix X1 = points_of(m);
+  CHECK(max_row_distance(X1, X0) < 1e-12);
+  // Two vertices with index 0; an index out of range; two faces with index 3.
+  std::map<vd, std::size_t> twice = vi, beyond = vi;
+  twice[*std::next(vertices(m).begin(), 1)] = 0;
+  beyond[*std::next(vertices(m).begin(), 2)] = 99;
+  std::map<fd, std::size_t> face_twice = fi;
+  face_twice[*std::next(faces(m).begin(), 5)] = 3;
+  CHECK_THROWS_WITH(
+    PME::reconstruct_from_face_maps(m, identity, CGAL::parameters::vertex_index_map(boost::make_assoc_property_map(twice))),
+    Contains("the vertex index map gives index 0 twice"));
+  CHECK_THROWS_WITH(
+    PME::reconstruct_from_face_maps(m, identity, CGAL::parameters::vertex_index_map(boost::make_assoc_property_map(beyond))),
+    Contains("the vertex index map is not a bijection onto [0, 25): no vertex has index 2 (one has 99)"));
+  CHECK_THROWS_WITH(
+    PME::reconstruct_from_face_maps(m, identity, CGAL::parameters::face_index_map(boost::make_assoc_property_map(face_twice))),
+    Contains("the face index map gives index 3 twice"));
+  CHECK_THROWS_AS(
+    PME::reconstruct_from_face_maps(m, identity, CGAL::parameters::vertex_index_map(boost::make_assoc_property_map(twice))),
+    PME::Invalid_input);
+  CHECK(max_row_distance(points_of(m), X1) == 0.0);
 }
 
 TEMPLATE_TEST_CASE("errors: incompatible meshes name the first differing face", "[errors]", PME_TEST_MESH_TYPES)

@@ -90,9 +90,12 @@ struct Double_point_storage_map
     const auto& p = m.mesh->point(v);
     return Double_point(p[0], p[1], p[2]);
   }
-  friend void put(const Double_point_storage_map& m, key_type v, const Double_point& p)
+  // Any point with x(), y(), z() is written: `Double_point`, or the
+  // `Point_3` of a `geom_traits` given beside this default map.
+  template <class Point>
+  friend void put(const Double_point_storage_map& m, key_type v, const Point& p)
   {
-    m.mesh->set_point(v, typename Mesh::Point(p.x(), p.y(), p.z()));
+    m.mesh->set_point(v, typename Mesh::Point(double(p.x()), double(p.y()), double(p.z())));
   }
 };
 
@@ -159,20 +162,39 @@ public:
     : name_(what)
   {
     using CGAL::parameters::is_default_parameter;
-    auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
-    auto fim = CGAL::get_initialized_face_index_map(tm, np);
-    raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
-    raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
+    // A given map is read as it is and checked below, in every build type
+    // (CGAL's get_initialized_*_index_map would assert on a bad one in
+    // debug builds only); without one, CGAL's initialized map.
+    constexpr bool given_vim = !is_default_parameter<NamedParameters, CGAL::internal_np::vertex_index_t>::value;
+    constexpr bool given_fim = !is_default_parameter<NamedParameters, CGAL::internal_np::face_index_t>::value;
+    if constexpr(given_vim)
+    {
+      auto vim = CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_index);
+      raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
+    }
+    else
+    {
+      auto vim = CGAL::get_initialized_vertex_index_map(tm);
+      raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
+    }
+    if constexpr(given_fim)
+    {
+      auto fim = CGAL::parameters::get_parameter(np, CGAL::internal_np::face_index);
+      raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
+    }
+    else
+    {
+      auto fim = CGAL::get_initialized_face_index_map(tm);
+      raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
+    }
 
     internal::reserve_large(vertices_, std::size_t(num_vertices(tm)));
     for(vertex_descriptor v : CGAL::make_range(vertices(tm))) vertices_.push_back(v);
-    number(vertices_, raw_vertex_, vertex_dense_,
-           !is_default_parameter<NamedParameters, CGAL::internal_np::vertex_index_t>::value, "vertex");
+    number(vertices_, raw_vertex_, vertex_dense_, given_vim, "vertex");
     std::vector<face_descriptor> fd;
     internal::reserve_large(fd, std::size_t(num_faces(tm)));
     for(face_descriptor f : CGAL::make_range(faces(tm))) fd.push_back(f);
-    number(fd, raw_face_, face_dense_,
-           !is_default_parameter<NamedParameters, CGAL::internal_np::face_index_t>::value, "face");
+    number(fd, raw_face_, face_dense_, given_fim, "face");
     face_descriptors_ = std::move(fd);
 
     internal::assign_large(faces_, face_descriptors_.size(), Triangle{{-1, -1, -1}});
@@ -282,7 +304,8 @@ private:
       {
         if(given)
           throw Invalid_input(name_ + ": the " + what + " index map is not a bijection onto [0, " + std::to_string(n) +
-                              ") (index " + std::to_string(by_raw[i].first) + ")");
+                              "): no " + what + " has index " + std::to_string(i) + " (one has " +
+                              std::to_string(by_raw.back().first) + ")");
         identity = false;
       }
       elements[i] = by_raw[i].second;
