@@ -12,6 +12,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <CGAL/Eigen_solver_traits.h>
+
 #include <filesystem>
 #include <map>
 #include <random>
@@ -587,6 +589,11 @@ TEST_CASE("a solver chosen by named parameter gives the same result", "[denoisin
   const PME::Point_matrix A = points_of(a), B = points_of(b);
   CHECK(max_row_distance(A, B) <= 1e-9 * bbox_diagonal(A));
   CHECK(max_row_distance(A, PME::soup_points(noisy)) > 1e-3);
+  // CGAL's own solver traits, as CGAL's functions take them (adapted inside).
+  Surface_mesh c = make_mesh<Surface_mesh>(noisy);
+  using Cgal_ldlt = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+  PME::denoise_by_normals(c, CGAL::parameters::sparse_linear_solver(Cgal_ldlt()));
+  CHECK(max_row_distance(A, points_of(c)) <= 1e-9 * bbox_diagonal(A));
 }
 
 TEST_CASE("anchoring and guidance options behave as documented", "[denoising]")

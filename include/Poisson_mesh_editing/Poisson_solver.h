@@ -56,13 +56,23 @@ std::string solver_description(const T& traits)
 /// and after the solve translates the component so that its vertex-mean
 /// barycentre equals the barycentre of the values passed in (see `solve()`).
 ///
-/// \tparam SolverTraits a model of `PoissonFactorizationTraits`
+/// \tparam SolverTraits a model of `PoissonFactorizationTraits`, or one of
+/// CGAL's solver traits (a model of `SparseLinearAlgebraWithFactorTraits_d`,
+/// such as `CGAL::Eigen_solver_traits<...>`), adapted by `Cgal_factorization_traits`
 template <class SolverTraits = Default_solver_traits>
 class Poisson_solver
 {
 public:
-  /// The factorization type.
+  /// The solver traits as given.
   using Solver_traits = SolverTraits;
+  /// The factorization that runs: `SolverTraits`, or
+  /// `Cgal_factorization_traits<SolverTraits>` for CGAL's traits.
+  using Factorization = internal::Factorization_of<SolverTraits>;
+  static_assert(internal::Is_factorization_traits<Factorization>::value,
+                "sparse_linear_solver: the solver traits must model PoissonFactorizationTraits "
+                "(bool factor(const Eigen::SparseMatrix<double>&), bool solve(const Eigen::MatrixXd&, "
+                "Eigen::MatrixXd&) const, name()) or CGAL's SparseLinearAlgebraWithFactorTraits_d "
+                "(see the manual's solvers page)");
 
   /// Assembles and factors the system of `ops` with the vertices flagged
   /// in `is_constrained` (one flag per vertex) held at given values.
@@ -80,7 +90,7 @@ public:
   /// count or a negative or non-finite weight (naming the vertex).
   Poisson_solver(const Discrete_operators& ops, const std::vector<bool>& is_constrained,
                  const std::vector<double>& screening, SolverTraits traits = SolverTraits())
-    : n_(ops.number_of_vertices()), traits_(std::move(traits))
+    : n_(ops.number_of_vertices()), traits_(Factorization(std::move(traits)))
   {
     if(is_constrained.size() != n_)
       throw Invalid_input("Poisson_solver: " + std::to_string(is_constrained.size()) +
@@ -271,7 +281,7 @@ public:
   /// The reduced matrix `L_FF` that was factored.
   const Eigen::SparseMatrix<double>& reduced_matrix() const { return A_; }
   /// The factorization, for callers that want the bare back-substitution.
-  const SolverTraits& factorization() const { return traits_; }
+  const Factorization& factorization() const { return traits_; }
   /// The solver that was used, for reports: the model's `description()`
   /// when it has one (`Automatic_solver_traits`: what it chose and why),
   /// its `name()` otherwise.
@@ -364,7 +374,7 @@ private:
   Eigen::SparseMatrix<double> A_; // owned: SolverTraits may refer to it
   Eigen::SparseMatrix<double> B_; // L_FC
   Eigen::VectorXd screening_;     // per unknown; empty without screening
-  SolverTraits traits_;           // declared last: destroyed before A_
+  Factorization traits_;          // declared last: destroyed before A_
 };
 
 } // namespace Poisson_mesh_editing

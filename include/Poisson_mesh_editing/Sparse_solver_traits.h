@@ -24,6 +24,9 @@
 #endif
 
 #include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
 
 namespace Poisson_mesh_editing {
 namespace internal {
@@ -111,7 +114,9 @@ using Default_solver_traits = Automatic_solver_traits;
 /// Makes a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` (for
 /// example `CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<...>>`, the
 /// type CGAL's own `sparse_linear_solver` parameters take) a model of
-/// `PoissonFactorizationTraits`: `factor()` copies the matrix into the
+/// `PoissonFactorizationTraits`. `Poisson_solver` applies it by itself, so
+/// CGAL's traits may be passed as they are (`sparse_linear_solver(t)` or a
+/// class's `SolverTraits`); naming the adapter is never needed: `factor()` copies the matrix into the
 /// traits' `Matrix` type (kept alive here, since CGAL's traits keep a
 /// pointer to it) and calls `factor(M, D)`; `solve()` calls
 /// `linear_solver(b, x)` column by column.
@@ -163,6 +168,38 @@ private:
   std::shared_ptr<typename CgalTraits::Matrix> matrix_;
   std::shared_ptr<CgalTraits> traits_;
 };
+
+namespace internal {
+
+// Whether `T` is one of CGAL's sparse solver traits (a model of
+// `SparseLinearAlgebraWithFactorTraits_d`: `Matrix`, `Vector`, `NT`,
+// `linear_solver(b, x)`) rather than a `PoissonFactorizationTraits` model.
+template <class T, class = void>
+struct Is_cgal_solver_traits : std::false_type {};
+template <class T>
+struct Is_cgal_solver_traits<T, std::void_t<typename T::Matrix, typename T::Vector, typename T::NT,
+                                            decltype(std::declval<T&>().linear_solver(
+                                              std::declval<const typename T::Vector&>(),
+                                              std::declval<typename T::Vector&>()))>> : std::true_type
+{};
+
+// The `PoissonFactorizationTraits` model that serves solver traits `T`:
+// `T` itself, or CGAL's traits adapted by `Cgal_factorization_traits`.
+template <class T>
+using Factorization_of = std::conditional_t<Is_cgal_solver_traits<T>::value, Cgal_factorization_traits<T>, T>;
+
+// Whether `T` has the members of `PoissonFactorizationTraits`.
+template <class T, class = void>
+struct Is_factorization_traits : std::false_type {};
+template <class T>
+struct Is_factorization_traits<
+  T, std::void_t<decltype(bool(std::declval<T&>().factor(std::declval<const Eigen::SparseMatrix<double>&>()))),
+                 decltype(bool(std::declval<const T&>().solve(std::declval<const Eigen::MatrixXd&>(),
+                                                              std::declval<Eigen::MatrixXd&>()))),
+                 decltype(std::string(std::declval<const T&>().name()))>> : std::true_type
+{};
+
+} // namespace internal
 
 } // namespace Poisson_mesh_editing
 
