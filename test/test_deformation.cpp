@@ -16,6 +16,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <memory>
 #include <random>
 #include <cmath>
 #include <vector>
@@ -34,9 +35,9 @@ namespace {
 template <class Mesh>
 using Deformation = PME::Poisson_deformation<Mesh>;
 
-template <class Mesh>
-std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> descriptors(const Deformation<Mesh>& d,
-                                                                             const std::vector<int>& ids)
+template <class Mesh, class Traits>
+std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor>
+descriptors(const PME::Poisson_deformation<Mesh, Traits>& d, const std::vector<int>& ids)
 {
   std::vector<typename boost::graph_traits<Mesh>::vertex_descriptor> out;
   for(int i : ids) out.push_back(d.vertex(std::size_t(i)));
@@ -95,8 +96,8 @@ double angle_between(const Quaterniond& a, const Quaterniond& b) { return a.angu
 
 // The usual set-up: the bar's bottom (ring and centre) fixed, its top
 // editable; returns the top's handle.
-template <class Mesh>
-std::size_t fix_bottom_grab_top(Deformation<Mesh>& d, const Bar& bar)
+template <class Mesh, class Traits>
+std::size_t fix_bottom_grab_top(PME::Poisson_deformation<Mesh, Traits>& d, const Bar& bar)
 {
   d.add_fixed(descriptors(d, bar.bottom()));
   return d.add_editable(descriptors(d, bar.top()));
@@ -528,6 +529,41 @@ TEST_CASE("heat-method distances approximate the graph distances and deform alik
     const std::size_t v = std::size_t(r * bar.ring);
     CHECK(std::abs(dist[1][v] - dist[0][v]) <= 0.1 * dist[0][v] + 0.05);
   }
+  CHECK(PME::max_vertex_distance(X[0], X[1]) < 0.1);
+}
+
+// A factorization that counts its factor() calls (in a counter it shares
+// with its copies): which solves reach the user's solver.
+struct Counting_ldlt
+{
+  std::shared_ptr<int> factors = std::make_shared<int>(0);
+  PME::Eigen_simplicial_ldlt_traits ldlt;
+  bool factor(const Eigen::SparseMatrix<double>& A) { ++*factors; return ldlt.factor(A); }
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const { return ldlt.solve(B, X); }
+  static const char* name() { return "counting LDLT"; }
+};
+
+TEST_CASE("the user's solver reaches the heat method's distances too", "[deformation]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const Bar bar(4, 24, 1.0, 4.0);
+  Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
+  int factors[2] = {0, 0};
+  Point_matrix X[2];
+  for(int heat = 0; heat < 2; ++heat)
+  {
+    PME::Deformation_settings s;
+    s.distances = heat ? PME::Distance_method::Heat_method : PME::Distance_method::Dijkstra;
+    Counting_ldlt traits;
+    PME::Poisson_deformation<Mesh, Counting_ldlt> d(mesh, s, CGAL::parameters::sparse_linear_solver(traits));
+    const auto top = fix_bottom_grab_top(d, bar);
+    d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
+    X[heat] = d.compute();
+    factors[heat] = *traits.factors;
+  }
+  CHECK(factors[0] >= 1);
+  // the heat method's two systems (heat flow, Poisson step) on top
+  CHECK(factors[1] == factors[0] + 2);
   CHECK(PME::max_vertex_distance(X[0], X[1]) < 0.1);
 }
 

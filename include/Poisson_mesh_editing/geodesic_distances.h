@@ -41,14 +41,20 @@ namespace Poisson_mesh_editing {
 /// source vertices. Vertices of a component without a source are at
 /// infinity. Built once per mesh; every query reuses the edge graph (and,
 /// for the heat method, the two factorizations, made by the constructor).
+///
+/// \tparam SolverTraits the heat method's factorization: a model of
+/// `PoissonFactorizationTraits` or one of CGAL's solver traits (as for
+/// `Poisson_solver`); the algorithms pass the user's `sparse_linear_solver`
+template <class SolverTraits = Default_solver_traits>
 class Vertex_distances
 {
 public:
   /// Prepares the edge graph of `faces` over the vertices `X` and, for the
-  /// heat method, factors its two systems (`Invalid_input` if a face names
-  /// a vertex out of range; `Solver_failure` if a factorization fails).
+  /// heat method, factors its two systems with copies of `traits`
+  /// (`Invalid_input` if a face names a vertex out of range;
+  /// `Solver_failure` if a factorization fails).
   Vertex_distances(const Point_matrix& X, const std::vector<Triangle>& faces,
-                   Distance_method method = Distance_method::Dijkstra)
+                   Distance_method method = Distance_method::Dijkstra, const SolverTraits& traits = SolverTraits())
     : n_(std::size_t(X.rows())), method_(method)
   {
     const std::size_t n = std::size_t(X.rows());
@@ -84,7 +90,7 @@ public:
     if(method_ == Distance_method::Heat_method)
     {
       components_ = vertex_components(n, faces).label;
-      prepare_heat(X, faces, mean_edge);
+      prepare_heat(X, faces, mean_edge, traits);
     }
   }
 
@@ -197,9 +203,9 @@ private:
   // cotangent Laplacian L with 1e-8 added on the diagonal (so that it can
   // be factored), the time step t = h^2 (h the mean edge length); factored:
   // M + t L (the heat flow) and L (the Poisson step).
-  void prepare_heat(const Point_matrix& X, const std::vector<Triangle>& faces, double h)
+  void prepare_heat(const Point_matrix& X, const std::vector<Triangle>& faces, double h, const SolverTraits& traits)
   {
-    heat_ = std::make_unique<Heat_data>(X, faces);
+    heat_ = std::make_unique<Heat_data>(X, faces, traits);
     Heat_data& H = *heat_;
     const Eigen::Index n = X.rows();
     Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
@@ -292,10 +298,13 @@ private:
   // keep references to.
   struct Heat_data
   {
-    explicit Heat_data(const Point_matrix& X, const std::vector<Triangle>& F) : ops(X, F) {}
+    using Factorization = internal::Factorization_of<SolverTraits>;
+    Heat_data(const Point_matrix& X, const std::vector<Triangle>& F, const SolverTraits& traits)
+      : ops(X, F), heat_flow(Factorization(traits)), poisson(Factorization(traits))
+    {}
     Discrete_operators ops;
     Eigen::SparseMatrix<double> heat_matrix, poisson_matrix;
-    Default_solver_traits heat_flow, poisson;
+    Factorization heat_flow, poisson;
   };
   std::unique_ptr<Heat_data> heat_;
 };

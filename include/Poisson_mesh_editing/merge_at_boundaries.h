@@ -380,7 +380,7 @@ private:
     if(m_.faces.empty())
       throw Invalid_input("merge: the stitched mesh has no face (each mesh is no more than its boundary); "
                           "nothing to merge");
-    fields_.build(m_);
+    fields_.build(m_, traits_);
     // The matrix depends only on the connectivity: factored once, here.
     make_system(base_);
     m_.report.solver = base_.solver->solver_description();
@@ -480,7 +480,7 @@ private:
   internal::Merge_data m_;
   std::array<std::vector<int>, 2> input_index_; // per part: the index by position of each of the caller's vertices
   SolverTraits traits_;
-  internal::Seam_fields fields_;
+  internal::Seam_fields<SolverTraits> fields_;
   Merge_settings settings_;                          // as given (m_.settings: normalized)
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero(); // normalize()
   double unit_ = 1.0;

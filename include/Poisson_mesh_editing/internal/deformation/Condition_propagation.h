@@ -24,14 +24,18 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// `SolverTraits`: the heat method's factorization (the deformation's solver).
+template <class SolverTraits>
 class Condition_propagation
 {
 public:
   using Condition = Condition_set::Condition;
 
   // The settings' averaging, distances and distance sources are used.
-  Condition_propagation(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings)
-    : settings_(settings), domain_(std::move(X0), std::move(F)), conditions_(domain_), propagation_(domain_, settings_)
+  Condition_propagation(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
+                        const SolverTraits& traits)
+    : settings_(settings), domain_(std::move(X0), std::move(F)), conditions_(domain_),
+      propagation_(domain_, settings_, traits)
   {}
 
   Condition_propagation(const Condition_propagation&) = delete;
@@ -101,7 +105,7 @@ private:
   Deformation_settings settings_; // before propagation_, which points to it
   Deformation_domain domain_;
   Condition_set conditions_;
-  Change_propagation propagation_;
+  Change_propagation<SolverTraits> propagation_;
   std::vector<Eigen::Quaterniond> vertex_q_;
   std::vector<double> vertex_s_;
 };

@@ -38,7 +38,7 @@ public:
 
   Deformation_core(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
                    const SolverTraits& traits)
-    : settings_(checked(settings)), field_(std::move(X0), std::move(F), settings_),
+    : settings_(checked(settings)), field_(std::move(X0), std::move(F), settings_, traits),
       ops_(field_.domain().X0, field_.domain().faces), guidance_(ops_),
       refinement_(ops_, guidance_), traits_(traits)
   {
@@ -434,7 +434,7 @@ private:
   }
 
   Deformation_settings settings_;
-  Condition_propagation field_; // the conditions and their propagation
+  Condition_propagation<SolverTraits> field_; // the conditions and their propagation
   Discrete_operators ops_;
   Face_map_guidance guidance_;
   Rigidity_refinement refinement_;

@@ -29,12 +29,16 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// `SolverTraits`: the heat method's factorization (the deformation's solver).
+template <class SolverTraits>
 class Change_propagation
 {
 public:
   // `settings` must outlive this object (the deformation owns both).
-  Change_propagation(const Deformation_domain& domain, const Deformation_settings& settings)
-    : domain_(domain), settings_(&settings), n_(domain.size()), mean_edge_(mean_edge_length(domain.X0, domain.faces))
+  Change_propagation(const Deformation_domain& domain, const Deformation_settings& settings,
+                     const SolverTraits& traits)
+    : domain_(domain), settings_(&settings), n_(domain.size()), mean_edge_(mean_edge_length(domain.X0, domain.faces)),
+      traits_(traits)
   {}
 
   double mean_edge() const { return mean_edge_; }
@@ -44,7 +48,8 @@ public:
   void attach(Condition_data& d)
   {
     if(!distances_ || distances_->method() != settings_->distances)
-      distances_ = std::make_unique<Vertex_distances>(domain_.X0, domain_.faces, settings_->distances);
+      distances_ = std::make_unique<Vertex_distances<SolverTraits>>(domain_.X0, domain_.faces, settings_->distances,
+                                                                    traits_);
     d.dmin = distances_->from(d.vertices, &d.nearest);
     resolve_propagation(d);
   }
@@ -250,7 +255,8 @@ private:
   const Deformation_settings* settings_;
   std::size_t n_;
   double mean_edge_;
-  std::unique_ptr<Vertex_distances> distances_;
+  SolverTraits traits_;
+  std::unique_ptr<Vertex_distances<SolverTraits>> distances_;
 };
 
 } // namespace internal

@@ -27,12 +27,14 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// `SolverTraits`: the heat method's factorization (the merge's solver).
+template <class SolverTraits>
 class Seam_fields
 {
 public:
   // Each part with its loop as one editable closed curve: its propagation
   // carries the seam's frame changes inward.
-  void build(const Merge_data& mg)
+  void build(const Merge_data& mg, const SolverTraits& traits)
   {
     if(mg.settings.mode == Editing_mode::Naive) return;
     const Merge_part* parts[2] = {&mg.A, &mg.B};
@@ -46,7 +48,7 @@ public:
       // The seam's changes vary little between neighbouring samples: the
       // eigenvector average (the face maps' too) serves, at less cost.
       ds.averaging = Quaternion_averaging::Order_independent;
-      pf.propagation = std::make_unique<Condition_propagation>(p.X, p.F, ds);
+      pf.propagation = std::make_unique<Condition_propagation<SolverTraits>>(p.X, p.F, ds, traits);
       pf.condition = pf.propagation->add(Condition_kind::Editable, *loops[side], Condition_shape::Closed_curve,
                                          mg.settings.propagation);
       const Condition_data& d = pf.propagation->condition(pf.condition);
@@ -247,7 +249,7 @@ private:
 
   struct Part_field
   {
-    std::unique_ptr<Condition_propagation> propagation;
+    std::unique_ptr<Condition_propagation<SolverTraits>> propagation;
     std::size_t condition = 0;
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
   };
