@@ -15,6 +15,7 @@
 #include <catch2/catch.hpp>
 
 #include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/Dual.h>
 #include <boost/property_map/vector_property_map.hpp>
 
@@ -168,6 +169,19 @@ TEST_CASE("engine: an OpenMesh with Vec3d points is read and written at double p
   const PME::Point_matrix X1 = points_of(m);
   CHECK(max_row_distance(X1, X0) < 1e-13);
   CHECK(X1.rowwise().norm().maxCoeff() > 1.0 + 0.5e-12);
+}
+
+TEST_CASE("engine: geom_traits is taken on an OpenMesh as on CGAL's meshes", "[engine]")
+{
+  // The default OpenMesh map writes a geom_traits' Point_3 at double
+  // precision too (before: no put() for it, a compile error).
+  OpenMesh_tri a = make_mesh<OpenMesh_tri>(PME::make_capped_tube(12, 8, 0.5, 2.0)), b = a;
+  const Matrix3d R = Eigen::AngleAxisd(0.7, Vector3d(0.2, 1.0, 0.4).normalized()).toRotationMatrix();
+  PME::reconstruct_from_face_maps(a, Constant_face_map<OpenMesh_tri>{R});
+  PME::reconstruct_from_face_maps(b, Constant_face_map<OpenMesh_tri>{R},
+                                  CGAL::parameters::geom_traits(CGAL::Simple_cartesian<double>()));
+  CHECK(max_row_distance(points_of(a), points_of(b)) == 0.0);
+  CHECK(max_row_distance(points_of(a), points_of(make_mesh<OpenMesh_tri>(PME::make_capped_tube(12, 8, 0.5, 2.0)))) > 0.1);
 }
 #endif
 
@@ -635,13 +649,19 @@ TEST_CASE("solver: CGAL's solver traits, adapted, give the default factorization
 {
   using Cgal_ldlt = CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
   using Adapted = PME::Cgal_factorization_traits<Cgal_ldlt>;
-  pme_test::Surface_mesh a = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(12, 8, 0.5, 2.0)), b = a;
+  static_assert(std::is_same<PME::Poisson_solver<Cgal_ldlt>::Factorization, Adapted>::value,
+                "CGAL's traits are adapted by the solver itself");
+  pme_test::Surface_mesh a = make_mesh<pme_test::Surface_mesh>(PME::make_capped_tube(12, 8, 0.5, 2.0)), b = a, c = a;
   const PME::Point_matrix X0 = points_of(a);
   const Matrix3d R = Eigen::AngleAxisd(0.8, Vector3d(0.3, 1.0, 0.2).normalized()).toRotationMatrix();
   PME::reconstruct_from_face_maps(a, Constant_face_map<pme_test::Surface_mesh>{R});
   PME::reconstruct_from_face_maps(b, Constant_face_map<pme_test::Surface_mesh>{R},
                                   CGAL::parameters::sparse_linear_solver(Adapted()));
+  // As CGAL's own functions take it: the traits object itself.
+  PME::reconstruct_from_face_maps(c, Constant_face_map<pme_test::Surface_mesh>{R},
+                                  CGAL::parameters::sparse_linear_solver(Cgal_ldlt()));
   CHECK(max_row_distance(points_of(a), points_of(b)) < 1e-9 * bbox_diagonal(X0));
+  CHECK(max_row_distance(points_of(b), points_of(c)) == 0.0);
   CHECK(max_row_distance(points_of(a), X0) > 0.1);
 
   // Through the solver class: Dirichlet values met, as with the default.
