@@ -51,6 +51,7 @@ namespace internal {
 // plus what the system has available), the rest left for the
 // factorization's transient workspace and the algorithm's later arrays.
 // Negative: unknown.
+template <class = void>
 inline double default_factor_budget(double share)
 {
   const double held = resident_memory_bytes(), available = available_memory_bytes();
@@ -67,6 +68,7 @@ inline double default_factor_budget(double share)
 // rows under 1e-4, the lowest at 4.9e-5). A Laplacian held only at a few
 // vertices (deformation, interpolation, merging) has rows summing to zero
 // and needs thousands.
+template <class = void>
 inline bool is_screened(const Eigen::SparseMatrix<double>& A)
 {
   Eigen::Index weak = 0;
@@ -84,6 +86,7 @@ inline bool is_screened(const Eigen::SparseMatrix<double>& A)
   return A.outerSize() > 0 && weak <= A.outerSize() / 100;
 }
 
+template <class = void>
 inline std::string gigabytes_text(double bytes)
 {
   char text[32];

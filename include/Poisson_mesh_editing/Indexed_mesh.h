@@ -38,6 +38,7 @@ namespace Poisson_mesh_editing {
 /// Rotates a triangle so that its smallest index comes first, keeping the
 /// orientation. Two meshes that list the same oriented triangle from
 /// different starting halfedges then agree corner by corner.
+template <class = void>
 inline Triangle canonical_triangle(Triangle t)
 {
   const int m = int(std::min_element(t.begin(), t.end()) - t.begin());

@@ -283,6 +283,7 @@ private:
 /// range weight; may be `normals` itself; ignored when `w.sigma_r` is 0).
 /// A face outside the region or with a zero normal keeps its entry. Uses
 /// `workspace.scalars(3)` and the scratch.
+template <class = void>
 inline void joint_bilateral_pass(const Normal_filter_domain& domain, const Face_geometry& geometry,
                                  const std::vector<Eigen::Vector3d>& normals,
                                  const std::vector<Eigen::Vector3d>& reference, const Joint_bilateral_weights& w,
@@ -383,6 +384,7 @@ inline void joint_bilateral_pass(const Normal_filter_domain& domain, const Face_
 /// own input (a bilateral filter; none with `w.sigma_r` 0: Gaussian
 /// smoothing), in place on `normals`. Uses `workspace.vectors(1)` beside
 /// `joint_bilateral_pass()`'s buffers.
+template <class = void>
 inline void self_guided_passes(const Normal_filter_domain& domain, const Face_geometry& geometry,
                                std::vector<Eigen::Vector3d>& normals, const Joint_bilateral_weights& w, int passes,
                                Normal_filter_workspace& workspace)
@@ -399,6 +401,7 @@ namespace internal {
 
 // Throws Invalid_input naming the first of a joint bilateral filter's
 // parameters out of range (`what`: the filter's name).
+template <class = void>
 inline void check_joint_parameters(const std::string& what, double sigma_s, double sigma_r, int passes, int rings,
                                    int iterations)
 {
@@ -425,6 +428,7 @@ Joint_bilateral_weights joint_weights(const Parameters& p, double sigma_r, doubl
 }
 
 // "NAME (sigma_s S[, sigma_r R pi], P pass[es])", a joint filter's description.
+template <class = void>
 inline std::string joint_filter_description(const std::string& name, double sigma_s, double sigma_r, int passes)
 {
   std::ostringstream s;

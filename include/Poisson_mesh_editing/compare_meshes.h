@@ -27,6 +27,7 @@ namespace Poisson_mesh_editing {
 namespace internal {
 
 // Angle between two unit normals in degrees, NaN if either is zero.
+template <class = void>
 inline double angle_in_degrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   if(a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0) return std::nan("");
@@ -52,6 +53,7 @@ struct Mesh_comparison
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Angles, in degrees, between the unit normals of `A` and `B` face by face
 /// (`NaN` where a face is degenerate in either shape).
+template <class = void>
 inline std::vector<double> normal_angles(const Point_matrix& A, const Point_matrix& B, const std::vector<Triangle>& faces)
 {
   if(A.rows() != B.rows()) throw Invalid_input("normal_angles: the shapes have different vertex counts");
@@ -64,6 +66,7 @@ inline std::vector<double> normal_angles(const Point_matrix& A, const Point_matr
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// The figures of `Mesh_comparison` for two shapes on the same triangles.
+template <class = void>
 inline Mesh_comparison compare_shapes(const Point_matrix& A, const Point_matrix& B, const std::vector<Triangle>& faces)
 {
   if(A.rows() != B.rows()) throw Invalid_input("compare_shapes: the shapes have different vertex counts");

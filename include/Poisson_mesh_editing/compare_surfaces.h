@@ -97,6 +97,7 @@ struct One_way_distance
 };
 
 // Distances from the faces of (X, faces) to `to`: area-weighted mean and max.
+template <class = void>
 inline One_way_distance one_way_distance(const Point_matrix& X, const std::vector<Triangle>& faces,
                                          const Nearest_face& to)
 {
@@ -128,6 +129,7 @@ inline One_way_distance one_way_distance(const Point_matrix& X, const std::vecto
 /// by nearest points, for meshes of different connectivity (a repaired,
 /// remeshed or merged result against its reference).
 /// \throws Invalid_input if a surface has no face of positive area
+template <class = void>
 inline Surface_comparison compare_surfaces(const Point_matrix& A, const std::vector<Triangle>& faces_a,
                                            const Point_matrix& B, const std::vector<Triangle>& faces_b)
 {

@@ -281,6 +281,7 @@ struct Deformation_report
 
 /// \ingroup PkgPoissonMeshEditingDeformation
 /// Throws `Invalid_input` naming the first setting of `s` out of range.
+template <class = void>
 inline void check_deformation_settings(const Deformation_settings& s)
 {
   if(s.rotation_refinements < 0)
@@ -314,6 +315,7 @@ inline void check_deformation_settings(const Deformation_settings& s)
 
 /// \ingroup PkgPoissonMeshEditingDeformation
 /// Throws `Invalid_input` naming the first setting of `p` out of range.
+template <class = void>
 inline void check_propagation_settings(const Propagation_settings& p)
 {
   if(!(p.sigma_d >= 0.0) || !std::isfinite(p.sigma_d))

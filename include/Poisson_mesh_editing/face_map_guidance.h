@@ -25,6 +25,7 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+template <class = void>
 inline void check_guidance_source(const Discrete_operators& ops, const Point_matrix& source)
 {
   if(std::size_t(source.rows()) != ops.number_of_vertices())
@@ -38,6 +39,7 @@ inline void check_guidance_source(const Discrete_operators& ops, const Point_mat
 /// The guidance field of face `f` as a 3x3 matrix `W` whose column `d` is
 /// the gradient, on the domain face, of coordinate `d` of the source face
 /// mapped by `M`: `W = (sum_c g_c p_c^T) M^T`.
+template <class = void>
 inline Eigen::Matrix3d mapped_face_gradient(const Discrete_operators& ops, const Point_matrix& source,
                                             std::size_t f, const Eigen::Matrix3d& M)
 {
@@ -243,6 +245,7 @@ void add_guidance_divergence(const Discrete_operators& ops, const Point_matrix& 
 /// per-face maps `maps` (one per face, by face index) applied to `source`.
 /// With every map the identity and `source` the domain, solving returns the
 /// domain; with one rotation `R` for all faces, the domain rotated by `R`.
+template <class = void>
 inline Eigen::MatrixXd guidance_divergence(const Discrete_operators& ops, const Point_matrix& source,
                                            const std::vector<Eigen::Matrix3d>& maps)
 {

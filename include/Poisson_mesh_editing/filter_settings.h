@@ -110,6 +110,7 @@ struct Filter_report
 
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// Throws `Invalid_input` naming the first setting of `s` out of range.
+template <class = void>
 inline void check_filter_settings(const Normal_filter_settings& s)
 {
   auto bad = [](const std::string& what) { throw Invalid_input("normal filter: " + what); };

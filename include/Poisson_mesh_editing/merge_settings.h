@@ -163,6 +163,7 @@ struct Merge_report
 /// Throws `Invalid_input` naming the first setting of `s` out of range (the
 /// check `Poisson_merger` makes before it reads a mesh; a tool calls it to
 /// refuse bad options before reading its input files).
+template <class = void>
 inline void check_merge_settings(const Merge_settings& s)
 {
   if(!(s.weight <= 1.0) || std::isnan(s.weight))

@@ -67,6 +67,7 @@ std::shared_ptr<const Normal_filter> make_ranged_filter(const Normal_filter_opti
 
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// The filters, the default first.
+template <class = void>
 inline const std::vector<Normal_filter_entry>& normal_filter_list()
 {
   static const std::vector<Normal_filter_entry> list = {
@@ -94,6 +95,7 @@ inline const std::vector<Normal_filter_entry>& normal_filter_list()
 /// \ingroup PkgPoissonMeshEditingDenoising
 /// The filter named `name` with the options `o`.
 /// \throws Invalid_input for an unknown name (the message lists the names) or a parameter out of range
+template <class = void>
 inline std::shared_ptr<const Normal_filter> make_normal_filter(const std::string& name,
                                                                const Normal_filter_options& o = Normal_filter_options())
 {

@@ -221,6 +221,7 @@ bool is_simple_in_its_plane(const std::vector<Point>& q)
   return true;
 }
 
+template <class = void>
 inline void reverse_polygon(Mesh_file& m, std::size_t f)
 {
   const std::uint32_t b = m.face_start[f], e = m.face_start[f + 1];
@@ -232,6 +233,7 @@ inline void reverse_polygon(Mesh_file& m, std::size_t f)
 // file's numbering (`vertex` per point, `face` per polygon): the first edge
 // of more than two faces, edge two faces run the same way, or vertex whose
 // faces form several fans.
+template <class = void>
 inline std::string manifold_fault(const std::vector<std::vector<std::size_t>>& polygons, const std::vector<int>& vertex,
                                   const std::vector<std::size_t>& face)
 {
@@ -307,6 +309,7 @@ inline std::string manifold_fault(const std::vector<std::vector<std::size_t>>& p
 /// triangulated, or, with a repair turned off, the first fault that repair
 /// would have mended (a face that repeats a vertex, a non-manifold vertex,
 /// a polygon of four or more corners).
+template <class = void>
 inline Prepared_mesh prepare_mesh(Mesh_file input, const Mesh_preparation_settings& settings = Mesh_preparation_settings(),
                                   const std::string& name = "mesh")
 {
@@ -646,6 +649,7 @@ inline Prepared_mesh prepare_mesh(Mesh_file input, const Mesh_preparation_settin
 /// triangles, the same vertices). Throws `Invalid_input`, naming `name`,
 /// if `other` has another vertex count, or if points the reference merged
 /// (they coincided there) do not coincide in `other`.
+template <class = void>
 inline Point_matrix prepared_positions(const Prepared_mesh& reference, const Mesh_file& other, const std::string& name)
 {
   const std::vector<int>& first = reference.merged_vertex_of;

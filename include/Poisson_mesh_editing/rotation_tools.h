@@ -8,6 +8,12 @@
 
 // Small, independent tools on 3x3 linear maps and rotations. Every
 // algorithm builds its per-face maps from these.
+//
+// Each function is a template with one defaulted, unused parameter: a
+// compiler instantiates the Eigen code (SVD, quaternion and angle-axis
+// conversions) of a non-template inline function in every translation
+// unit that includes it, called or not; of a template, only where it is
+// called. Calls are unchanged.
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
@@ -27,6 +33,7 @@ namespace Poisson_mesh_editing {
 /// \ingroup PkgPoissonMeshEditingRotations
 /// The frame `[p1 - p0, p2 - p0, n]` of a triangle (columns), `n` its unit
 /// normal. For a degenerate triangle `n` is zero and the frame singular.
+template <class = void>
 inline Eigen::Matrix3d face_frame(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                   const Eigen::Vector3d& p2)
 {
@@ -44,6 +51,7 @@ inline Eigen::Matrix3d face_frame(const Eigen::Vector3d& p0, const Eigen::Vector
 /// `(p0, p1, p2)` onto the target triangle `(q0, q1, q2)`: both edges and
 /// the unit normal. Returns false (and leaves `H` unchanged) when the
 /// source triangle is degenerate.
+template <class = void>
 inline bool deformation_gradient(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1,
                                  const Eigen::Vector3d& p2, const Eigen::Vector3d& q0,
                                  const Eigen::Vector3d& q1, const Eigen::Vector3d& q2,
@@ -75,6 +83,7 @@ struct Polar_decomposition
 /// `H = U Sigma V^T`. When det H < 0 no proper rotation with a positive
 /// `S` exists; the smallest singular direction is then reflected in `S`
 /// (deterministically) and `reflection` is set.
+template <class = void>
 inline Polar_decomposition polar_decomposition(const Eigen::Matrix3d& H)
 {
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
@@ -107,6 +116,7 @@ inline Polar_decomposition polar_decomposition(const Eigen::Matrix3d& H)
 /// also for the nearly rank-2 `H` of a flat vertex ring, where the scalar
 /// step alone converges slowly. Stops when a step turns by less than
 /// `tolerance` radians or after `max_steps`; returns the steps taken.
+template <class = void>
 inline int nearest_rotation(const Eigen::Matrix3d& H, Eigen::Quaterniond& q, int max_steps = 20,
                             double tolerance = 1e-9)
 {
@@ -163,6 +173,7 @@ inline int nearest_rotation(const Eigen::Matrix3d& H, Eigen::Quaterniond& q, int
 /// `J` is a 2 x 2 matrix `A`, whose nearest rotation turns by
 /// `atan2(A_10 - A_01, A_00 + A_11)`. `alignment`, when given, receives
 /// `trace(R^T J)` (the local-global energy needs it).
+template <class = void>
 inline Eigen::Matrix3d nearest_face_rotation(const Eigen::Matrix3d& J, const Eigen::Vector3d& n0,
                                              const Eigen::Vector3d& n1, double* alignment = nullptr)
 {
@@ -184,6 +195,7 @@ bool turned_apart(const Eigen::Quaternion<Scalar>& a, const Eigen::Quaternion<Sc
 {
   return std::abs(a.dot(b)) < Scalar(0.70710678118654752); // cos(angle / 2) < cos 45
 }
+template <class = void>
 inline bool turned_apart(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b)
 {
   return a.cwiseProduct(b).sum() < 1.0; // trace(a^T b) = 1 + 2 cos(angle)
@@ -214,6 +226,7 @@ std::size_t count_folded_faces(const std::vector<Rotation>& face_rotations, cons
 
 /// \ingroup PkgPoissonMeshEditingRotations
 /// The rotation vector (axis times angle, angle in [0, pi]) of a rotation.
+template <class = void>
 inline Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R)
 {
   const Eigen::AngleAxisd aa(R);
@@ -222,6 +235,7 @@ inline Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R)
 
 /// \ingroup PkgPoissonMeshEditingRotations
 /// The rotation of a rotation vector (exponential map); any angle.
+template <class = void>
 inline Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& v)
 {
   const double a = v.norm();
@@ -233,6 +247,7 @@ inline Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& v)
 /// Among the rotation vectors of the same rotation as `v` (its axis times
 /// angle + 2 pi k, for every integer k), the one closest to `reference`.
 /// Used to choose consistent angle branches on neighbouring faces.
+template <class = void>
 inline Eigen::Vector3d closest_equivalent_rotation_vector(const Eigen::Vector3d& v,
                                                           const Eigen::Vector3d& reference)
 {
@@ -256,6 +271,7 @@ inline Eigen::Vector3d closest_equivalent_rotation_vector(const Eigen::Vector3d&
 /// \ingroup PkgPoissonMeshEditingRotations
 /// `R^t`: the rotation about the same axis by `t` times the angle of the
 /// rotation vector `v` (which may exceed pi, to follow a chosen branch).
+template <class = void>
 inline Eigen::Matrix3d rotation_power(const Eigen::Vector3d& v, double t)
 {
   return rotation_from_vector(t * v);
@@ -263,6 +279,7 @@ inline Eigen::Matrix3d rotation_power(const Eigen::Vector3d& v, double t)
 
 /// \ingroup PkgPoissonMeshEditingRotations
 /// `R^t` for a rotation matrix, along the shortest arc (angle in [0, pi]).
+template <class = void>
 inline Eigen::Matrix3d rotation_power(const Eigen::Matrix3d& R, double t)
 {
   return rotation_power(rotation_vector(R), t);
@@ -271,6 +288,7 @@ inline Eigen::Matrix3d rotation_power(const Eigen::Matrix3d& R, double t)
 /// \ingroup PkgPoissonMeshEditingRotations
 /// Spherical linear interpolation between unit quaternions along the
 /// shorter arc: `t = 0` gives `q0`, `t = 1` gives `q1` (up to sign).
+template <class = void>
 inline Eigen::Quaterniond slerp(const Eigen::Quaterniond& q0, const Eigen::Quaterniond& q1,
                                 double t)
 {
@@ -285,6 +303,7 @@ inline Eigen::Quaterniond slerp(const Eigen::Quaterniond& q0, const Eigen::Quate
 /// fixes the sign of the result: same hemisphere), with a full eigensolver
 /// when it does not converge (a nearly repeated top eigenvalue). Returns
 /// `seed` normalized when `M` is zero.
+template <class = void>
 inline Eigen::Quaterniond quaternion_average_from_moment(const Eigen::Matrix4d& M,
                                                          const Eigen::Quaterniond& seed)
 {
@@ -325,6 +344,7 @@ namespace internal {
 // m <- m exp(sum w_i log(m^-1 q_i) / sum w_i), until a step turns by less
 // than 1e-12 rad (a few steps; for two rotations the answer is their slerp
 // by the weight).
+template <class = void>
 inline Eigen::Quaterniond geodesic_mean(const Eigen::Quaterniond* q, const double* w, std::size_t k,
                                         Eigen::Quaterniond m)
 {
@@ -353,6 +373,7 @@ inline Eigen::Quaterniond geodesic_mean(const Eigen::Quaterniond* q, const doubl
 // deformation's propagation and merging: `k` unit quaternions `q` with
 // weights `w` (non-negative; zero weights are skipped). One input of
 // positive weight is returned as it is.
+template <class = void>
 inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const double* w, std::size_t k,
                                             Quaternion_averaging how)
 {
@@ -380,6 +401,7 @@ inline Eigen::Quaterniond average_rotations(const Eigen::Quaterniond* q, const d
 }
 
 // Checks of the public averages: sizes and weights; returns the inputs normalized.
+template <class = void>
 inline std::vector<Eigen::Quaterniond> checked_rotations(const std::vector<Eigen::Quaterniond>& q,
                                                          const std::vector<double>& w, const char* what)
 {
@@ -407,6 +429,7 @@ inline std::vector<Eigen::Quaterniond> checked_rotations(const std::vector<Eigen
 /// et al. 2007), in the hemisphere of the largest-weight input. Throws
 /// `Invalid_input` on a size mismatch, a negative weight or weights that
 /// sum to zero.
+template <class = void>
 inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Quaterniond>& q,
                                                       const std::vector<double>& w)
 {
@@ -422,6 +445,7 @@ inline Eigen::Quaterniond weighted_quaternion_average(const std::vector<Eigen::Q
 /// weights. Independent of order and signs (each input is taken the
 /// shorter way round from the mean). Throws `Invalid_input` on a size
 /// mismatch, a negative weight or weights that sum to zero.
+template <class = void>
 inline Eigen::Quaterniond geodesic_quaternion_average(const std::vector<Eigen::Quaterniond>& q,
                                                       const std::vector<double>& w)
 {
@@ -436,6 +460,7 @@ inline Eigen::Quaterniond geodesic_quaternion_average(const std::vector<Eigen::Q
 /// The result depends on the order of the inputs; zero weights are skipped.
 /// Throws `Invalid_input` on a size mismatch, a negative weight or weights
 /// that sum to zero.
+template <class = void>
 inline Eigen::Quaterniond sequential_slerp_average(const std::vector<Eigen::Quaterniond>& q,
                                                    const std::vector<double>& w)
 {
@@ -447,6 +472,7 @@ inline Eigen::Quaterniond sequential_slerp_average(const std::vector<Eigen::Quat
 /// Weighted geometric mean `exp(sum w_i log s_i / sum w_i)` of positive
 /// scale factors. Throws `Invalid_input` on a non-positive scale, a
 /// negative weight, or weights that sum to zero.
+template <class = void>
 inline double weighted_geometric_mean(const std::vector<double>& s, const std::vector<double>& w)
 {
   if(s.size() != w.size() || s.empty())
@@ -471,6 +497,7 @@ inline double weighted_geometric_mean(const std::vector<double>& s, const std::v
 /// `b` (axis `a x b`). For opposite directions it is the half turn about an
 /// axis orthogonal to `a`, chosen deterministically. Throws
 /// `Invalid_input` if either vector is zero or not finite.
+template <class = void>
 inline Eigen::Matrix3d minimal_rotation(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   const double na = a.norm(), nb = b.norm();

@@ -39,6 +39,7 @@ struct Triangle_soup
 /// \ingroup PkgPoissonMeshEditingGenerators
 /// The cube `[-side/2, side/2]^3`, each face an `n` by `n` grid of squares
 /// split in two triangles; closed, outward normals, 6 n^2 + 2 vertices.
+template <class = void>
 inline Triangle_soup make_cube(int n, double side = 1.0)
 {
   if(n < 1) throw Invalid_input("make_cube: n must be at least 1");
@@ -82,6 +83,7 @@ inline Triangle_soup make_cube(int n, double side = 1.0)
 /// \ingroup PkgPoissonMeshEditingGenerators
 /// A planar `nx` by `ny` grid of squares (each split in two triangles)
 /// covering `[0, width] x [0, height]` in the plane z = 0; normals +z.
+template <class = void>
 inline Triangle_soup make_grid(int nx, int ny, double width = 1.0, double height = 1.0)
 {
   if(nx < 1 || ny < 1) throw Invalid_input("make_grid: nx and ny must be at least 1");
@@ -105,6 +107,7 @@ namespace internal {
 // cross-section in the xy-plane, counter-clockwise), `n_along` segments over
 // `length`, both ends closed by a fan around a centre vertex (the two
 // centres last).
+template <class = void>
 inline Triangle_soup make_capped_prism(const std::vector<Eigen::Vector2d>& profile, int n_along, double length)
 {
   const int n_around = int(profile.size());
@@ -138,6 +141,7 @@ inline Triangle_soup make_capped_prism(const std::vector<Eigen::Vector2d>& profi
 /// around a centre vertex. Ring `r` (0 .. n_along) has vertices
 /// `r * n_around .. r * n_around + n_around - 1` at height `r * length / n_along`;
 /// the two centres come last.
+template <class = void>
 inline Triangle_soup make_capped_tube(int n_around, int n_along, double radius = 1.0,
                                       double length = 1.0)
 {
@@ -157,6 +161,7 @@ inline Triangle_soup make_capped_tube(int n_around, int n_along, double radius =
 /// axis) along +z: `n_side` segments per side of a ring (rings of
 /// `4 n_side` vertices), `n_along` segments over `length`, ends closed by
 /// fans. Vertex layout as `make_capped_tube` with `n_around = 4 n_side`.
+template <class = void>
 inline Triangle_soup make_square_bar(int n_side, int n_along, double width = 1.0, double length = 1.0)
 {
   if(n_side < 1 || n_along < 1)
@@ -179,6 +184,7 @@ inline Triangle_soup make_square_bar(int n_side, int n_along, double width = 1.0
 /// rings of tiny faces around its poles make any per-face neighbourhood
 /// (a filter's, a patch's) grow with the mesh; this one's do not, so the
 /// benchmarks' scaling rows use it.
+template <class = void>
 inline Triangle_soup make_cube_sphere(int n, double radius = 1.0)
 {
   if(n < 1) throw Invalid_input("make_cube_sphere: n must be at least 1");
@@ -194,6 +200,7 @@ inline Triangle_soup make_cube_sphere(int n, double radius = 1.0)
 /// \ingroup PkgPoissonMeshEditingGenerators
 /// A closed UV sphere of radius `radius` centred at the origin: `n_lat`
 /// bands between the poles and `n_lon` vertices per ring (2 + (n_lat-1) n_lon vertices).
+template <class = void>
 inline Triangle_soup make_uv_sphere(int n_lat, int n_lon, double radius = 1.0)
 {
   if(n_lat < 2 || n_lon < 3) throw Invalid_input("make_uv_sphere: n_lat >= 2 and n_lon >= 3 required");
@@ -225,6 +232,7 @@ inline Triangle_soup make_uv_sphere(int n_lat, int n_lon, double radius = 1.0)
 
 /// \ingroup PkgPoissonMeshEditingGenerators
 /// The positions of `s` as a `Point_matrix` (one row per vertex).
+template <class = void>
 inline Point_matrix soup_points(const Triangle_soup& s)
 {
   Point_matrix X(Eigen::Index(s.points.size()), 3);
@@ -238,6 +246,7 @@ inline Point_matrix soup_points(const Triangle_soup& s)
 /// vertex in turn, in a fixed order so the result is the same with every
 /// compiler (this order reproduces the noisy inputs of the measurements in
 /// the manual).
+template <class = void>
 inline Triangle_soup with_gaussian_noise(Triangle_soup s, double sigma, unsigned seed)
 {
   std::mt19937 rng(seed);
@@ -255,6 +264,7 @@ inline Triangle_soup with_gaussian_noise(Triangle_soup s, double sigma, unsigned
 /// across the surface rather than along it. A vertex on no face, or whose
 /// faces' normals cancel, is not moved. Throws `Invalid_input` if `sigma`
 /// is negative or not finite.
+template <class = void>
 inline Triangle_soup with_normal_noise(Triangle_soup s, double sigma, unsigned seed)
 {
   if(!(sigma >= 0.0 && std::isfinite(sigma)))
@@ -282,6 +292,7 @@ inline Triangle_soup with_normal_noise(Triangle_soup s, double sigma, unsigned s
 /// the z axis becomes a circular arc of the same length turning by `angle`
 /// radians toward +x; each point keeps its offset from the axis in the
 /// arc's moving frame (the shape is bent, not stretched, along the axis).
+template <class = void>
 inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double length)
 {
   if(!(length > 0.0)) throw Invalid_input("bent_copy: length must be positive");
@@ -303,6 +314,7 @@ inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double leng
 /// (as `bent_copy(s, angle, z1 - z0)` shifted by `z0`); the part below `z0`
 /// stays, the part above `z1` moves rigidly with the arc's end. The
 /// analytic solution of a tube bent by its end with its base held.
+template <class = void>
 inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double z0, double z1)
 {
   if(!(z1 > z0)) throw Invalid_input("bent_copy: z1 must be above z0");
@@ -324,6 +336,7 @@ inline Triangle_soup bent_copy(const Triangle_soup& s, double angle, double z0, 
 /// \ingroup PkgPoissonMeshEditingGenerators
 /// A copy of `s` twisted about the z axis: a point at height z turns by
 /// `angle * z / length` radians (counter-clockwise seen from +z).
+template <class = void>
 inline Triangle_soup twisted_copy(const Triangle_soup& s, double angle, double length)
 {
   if(!(length > 0.0)) throw Invalid_input("twisted_copy: length must be positive");
@@ -395,6 +408,7 @@ Triangle_soup make_height_field(int n, double half_width, const HeightFunction& 
 /// the bottom, and at the top closed by a fan around a centre vertex (the
 /// last vertex) when `cap_top`; outward normals. Ring `r` (0 .. n_along) has
 /// vertices `r * n_around ..`.
+template <class = void>
 inline Triangle_soup make_open_tube(int n_around, int n_along, double radius, double z0, double length,
                                     bool cap_top = true)
 {

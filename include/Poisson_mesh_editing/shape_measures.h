@@ -43,6 +43,7 @@ struct Distortion
 /// the nearest rotation `R` (polar decomposition). Zero for a rigid motion;
 /// `|s - 1| sqrt(2)` for a uniform scale `s` of a face. Degenerate faces of
 /// `X0` are skipped.
+template <class = void>
 inline Distortion deformation_distortion(const Point_matrix& X0, const Point_matrix& X,
                                          const std::vector<Triangle>& faces)
 {
@@ -75,6 +76,7 @@ inline Distortion deformation_distortion(const Point_matrix& X0, const Point_mat
 /// degrees from an edge neighbour (`count_folded_faces()` of the rotations
 /// of the faces' deformation gradients): the folds that a deformation which
 /// buckles makes. Degenerate faces of `X0` count as unrotated.
+template <class = void>
 inline std::size_t folded_faces(const Point_matrix& X0, const Point_matrix& X, const std::vector<Triangle>& faces)
 {
   if(X0.rows() != X.rows()) throw Invalid_input("folded_faces: different vertex counts");
@@ -93,6 +95,7 @@ inline std::size_t folded_faces(const Point_matrix& X0, const Point_matrix& X, c
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Signed volume enclosed by the triangles (divergence theorem); meaningful
 /// for a closed, consistently oriented mesh (positive for outward normals).
+template <class = void>
 inline double enclosed_volume(const Point_matrix& X, const std::vector<Triangle>& faces)
 {
   double v = 0.0;
@@ -104,6 +107,7 @@ inline double enclosed_volume(const Point_matrix& X, const std::vector<Triangle>
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// The smallest angle, in radians, of the triangle (a, b, c); 0 for a
 /// degenerate one (a zero-length edge).
+template <class = void>
 inline double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
   const Eigen::Vector3d p[3] = {a, b, c};
@@ -120,6 +124,7 @@ inline double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Total area of the triangles.
+template <class = void>
 inline double surface_area(const Point_matrix& X, const std::vector<Triangle>& faces)
 {
   double a = 0.0;
@@ -132,6 +137,7 @@ inline double surface_area(const Point_matrix& X, const std::vector<Triangle>& f
 /// Unit normals of the triangles (zero for a degenerate one), written into
 /// `n` (resized; its storage is reused when it has the size already, for a
 /// caller that computes them on every iteration).
+template <class = void>
 inline void face_normals(const Point_matrix& X, const std::vector<Triangle>& faces, std::vector<Eigen::Vector3d>& n)
 {
   internal::resize_large(n, faces.size());
@@ -146,6 +152,7 @@ inline void face_normals(const Point_matrix& X, const std::vector<Triangle>& fac
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Unit normals of the triangles (zero for a degenerate one).
+template <class = void>
 inline std::vector<Eigen::Vector3d> face_normals(const Point_matrix& X, const std::vector<Triangle>& faces)
 {
   std::vector<Eigen::Vector3d> n;
@@ -156,6 +163,7 @@ inline std::vector<Eigen::Vector3d> face_normals(const Point_matrix& X, const st
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Number of faces whose normal in `X` points more than 90 degrees away
 /// from `expected[f]` (or that collapsed to zero area).
+template <class = void>
 inline std::size_t count_flipped_faces(const Point_matrix& X, const std::vector<Triangle>& faces,
                                        const std::vector<Eigen::Vector3d>& expected)
 {
@@ -172,6 +180,7 @@ inline std::size_t count_flipped_faces(const Point_matrix& X, const std::vector<
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Mean length of the triangles' edges (an inner edge counts once per face;
 /// 0 without faces).
+template <class = void>
 inline double mean_edge_length(const Point_matrix& X, const std::vector<Triangle>& faces)
 {
   double total = 0.0;
@@ -182,6 +191,7 @@ inline double mean_edge_length(const Point_matrix& X, const std::vector<Triangle
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Length of the diagonal of the axis-aligned bounding box.
+template <class = void>
 inline double bounding_box_diagonal(const Point_matrix& X)
 {
   if(X.rows() == 0) return 0.0;
@@ -190,6 +200,7 @@ inline double bounding_box_diagonal(const Point_matrix& X)
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Largest distance between corresponding vertices of two shapes.
+template <class = void>
 inline double max_vertex_distance(const Point_matrix& A, const Point_matrix& B)
 {
   if(A.rows() != B.rows()) throw Invalid_input("max_vertex_distance: different vertex counts");
@@ -198,6 +209,7 @@ inline double max_vertex_distance(const Point_matrix& A, const Point_matrix& B)
 
 /// \ingroup PkgPoissonMeshEditingMeasures
 /// Linear vertex interpolation `(1 - t) A + t B`: the baseline.
+template <class = void>
 inline Point_matrix linear_interpolation(const Point_matrix& A, const Point_matrix& B, double t)
 {
   if(A.rows() != B.rows()) throw Invalid_input("linear_interpolation: different vertex counts");

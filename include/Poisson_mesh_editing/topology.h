@@ -105,6 +105,7 @@ struct Flat_lists
 };
 
 // The faces around every vertex, by increasing face index.
+template <class = void>
 inline Flat_lists vertex_face_lists(std::size_t n, const std::vector<Triangle>& faces)
 {
   std::vector<std::size_t> count;
@@ -120,6 +121,7 @@ inline Flat_lists vertex_face_lists(std::size_t n, const std::vector<Triangle>& 
 }
 
 // The neighbours of every vertex through the triangles, sorted, each once.
+template <class = void>
 inline Flat_lists vertex_ring_lists(std::size_t n, const std::vector<Triangle>& faces)
 {
   std::vector<std::size_t> count(n, 0);
@@ -140,6 +142,7 @@ inline Flat_lists vertex_ring_lists(std::size_t n, const std::vector<Triangle>& 
 }
 
 // The faces sharing an edge with each face; see face_adjacency().
+template <class = void>
 inline Flat_lists face_adjacency_lists(const std::vector<Triangle>& faces)
 {
   // The edges (a < b, face) in the order of (a, b, face): bucketed by a
@@ -205,6 +208,7 @@ inline Flat_lists face_adjacency_lists(const std::vector<Triangle>& faces)
 
 /// \ingroup PkgPoissonMeshEditingTopology
 /// The neighbours of every vertex through the triangles, sorted, each once.
+template <class = void>
 inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vector<Triangle>& faces)
 {
   return internal::vertex_ring_lists(n, faces).nested();
@@ -212,6 +216,7 @@ inline std::vector<std::vector<int>> vertex_rings(std::size_t n, const std::vect
 
 /// \ingroup PkgPoissonMeshEditingTopology
 /// The faces around every vertex, by increasing face index.
+template <class = void>
 inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vector<Triangle>& faces)
 {
   return internal::vertex_face_lists(n, faces).nested();
@@ -220,6 +225,7 @@ inline std::vector<std::vector<int>> vertex_faces(std::size_t n, const std::vect
 /// \ingroup PkgPoissonMeshEditingTopology
 /// The faces sharing an edge with each face (the dual graph), by face index.
 /// At a non-manifold edge every pair of its faces is adjacent.
+template <class = void>
 inline std::vector<std::vector<int>> face_adjacency(const std::vector<Triangle>& faces)
 {
   return internal::face_adjacency_lists(faces).nested();
@@ -296,6 +302,7 @@ Components vertex_components(std::size_t n, const std::vector<Triangle>& faces, 
 
 /// \ingroup PkgPoissonMeshEditingTopology
 /// The connected components of the `n` vertices through all the faces.
+template <class = void>
 inline Components vertex_components(std::size_t n, const std::vector<Triangle>& faces)
 {
   return vertex_components(n, faces, [](std::size_t) { return true; });
@@ -305,6 +312,7 @@ inline Components vertex_components(std::size_t n, const std::vector<Triangle>& 
 /// The components of the vertices with `flag[i]` set, connected through
 /// the mesh edges whose two ends are both flagged; unflagged vertices get
 /// label -1.
+template <class = void>
 inline Components flagged_vertex_components(const std::vector<Triangle>& faces, const std::vector<bool>& flag)
 {
   const std::size_t n = flag.size();
@@ -321,6 +329,7 @@ inline Components flagged_vertex_components(const std::vector<Triangle>& faces, 
 
 /// \ingroup PkgPoissonMeshEditingTopology
 /// The elements of each component, each list increasing, components in label order.
+template <class = void>
 inline std::vector<std::vector<int>> component_members(const Components& c)
 {
   std::vector<std::vector<int>> groups(c.count);
@@ -330,6 +339,7 @@ inline std::vector<std::vector<int>> component_members(const Components& c)
 }
 
 namespace internal {
+template <class = void>
 inline std::uint64_t edge_key(int u, int v) { return (std::uint64_t(std::uint32_t(u)) << 32) | std::uint32_t(v); }
 } // namespace internal
 
@@ -340,6 +350,7 @@ inline std::uint64_t edge_key(int u, int v) { return (std::uint64_t(std::uint32_
 /// \throws Invalid_input naming the element on an edge used twice in one
 ///   direction (non-manifold or inconsistently oriented) or a vertex on the
 ///   border twice (a non-manifold border vertex)
+template <class = void>
 inline std::vector<int> border_successors(std::size_t n, const std::vector<Triangle>& faces,
                                           const std::string& name = "mesh")
 {
@@ -373,6 +384,7 @@ inline std::vector<int> border_successors(std::size_t n, const std::vector<Trian
 /// \ingroup PkgPoissonMeshEditingTopology
 /// Every border cycle of `border_successors()`, each in border-halfedge
 /// order from its lowest vertex, cycles in order of that vertex.
+template <class = void>
 inline std::vector<std::vector<int>> border_cycles(const std::vector<int>& successors)
 {
   std::vector<std::vector<int>> cycles;
@@ -422,6 +434,7 @@ std::string describe_borders(const std::vector<std::vector<int>>& cycles, Vertex
 /// only border cycle when `u < 0`.
 /// \throws Invalid_input naming the mesh if it has no border, several and
 ///   none chosen, or `(u, v)` is not a border edge
+template <class = void>
 inline std::vector<int> choose_border(std::size_t n, const std::vector<Triangle>& faces, int u, int v,
                                       const std::string& name = "mesh")
 {

@@ -39,6 +39,7 @@ enum class Selection_status
 /// Reads a `.sel` file for a mesh of `number_of_vertices` vertices. Throws
 /// `Invalid_input` naming the file and line for an unreadable file, a
 /// status other than 0, 1, 2, or a count that does not match the mesh.
+template <class = void>
 inline std::vector<Selection_status> read_selection_file(const std::string& path, std::size_t number_of_vertices)
 {
   std::ifstream in(path);
@@ -67,6 +68,7 @@ inline std::vector<Selection_status> read_selection_file(const std::string& path
 /// Reads the 4x4 matrix of a `.def` file (16 numbers row by row; `#`
 /// comments). Throws `Invalid_input` naming the file for an unreadable
 /// file, a non-number, or fewer or more than 16 numbers.
+template <class = void>
 inline Eigen::Matrix4d read_transformation_file(const std::string& path)
 {
   std::ifstream in(path);
@@ -101,6 +103,7 @@ inline Eigen::Matrix4d read_transformation_file(const std::string& path)
 /// The vertices with `flag[i]` set, split into the groups connected
 /// through the edges of `faces` among them (each group sorted, groups in
 /// order of their lowest vertex): one boundary condition per group.
+template <class = void>
 inline std::vector<std::vector<int>> connected_vertex_groups(const std::vector<Triangle>& faces,
                                                              const std::vector<bool>& flag)
 {

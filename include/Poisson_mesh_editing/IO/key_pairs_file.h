@@ -25,6 +25,7 @@ namespace Poisson_mesh_editing {
 /// vertices. Throws `Invalid_input` naming the file and line for an
 /// unreadable file, a line without two non-negative integers, an index out
 /// of range, or a file without pairs.
+template <class = void>
 inline std::vector<std::pair<std::size_t, std::size_t>> read_key_pairs_file(const std::string& path,
                                                                              std::size_t vertices_a,
                                                                              std::size_t vertices_b)

@@ -364,6 +364,7 @@ private:
 
 // A colour channel: an integer in 0..255 (as OFF and PLY files mostly
 // write them) or a number in [0, 1].
+template <class = void>
 inline float color_channel(Mesh_file_reader& r, const std::string& w, bool integer)
 {
   const double x = r.coordinate(w, "colour channel");
@@ -376,6 +377,7 @@ inline float color_channel(Mesh_file_reader& r, const std::string& w, bool integ
   return float(x);
 }
 
+template <class = void>
 inline Mesh_file read_off(Mesh_file_reader& r)
 {
   std::vector<std::string> w;
@@ -459,6 +461,7 @@ inline Mesh_file read_off(Mesh_file_reader& r)
   return r.finish("off", ""); // (anything after the faces, such as edges, is not read)
 }
 
+template <class = void>
 inline Mesh_file read_obj(Mesh_file_reader& r)
 {
   std::vector<std::string> w;
@@ -575,6 +578,7 @@ inline Mesh_file read_obj(Mesh_file_reader& r)
 // PLY: ASCII or binary, vertex x y z as any scalar type, faces as a list
 // property; colours, normals and every other vertex and face property
 // kept; other elements skipped.
+template <class = void>
 inline Mesh_file read_ply(Mesh_file_reader& r)
 {
   struct Property
@@ -828,6 +832,7 @@ inline Mesh_file read_ply(Mesh_file_reader& r)
 // (an 80-byte header, a triangle count, 50 bytes a triangle): a triangle
 // soup, every triangle with its own three vertices (prepare_mesh() welds
 // them into a mesh).
+template <class = void>
 inline Mesh_file read_stl(Mesh_file_reader& r)
 {
   std::istream& in = r.in();
@@ -903,6 +908,7 @@ inline Mesh_file read_stl(Mesh_file_reader& r)
 }
 
 // The format of a path by its extension ("off", "obj", "ply", "stl"), or "".
+template <class = void>
 inline std::string mesh_format_of(const std::string& path)
 {
   const std::size_t dot = path.find_last_of('.');
@@ -920,6 +926,7 @@ inline std::string mesh_format_of(const std::string& path)
 /// binary mode for binary PLY and STL.
 /// \throws Invalid_input naming `name`, the line (binary files: the
 ///         element) and the cause
+template <class = void>
 inline Mesh_file read_mesh(std::istream& in, const std::string& format, const std::string& name, std::uint64_t size)
 {
   internal::Mesh_file_reader r(name, in, size);
@@ -941,6 +948,7 @@ inline Mesh_file read_mesh(std::istream& in, const std::string& format, const st
 /// repaired.
 /// \throws Invalid_input naming the file, the line (binary files: the
 ///         element) and the cause
+template <class = void>
 inline Mesh_file read_mesh_file(const std::string& path)
 {
   const std::string ext = internal::mesh_format_of(path);
@@ -959,6 +967,7 @@ inline Mesh_file read_mesh_file(const std::string& path)
 namespace internal {
 // A triangle mesh's arrays from a file's contents, or the error naming the
 // first face that is not a triangle.
+template <class = void>
 inline Indexed_shape triangles_of(Mesh_file&& file, const std::string& name)
 {
   for(std::size_t f = 0; f < file.number_of_faces(); ++f)
@@ -976,6 +985,7 @@ inline Indexed_shape triangles_of(Mesh_file&& file, const std::string& name)
 /// Reads a triangle mesh in the format `format` from `in` (see
 /// `read_mesh()`): the same reader, and every face must be a triangle.
 /// \throws Invalid_input naming `name`, the line and the cause
+template <class = void>
 inline Indexed_shape read_triangle_mesh(std::istream& in, const std::string& format, const std::string& name,
                                         std::uint64_t size)
 {
@@ -988,6 +998,7 @@ inline Indexed_shape read_triangle_mesh(std::istream& in, const std::string& for
 /// triangle.
 /// \throws Invalid_input naming the file, the line (binary files: the
 ///         element) and the cause
+template <class = void>
 inline Indexed_shape read_triangle_mesh_file(const std::string& path)
 {
   return internal::triangles_of(read_mesh_file(path), path);

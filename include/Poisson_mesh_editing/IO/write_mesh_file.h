@@ -41,6 +41,7 @@ struct Mesh_write_report
 namespace internal {
 
 // Area-weighted vertex normals of the polygons (fans from the first corner).
+template <class = void>
 inline std::vector<Eigen::Vector3d> vertex_normals(const Mesh_file& m)
 {
   std::vector<Eigen::Vector3d> n(m.number_of_vertices(), Eigen::Vector3d::Zero());
@@ -58,6 +59,7 @@ inline std::vector<Eigen::Vector3d> vertex_normals(const Mesh_file& m)
   return n;
 }
 
+template <class = void>
 inline int color_byte(float c) { return int(std::lround(std::min(1.0f, std::max(0.0f, c)) * 255.0f)); }
 
 template <class T>
@@ -68,6 +70,7 @@ void put_binary(std::ostream& os, T value)
   os.write(b, sizeof(T)); // little-endian machines write binary_little_endian
 }
 
+template <class = void>
 inline void put_ply_value(std::ostream& os, const std::string& type, double x, bool binary)
 {
   if(!binary)
@@ -87,6 +90,7 @@ inline void put_ply_value(std::ostream& os, const std::string& type, double x, b
 }
 
 // The kept PLY values of element i (scalars, then lists with their counts).
+template <class = void>
 inline void put_ply_kept(std::ostream& os, const std::vector<Ply_property>& props, const std::vector<double>& values,
                          const std::vector<std::uint32_t>& start, std::size_t i, bool binary)
 {
@@ -124,6 +128,7 @@ inline void put_ply_kept(std::ostream& os, const std::vector<Ply_property>& prop
 /// (text) or in double precision (binary PLY; STL is single precision by
 /// its format). `os` must be binary for binary PLY and STL. Returns what
 /// the format could not hold.
+template <class = void>
 inline Mesh_write_report write_mesh(std::ostream& os, const Mesh_file& m, const std::string& format,
                                     const Mesh_write_options& options = Mesh_write_options())
 {

@@ -27,6 +27,7 @@ namespace internal {
 
 constexpr Eigen::Index product_block_rows = 8192;
 
+template <class = void>
 inline std::size_t row_blocks(Eigen::Index n)
 {
   return std::size_t((n + product_block_rows - 1) / product_block_rows);
@@ -100,6 +101,7 @@ void transpose_product_rows(const Eigen::SparseMatrix<double>& M, const Eigen::M
 
 // Y = M^T X (M column-major and compressed), rows in parallel. Y is
 // resized if needed.
+template <class = void>
 inline void transpose_product(const Eigen::SparseMatrix<double>& M, const Eigen::MatrixXd& X, Eigen::MatrixXd& Y)
 {
   const Eigen::Index k = X.cols();
@@ -118,6 +120,7 @@ inline void transpose_product(const Eigen::SparseMatrix<double>& M, const Eigen:
 // row that a term reaches is stored, even where the terms cancel, so the
 // pattern is the structural product's (P^T A P is structurally symmetric
 // when A is).
+template <class = void>
 inline Eigen::SparseMatrix<double> sparse_product(const Eigen::SparseMatrix<double>& A,
                                                   const Eigen::SparseMatrix<double>& B)
 {
@@ -182,6 +185,7 @@ inline Eigen::SparseMatrix<double> sparse_product(const Eigen::SparseMatrix<doub
 // C = (C + C^T) / 2 in place, for a structurally symmetric C (column-major,
 // compressed, rows sorted in each column), columns in parallel; an entry
 // whose mirror is not stored is kept as it is.
+template <class = void>
 inline void symmetrize(Eigen::SparseMatrix<double>& C)
 {
   const int* outer = C.outerIndexPtr();

@@ -85,6 +85,7 @@ struct Condition_data
 
 // [normal, tangent, binormal] from a normal and a tangent direction, with
 // a deterministic tangent when the direction is parallel to the normal.
+template <class = void>
 inline Eigen::Matrix3d orthonormal_frame(Eigen::Vector3d nrm, Eigen::Vector3d dir)
 {
   if(!(nrm.norm() > 0.0)) nrm = Eigen::Vector3d::UnitZ();

@@ -63,6 +63,7 @@ struct Merge_data
 
 // Each part's rest surface normal at every seam vertex: the area-weighted
 // normals of its stitched faces there (inserted seam points included).
+template <class = void>
 inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const Merge_data& mg)
 {
   const std::size_t S = mg.seam.size();
@@ -80,6 +81,7 @@ inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const Me
 
 // Each of n vertices' distance in vertex rings over `faces` from the
 // vertices 0 .. sources - 1 (0 on them), up to `rings`; -1 beyond.
+template <class = void>
 inline std::vector<int> ring_depths(std::size_t n, const std::vector<Triangle>& faces, std::size_t sources, int rings)
 {
   const std::vector<std::vector<int>> ring = vertex_rings(n, faces);
@@ -97,6 +99,7 @@ inline std::vector<int> ring_depths(std::size_t n, const std::vector<Triangle>& 
 }
 
 // Removes the merged faces marked in `drop` (with their parts and corners).
+template <class = void>
 inline void remove_faces(Merge_data& mg, const std::vector<char>& drop)
 {
   std::size_t k = 0;
@@ -114,6 +117,7 @@ inline void remove_faces(Merge_data& mg, const std::vector<char>& drop)
 }
 
 // The border cycle of B through vertex v.
+template <class = void>
 inline std::vector<int> border_through(const internal::Merge_part& p, int v)
 {
   for(const std::vector<int>& c : internal::border_cycles(internal::border_successors(p)))
@@ -124,6 +128,7 @@ inline std::vector<int> border_through(const internal::Merge_part& p, int v)
 // Smoothing passes of a loop of n vertices before its arc length is taken
 // as the seam parameter: enough to average out zigzags of about
 // sqrt(n) vertices (the jagged boundaries of the paper's Fig. 12).
+template <class = void>
 inline int loop_smoothing(std::size_t n) { return int(std::min<std::size_t>(n, 2000)); }
 
 } // namespace internal

@@ -30,6 +30,7 @@ namespace internal {
 
 // Projection / cylindrical mapping: cast boundary A onto B, cut B there;
 // the landing vertices become key pairs.
+template <class = void>
 inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
 {
   const std::size_t m = mg.LA.size();
@@ -167,6 +168,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
 // Seam parameters of both loops: mg.LA and mg.LB (B aligned: its order runs
 // against its own border, so that the stitched faces agree), both
 // starting at the first key at t = 0.
+template <class = void>
 inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, std::vector<int> border_b)
 {
   const std::size_t na = mg.LA.size(), nb = border_b.size();

@@ -47,6 +47,7 @@ struct Merge_part
 // factorization's ordering and the caches want (a lexicographic numbering
 // made the hemispheres' construction 40% slower). Returns the new index of
 // each of the caller's vertices; `input` keeps the way back.
+template <class = void>
 inline std::vector<int> number_by_position(Merge_part& p)
 {
   const std::size_t n = std::size_t(p.X.rows());
@@ -96,17 +97,20 @@ inline std::vector<int> number_by_position(Merge_part& p)
 using Poisson_mesh_editing::border_cycles;
 
 // The border tools of topology.h on a part.
+template <class = void>
 inline std::vector<int> border_successors(const Merge_part& p)
 {
   return Poisson_mesh_editing::border_successors(std::size_t(p.X.rows()), p.F, p.name);
 }
 
+template <class = void>
 inline std::vector<int> choose_border(const Merge_part& p, int u, int v)
 {
   return Poisson_mesh_editing::choose_border(std::size_t(p.X.rows()), p.F, u, v, p.name);
 }
 
 // A vertex of p outside the component of `seed` (the lowest; -1 if p is connected).
+template <class = void>
 inline int vertex_outside_component(const Merge_part& p, int seed)
 {
   const Components c = vertex_components(std::size_t(p.X.rows()), p.F);
@@ -118,6 +122,7 @@ inline int vertex_outside_component(const Merge_part& p, int seed)
 // The loop's vertices (in loop order) after `iterations` passes of
 // neighbour averaging (weight 1/2): the arc length of this smoothed copy
 // follows the loop's large-scale shape, not its jaggedness.
+template <class = void>
 inline Point_matrix smoothed_loop(const Point_matrix& X, const std::vector<int>& loop, int iterations)
 {
   const std::size_t n = loop.size();
@@ -138,6 +143,7 @@ inline Point_matrix smoothed_loop(const Point_matrix& X, const std::vector<int>&
 // P, of the vertex's closest point on P within a window of its own index.
 // A staircase boundary's steps then share the position of the large-scale
 // curve they lie on, instead of spreading along it.
+template <class = void>
 inline std::vector<double> projected_positions(const Point_matrix& X, const std::vector<int>& loop,
                                                const Point_matrix& P, double& total)
 {
@@ -179,6 +185,7 @@ inline std::vector<double> projected_positions(const Point_matrix& X, const std:
 // positions s along it (s[0] = 0, loop length total) and keys at loop
 // positions key_pos (strictly increasing cyclically from key_pos[0]): key k
 // gets k / K, the vertices between two keys their fraction of the way.
+template <class = void>
 inline std::vector<double> key_parameters(const std::vector<double>& s, double total, const std::vector<int>& key_pos)
 {
   const std::size_t n = s.size(), K = key_pos.size();
@@ -213,6 +220,7 @@ inline std::vector<double> key_parameters(const std::vector<double>& s, double t
 // A quarter of each position is the vertex's own arc length, so the
 // vertices of a staircase step stay apart (no sliver faces when they are
 // inserted into the other boundary's edges).
+template <class = void>
 inline std::vector<double> loop_parameters(const Point_matrix& X, const std::vector<int>& loop,
                                            const std::vector<int>& key_pos, int smoothing)
 {
@@ -229,6 +237,7 @@ inline std::vector<double> loop_parameters(const Point_matrix& X, const std::vec
 
 // The point at parameter u of the closed polyline through the loop
 // vertices with increasing parameters t (t[0] = 0, the loop closes at 1).
+template <class = void>
 inline Eigen::Vector3d loop_point(const Point_matrix& X, const std::vector<int>& loop, const std::vector<double>& t,
                                   double u, std::size_t* edge = nullptr)
 {
@@ -243,6 +252,7 @@ inline Eigen::Vector3d loop_point(const Point_matrix& X, const std::vector<int>&
 
 // Sum of squared distances between the loops A and B (parameters tA, tB),
 // both taken about their centroids, at up to 128 samples of A.
+template <class = void>
 inline double alignment_cost(const Point_matrix& XA, const std::vector<int>& LA, const std::vector<double>& tA,
                              const Point_matrix& XB, const std::vector<int>& LB, const std::vector<double>& tB)
 {
@@ -261,6 +271,7 @@ inline double alignment_cost(const Point_matrix& XA, const std::vector<int>& LA,
 // A closed vertex path through the snapped vertices (in order), joined by
 // shortest edge paths, with every loop it makes on itself cut out so that
 // it visits each vertex once. keep[k] tells whether snapped vertex k is on it.
+template <class = void>
 inline std::vector<int> closed_simple_path(const Merge_part& p, const std::vector<int>& snapped)
 {
   const Vertex_distances edges(p.X, p.F);
@@ -296,6 +307,7 @@ inline std::vector<int> closed_simple_path(const Merge_part& p, const std::vecto
 // `cycle` that contains face `inside`, and the vertices left on no face.
 // new_index[v] is the index of old vertex v afterwards (-1 if removed).
 // Throws if the path does not cut p into two sides.
+template <class = void>
 inline std::size_t cut_along(Merge_part& p, const std::vector<int>& cycle, int inside, std::vector<int>& new_index)
 {
   std::unordered_map<std::uint64_t, char> cut;

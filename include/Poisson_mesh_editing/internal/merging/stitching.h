@@ -30,6 +30,7 @@ namespace Poisson_mesh_editing {
 namespace internal {
 
 // The seam: both loops' vertices by parameter, near pairs made one.
+template <class = void>
 inline void build_seam(Merge_data& mg)
 {
   struct Event { double t; int key; int side; int pos; };
@@ -89,6 +90,7 @@ inline void build_seam(Merge_data& mg)
 // a face of B on the same three seam vertices: a flat pocket. Both faces
 // are removed, so the seam takes the short cut; the middle seam vertex is
 // then on no face (write() drops it).
+template <class = void>
 inline void remove_pockets(Merge_data& mg, std::size_t S)
 {
   std::map<std::array<int, 3>, std::vector<std::size_t>> on_seam;
@@ -112,6 +114,7 @@ inline void remove_pockets(Merge_data& mg, std::size_t S)
 
 // Each merged vertex's distance in vertex rings from the seam (0 on it),
 // up to `rings`; -1 beyond.
+template <class = void>
 inline std::vector<int> seam_depths(const Merge_data& mg, int rings)
 {
   return ring_depths(mg.n, mg.faces, mg.seam.size(), rings);
@@ -120,8 +123,10 @@ inline std::vector<int> seam_depths(const Merge_data& mg, int rings)
 // The merged faces' edges (undirected) and the up to two faces at each.
 using Edge_faces = std::unordered_map<std::uint64_t, std::array<int, 2>>;
 
+template <class = void>
 inline std::uint64_t undirected_key(int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); }
 
+template <class = void>
 inline Edge_faces edge_faces(const Merge_data& mg)
 {
   Edge_faces at;
@@ -135,18 +140,21 @@ inline Edge_faces edge_faces(const Merge_data& mg)
 }
 
 // A merged vertex's rest position in part `side` (seam vertices have one per part).
+template <class = void>
 inline Eigen::Vector3d rest_in(const Merge_data& mg, int side, int v)
 {
   return std::size_t(v) < mg.seam.size() ? mg.seam[std::size_t(v)].rest[side]
                                          : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
 }
 
+template <class = void>
 inline Eigen::Vector3d triangle_normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
   return (b - a).cross(c - a);
 }
 
 // The corner of face f opposite its edge b -> a (-1 if it has no such edge).
+template <class = void>
 inline int opposite_corner(const Merge_data& mg, int f, int a, int b)
 {
   const Triangle& t = mg.faces[std::size_t(f)];
@@ -157,6 +165,7 @@ inline int opposite_corner(const Merge_data& mg, int f, int a, int b)
 
 // Whether flipping edge a -> b of (a, b, c) and (b, a, d) gives two faces that
 // both face the way the two old faces do on average (the quad is convex).
+template <class = void>
 inline bool flip_keeps_facing(const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& pc,
                               const Eigen::Vector3d& pd)
 {
@@ -167,6 +176,7 @@ inline bool flip_keeps_facing(const Eigen::Vector3d& pa, const Eigen::Vector3d& 
 
 // Flips edge a -> b of f1 = (a, b, c), shared with f2 = (b, a, d), into
 // f1 = (a, d, c) and f2 = (d, b, c), both of part `side`, with their rest corners anew.
+template <class = void>
 inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, int a, int b, int c, int d,
                       bool count = true)
 {
@@ -193,6 +203,7 @@ inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, 
 // and the two faces are nearly coplanar there (normals within 30 degrees,
 // 5 at a centre vertex: the flip must not change the part's shape), until no flip helps. The
 // seam and every vertex stay; the flipped faces get their rest corners anew.
+template <class = void>
 inline void flip_near_seam(Merge_data& mg, int rings)
 {
   const std::size_t S = mg.seam.size();
@@ -253,6 +264,7 @@ inline void flip_near_seam(Merge_data& mg, int rings)
 // corner is flipped (when the two new faces face the part's way in its rest
 // shape), which leaves two faces with a free corner each. Ears that face the
 // same way on both borders stay (a part cut and merged back keeps its faces).
+template <class = void>
 inline void remove_seam_ears(Merge_data& mg)
 {
   const std::size_t S = mg.seam.size();
@@ -325,6 +337,7 @@ inline void remove_seam_ears(Merge_data& mg)
 // (three seam corners, which takes the turn) and a face from v over the
 // chord. Of the two edges, the one whose ear faces the old faces' way most
 // in x is flipped (none if neither faces that way). Returns the flips.
+template <class = void>
 inline std::size_t add_turn_ears(Merge_data& mg, const Eigen::MatrixXd& x, const std::vector<int>& folded,
                                  const std::vector<Eigen::Vector3d>& facing)
 {
@@ -368,6 +381,7 @@ inline std::size_t add_turn_ears(Merge_data& mg, const Eigen::MatrixXd& x, const
 
 // The merged faces: each part's faces with its border edges split at the
 // seam vertices inserted into them.
+template <class = void>
 inline void stitch(Merge_data& mg)
 {
   const std::size_t S = mg.seam.size();
