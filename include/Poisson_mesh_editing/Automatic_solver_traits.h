@@ -347,6 +347,7 @@ public:
 
   /// Factors `A` (symmetric positive definite, both triangles stored; kept
   /// by reference for conjugate gradients) with the solver chosen as above.
+  template <class = void>
   bool factor(const Eigen::SparseMatrix<double>& A)
   {
     state_ = std::make_shared<State>();
@@ -418,6 +419,7 @@ public:
 
   /// Solves `A X = B`; conjugate gradients start from `X` (see
   /// `Conjugate_gradient_traits::solve()`), a factorization overwrites it.
+  template <class = void>
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
   {
     if(!state_) return false;

@@ -39,6 +39,9 @@ namespace Poisson_mesh_editing {
 /// from any triangle `FaceGraph`.
 class Discrete_operators
 {
+  // The constructors and the members that do Eigen work are templates with
+  // one defaulted, unused parameter: compiled only where they are called,
+  // not in every translation unit that includes this header.
 public:
   /// Default relative tolerance below which a face counts as degenerate.
   static constexpr double default_degenerate_tolerance = 1e-12;
@@ -47,6 +50,7 @@ public:
   /// positions `points` (one row per vertex). Throws `Invalid_input` if a
   /// face names a vertex out of range or a coordinate is out of range (see
   /// `check_coordinates()`).
+  template <class = void>
   Discrete_operators(const Point_matrix& points, std::vector<Triangle> faces,
                      double degenerate_tolerance = default_degenerate_tolerance)
     : n_(std::size_t(points.rows())), faces_(std::move(faces))
@@ -64,6 +68,7 @@ public:
   /// way). With corners taken from one vertex array it equals the other
   /// constructor. Throws `Invalid_input` on a size mismatch, a face naming a
   /// vertex out of range or a non-finite corner.
+  template <class = void>
   Discrete_operators(std::size_t n_vertices, std::vector<Triangle> faces, const std::vector<Eigen::Matrix3d>& corners,
                      double degenerate_tolerance = default_degenerate_tolerance)
     : n_(n_vertices), faces_(std::move(faces))
@@ -95,6 +100,7 @@ public:
   const std::vector<int>& degenerate_faces() const { return degenerate_; }
 
   /// Gradient of the PL field `u` (one value per vertex), one row per face.
+  template <class = void>
   Eigen::Matrix<double, Eigen::Dynamic, 3> gradient(const Eigen::VectorXd& u) const
   {
     check_rows(u.rows(), n_, "gradient: the field");
@@ -110,6 +116,7 @@ public:
 
   /// Divergence of the per-face vector field `w` (one row per face):
   /// `(Div w)_i = sum_{f ni i} A_f g_i|_f . w_f`.
+  template <class = void>
   Eigen::VectorXd divergence(const Eigen::Matrix<double, Eigen::Dynamic, 3>& w) const
   {
     check_rows(w.rows(), faces_.size(), "divergence: the field");
@@ -124,6 +131,7 @@ public:
 
   /// The gradient as a sparse `3F x n` matrix (rows `3f`, `3f+1`, `3f+2`
   /// are the x, y, z components on face `f`).
+  template <class = void>
   Eigen::SparseMatrix<double> gradient_matrix() const
   {
     std::vector<Eigen::Triplet<double>> trip;
@@ -206,6 +214,7 @@ private:
                           std::to_string(want));
   }
 
+  template <class = void>
   void build_laplacian()
   {
     // Assembled from the same hat gradients as Div and grad: entry
@@ -253,6 +262,7 @@ private:
     });
   }
 
+  template <class = void>
   void build_components()
   {
     Components c = Poisson_mesh_editing::vertex_components(n_, faces_, [&](std::size_t f) { return areas_[f] != 0.0; });

@@ -73,6 +73,7 @@ public:
   /// Keeps a reference to `A` (symmetric positive definite, both triangles
   /// stored, alive as long as this object) and its inverse diagonal;
   /// false if a diagonal entry is not positive.
+  template <class = void>
   bool factor(const Eigen::SparseMatrix<double>& A)
   {
     A_ = &A;
@@ -99,6 +100,7 @@ public:
   /// the work vectors stay four times `A.rows() x 3` whatever the batch.
   /// Each column's iterates depend on that column alone, so the result
   /// does not depend on the batch.
+  template <class = void>
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
   {
     if(!A_ || !state_) return false;
@@ -153,6 +155,7 @@ private:
 
   // Conjugate gradients on the columns of B together (at most
   // columns_per_pass of them), X of B's size.
+  template <class = void>
   bool solve_columns(const Eigen::MatrixXd& B, Eigen::MatrixXd& X, Iteration_buffers& buffers) const
   {
     const Eigen::Index n = A_->rows(), k = B.cols();
@@ -256,6 +259,7 @@ private:
     int iterations = 0;
   };
 
+  template <class = void>
   void precondition(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z, internal::Aggregation_multigrid::Workspace& work) const
   {
     if(state_->multigrid) state_->multigrid->apply(R, Z, work);
@@ -294,6 +298,7 @@ private:
 
   // Y = A X (at most 3 columns), rows in parallel; with `xy`, also the
   // products X.col(c) . Y.col(c) in the same pass.
+  template <class = void>
   void multiply(const Eigen::MatrixXd& X, Eigen::MatrixXd& Y, Eigen::VectorXd* xy) const
   {
     const Eigen::SparseMatrix<double>& A = *A_;

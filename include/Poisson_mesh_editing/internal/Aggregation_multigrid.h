@@ -43,6 +43,7 @@ public:
   // Builds the hierarchy of A (symmetric positive definite, both triangles
   // stored); false if a diagonal entry is not positive or the coarsest
   // level does not factor.
+  template <class = void>
   bool setup(const Matrix& A)
   {
     levels_.clear();
@@ -83,6 +84,7 @@ public:
   };
 
   // Z = M^-1 R for every column (at most 3): one V-cycle from zero.
+  template <class = void>
   void apply(const Eigen::MatrixXd& R, Eigen::MatrixXd& Z, Workspace& work) const
   {
     const std::size_t count = levels_.size() + 1;
@@ -124,6 +126,7 @@ private:
 
   // rho(D^-1 A) by power iteration (15 steps from a fixed start), a little
   // over-estimated so that the damping stays safe.
+  template <class = void>
   static double spectral_radius(const Matrix& A, const Eigen::VectorXd& inverse_diagonal)
   {
     Eigen::MatrixXd v(A.rows(), 1);
@@ -144,6 +147,7 @@ private:
 
   // Greedy aggregation on the strong connections; returns the aggregates
   // (-1: a node with no strong connection, left out of the coarse level).
+  template <class = void>
   static int aggregates(const Matrix& A, std::vector<int>& agg)
   {
     const Eigen::Index n = A.rows();
@@ -202,6 +206,7 @@ private:
     return count;
   }
 
+  template <class = void>
   static Matrix smoothed_prolongator(const Matrix& A, const Level& level, const std::vector<int>& agg, int count)
   {
     const Eigen::Index n = A.rows();
@@ -237,6 +242,7 @@ private:
   }
 
   // x = w D^-1 b: the first sweep, from zero.
+  template <class = void>
   static void first_sweep(const Level& level, const Eigen::MatrixXd& b, Eigen::MatrixXd& x)
   {
     const Eigen::Index k = b.cols();
@@ -265,6 +271,7 @@ private:
     }
   }
 
+  template <class = void>
   void cycle(std::size_t l, const Eigen::MatrixXd& b, Eigen::MatrixXd& x, Workspace& work) const
   {
     if(l == levels_.size())

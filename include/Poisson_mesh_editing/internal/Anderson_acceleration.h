@@ -24,6 +24,10 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// A template with one defaulted, unused parameter (used as `Anderson_acceleration<>`): its
+// member functions are compiled only where the deformation is instantiated,
+// not in every translation unit that includes this header.
+template <class = void>
 class Anderson_acceleration
 {
 public:

@@ -29,7 +29,7 @@ template <class SolverTraits>
 class Condition_propagation
 {
 public:
-  using Condition = Condition_set::Condition;
+  using Condition = Condition_set<>::Condition;
 
   // The settings' averaging, distances and distance sources are used.
   Condition_propagation(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
@@ -72,8 +72,8 @@ public:
     for(Condition_data& d : conditions_.all())
       if(d.alive && d.dmin.empty()) propagation_.attach(d);
   }
-  Condition_set& conditions() { return conditions_; }
-  const Condition_set& conditions() const { return conditions_; }
+  Condition_set<>& conditions() { return conditions_; }
+  const Condition_set<>& conditions() const { return conditions_; }
 
   // ---- propagation ----
   // The constrained vertices' changes `qc`, `sc` (Condition_set::
@@ -104,7 +104,7 @@ public:
 private:
   Deformation_settings settings_; // before propagation_, which points to it
   Deformation_domain domain_;
-  Condition_set conditions_;
+  Condition_set<> conditions_;
   Change_propagation<SolverTraits> propagation_;
   std::vector<Eigen::Quaterniond> vertex_q_;
   std::vector<double> vertex_s_;

@@ -106,6 +106,10 @@ inline Eigen::Matrix3d orthonormal_frame(Eigen::Vector3d nrm, Eigen::Vector3d di
   return F;
 }
 
+// A template with one defaulted, unused parameter (used as `Condition_set<>`):
+// its member functions are compiled only where the deformation is
+// instantiated, not in every translation unit that includes this header.
+template <class = void>
 class Condition_set
 {
 public:

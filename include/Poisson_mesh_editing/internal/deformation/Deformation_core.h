@@ -34,7 +34,7 @@ template <class SolverTraits>
 class Deformation_core
 {
 public:
-  using Condition = Condition_set::Condition;
+  using Condition = Condition_set<>::Condition;
 
   Deformation_core(Point_matrix X0, std::vector<Triangle> F, const Deformation_settings& settings,
                    const SolverTraits& traits)
@@ -86,7 +86,7 @@ public:
   const Condition_data& condition(Condition c) const { return field_.condition(c); }
   // The condition with its distances and strengths (computed now if needed).
   const Condition_data& attached(Condition c) { return field_.attached(c); }
-  Condition_set& conditions() { return field_.conditions(); }
+  Condition_set<>& conditions() { return field_.conditions(); }
   std::size_t slot_in(Condition c, std::size_t i) const { return field_.conditions().slot_in(c, i); }
 
   // ---- solving ----
@@ -144,7 +144,7 @@ public:
   void vertex_maps(const Point_matrix& X, std::vector<Eigen::Matrix3d>& A)
   {
     if(face_s_.size() != field_.domain().faces.size()) face_s_.assign(field_.domain().faces.size(), 1.0);
-    Rigidity_refinement::Rotations& R = rotations_;
+    Rigidity_refinement<>::Rotations& R = rotations_;
     if(R.vertex.size() != field_.size()) R.vertex = field_.vertex_rotations();
     refinement_.local_step(X, face_s_, R, false);
     A.resize(field_.domain().size());
@@ -420,7 +420,7 @@ private:
     }
     report_.rotation_anchoring = refining ? r.rotation_anchoring * trust : 0.0;
     refinement_.set_anchor(&field_.vertex_rotations(), report_.rotation_anchoring);
-    Rigidity_refinement::Outcome out;
+    Rigidity_refinement<>::Outcome out;
     rotations_.vertex = field_.vertex_rotations(); // the propagated rotations start the search
     x = refinement_.run(std::move(x), x_in, face_s_, rotations_, r, *solver_, out, fixed_count);
     report_.solves += out.solves;
@@ -437,10 +437,10 @@ private:
   Condition_propagation<SolverTraits> field_; // the conditions and their propagation
   Discrete_operators ops_;
   Face_map_guidance guidance_;
-  Rigidity_refinement refinement_;
+  Rigidity_refinement<> refinement_;
   SolverTraits traits_;
   std::unique_ptr<Poisson_solver<SolverTraits>> solver_;
-  Rigidity_refinement::Rotations rotations_; // of the result (refined)
+  Rigidity_refinement<>::Rotations rotations_; // of the result (refined)
   std::vector<double> face_s_;             // per-face scales
   Deformation_report report_;
   // Multiresolution: the pyramid of the constrained set, the coarse level's

@@ -221,7 +221,7 @@ public:
   // Per-vertex rotations and scales: a constrained vertex keeps its own; a
   // free vertex averages every condition's field weighted by its strength
   // there (fixed conditions as the identity), identity where none reaches.
-  void propagate(Condition_set& conditions, const std::vector<Eigen::Quaterniond>& qc, const std::vector<double>& sc,
+  void propagate(Condition_set<>& conditions, const std::vector<Eigen::Quaterniond>& qc, const std::vector<double>& sc,
                  std::vector<Eigen::Quaterniond>& vertex_q_, std::vector<double>& vertex_s_)
   {
     std::vector<Condition_data*> live;

@@ -40,6 +40,10 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// A template with one defaulted, unused parameter (used as `Rigidity_refinement<>`): its
+// member functions are compiled only where the deformation is instantiated,
+// not in every translation unit that includes this header.
+template <class = void>
 class Rigidity_refinement
 {
 public:
@@ -182,7 +186,8 @@ public:
       Eigen::Vector3d n1 = (p1 - p0).cross(p2 - p0);
       const double l = n1.norm();
       n1 = l > 0.0 ? Eigen::Vector3d(n1 / l) : n0; // a collapsed face: any plane will do
-      rotation[f] = Eigen::Quaternionf(Eigen::Matrix3f(nearest_face_rotation(gradient(x, f), n0, n1).cast<float>()));
+      const Eigen::Matrix3d R = nearest_face_rotation(gradient(x, f), n0, n1);
+      rotation[f] = Eigen::Quaternionf(Eigen::Matrix3f(R.cast<float>()));
     });
   }
 
@@ -255,7 +260,7 @@ public:
     bool faces_current = true; // whether the face rotations belong to x
     const double tolerance = exact_count ? -std::numeric_limits<double>::infinity() : s.tolerance;
     const bool accelerated = s.acceleration_depth > 0 && !exact_count;
-    Anderson_acceleration accelerate(accelerated ? s.acceleration_depth : 0);
+    Anderson_acceleration<> accelerate(accelerated ? s.acceleration_depth : 0);
     out.stop = s.max_iterations > 0 ? Refinement_stop::Iteration_limit : Refinement_stop::Not_run;
     constexpr std::size_t window = 3;
     std::vector<double> history{E};
