@@ -76,6 +76,7 @@ public:
   /// coarsest level may keep more vertices than asked when the rules leave
   /// nothing to collapse. Throws `Invalid_input` if the sizes are out of
   /// range or an edge has more than two faces (naming it).
+  template <class = void>
   Mesh_pyramid(const Point_matrix& X0, const std::vector<Triangle>& faces, std::size_t coarse_vertices, int levels = 1,
                const std::vector<int>& group = std::vector<int>(), const std::vector<char>& pinned = std::vector<char>(),
                const Progress_callback& progress = Progress_callback())
@@ -119,6 +120,7 @@ public:
   /// allocation). A detail follows the barycentric blend of its base
   /// face's maps (as linear blend skinning does: between neighbouring
   /// coarse vertices the rotations differ little, and offsets are short).
+  template <class = void>
   void collapse(const Point_matrix& Y, const std::vector<Eigen::Matrix3d>& A, Point_matrix& out) const
   {
     const std::size_t top = levels_.size() - 1;
@@ -177,6 +179,7 @@ private:
 
   // Encodes level k - 1 against level k: the closest point of each removed
   // vertex on level k's original surface.
+  template <class = void>
   void encode(const Point_matrix& X0, std::size_t k)
   {
     using Iterator = std::vector<Kernel::Triangle_3>::const_iterator;
@@ -221,6 +224,7 @@ private:
     });
   }
 
+  template <class = void>
   static void barycentric(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                           const Eigen::Vector3d& c, double* w)
   {

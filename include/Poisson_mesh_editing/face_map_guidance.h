@@ -60,6 +60,7 @@ class Face_map_guidance
 public:
   /// Precomputes the faces' constant parts. Throws `Invalid_input` if
   /// `source` does not have one row per domain vertex.
+  template <class = void>
   Face_map_guidance(const Discrete_operators& ops, const Point_matrix& source) : ops_(&ops)
   {
     internal::check_guidance_source(ops, source);
@@ -79,6 +80,7 @@ public:
   /// `face_corners[f]` is corner `c` of face `f` (see the per-face
   /// constructor of `Discrete_operators`). Throws `Invalid_input` on a size
   /// mismatch.
+  template <class = void>
   Face_map_guidance(const Discrete_operators& ops, const std::vector<Eigen::Matrix3d>& face_corners) : ops_(&ops)
   {
     if(face_corners.size() != ops.number_of_faces())
@@ -179,6 +181,7 @@ public:
 
   /// The constant part of face `f`'s contribution, `A_f G_f^T G_f P_f`,
   /// for the source corners `P` (rows).
+  template <class = void>
   static Eigen::Matrix3d constant_part(const Discrete_operators& ops, std::size_t f, const Eigen::Matrix3d& P)
   {
     const Eigen::Matrix3d& G = ops.hat_gradients(f);

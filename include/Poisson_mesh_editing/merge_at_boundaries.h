@@ -394,7 +394,7 @@ private:
     std::unique_ptr<Discrete_operators> ops;
     std::unique_ptr<Face_map_guidance> guidance;
     std::unique_ptr<Poisson_solver<SolverTraits>> solver;
-    std::unique_ptr<internal::Unfolding> unfolding;
+    std::unique_ptr<internal::Unfolding<>> unfolding;
     std::vector<std::vector<int>> neighbours; // faces across each face's edges (built on first need)
   };
 
@@ -408,7 +408,7 @@ private:
     std::vector<bool> constrained(m_.n, false);
     for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
     sys.solver = std::make_unique<Poisson_solver<SolverTraits>>(*sys.ops, constrained, traits_);
-    sys.unfolding = std::make_unique<internal::Unfolding>(m_.n, sys.ops->faces(), constrained);
+    sys.unfolding = std::make_unique<internal::Unfolding<>>(m_.n, sys.ops->faces(), constrained);
     ++m_.report.factorizations;
   }
 

@@ -99,7 +99,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
   {
     // B's faces split along the landing curve; B's border is then that curve.
     Refined_part r;
-    if(Exact_cutter::refine(mg.B, origin, dir, hits, mg.settings.cut_snap, r))
+    if(Exact_cutter<>::refine(mg.B, origin, dir, hits, mg.settings.cut_snap, r))
     {
       const Line_hit hc = Line_caster(r.part).cast(centre_o, centre_d, centre_prefer, min_s);
       if(hc.face >= 0)

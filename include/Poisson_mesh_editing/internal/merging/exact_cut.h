@@ -50,6 +50,9 @@ struct Refined_part
   std::size_t snapped = 0;       // vertices merged away (slivers and band diagonals)
 };
 
+// A template with one defaulted, unused parameter (`Exact_cutter<>`): compiled
+// where the merge is instantiated, not in every translation unit that includes it.
+template <class = void>
 class Exact_cutter
 {
 public:

@@ -37,6 +37,9 @@ struct Line_hit
 };
 
 // The faces of one part in an AABB tree, built once, cast many times.
+// A template with one defaulted, unused parameter (`Line_caster<>`): compiled
+// where the merge is instantiated, not in every translation unit that includes it.
+template <class = void>
 class Line_caster
 {
 public:

@@ -39,6 +39,9 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
+// A template with one defaulted, unused parameter (`Seam_refiner<>`): compiled
+// where the merge is instantiated, not in every translation unit that includes it.
+template <class = void>
 class Seam_refiner
 {
 public:

@@ -40,6 +40,9 @@ struct Unfolding_outcome
   std::vector<int> folded;       // the faces still folded
 };
 
+// A template with one defaulted, unused parameter (`Unfolding<>`): compiled
+// where the merge is instantiated, not in every translation unit that includes it.
+template <class = void>
 class Unfolding
 {
 public:
