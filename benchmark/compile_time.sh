@@ -37,13 +37,18 @@ cxx=${CXX:-g++}
 base_flags=(-std=c++17 -O2 -DNDEBUG -DCGAL_EIGEN3_ENABLED -Iinclude -I/usr/include/eigen3 -Wall -Wextra -Wpedantic
             -Wno-maybe-uninitialized)
 
-# Seconds and peak MB of the fastest of $repeats runs of a compile.
-measure() { # measure FILE MODE (MODE: -c or -fsyntax-only)
+# Seconds and peak MB of the fastest of $repeats runs of a compile ("fail 0"
+# if it does not compile). Extra flags after MODE (a package's include path).
+measure() { # measure FILE MODE [FLAGS...] (MODE: -c or -fsyntax-only)
+  local file=$1 mode=$2
+  shift 2
   local best="" mem=""
   for _ in $(seq "$repeats"); do
-    local out
-    out=$( { /usr/bin/time -f "%e %M" "$cxx" "${base_flags[@]}" "$2" "$1" -o "$work/x.o" >/dev/null; } 2>&1 | tail -1)
-    local s=${out% *} m=${out#* }
+    /usr/bin/time -o "$work/time" -f "%e %M %x" "$cxx" "${base_flags[@]}" "$@" "$mode" "$file" -o "$work/x.o" \
+      >/dev/null 2>&1 || true
+    local s m x
+    read -r s m x < <(tail -1 "$work/time")
+    if [ "${x:-1}" != 0 ]; then echo "fail 0"; return; fi
     if [ -z "$best" ] || awk "BEGIN{exit !($s < $best)}"; then best=$s; mem=$m; fi
   done
   echo "$best $((mem / 1024))"
@@ -77,7 +82,14 @@ if [ "$do_headers" = 1 ]; then
   fi
   for h in $headers; do
     include_file "$work/h.cpp" "Poisson_mesh_editing/$h"
-    read -r t _ < <(measure "$work/h.cpp" -fsyntax-only)
+    extra=()
+    # The PETSc header needs the include paths of PETSc and MPI.
+    [ "$h" = Petsc_solver_traits.h ] && read -r -a extra < <(pkg-config --cflags PETSc mpi 2>/dev/null || true)
+    read -r t _ < <(measure "$work/h.cpp" -fsyntax-only "${extra[@]}")
+    if [ "$t" = fail ]; then
+      printf '%-48s %8s %8s\n' "$h" "n/a" "(does not compile here: a package missing?)"
+      continue
+    fi
     awk -v h="$h" -v t="$t" -v b="$bare" -v c="$cgal_cost" \
       'BEGIN{d = t - b; if (d < 0) d = 0; printf "%-48s %8.2f %8.2f\n", h, d, (c > 0 ? d / c : 0)}'
   done
