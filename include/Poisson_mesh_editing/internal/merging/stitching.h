@@ -208,7 +208,7 @@ inline void flip_near_seam(Merge_data& mg, int rings)
 {
   const std::size_t S = mg.seam.size();
   const std::vector<int> depth = seam_depths(mg, rings);
-  const auto key = undirected_key;
+  const auto key = &undirected_key<>;
   Edge_faces at = edge_faces(mg);
   auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
   std::vector<char> centre(mg.n, 0);
@@ -268,7 +268,7 @@ template <class = void>
 inline void remove_seam_ears(Merge_data& mg)
 {
   const std::size_t S = mg.seam.size();
-  const auto key = undirected_key;
+  const auto key = &undirected_key<>;
   Edge_faces at = edge_faces(mg);
   const std::array<std::vector<Eigen::Vector3d>, 2> surface = seam_surface_normals(mg);
   auto folding_ear = [&](std::size_t f) {
