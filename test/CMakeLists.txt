@@ -20,19 +20,30 @@ get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/dat
 # faster rebuild after editing one file). Each source is its own ctest
 # entry, run by its file-name tag (Catch2's -#).
 option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
-# In this order the two batches take about as long to compile.
-set(pme_test_sources test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp
-                     test_engine.cpp test_denoising.cpp test_deformation.cpp test_files.cpp)
+# The two batches, named (CMake's GROUP mode) rather than cut every N
+# files: with a batch size, a ninth source became a batch of its own and
+# instantiated the four algorithms again (171 s of the CI for a 350-line
+# file). In this order the two take about as long to compile.
+set(pme_test_batch_a test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp)
+set(pme_test_batch_b test_engine.cpp test_denoising.cpp test_deformation.cpp test_files.cpp)
+set(pme_test_sources ${pme_test_batch_a} ${pme_test_batch_b})
 # The CGAL Lab check's comparisons (hidden test cases that
 # test/tools/test_cgal_lab.sh runs around the session; no ctest entry of
-# their own): in the second batch, whose algorithms they call.
+# their own): in the first batch, the lighter one, which already
+# instantiates the merge and the interpolation they call.
 set(pme_hidden_test_sources "")
 if(PME_CGAL_LAB)
   set(pme_hidden_test_sources test_cgal_lab_check.cpp)
+  list(APPEND pme_test_batch_a test_cgal_lab_check.cpp)
 endif()
 add_executable(pme_tests ${pme_test_sources} ${pme_hidden_test_sources} $<TARGET_OBJECTS:pme_catch_main>)
 pme_warnings(pme_tests)
 pme_precompiled_headers(pme_tests)
+# At -O2 in the release build (the level Debian builds its packages at):
+# the tests' arithmetic is the same as at -O3 (no -ffast-math, so no
+# reordering), and they compile in 15% less time (116 s against 136 for the
+# CGAL Lab check's unit). The tools, examples and benchmarks keep -O3.
+target_compile_options(pme_tests PRIVATE $<$<CONFIG:Release>:-O2>)
 target_link_libraries(pme_tests PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
 target_compile_definitions(pme_tests PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")
 if(OpenMesh_FOUND)
@@ -44,7 +55,9 @@ if(NOT PME_TEST_ALL_MESH_TYPES)
   target_compile_definitions(pme_tests PRIVATE PME_TEST_ONE_MESH_TYPE)
 endif()
 if(PME_TEST_UNITY)
-  set_target_properties(pme_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 4)
+  set_target_properties(pme_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set_source_files_properties(${pme_test_batch_a} PROPERTIES UNITY_GROUP batch_a)
+  set_source_files_properties(${pme_test_batch_b} PROPERTIES UNITY_GROUP batch_b)
 endif()
 foreach(source ${pme_test_sources})
   get_filename_component(name ${source} NAME_WE)
