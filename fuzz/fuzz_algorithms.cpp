@@ -5,11 +5,13 @@
 // Refusals (Poisson_mesh_editing::Error) are expected; any other exception,
 // a crash, a sanitizer report, a hang or a non-finite result written into
 // the mesh is a bug. Run by scripts/fuzz.sh.
+// (Two translation units, compiled side by side: this one, the reader and
+// the first four calls; fuzz_algorithms_edit.cpp, the deformation and the merge.)
+#include "fuzz_algorithms_support.h"
+
 #include <Poisson_mesh_editing/IO/mesh_file.h>
-#include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,8 +26,9 @@
 #include <vector>
 
 namespace PME = Poisson_mesh_editing;
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using pme_fuzz::Kernel;
+using pme_fuzz::Mesh;
+using pme_fuzz::attempt;
 
 namespace {
 
@@ -37,29 +40,6 @@ struct Identity_maps
   using category = boost::readable_property_map_tag;
   friend Eigen::Matrix3d get(const Identity_maps&, Mesh::Face_index) { return Eigen::Matrix3d::Identity(); }
 };
-
-// A written result is finite (or the call threw and wrote nothing).
-void check_finite(const Mesh& m)
-{
-  for(Mesh::Vertex_index v : m.vertices())
-  {
-    const Kernel::Point_3& p = m.point(v);
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) std::abort();
-  }
-}
-
-template <class Call>
-void attempt(Mesh& m, const Call& call)
-{
-  try
-  {
-    call(m);
-  }
-  catch(const PME::Error&)
-  {
-  }
-  check_finite(m);
-}
 
 } // namespace
 
@@ -99,21 +79,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       target.point(v) = target.point(v) + Kernel::Vector_3(0.0, 0.0, 1.0) + (target.point(v) - CGAL::ORIGIN) * 0.5;
     PME::interpolate_shapes(input, target, 0.5, x);
   });
-  m = input;
-  attempt(m, [](Mesh& x) {
-    const std::vector<Mesh::Vertex_index> fixed{*x.vertices().begin()}, handle{*(--x.vertices().end())};
-    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-    T.block<3, 3>(0, 0) = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    T(0, 3) = 0.3;
-    PME::deform_by_boundary_conditions(x, fixed, handle, T);
-  });
-  attempt(m, [&](Mesh& x) {
-    Mesh other = input;
-    for(Mesh::Vertex_index v : other.vertices()) other.point(v) = other.point(v) + Kernel::Vector_3(0.0, 0.0, 2.0);
-    Mesh out;
-    PME::merge_at_boundaries(input, other, out);
-    check_finite(out);
-    x = out;
-  });
+  pme_fuzz::deform_and_merge(input, m);
   return 0;
 }

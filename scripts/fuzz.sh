@@ -26,14 +26,34 @@ flags=(-std=c++17 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize=alig
        -DCGAL_EIGEN3_ENABLED -Iinclude -I/usr/include/eigen3 -w)
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
 targets=(fuzz_readers fuzz_algorithms)
-# Build the targets side by side (one compiler each; they are independent),
-# rebuilding one when its source or any header is newer than its binary.
+# Each target's sources: the algorithms' target is two translation units
+# (half of the algorithms each), so that its build, the longest, takes both
+# cores where it runs alone (the end of scripts/test.sh).
+declare -A sources=([fuzz_readers]="fuzz/fuzz_readers.cpp"
+                    [fuzz_algorithms]="fuzz/fuzz_algorithms.cpp fuzz/fuzz_algorithms_edit.cpp")
+# build_target NAME: its sources compiled side by side, then linked.
+build_target() {
+  local target=$1 src obj status=0
+  local objects=() pids=()
+  for src in ${sources[$target]}; do
+    obj="$out/$(basename "$src" .cpp).o"
+    "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
+    pids+=($!)
+    objects+=("$obj")
+  done
+  for pid in "${pids[@]}"; do wait "$pid" || status=1; done
+  [ "$status" -eq 0 ] || return 1
+  "$cxx" "${flags[@]}" "${objects[@]}" -o "$out/$target.new" -lgmp -lmpfr && mv "$out/$target.new" "$out/$target"
+}
+# Build the targets side by side (they are independent), rebuilding one
+# when a source of it, a header of fuzz/ or of the library is newer than its binary.
 pids=()
 for target in "${targets[@]}"; do
   exe="$out/$target"
-  if [ ! -x "$exe" ] || [ -n "$(find fuzz/$target.cpp include -newer "$exe" -print -quit)" ]; then
+  # shellcheck disable=SC2086 # the sources are a word list
+  if [ ! -x "$exe" ] || [ -n "$(find ${sources[$target]} fuzz/*.h include -newer "$exe" -print -quit)" ]; then
     echo "=== build $target" >&2
-    "$cxx" "${flags[@]}" "fuzz/$target.cpp" -o "$exe.new" -lgmp -lmpfr && mv "$exe.new" "$exe" &
+    build_target "$target" &
     pids+=($!)
   fi
 done
