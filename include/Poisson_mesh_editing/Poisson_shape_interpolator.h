@@ -22,7 +22,7 @@
 #include <Poisson_mesh_editing/face_rotations.h>
 #include <Poisson_mesh_editing/geodesic_distances.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h>
-#include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/named_parameters.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>

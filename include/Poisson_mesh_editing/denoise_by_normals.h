@@ -18,7 +18,7 @@
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/filter_settings.h>
 #include <Poisson_mesh_editing/internal/filtering/Normal_filter_core.h>
-#include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/named_parameters.h>
 #include <Poisson_mesh_editing/normal_filters/Automatic_normal_filter.h>
 #include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
 #include <Poisson_mesh_editing/normal_filters/Guided_normal_filter.h>

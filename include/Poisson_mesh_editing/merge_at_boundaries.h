@@ -18,7 +18,7 @@
 #include <Poisson_mesh_editing/internal/merging/correspondence.h>
 #include <Poisson_mesh_editing/internal/merging/seam_fields.h>
 #include <Poisson_mesh_editing/internal/merging/stitching.h>
-#include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/named_parameters.h>
 #include <Poisson_mesh_editing/internal/merging/unfolding.h>
 #include <Poisson_mesh_editing/merge_settings.h>
 #include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>

@@ -11,7 +11,7 @@
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h>
-#include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/named_parameters.h>
 
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>

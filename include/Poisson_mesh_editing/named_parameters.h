@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_NAMED_PARAMETERS_H
-#define PME_INTERNAL_NAMED_PARAMETERS_H
+#ifndef PME_NAMED_PARAMETERS_H
+#define PME_NAMED_PARAMETERS_H
 
 // The library's own named parameters, in CGAL's form. CGAL 5.5 fixes its
 // list of tags (the member functions of Named_function_parameters), but its
@@ -122,4 +122,4 @@ PME_ADD_NAMED_PARAMETER(merge_settings)
 } // namespace parameters
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_NAMED_PARAMETERS_H
+#endif // PME_NAMED_PARAMETERS_H
