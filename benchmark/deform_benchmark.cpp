@@ -159,7 +159,7 @@ Row run_ours(const Case& c, Ours variant, int repeats)
   std::unique_ptr<PME::Poisson_deformation<Mesh>> d;
   std::vector<std::size_t> handles;
   const double t0 = pme_bench::now_seconds();
-  d = std::make_unique<PME::Poisson_deformation<Mesh>>(m, settings);
+  d = std::make_unique<PME::Poisson_deformation<Mesh>>(m, PME::parameters::deformation_settings(settings));
   std::vector<bool> fixed(c.status.size()), handle(c.status.size());
   for(std::size_t i = 0; i < c.status.size(); ++i)
   {

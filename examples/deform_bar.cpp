@@ -111,7 +111,7 @@ int main()
     Mesh naive_mesh = bar;
     PME::Deformation_settings naive;
     naive.mode = PME::Editing_mode::Naive;
-    PME::Poisson_deformation<Mesh> baseline(naive_mesh, naive);
+    PME::Poisson_deformation<Mesh> baseline(naive_mesh, PME::parameters::deformation_settings(naive));
     baseline.add_fixed(bottom);
     const auto h = baseline.add_editable(top);
     baseline.rotate(h, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), centre);
@@ -129,7 +129,7 @@ int main()
       Mesh shifted = bar;
       PME::Deformation_settings s;
       if(!refine) s.refinement.max_iterations = 0; // the paper's method
-      PME::Poisson_deformation<Mesh> d(shifted, s);
+      PME::Poisson_deformation<Mesh> d(shifted, PME::parameters::deformation_settings(s));
       d.add_fixed(bottom);
       d.translate(d.add_editable(top), Eigen::Vector3d(2.0, 0, 0));
       const PME::Deformation_report& r = d.deform();

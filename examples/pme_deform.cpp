@@ -308,7 +308,8 @@ int run(int argc, char** argv)
   try
   {
     const auto t0 = std::chrono::steady_clock::now();
-    PME::Poisson_deformation<Mesh> deformation(mesh, settings, CGAL::parameters::sparse_linear_solver(traits));
+    PME::Poisson_deformation<Mesh> deformation(
+      mesh, PME::parameters::deformation_settings(settings, CGAL::parameters::sparse_linear_solver(traits)));
     std::vector<bool> is_fixed(status.size()), is_handle(status.size());
     for(std::size_t i = 0; i < status.size(); ++i)
     {

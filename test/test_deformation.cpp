@@ -181,7 +181,7 @@ TEMPLATE_TEST_CASE("bar twist and bend: cross-sections keep their area, less dis
     {
       PME::Deformation_settings settings;
       settings.mode = naive ? PME::Editing_mode::Naive : PME::Editing_mode::Propagated;
-      Deformation<TestType> d(mesh, settings);
+      Deformation<TestType> d(mesh, PME::parameters::deformation_settings(settings));
       const auto top = fix_bottom_grab_top(d, bar);
       const Vector3d centre(0, 0, bar.length);
       if(!bend)
@@ -377,7 +377,7 @@ TEST_CASE("strength fields: their profiles, zero beyond the radius, and the blen
   {
     PME::Deformation_settings settings;
     settings.averaging = avg;
-    Deformation<Mesh> d(mesh, settings);
+    Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(settings));
     const auto bottom = d.add_fixed(descriptors(d, bar.bottom()));
     const auto top = d.add_editable(descriptors(d, bar.top()));
     d.rotate(top, Eigen::AngleAxisd(1.0, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, bar.length));
@@ -438,7 +438,7 @@ TEST_CASE("naive Poisson editing keeps the original gradients", "[deformation]")
   Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
   PME::Deformation_settings settings;
   settings.mode = PME::Editing_mode::Naive;
-  Deformation<Mesh> d(mesh, settings);
+  Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(settings));
   const auto top = fix_bottom_grab_top(d, bar);
   d.translate(top, Vector3d(0, 0, 1.0));
   const Point_matrix X = d.compute();
@@ -516,7 +516,7 @@ TEST_CASE("heat-method distances approximate the graph distances and deform alik
   {
     PME::Deformation_settings s;
     s.distances = heat ? PME::Distance_method::Heat_method : PME::Distance_method::Dijkstra;
-    Deformation<Mesh> d(mesh, s);
+    Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
     const auto top = fix_bottom_grab_top(d, bar);
     d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
     X[heat] = d.compute();
@@ -555,7 +555,7 @@ TEST_CASE("the user's solver reaches the heat method's distances too", "[deforma
     PME::Deformation_settings s;
     s.distances = heat ? PME::Distance_method::Heat_method : PME::Distance_method::Dijkstra;
     Counting_ldlt traits;
-    PME::Poisson_deformation<Mesh, Counting_ldlt> d(mesh, s, CGAL::parameters::sparse_linear_solver(traits));
+    PME::Poisson_deformation<Mesh, Counting_ldlt> d(mesh, PME::parameters::deformation_settings(s, CGAL::parameters::sparse_linear_solver(traits)));
     const auto top = fix_bottom_grab_top(d, bar);
     d.rotate(top, Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
     X[heat] = d.compute();
@@ -775,7 +775,7 @@ TEST_CASE("rotation refinements adapt rotations that disagree with the handle's 
     PME::Deformation_settings s;
     s.rotation_refinements = refine ? 3 : 0;
     s.refinement.max_iterations = 0; // the older fixed passes against none
-    Deformation<Mesh> d(mesh, s);
+    Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
     const auto top = fix_bottom_grab_top(d, bar);
     d.prepare();
     CHECK(d.report().factorizations == 1);
@@ -792,7 +792,7 @@ TEST_CASE("rotation refinements adapt rotations that disagree with the handle's 
   CHECK(mean[1] < 0.8 * mean[0]);
   PME::Deformation_settings bad;
   bad.rotation_refinements = -1;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("rotation_refinements"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(bad)), Catch::Contains("rotation_refinements"));
 }
 
 // A bar whose top 10% is shifted sideways by `shift` with the bottom 10%
@@ -812,7 +812,7 @@ Shifted_bar_result shift_bar(const PME::Refinement_settings& r, double shift = 1
   Mesh mesh = pme_test::make_mesh<Mesh>(bar.soup);
   PME::Deformation_settings s;
   s.refinement = r;
-  Deformation<Mesh> d(mesh, s);
+  Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
   const std::vector<int> bottom = bar.at_height(0.4, 1e300), top = bar.at_height(-1e300, 3.6);
   d.add_fixed(descriptors(d, bottom));
   const auto h = d.add_editable(descriptors(d, top));
@@ -924,7 +924,7 @@ TEST_CASE("a tube bent by its end keeps round sections and its volume, near the 
     Mesh mesh = pme_test::make_mesh<Mesh>(tube);
     PME::Deformation_settings s;
     s.refinement.rotation_anchoring = anchoring;
-    Deformation<Mesh> d(mesh, s);
+    Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
     std::vector<int> bottom, top;
     for(std::size_t i = 0; i < tube.points.size(); ++i)
     {
@@ -1020,7 +1020,7 @@ TEST_CASE("the refinement stops before folding a sheet pushed past its fixed edg
     PME::Deformation_settings s;
     s.refinement.stop_before_folding = allow == 0;
     s.refinement.max_iterations = 200;
-    Deformation<Mesh> d(mesh, s);
+    Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s));
     std::vector<int> left, right;
     for(std::size_t i = 0; i < sheet.points.size(); ++i)
     {
@@ -1049,15 +1049,15 @@ TEST_CASE("refinement settings out of range are refused, naming the setting", "[
   Mesh mesh = pme_test::make_mesh<Mesh>(PME::make_grid(2, 2));
   PME::Deformation_settings s;
   s.refinement.max_iterations = -1;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.max_iterations"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(s)), Catch::Contains("refinement.max_iterations"));
   s = PME::Deformation_settings();
   s.refinement.tolerance = 1.0;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.tolerance"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(s)), Catch::Contains("refinement.tolerance"));
   s.refinement.tolerance = std::nan("");
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.tolerance"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(s)), Catch::Contains("refinement.tolerance"));
   s = PME::Deformation_settings();
   s.refinement.acceleration_depth = 51;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, s), Catch::Contains("refinement.acceleration_depth"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(s)), Catch::Contains("refinement.acceleration_depth"));
 }
 
 TEST_CASE("folded faces: a crease folded flat counts the faces along it, a smooth bend none",
@@ -1314,7 +1314,7 @@ TEST_CASE("multiresolution on a small mesh solves at full resolution and says so
   Mesh plain = mesh;
   PME::Deformation_settings s;
   s.multiresolution.enabled = true; // the automatic 3,000 coarse vertices: too many for this bar
-  Deformation<Mesh> d(mesh, s), e(plain);
+  Deformation<Mesh> d(mesh, PME::parameters::deformation_settings(s)), e(plain);
   for(Deformation<Mesh>* x : {&d, &e})
   {
     const auto top = fix_bottom_grab_top(*x, bar);
@@ -1327,13 +1327,13 @@ TEST_CASE("multiresolution on a small mesh solves at full resolution and says so
 
   PME::Deformation_settings bad;
   bad.multiresolution.coarse_vertices = 3;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("multiresolution.coarse_vertices"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(bad)), Catch::Contains("multiresolution.coarse_vertices"));
   bad = PME::Deformation_settings();
   bad.multiresolution.coarse_fraction = 0.7;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("multiresolution.coarse_fraction"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(bad)), Catch::Contains("multiresolution.coarse_fraction"));
   bad = PME::Deformation_settings();
   bad.multiresolution.levels = 0;
-  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, bad), Catch::Contains("multiresolution.levels"));
+  CHECK_THROWS_WITH(Deformation<Mesh>(mesh, PME::parameters::deformation_settings(bad)), Catch::Contains("multiresolution.levels"));
 }
 
 } // namespace pme_test_deformation

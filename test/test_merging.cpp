@@ -1126,7 +1126,7 @@ TEST_CASE("CGAL's form: (mesh, np) with the settings as a named parameter equals
           "[named parameters][deformation][denoising][merging]")
 {
   const Triangle_soup bar = PME::make_square_bar(3, 10, 1.0, 3.0);
-  SECTION("deformation")
+  SECTION("deformation: the settings alone, and chained with CGAL's tags")
   {
     PME::Deformation_settings s;
     s.mode = PME::Editing_mode::Naive;
@@ -1139,7 +1139,7 @@ TEST_CASE("CGAL's form: (mesh, np) with the settings as a named parameter equals
       d.translate(h, Eigen::Vector3d(0.5, 0.0, 0.0));
       return d.compute();
     };
-    PME::Poisson_deformation<SM> by_settings(a, s);
+    PME::Poisson_deformation<SM> by_settings(a, PME::parameters::deformation_settings(s));
     PME::Poisson_deformation<SM> by_np(b, PME::parameters::deformation_settings(s, CGAL::parameters::vertex_point_map(get(CGAL::vertex_point, b))));
     CHECK(by_np.settings().mode == PME::Editing_mode::Naive);
     CHECK(pme_test::max_row_distance(run(by_settings), run(by_np)) == 0.0);

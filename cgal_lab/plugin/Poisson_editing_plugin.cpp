@@ -317,7 +317,7 @@ public Q_SLOTS:
       std::unique_ptr<PME::Poisson_deformation<SMesh>> d;
       try
       {
-        d = std::make_unique<PME::Poisson_deformation<SMesh>>(*copy->face_graph(), s);
+        d = std::make_unique<PME::Poisson_deformation<SMesh>>(*copy->face_graph(), PME::parameters::deformation_settings(s));
       }
       catch(...)
       {

@@ -22,7 +22,7 @@
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/deformation/Deformation_core.h>
-#include <Poisson_mesh_editing/internal/named_parameters.h>
+#include <Poisson_mesh_editing/named_parameters.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -82,19 +82,11 @@ public:
   ///   (naming it), a mesh without faces or settings out of range
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   explicit Poisson_deformation(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
-    : Poisson_deformation(tm,
-                          CGAL::parameters::choose_parameter(
-                            CGAL::parameters::get_parameter(np, internal_np::deformation_settings),
-                            Deformation_settings()),
-                          np)
-  {}
-
-  /// The earlier form, with the settings before the named parameters; kept
-  /// working (prefer `PME::parameters::deformation_settings(s)`).
-  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Poisson_deformation(TriangleMesh& tm, const Deformation_settings& settings,
-                      const NamedParameters& np = CGAL::parameters::default_values())
-    : mesh_(tm, np, "mesh"), core_(read(tm, np, mesh_), mesh_.triangles(), settings, internal::solver_traits_from<SolverTraits>(np))
+    : mesh_(tm, np, "mesh"),
+      core_(read(tm, np, mesh_), mesh_.triangles(),
+            CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::deformation_settings),
+                                               Deformation_settings()),
+            internal::solver_traits_from<SolverTraits>(np))
   {
     auto vpm = vertex_point_map_of(tm, np);
     auto construct = point_construction_of<decltype(vpm)>(np);
@@ -362,7 +354,8 @@ Deformation_report deform_by_boundary_conditions(TriangleMesh& tm, const FixedRa
   }
   const Propagation_settings propagation =
     choose_parameter(get_parameter(np, internal_np::propagation_settings), Propagation_settings());
-  Poisson_deformation<TriangleMesh, Traits> deformation(tm, settings, np);
+  // the settings as changed above, ahead of the caller's in the pack
+  Poisson_deformation<TriangleMesh, Traits> deformation(tm, parameters::deformation_settings(settings, np));
   if(std::begin(fixed_vertices) != std::end(fixed_vertices))
     deformation.add_fixed(fixed_vertices, Condition_shape::Region, propagation);
   const auto handle = deformation.add_editable(handle_vertices, Condition_shape::Region, propagation);
