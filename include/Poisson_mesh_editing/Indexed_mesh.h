@@ -168,26 +168,11 @@ public:
     // debug builds only); without one, CGAL's initialized map.
     constexpr bool given_vim = !is_default_parameter<NamedParameters, CGAL::internal_np::vertex_index_t>::value;
     constexpr bool given_fim = !is_default_parameter<NamedParameters, CGAL::internal_np::face_index_t>::value;
-    if constexpr(given_vim)
-    {
-      auto vim = CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_index);
-      raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
-    }
-    else
-    {
-      auto vim = CGAL::get_initialized_vertex_index_map(tm);
-      raw_vertex_ = [vim](vertex_descriptor v) { return std::size_t(get(vim, v)); };
-    }
-    if constexpr(given_fim)
-    {
-      auto fim = CGAL::parameters::get_parameter(np, CGAL::internal_np::face_index);
-      raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
-    }
-    else
-    {
-      auto fim = CGAL::get_initialized_face_index_map(tm);
-      raw_face_ = [fim](face_descriptor f) { return std::size_t(get(fim, f)); };
-    }
+    namespace np_tags = CGAL::internal_np;
+    if constexpr(given_vim) raw_vertex_ = raw_index<vertex_descriptor>(CGAL::parameters::get_parameter(np, np_tags::vertex_index));
+    else raw_vertex_ = raw_index<vertex_descriptor>(CGAL::get_initialized_vertex_index_map(tm));
+    if constexpr(given_fim) raw_face_ = raw_index<face_descriptor>(CGAL::parameters::get_parameter(np, np_tags::face_index));
+    else raw_face_ = raw_index<face_descriptor>(CGAL::get_initialized_face_index_map(tm));
 
     internal::reserve_large(vertices_, std::size_t(num_vertices(tm)));
     for(vertex_descriptor v : CGAL::make_range(vertices(tm))) vertices_.push_back(v);
@@ -281,6 +266,13 @@ public:
   }
 
 private:
+  // An index map as the raw index of each element.
+  template <class Descriptor, class IndexMap>
+  static std::function<std::size_t(Descriptor)> raw_index(IndexMap map)
+  {
+    return [map](Descriptor d) { return std::size_t(get(map, d)); };
+  }
+
   static constexpr int absent = -1;
 
   // Orders `elements` by index. Given maps must be bijections onto [0, n);
