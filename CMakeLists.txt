@@ -56,7 +56,7 @@ pme_link_dependencies(Poisson_mesh_editing)
 
 # ---- precompiled third-party headers for the project's own programs -------
 # Every test, example, tool and benchmark parses the same CGAL, Eigen and
-# Boost headers first: about 20 s of each compile (doc/layout.md). They are
+# Boost headers first: a good part of each compile (doc/layout.md). They are
 # precompiled once per preset, in pme_pch, and every program reuses the
 # result. Only the project's own build does this; the installed library is
 # unchanged. -Winvalid-pch (an error with PME_WARNINGS_AS_ERRORS) reports a

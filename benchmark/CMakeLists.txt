@@ -1,7 +1,7 @@
 # Which benchmarks the default build ("all") makes: "all", or a list. The
 # others stay targets to build by name. The test command (scripts/test.sh)
-# builds only the two that render the manual's figures: each benchmark is a
-# minute of compiling, and the CI's 25 minutes are shared by two presets.
+# builds only the two that render the manual's figures: each benchmark is
+# long to compile, and the CI's time is shared by two presets.
 set(PME_BENCHMARKS "all" CACHE STRING "Benchmarks built by default: all, or a ;-list of their names")
 function(pme_add_benchmark name)
   if(PME_BENCHMARKS STREQUAL "all" OR name IN_LIST PME_BENCHMARKS)

@@ -57,7 +57,7 @@ inline double run_isolated_returning(const std::function<std::string()>& body, s
 #ifdef PME_HAS_TBB
   // oneTBB's worker threads do not survive fork(): a child forked after the
   // parent ran parallel loops inherits a scheduler that counts on them and
-  // runs its loops on one thread (the 1M-vertex denoising 2.5 s slower).
+  // runs its loops on one thread (a large denoising markedly slower).
   // Waiting here for the workers to end gives the child a scheduler of its
   // own, as a fresh process has; the parent starts new workers when it
   // needs them.

@@ -35,8 +35,8 @@ endif()
 # What a person with a mouse needs besides our plugin: CGAL Lab's OFF reader
 # (File > Open) and its selection plugin. The headless check loads its
 # meshes and makes its selections through our plugin's script slots, and
-# the test command leaves these out (with the items they need, about
-# 4 minutes of compiling).
+# the test command leaves these out (with the items they need, minutes of
+# compiling).
 option(PME_CGAL_LAB_USER_PLUGINS "Also build CGAL Lab's OFF reader and selection plugin (for use with a mouse)" ON)
 set(lab_user_plugins "")
 if(PME_CGAL_LAB_USER_PLUGINS)
@@ -46,7 +46,7 @@ set(PME_CGAL_LAB_DIR "${CMAKE_CURRENT_BINARY_DIR}/build" CACHE INTERNAL "CGAL La
 ExternalProject_Add(cgal_lab
   SOURCE_DIR "${lab_demo}"
   BINARY_DIR "${PME_CGAL_LAB_DIR}"
-  # CGAL Lab's own code at -O1: about a fifth less compiling than its -O3,
+  # CGAL Lab's own code at -O1: less compiling than its -O3 (doc/layout.md),
   # and its time is in OpenGL. Our plugin, which runs the library, keeps -O3
   # (cgal_lab/plugin/CMakeLists.txt).
   CMAKE_ARGS -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" -DBUILD_TESTING=OFF

@@ -7,8 +7,8 @@ set(pme_solver_tools pme_morph pme_denoise pme_deform pme_merge)
 # One translation unit for every program of this folder (the project's own
 # build; doc/layout.md, "The programs in one translation unit"). Each program
 # instantiates the same engine, readers and solver for Surface_mesh, and the
-# tools the algorithms of the examples: the twelve sources compiled one by
-# one in 433 s, the batch in 99 s. pme_programs.cpp (generated below)
+# tools the algorithms of the examples: the batch compiles in a fraction of
+# the time of the sources one by one. pme_programs.cpp (generated below)
 # includes every header the sources include, then each source inside a
 # namespace of its own (pme_program_NAME, so that their file-local names do not
 # meet), and defines pme_run_NAME(argc, argv), which calls that source's

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Try the library with a mouse: installs what is missing, builds CGAL Lab
 # (CGAL 5.5's Polyhedron demo, from Debian's libcgal-demo) with the Poisson
-# editing plugin (release preset, target cgal_lab; about 6 minutes on
-# 2 cores the first time), and starts it on the files given, if any. The
+# editing plugin (release preset, target cgal_lab; minutes of compiling
+# the first time), and starts it on the files given, if any. The
 # plugin's menu is Operations > Poisson editing; its dock widget opens with
 # the first action.
 #   bash scripts/cgal-lab.sh [MESH.off ...]

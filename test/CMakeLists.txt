@@ -3,8 +3,8 @@ find_package(OpenMesh CONFIG QUIET) # CONFIG: CGAL puts its own FindOpenMesh on 
 
 # One object library for Catch2's main: compiled once, shared by every test.
 # At -O0 (the last -O wins) in every build type: it is Catch2's runner, whose
-# speed no test depends on, and it compiles in half the time of -O3 (22 s
-# against 46 here).
+# speed no test depends on, and it compiles in half the time of -O3
+# (doc/layout.md).
 add_library(pme_catch_main OBJECT catch_main.cpp)
 target_link_libraries(pme_catch_main PUBLIC Catch2::Catch2)
 target_compile_options(pme_catch_main PRIVATE -O0)
@@ -14,16 +14,16 @@ target_compile_options(pme_catch_main PRIVATE -O0)
 get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
 
 # The Catch2 tests: one program whose sources are compiled as two unity
-# batches (each source keeps its helpers in its own namespace). Parsing
-# Catch2, CGAL and Eigen costs about 25 s per translation unit; seven units
-# paid it seven times. -DPME_TEST_UNITY=OFF compiles them one by one (a
+# batches (each source keeps its helpers in its own namespace): parsing
+# Catch2, CGAL and Eigen, and instantiating the algorithms, is paid once per
+# batch, not once per source (doc/layout.md). -DPME_TEST_UNITY=OFF compiles them one by one (a
 # faster rebuild after editing one file). Each source is its own ctest
 # entry, run by its file-name tag (Catch2's -#).
 option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
 # The two batches, named (CMake's GROUP mode) rather than cut every N
 # files: with a batch size, a ninth source became a batch of its own and
-# instantiated the four algorithms again (171 s of the CI for a 350-line
-# file). In this order the two take about as long to compile.
+# instantiated the four algorithms again (doc/layout.md has the figures).
+# In this order the two take about as long to compile.
 set(pme_test_batch_a test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp)
 set(pme_test_batch_b test_engine.cpp test_denoising.cpp test_deformation.cpp test_files.cpp)
 set(pme_test_sources ${pme_test_batch_a} ${pme_test_batch_b})
@@ -41,8 +41,8 @@ pme_warnings(pme_tests)
 pme_precompiled_headers(pme_tests)
 # At -O2 in the release build (the level Debian builds its packages at):
 # the tests' arithmetic is the same as at -O3 (no -ffast-math, so no
-# reordering), and they compile in 15% less time (116 s against 136 for the
-# CGAL Lab check's unit). The tools, examples and benchmarks keep -O3.
+# reordering), and they compile in less time (doc/layout.md). The tools,
+# examples and benchmarks keep -O3.
 target_compile_options(pme_tests PRIVATE $<$<CONFIG:Release>:-O2>)
 target_link_libraries(pme_tests PRIVATE Poisson_mesh_editing::Poisson_mesh_editing Catch2::Catch2)
 target_compile_definitions(pme_tests PRIVATE "PME_DEFAULT_DATA_DIR=\"${PME_DEFAULT_DATA_DIR}\"")

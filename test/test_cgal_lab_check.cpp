@@ -16,7 +16,7 @@
 //
 // In the test program rather than a program of its own: the four
 // algorithms' templates are instantiated there already, and a separate
-// program compiled them again (three to five minutes of the CI).
+// program compiled them again (doc/layout.md).
 // Keep the settings here and in session.js the same.
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>

@@ -107,8 +107,8 @@ public:
 // SuiteSparse's memory functions, through which every CHOLMOD allocation
 // goes (the analysis's and the factorization's work arrays: some 300 MB at
 // 1M vertices besides the factor), wrapped so that their large blocks are
-// advised to come in huge pages as ours are (advise_huge_pages()): the
-// 1M-vertex factorization about 0.5 to 0.8 s faster. Installed once, before
+// advised to come in huge pages as ours are (advise_huge_pages(); the
+// manual's performance chapter measures the gain). Installed once, before
 // the first factorization of an Automatic_cholmod; the wrappers call the
 // functions they replaced (a caller's own ones included) and change nothing
 // else; free is not wrapped. A caller that sets SuiteSparse's functions
@@ -370,16 +370,15 @@ public:
       s.cholmod->setMode(Eigen::CholmodSupernodalLLt);
       s.cholmod->cholmod().print = 0; // failures are ours to report
       // AMD only: CHOLMOD's own choice also tries METIS on large meshes,
-      // which cost more in the analysis than it saved (1M-vertex sphere:
-      // 7.9 s against 0.7 s, for a factorization 1.4 s faster and the same
-      // solve; a 10M-vertex grid: 143 s against 8.6 s, for the same factor).
+      // whose analysis costs more than it saves in the factorization (the
+      // manual's performance chapter, on 1M and 10M vertices).
       s.cholmod->cholmod().nmethods = 1;
       s.cholmod->cholmod().method[0].ordering = CHOLMOD_AMD;
       // Larger supernodes than CHOLMOD's defaults (4, 16, 48 columns and
       // 80%, 10%, 5% of zeros allowed): on a mesh's matrix most supernodes
       // are small, and merging them into blocks its dense kernels run well
-      // on took the 1M-vertex sphere's factorization from 3.9-5.5 s to
-      // 3.1-3.6 s, for a factor 1.57 times larger (1,190 MB against 757).
+      // on makes the factorization faster, for a larger factor (measured in
+      // the manual's performance chapter, "Larger supernodes").
       s.cholmod->cholmod().nrelax[0] = 16;
       s.cholmod->cholmod().nrelax[1] = 64;
       s.cholmod->cholmod().nrelax[2] = 128;

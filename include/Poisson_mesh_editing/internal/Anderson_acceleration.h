@@ -65,7 +65,7 @@ public:
     // residual changes are common near convergence, and directions of N
     // below rounding of its largest eigenvalue are dropped.
     // (dot products and column sums: Eigen's general matrix products cost
-    // seconds of compile time in every program that includes this)
+    // compile time in every program that includes this; doc/layout.md)
     const Eigen::Index m = stored_;
     const Eigen::MatrixXd N = gram_.topLeftCorner(m, m);
     Eigen::VectorXd b(m);

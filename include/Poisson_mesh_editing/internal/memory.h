@@ -63,7 +63,7 @@ inline double resident_memory_bytes()
 // (its "madvise" mode, Debian's default), the pages of a fresh block of
 // many megabytes otherwise come in 4 KB at a time, each by a page fault:
 // at 1M vertices, some 3 GB of arrays and factor are first touched that
-// way, and the faults cost seconds (measured on the manual's performance
+// way, and the faults cost time (measured on the manual's performance
 // page). Blocks under 4 MB are left alone, as is every system without
 // MADV_HUGEPAGE; the advice is only advice, and its failure changes nothing.
 inline void advise_huge_pages(const void* p, std::size_t bytes)

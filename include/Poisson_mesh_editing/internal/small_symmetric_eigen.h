@@ -7,8 +7,8 @@
 // (the 4x4 quaternion moments, Anderson acceleration's depth x depth Gram
 // matrices) by cyclic Jacobi rotations, in plain loops over coefficients.
 // Eigen's SelfAdjointEigenSolver and completeOrthogonalDecomposition did
-// the same work here, but each cost several seconds of compile time in
-// every program that included them (doc/layout.md); this costs none, and
+// the same work here, but each cost compile time in every program that
+// included them (measured in doc/layout.md); this costs none, and
 // Jacobi's method is accurate to rounding for every eigenvalue.
 
 #include <Eigen/Core>

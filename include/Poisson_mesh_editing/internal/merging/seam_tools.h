@@ -45,7 +45,7 @@ struct Merge_part
 // vertex of each component, neighbours by position (coincident points by
 // the caller's index): it keeps neighbours near in the numbering, which the
 // factorization's ordering and the caches want (a lexicographic numbering
-// made the hemispheres' construction 40% slower). Returns the new index of
+// made the construction slower). Returns the new index of
 // each of the caller's vertices; `input` keeps the way back.
 template <class = void>
 inline std::vector<int> number_by_position(Merge_part& p)
