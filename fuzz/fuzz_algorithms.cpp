@@ -6,10 +6,11 @@
 // a crash, a sanitizer report, a hang or a non-finite result written into
 // the mesh is a bug. Run by scripts/fuzz.sh.
 // (Two translation units, compiled side by side: this one, the reader and
-// the first four calls; fuzz_algorithms_edit.cpp, the deformation and the merge.)
+// the first five calls; fuzz_algorithms_merge.cpp, the merge.)
 #include "fuzz_algorithms_support.h"
 
 #include <Poisson_mesh_editing/IO/mesh_file.h>
+#include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
 #include <Poisson_mesh_editing/denoise_by_normals.h>
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
@@ -79,6 +80,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       target.point(v) = target.point(v) + Kernel::Vector_3(0.0, 0.0, 1.0) + (target.point(v) - CGAL::ORIGIN) * 0.5;
     PME::interpolate_shapes(input, target, 0.5, x);
   });
-  pme_fuzz::deform_and_merge(input, m);
+  m = input;
+  attempt(m, [](Mesh& x) {
+    const std::vector<Mesh::Vertex_index> fixed{*x.vertices().begin()}, handle{*(--x.vertices().end())};
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+    T.block<3, 3>(0, 0) = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T(0, 3) = 0.3;
+    PME::deform_by_boundary_conditions(x, fixed, handle, T);
+  });
+  pme_fuzz::merge_with_copy(input, m);
   return 0;
 }

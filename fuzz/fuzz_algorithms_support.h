@@ -1,6 +1,6 @@
 // What the algorithms' fuzz target shares between its two translation
-// units (fuzz_algorithms.cpp, fuzz_algorithms_edit.cpp: compiled side by
-// side by scripts/fuzz.sh, each instantiating half of the algorithms).
+// units (fuzz_algorithms.cpp, fuzz_algorithms_merge.cpp: compiled side by
+// side by scripts/fuzz.sh, each about half of the compiling).
 #ifndef PME_FUZZ_ALGORITHMS_SUPPORT_H
 #define PME_FUZZ_ALGORITHMS_SUPPORT_H
 
@@ -41,8 +41,8 @@ void attempt(Mesh& m, const Call& call)
   check_finite(m);
 }
 
-// fuzz_algorithms_edit.cpp: the deformation and the merge of `input`, in `m`.
-void deform_and_merge(const Mesh& input, Mesh& m);
+// fuzz_algorithms_merge.cpp: `input` merged with a copy of itself, in `m`.
+void merge_with_copy(const Mesh& input, Mesh& m);
 
 } // namespace pme_fuzz
 
