@@ -27,8 +27,9 @@ flags=(-std=c++17 -O1 -g1 -fsanitize=fuzzer,address,undefined -fno-sanitize=alig
 export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
 targets=(fuzz_readers fuzz_algorithms)
 # Each target's sources: the algorithms' target is two translation units
-# (the merge, and the rest: about half of the compiling each), so that its build, the longest, takes both
-# cores where it runs alone (the end of scripts/test.sh).
+# (the merge, and the rest: about half of the compiling each), so that its
+# build, the longest, takes both cores where it runs alone (the end of
+# scripts/test.sh).
 declare -A sources=([fuzz_readers]="fuzz/fuzz_readers.cpp"
                     [fuzz_algorithms]="fuzz/fuzz_algorithms.cpp fuzz/fuzz_algorithms_merge.cpp")
 # build_target NAME: its sources compiled side by side, then linked.

@@ -16,8 +16,8 @@ get_filename_component(PME_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/dat
 # The Catch2 tests: one program whose sources are compiled as two unity
 # batches (each source keeps its helpers in its own namespace): parsing
 # Catch2, CGAL and Eigen, and instantiating the algorithms, is paid once per
-# batch, not once per source (doc/layout.md). -DPME_TEST_UNITY=OFF compiles them one by one (a
-# faster rebuild after editing one file). Each source is its own ctest
+# batch, not once per source (doc/layout.md). -DPME_TEST_UNITY=OFF compiles
+# them one by one (a faster rebuild after editing one file). Each source is its own ctest
 # entry, run by its file-name tag (Catch2's -#).
 option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
 # The two batches, named (CMake's GROUP mode) rather than cut every N
