@@ -16,6 +16,9 @@
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
+#ifdef PME_HAS_CHOLMOD
+#include <Poisson_mesh_editing/Cholmod_supernodal_traits.h>
+#endif
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
@@ -48,6 +51,15 @@ struct Multigrid_cg_traits : PME::Conjugate_gradient_traits
 {
   Multigrid_cg_traits() : PME::Conjugate_gradient_traits(1e-8, 20000, PME::Cg_preconditioner::Multigrid) {}
 };
+
+#ifdef PME_HAS_CHOLMOD
+// The `cholmod` row: CHOLMOD with its own ordering choice and supernodes
+// (`auto` runs it with AMD and larger supernodes).
+struct Cholmod_own_choice : PME::Cholmod_supernodal_traits
+{
+  Cholmod_own_choice() : PME::Cholmod_supernodal_traits(PME::Cholmod_ordering::Cholmod_default) {}
+};
+#endif
 
 template <class Traits>
 void measure(long n, bool uv, int repeats)
@@ -125,7 +137,7 @@ int main(int argc, char** argv)
       std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Eigen_simplicial_ldlt_traits>(n, uv, repeats); }));
 #ifdef PME_HAS_CHOLMOD
     if(wanted("cholmod"))
-      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Cholmod_supernodal_traits>(n, uv, repeats); }));
+      std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<Cholmod_own_choice>(n, uv, repeats); }));
 #endif
     if(wanted("cg"))
       std::printf("  %8.0f\n", pme_bench::run_isolated([&] { measure<PME::Conjugate_gradient_traits>(n, uv, repeats); }));

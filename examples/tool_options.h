@@ -6,6 +6,9 @@
 #include "tool_support.h"
 
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
+#ifdef PME_HAS_PETSC
+#include <Poisson_mesh_editing/Petsc_solver_traits.h> // registers `petsc`
+#endif
 
 #include <boost/program_options.hpp>
 
@@ -82,7 +85,7 @@ inline Poisson_mesh_editing::Automatic_solver_traits solver_from_option(const st
 {
   try
   {
-    return Poisson_mesh_editing::Automatic_solver_traits(Poisson_mesh_editing::Automatic_solver_traits::kind_from_name(name));
+    return Poisson_mesh_editing::Automatic_solver_traits(name);
   }
   catch(const Poisson_mesh_editing::Invalid_input& e)
   {

@@ -7,6 +7,7 @@
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
+#include <Poisson_mesh_editing/Solver_registry.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/internal/sparse_products.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
@@ -807,12 +808,12 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
   const double lower = double(A.nonZeros() + A.rows()) / 2.0;
 
   const PME::Poisson_solver<PME::Automatic_solver_traits> roomy(
-    ops, fixed, PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1e12, tight));
+    ops, fixed, PME::Automatic_solver_traits("auto", 1e12, tight));
 #ifdef PME_HAS_CHOLMOD
-  CHECK(roomy.factorization().chosen() == PME::Solver_kind::Cholmod);
+  CHECK(roomy.factorization().chosen() == "cholmod");
   CHECK(roomy.factorization().estimated_factor_bytes() >= 1.6 * 8.0 * lower);
 #else
-  CHECK(roomy.factorization().chosen() == PME::Solver_kind::Simplicial_ldlt);
+  CHECK(roomy.factorization().chosen() == "ldlt");
   CHECK(roomy.factorization().estimated_factor_bytes() >= 12.0 * lower);
 #endif
   CHECK(roomy.factorization().memory_budget_bytes() == 1e12);
@@ -821,9 +822,9 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
 
   // A budget below the estimate: conjugate gradients, the same solution within their tolerance.
   const PME::Poisson_solver<PME::Automatic_solver_traits> tight_budget(
-    ops, fixed, PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0, tight));
+    ops, fixed, PME::Automatic_solver_traits("auto", 1000.0, tight));
   // (held at two vertices: not screened, so multigrid-preconditioned)
-  CHECK(tight_budget.factorization().chosen() == PME::Solver_kind::Multigrid);
+  CHECK(tight_budget.factorization().chosen() == "amg");
   CHECK_THAT(tight_budget.solver_description(),
              Catch::StartsWith("conjugate gradients (multigrid) (automatic: a ") && Catch::Contains("more than the budget of 0.00 GB"));
   CHECK((solution(tight_budget) - expected).norm() < 1e-8 * (1.0 + expected.norm()));
@@ -831,13 +832,13 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
   // screened and over the budget: Jacobi
   const PME::Poisson_solver<PME::Automatic_solver_traits> screened_tight(
     ops, std::vector<bool>(ops.number_of_vertices(), false), std::vector<double>(ops.number_of_vertices(), 0.01),
-    PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0, tight));
-  CHECK(screened_tight.factorization().chosen() == PME::Solver_kind::Conjugate_gradient);
+    PME::Automatic_solver_traits("auto", 1000.0, tight));
+  CHECK(screened_tight.factorization().chosen() == "cg");
   CHECK_THAT(screened_tight.solver_description(), Catch::StartsWith("conjugate gradients (Jacobi) (automatic: a "));
 
   // The default budget is a share of this machine's memory: a small mesh factors.
   const PME::Poisson_solver<> by_default(ops, fixed);
-  CHECK(by_default.factorization().chosen() != PME::Solver_kind::Conjugate_gradient);
+  CHECK(by_default.factorization().chosen() != "cg");
   CHECK(by_default.factorization().memory_budget_bytes() > by_default.factorization().estimated_factor_bytes());
   // Held at two vertices only, the rows away from them sum to zero: not screened.
   CHECK_FALSE(by_default.factorization().screened());
@@ -857,32 +858,91 @@ TEST_CASE("solver: the automatic model factors when the estimate fits the budget
   for(std::size_t i = 0; i < weak.size() / 50; ++i) weak[i] = 1e-6;
   CHECK_FALSE(PME::Poisson_solver<>(ops, none, weak).factorization().screened());
 
-  // Named kinds run what they name, without an estimate for conjugate gradients.
+  // Named solvers run what they name, without an estimate for conjugate gradients.
   for(const std::string& name : PME::Automatic_solver_traits::names())
   {
-    const PME::Solver_kind kind = PME::Automatic_solver_traits::kind_from_name(name);
-    const PME::Poisson_solver<PME::Automatic_solver_traits> named(ops, fixed, PME::Automatic_solver_traits(kind, 0.0, tight));
-    if(kind != PME::Solver_kind::Automatic)
+    const PME::Poisson_solver<PME::Automatic_solver_traits> named(ops, fixed, PME::Automatic_solver_traits(name, 0.0, tight));
+    if(name != "auto")
     {
-      CHECK(named.factorization().chosen() == kind);
+      CHECK(named.factorization().chosen() == name);
       CHECK(named.solver_description() == named.factorization().name());
       CHECK(named.factorization().memory_budget_bytes() < 0.0); // no comparison made
     }
     CHECK((solution(named) - expected).norm() < 1e-8 * (1.0 + expected.norm()));
   }
-  CHECK(PME::Automatic_solver_traits::kind_from_name("cg") == PME::Solver_kind::Conjugate_gradient);
-  CHECK(PME::Automatic_solver_traits::kind_from_name("amg") == PME::Solver_kind::Multigrid);
-  CHECK_THROWS_WITH(PME::Automatic_solver_traits::kind_from_name("superlu"),
+  CHECK_THROWS_WITH(PME::Automatic_solver_traits("superlu"),
                     Catch::StartsWith("unknown solver 'superlu' (the solvers: auto, ") && Catch::Contains("ldlt, cg, amg"));
-  CHECK_THROWS_WITH(PME::Automatic_solver_traits(PME::Solver_kind::Automatic, -1.0),
+  CHECK_THROWS_WITH(PME::Automatic_solver_traits("auto", -1.0),
                     Catch::Contains("memory budget must be 0 (automatic) or a positive number of bytes, got -1"));
 
   // The algorithms copy the description into their reports.
   auto maps = m.add_property_map<pme_test::Surface_mesh::Face_index, Eigen::Matrix3d>("f:id", Eigen::Matrix3d::Identity()).first;
   const PME::Reconstruction_report r = PME::reconstruct_from_face_maps(
-    m, maps, CGAL::parameters::sparse_linear_solver(PME::Automatic_solver_traits(PME::Solver_kind::Automatic, 1000.0)));
+    m, maps, CGAL::parameters::sparse_linear_solver(PME::Automatic_solver_traits("auto", 1000.0)));
   CHECK_THAT(r.solver, Catch::StartsWith("conjugate gradients (multigrid) (automatic:"));
   CHECK((points_of(m) - X0).norm() < 1e-6 * X0.norm());
+}
+
+// A backend of the test's own, registered as a program would register
+// one: a plain PoissonFactorizationTraits model (no split form), counting
+// its factorizations.
+struct Counting_ldlt
+{
+  static int& factorizations()
+  {
+    static int n = 0;
+    return n;
+  }
+  bool factor(const Eigen::SparseMatrix<double>& A)
+  {
+    ++factorizations();
+    return ldlt.factor(A);
+  }
+  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const { return ldlt.solve(B, X); }
+  static const char* name() { return "test counting LDLT"; }
+  PME::Eigen_simplicial_ldlt_traits ldlt;
+};
+PME::Solver_backend counting_backend(const std::string& name)
+{
+  return {name, 0, [](const PME::Conjugate_gradient_traits&) -> std::unique_ptr<PME::Runtime_factorization> {
+            return std::make_unique<PME::Runtime_model<Counting_ldlt>>();
+          }};
+}
+const bool counting_registered = PME::Solver_registry::add(counting_backend("test-ldlt"));
+
+TEST_CASE("solver registry: a program's own backend is named like the library's, in a fixed order", "[engine][solvers]")
+{
+  CHECK(counting_registered);
+  // a name is registered once; an entry without a name or a factory is refused
+  CHECK_FALSE(PME::Solver_registry::add(counting_backend("test-ldlt")));
+  CHECK_FALSE(PME::Solver_registry::add(counting_backend("ldlt")));
+  CHECK_FALSE(PME::Solver_registry::add(counting_backend("")));
+  CHECK_FALSE(PME::Solver_registry::add(PME::Solver_backend{"no-factory", 0, nullptr}));
+
+  // the automatic model's own, then the registered (by rank, then by name, whatever the registration order)
+  const std::vector<std::string> names = PME::Automatic_solver_traits::names();
+  std::vector<std::string> expected = {"auto"};
+#ifdef PME_HAS_CHOLMOD
+  expected.push_back("cholmod");
+#endif
+  for(const char* n : {"ldlt", "cg", "amg", "test-ldlt"}) expected.push_back(n);
+  CHECK(names == expected);
+  CHECK_FALSE(PME::Solver_registry::add(counting_backend("auto")));
+  CHECK_FALSE(PME::Solver_registry::add(counting_backend("cg")));
+
+  Tube_system t;
+  const PME::Poisson_solver<PME::Eigen_simplicial_ldlt_traits> reference(t.ops, t.fixed);
+  Eigen::MatrixXd expected_x = t.X0;
+  reference.solve(t.rhs, expected_x);
+  const int before = Counting_ldlt::factorizations();
+  const PME::Poisson_solver<PME::Automatic_solver_traits> mine(t.ops, t.fixed, PME::Automatic_solver_traits("test-ldlt"));
+  CHECK(Counting_ldlt::factorizations() == before + 1);
+  CHECK(mine.factorization().chosen() == "test-ldlt");
+  CHECK(mine.solver_description() == "test counting LDLT");
+  CHECK(mine.factorization().estimated_factor_bytes() == 0.0); // no split form: no estimate
+  Eigen::MatrixXd x = t.X0;
+  mine.solve(t.rhs, x);
+  CHECK((x - expected_x).norm() <= 1e-12 * (1.0 + expected_x.norm()));
 }
 
 } // namespace pme_test_engine

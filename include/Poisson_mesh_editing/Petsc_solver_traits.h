@@ -9,6 +9,7 @@
 /// the processes of an MPI run. Needs PETSc (Debian's `petsc-dev`); the
 /// build defines `PME_HAS_PETSC` when it finds it.
 
+#include <Poisson_mesh_editing/Solver_registry.h>
 #include <Poisson_mesh_editing/exceptions.h>
 
 #include <Eigen/Core>
@@ -241,6 +242,15 @@ private:
   std::string preconditioner_;
   std::shared_ptr<State> state_;
 };
+
+namespace internal {
+// `petsc`, with its own defaults (the tolerance and iterations of PETSc's
+// runs are its own: PETSC_OPTIONS overrides them).
+inline const bool petsc_registered = Solver_registry::add(
+  {"petsc", 0, [](const Conjugate_gradient_traits&) -> std::unique_ptr<Runtime_factorization> {
+     return std::make_unique<Runtime_model<Petsc_solver_traits>>();
+   }});
+} // namespace internal
 
 } // namespace Poisson_mesh_editing
 

@@ -16,7 +16,7 @@
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
-#include <Poisson_mesh_editing/Sparse_solver_traits.h>
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/face_rotations.h>

@@ -6,6 +6,7 @@
 /// \file Poisson_solver.h
 /// The Poisson solver: the Laplacian factorized once, solved for many right-hand sides.
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>

@@ -4,111 +4,35 @@
 #define PME_SPARSE_SOLVER_TRAITS_H
 
 /// \file Sparse_solver_traits.h
-/// Sparse factorizations the Poisson solver can use (CHOLMOD, Eigen's LDLT, any model of `PoissonFactorizationTraits`).
+/// The concept `PoissonFactorizationTraits` (what the Poisson solver asks of a solver), and CGAL's solver traits adapted to it.
+/// The models are each in a header of their own: `Automatic_solver_traits.h`
+/// (the default), `Eigen_simplicial_ldlt_traits.h`, `Cholmod_supernodal_traits.h`,
+/// `Iterative_solver_traits.h`, `Petsc_solver_traits.h`.
 
-// The sparse symmetric positive definite factorizations the Poisson solver
-// can use. A model of the concept `PoissonFactorizationTraits` (the
+// A model of the concept `PoissonFactorizationTraits` (the
 // manual's solvers page) is a default-constructible, copyable class with
 //   bool factor(const Eigen::SparseMatrix<double>& A);   // A SPD, both triangles stored
 //   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const;  // A X = B, many columns
 //   static const char* name();   // or a member returning std::string
 // `factor()` may keep a reference to `A`: the Poisson solver owns `A` and
-// keeps it alive, unmoved, as long as the traits object.
+// keeps it alive, unmoved, as long as the traits object. Optional members:
+//   int last_iterations() const;   // an iterative solver's count, for reports
+//   bool analyze(const Eigen::SparseMatrix<double>& A);   // the split form:
+//   double factor_bytes() const;   // symbolic analysis, memory estimate,
+//   bool factorize(const Eigen::SparseMatrix<double>& A); // numeric factorization
+// (the split form lets the automatic choice weigh the estimate; see
+// Solver_registry.h for naming a model at run time).
 
-#include <Poisson_mesh_editing/Automatic_solver_traits.h>
-
-#include <Eigen/SparseCholesky>
+#include <Eigen/Core>
 #include <Eigen/SparseCore>
-#ifdef PME_HAS_CHOLMOD
-#include <Eigen/CholmodSupport>
-#endif
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <type_traits>
 #include <utility>
 
 namespace Poisson_mesh_editing {
-namespace internal {
-
-// A direct Eigen sparse solver as a PoissonFactorizationTraits model;
-// `Configure` prepares a fresh solver object before it factors.
-template <class Solver, class Configure, class Name>
-class Eigen_direct_traits
-{
-public:
-  bool factor(const Eigen::SparseMatrix<double>& A)
-  {
-    solver_ = std::make_shared<Solver>(); // a fresh one: copies made before stay valid
-    Configure()(*solver_);
-    solver_->compute(A);
-    return solver_->info() == Eigen::Success;
-  }
-  bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
-  {
-    if(!solver_) return false;
-    X = solver_->solve(B);
-    return solver_->info() == Eigen::Success;
-  }
-  static const char* name() { return Name::value(); }
-
-private:
-  std::shared_ptr<Solver> solver_;
-};
-
-struct No_configuration
-{
-  template <class S> void operator()(S&) const {}
-};
-struct Simplicial_ldlt_name
-{
-  static const char* value() { return "Eigen SimplicialLDLT"; }
-};
-
-} // namespace internal
-
-/// \ingroup PkgPoissonMeshEditingSolvers
-/// Eigen's `SimplicialLDLT` with its default AMD ordering. Always available.
-/// Model of `PoissonFactorizationTraits`: `factor(A)`, `solve(B, X)`, `name()`.
-using Eigen_simplicial_ldlt_traits =
-  internal::Eigen_direct_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>,
-                                internal::No_configuration, internal::Simplicial_ldlt_name>;
-
-#ifdef PME_HAS_CHOLMOD
-namespace internal {
-struct Supernodal_mode
-{
-  template <class S> void operator()(S& s) const
-  {
-    s.setMode(Eigen::CholmodSupernodalLLt);
-    // No messages of CHOLMOD's own on the user's terminal (they name its
-    // source files): a failure is reported by factor() / solve() and turned
-    // into a Solver_failure with a message of ours.
-    s.cholmod().print = 0;
-  }
-};
-struct Cholmod_supernodal_name
-{
-  static const char* value() { return "CHOLMOD supernodal"; }
-};
-} // namespace internal
-
-/// \ingroup PkgPoissonMeshEditingSolvers
-/// CHOLMOD's supernodal Cholesky factorization (SuiteSparse), through
-/// Eigen's `CholmodSupport`. Defined when the library is configured with
-/// CHOLMOD found (macro `PME_HAS_CHOLMOD`). Model of `PoissonFactorizationTraits`.
-using Cholmod_supernodal_traits =
-  internal::Eigen_direct_traits<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>,
-                                internal::Supernodal_mode, internal::Cholmod_supernodal_name>;
-#endif
-
-/// \ingroup PkgPoissonMeshEditingSolvers
-/// The solver used when none is given: `Automatic_solver_traits` choosing
-/// by itself, which factors with CHOLMOD when available (measured 2 to 7
-/// times faster than `SimplicialLDLT` from 100K vertices on, see the
-/// performance page) or `SimplicialLDLT` otherwise, and runs conjugate
-/// gradients instead when the factor would not fit in memory.
-using Default_solver_traits = Automatic_solver_traits;
 
 /// \ingroup PkgPoissonMeshEditingSolvers
 /// Makes a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` (for

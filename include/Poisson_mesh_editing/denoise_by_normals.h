@@ -14,7 +14,7 @@
 // puts the rotated faces back together.
 
 #include <Poisson_mesh_editing/Indexed_mesh.h>
-#include <Poisson_mesh_editing/Sparse_solver_traits.h>
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/filter_settings.h>
 #include <Poisson_mesh_editing/internal/filtering/Normal_filter_core.h>

@@ -14,7 +14,7 @@
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/method_choices.h>
-#include <Poisson_mesh_editing/Sparse_solver_traits.h>
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 
