@@ -53,6 +53,14 @@ target_include_directories(Poisson_mesh_editing INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_compile_features(Poisson_mesh_editing INTERFACE cxx_std_17)
 pme_link_dependencies(Poisson_mesh_editing)
+# The same name as the installed package's PETSc component
+# (find_package(Poisson_mesh_editing COMPONENTS PETSc)), for a project that
+# adds this one as a subdirectory.
+if(PME_HAS_PETSC)
+  add_library(pme_with_petsc INTERFACE)
+  target_link_libraries(pme_with_petsc INTERFACE Poisson_mesh_editing PME::PETSc)
+  add_library(Poisson_mesh_editing::PETSc ALIAS pme_with_petsc)
+endif()
 
 # ---- precompiled third-party headers for the project's own programs -------
 # Every test, example, tool and benchmark parses the same CGAL, Eigen and

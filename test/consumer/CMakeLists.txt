@@ -1,6 +1,16 @@
-# A project outside the source tree that uses the installed package.
+# A project outside the source tree that uses the installed package; with
+# -DPME_CONSUMER_PETSC=ON, also its PETSc component.
 cmake_minimum_required(VERSION 3.16)
 project(pme_consumer CXX)
-find_package(Poisson_mesh_editing CONFIG REQUIRED)
+option(PME_CONSUMER_PETSC "Also build the program with the package's PETSc component" OFF)
+if(PME_CONSUMER_PETSC)
+  find_package(Poisson_mesh_editing CONFIG REQUIRED COMPONENTS PETSc)
+else()
+  find_package(Poisson_mesh_editing CONFIG REQUIRED)
+endif()
 add_executable(pme_consumer main.cpp)
 target_link_libraries(pme_consumer PRIVATE Poisson_mesh_editing::Poisson_mesh_editing)
+if(PME_CONSUMER_PETSC)
+  add_executable(pme_consumer_petsc main.cpp)
+  target_link_libraries(pme_consumer_petsc PRIVATE Poisson_mesh_editing::PETSc)
+endif()

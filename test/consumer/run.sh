@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the library from a build folder to a temporary prefix, then
 # configures, builds and runs this outside project against it with
-# find_package (run by scripts/test.sh).
+# find_package (run by scripts/test.sh); where PETSc and mpiexec are
+# installed, also its PETSc component, run on two processes.
 #   test/consumer/run.sh BUILD_DIR
 set -euo pipefail
 if [ $# -ne 1 ] || [ ! -f "$1/cmake_install.cmake" ]; then
@@ -14,6 +15,12 @@ prefix=$(mktemp -d)
 out=$(mktemp -d)
 trap 'rm -rf "$prefix" "$out"' EXIT
 cmake --install "$build" --prefix "$prefix" >/dev/null
-cmake -S . -B "$out" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release >/dev/null
+petsc=OFF
+if pkg-config --exists petsc 2>/dev/null && command -v mpiexec >/dev/null; then petsc=ON; fi
+cmake -S . -B "$out" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release -DPME_CONSUMER_PETSC=$petsc >/dev/null
 cmake --build "$out" >/dev/null
 "$out"/pme_consumer
+if [ "$petsc" = ON ]; then
+  # Open MPI refuses to start as root unless told; CI runs as root.
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpiexec --oversubscribe -np 2 "$out"/pme_consumer_petsc 2
+fi
