@@ -64,6 +64,21 @@ foreach(source ${pme_test_sources})
   add_test(NAME ${name} COMMAND pme_tests "-#" "[#${name}]")
 endforeach()
 
+# Mistakes that must not compile, each with one message of ours: targets
+# outside `all`, built by the test (compile_errors.sh), which expects each
+# build to fail with that message and no other error. In the release tree
+# only: the messages do not depend on the build type, and each case costs
+# a compile (about 10 s).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  foreach(case settings_as_argument solver_not_a_model solver_type_mismatch)
+    add_library(pme_compile_error_${case} OBJECT EXCLUDE_FROM_ALL compile_errors.cpp)
+    target_compile_definitions(pme_compile_error_${case} PRIVATE PME_CASE_${case})
+    target_link_libraries(pme_compile_error_${case} PRIVATE Poisson_mesh_editing)
+    target_compile_options(pme_compile_error_${case} PRIVATE -fsyntax-only)
+  endforeach()
+  add_test(NAME compile_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile_errors.sh ${CMAKE_BINARY_DIR})
+endif()
+
 # The command-line tools through their command lines.
 if(PME_BUILD_EXAMPLES)
   add_test(NAME tool_pme_morph COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_pme_morph.sh $<TARGET_FILE:pme_morph>)

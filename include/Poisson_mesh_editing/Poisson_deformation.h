@@ -80,7 +80,8 @@ public:
   /// \cgalNamedParamsEnd
   /// \throws Invalid_input on a non-triangle face, a non-finite coordinate
   ///   (naming it), a mesh without faces or settings out of range
-  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters,
+            std::enable_if_t<!std::is_same_v<NamedParameters, Deformation_settings>, int> = 0>
   explicit Poisson_deformation(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
     : mesh_(tm, np, "mesh"),
       core_(read(tm, np, mesh_), mesh_.triangles(),
@@ -91,6 +92,20 @@ public:
     auto vpm = vertex_point_map_of(tm, np);
     auto construct = point_construction_of<decltype(vpm)>(np);
     write_ = [this, vpm, construct](const Point_matrix& X) { mesh_.write_points(X, vpm, construct); };
+  }
+
+  /// Not a constructor: settings are a named parameter. A call
+  /// `Poisson_deformation(tm, settings)` fails to compile with one message
+  /// naming the form to use, `Poisson_deformation(tm,
+  /// PME::parameters::deformation_settings(settings))`.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Poisson_deformation(TriangleMesh& tm, const Deformation_settings&,
+                      const NamedParameters& = CGAL::parameters::default_values())
+    : Poisson_deformation(tm)
+  {
+    static_assert(!std::is_same_v<NamedParameters, NamedParameters>,
+                  "Poisson_deformation(mesh, settings): the settings are a named parameter, "
+                  "Poisson_deformation(mesh, PME::parameters::deformation_settings(settings))");
   }
 
   Poisson_deformation(const Poisson_deformation&) = delete;

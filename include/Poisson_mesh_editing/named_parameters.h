@@ -46,10 +46,12 @@ using Solver_traits_of = typename CGAL::internal_np::Lookup_named_param_def<CGAL
 template <class SolverTraits, class NamedParameters>
 SolverTraits solver_traits_from(const NamedParameters& np)
 {
-  static_assert(std::is_same<Solver_traits_of<NamedParameters, SolverTraits>, SolverTraits>::value,
-                "the sparse_linear_solver named parameter must have the class's SolverTraits type");
-  return CGAL::parameters::choose_parameter<SolverTraits>(
-    CGAL::parameters::get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+  constexpr bool agree = std::is_same<Solver_traits_of<NamedParameters, SolverTraits>, SolverTraits>::value;
+  static_assert(agree, "the sparse_linear_solver named parameter must have the class's SolverTraits type");
+  if constexpr(agree)
+    return CGAL::parameters::choose_parameter<SolverTraits>(
+      CGAL::parameters::get_parameter(np, CGAL::internal_np::sparse_linear_solver));
+  else return SolverTraits(); // (not compiled: the message above is the only one)
 }
 
 } // namespace internal
