@@ -183,7 +183,7 @@ Row run_ours(const Case& c, Ours variant, int repeats)
       d->reset(h);
       d->transform(h, c.T);
     }
-    report = d->deform();
+    report = d->write();
   });
   r.iterations = int(report.refinement_iterations);
   measure(c, points_of(m), r);

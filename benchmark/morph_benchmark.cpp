@@ -47,7 +47,7 @@ static void measure(const std::string& name, const Mesh& a, const Mesh& b, bool 
 
   const int reps = 3;
   PME::Point_matrix X;
-  const double t_frame = pme_bench::best_time(reps, [&] { X = psi.interpolate(0.37); });
+  const double t_frame = pme_bench::best_time(reps, [&] { X = psi.compute(0.37); });
   Eigen::MatrixXd rhs, x;
   psi.frame_system(0.37, rhs, x);
   const Eigen::MatrixXd b3 = solver.reduced_rhs(rhs, x);
@@ -79,10 +79,10 @@ static void measure(const std::string& name, const Mesh& a, const Mesh& b, bool 
   for(int i = 0; i < 100; ++i) times.push_back(i / 99.0);
   double sink = 0.0;
   const double t_seq1 = pme_bench::best_time(1, [&] {
-    psi.interpolate_sequence(times, [&](std::size_t, const PME::Point_matrix& F) { sink += F(0, 0); }, {}, 1);
+    psi.compute_sequence(times, [&](std::size_t, const PME::Point_matrix& F) { sink += F(0, 0); }, {}, 1);
   });
   const double t_seq4 = pme_bench::best_time(1, [&] {
-    psi.interpolate_sequence(times, [&](std::size_t, const PME::Point_matrix& F) { sink += F(0, 0); }, {}, 4);
+    psi.compute_sequence(times, [&](std::size_t, const PME::Point_matrix& F) { sink += F(0, 0); }, {}, 4);
   });
   std::printf("%-26s %9zu  %8.3f  %9.4f  %9.4f  %5.2f  %9.3f  %6.0f (%5d it)  %6.1f  %6.1f", name.c_str(),
               solver.number_of_vertices(), t_setup, t_frame, t_bare, t_frame / t_bare, t_cg, t_cg / t_frame,
@@ -108,7 +108,7 @@ int main(int argc, char** argv)
     }
   }
   std::printf("Poisson shape interpolation, the default solver (automatic: CHOLMOD where it fits). Times in seconds.\n"
-              "setup = polar factors + factorization; frame = interpolate(t): guidance + solve;\n"
+              "setup = polar factors + factorization; frame = compute(t): guidance + solve;\n"
               "bare = back-substitution alone (3 columns); CG = per-frame conjugate gradients to 1e-6;\n"
               "fps = frames per second over 100 frames, batch 1 and batch 4.\n\n");
   std::printf("%-26s %9s  %8s  %9s  %9s  %5s  %9s  %18s  %6s  %6s  %8s\n", "case", "vertices", "setup", "frame", "bare",

@@ -87,7 +87,7 @@ void run(const PME::Triangle_soup& soup, const Options& o, bool multires, const 
     d.rotate(h, Eigen::AngleAxisd(0.15 * e, Eigen::Vector3d::UnitX()).toRotationMatrix(),
              Eigen::Vector3d(0, 0, 0.1 * e));
     const double a = pme_bench::now_seconds();
-    d.deform();
+    d.write();
     const double t = pme_bench::now_seconds() - a;
     r.edit_mean += t / o.edits;
     r.edit_max = std::max(r.edit_max, t);

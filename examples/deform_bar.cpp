@@ -71,7 +71,7 @@ int main()
     const double rho = length / (M_PI / 2);
     deformation.rotate(handle, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), centre);
     deformation.translate(handle, Eigen::Vector3d(rho, 0, rho) - centre);
-    deformation.deform();
+    deformation.write();
     write("bent.off", work);
     const PME::Point_matrix X0 = deformation.original_points();
     std::cout << "bend: mean distortion " << PME::deformation_distortion(X0, deformation.compute(), deformation.triangles()).mean
@@ -82,7 +82,7 @@ int main()
 
     // Scale the bent top by 1.5 about its new centre: the bar thickens toward it.
     deformation.scale(handle, 1.5, Eigen::Vector3d(rho, 0, rho));
-    deformation.deform();
+    deformation.write();
     write("bent_scaled.off", work);
 
     // A closed curve in the middle: turn its normals about their tangents by
@@ -94,7 +94,7 @@ int main()
     gaussian.influence_radius = 2.0;
     const auto belt = deformation.add_editable(middle_ring, PME::Condition_shape::Closed_curve, gaussian);
     deformation.rotate_normals_about_tangents(belt, 0.4, [](double u) { return std::cos(2 * M_PI * u); });
-    deformation.deform();  // the constrained set changed: this one refactors
+    deformation.write();  // the constrained set changed: this one refactors
     write("normals_turned.off", work);
 
     // One vertex of the belt pulled outward on its own; its frame change is
@@ -102,7 +102,7 @@ int main()
     deformation.reset(belt);
     const Vertex v = middle_ring.front();
     deformation.move_vertex(belt, v, Eigen::Vector3d(X0.row(Eigen::Index(v))) + Eigen::Vector3d(0.4, 0, 0));
-    deformation.deform();
+    deformation.write();
     write("vertex_moved.off", work);
     std::cout << "moved vertex: " << deformation.report().solves << " solves, factorizations "
               << deformation.report().factorizations << "\n";
@@ -116,7 +116,7 @@ int main()
     const auto h = baseline.add_editable(top);
     baseline.rotate(h, Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(), centre);
     baseline.translate(h, Eigen::Vector3d(rho, 0, rho) - centre);
-    baseline.deform();
+    baseline.write();
     write("bent_naive.off", naive_mesh);
     std::cout << "naive bend: mean distortion "
               << PME::deformation_distortion(X0, baseline.compute(), baseline.triangles()).mean << "\n";
@@ -132,7 +132,7 @@ int main()
       PME::Poisson_deformation<Mesh> d(shifted, PME::parameters::deformation_settings(s));
       d.add_fixed(bottom);
       d.translate(d.add_editable(top), Eigen::Vector3d(2.0, 0, 0));
-      const PME::Deformation_report& r = d.deform();
+      const PME::Deformation_report& r = d.write();
       write(refine ? "shifted.off" : "shifted_paper.off", shifted);
       std::cout << (refine ? "shift, refined: " : "shift, paper's method: ") << "mean distortion "
                 << PME::deformation_distortion(X0, d.compute(), d.triangles()).mean << ", "
@@ -168,7 +168,7 @@ int main()
       md.rotate(lift, Eigen::AngleAxisd(0.15 * e, Eigen::Vector3d::UnitX()).toRotationMatrix(),
                 Eigen::Vector3d(0, 0, 0.1 * e));
       const auto t0 = std::chrono::steady_clock::now();
-      const PME::Deformation_report& r = md.deform();
+      const PME::Deformation_report& r = md.write();
       std::cout << "multiresolution edit " << e << ": solved on " << r.solve_vertices << " of "
                 << num_vertices(plane) << " vertices in "
                 << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";

@@ -76,7 +76,7 @@ int main(int argc, char** argv)
     settings.iterations = 20;
     filter.set_settings(settings);
     Mesh more = noisy;
-    filter.apply(more, CGAL::parameters::default_values(),
+    filter.write(more, CGAL::parameters::default_values(),
                  [](std::size_t done, std::size_t total) { std::cerr << "\riteration " << done << "/" << total; });
     std::cerr << "\n";
     CGAL::IO::write_polygon_mesh("denoised_more.off", more, CGAL::parameters::stream_precision(17));

@@ -52,7 +52,7 @@ int main(int argc, char** argv)
     for(int i = 0; i <= 10; ++i) times.push_back(i / 10.0);
     Mesh frame = source;
     std::cout << "   t   volume (Poisson)   volume (linear)\n";
-    psi.interpolate_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
+    psi.compute_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
       for(auto v : vertices(frame)) // Surface_mesh: vertex index == v.idx()
         frame.point(v) = {X(v.idx(), 0), X(v.idx(), 1), X(v.idx(), 2)};
       CGAL::IO::write_polygon_mesh("frames_" + std::to_string(i) + ".off", frame,

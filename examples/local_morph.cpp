@@ -37,7 +37,7 @@ int main()
     Mesh frame = source;
     for(int i = 0; i < 5; ++i)
     {
-      psi.interpolate(i / 4.0, frame);
+      psi.write(i / 4.0, frame);
       char name[32];
       std::snprintf(name, sizeof name, "local_%03d.off", i);
       CGAL::IO::write_OFF(name, frame, CGAL::parameters::stream_precision(17));

@@ -353,7 +353,7 @@ int run(int argc, char** argv)
           throw Tool_error(defs[k] + ": " + e.what());
         }
       }
-      deformation.deform();
+      deformation.write();
       edit_seconds.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - e0).count());
     }
     const PME::Deformation_report& report = deformation.report();

@@ -103,9 +103,9 @@ int run(int argc, char** argv)
   PME::Filter_report report;
   try
   {
-    const PME::Normal_driven_filter<Mesh> filter(mesh, st, CGAL::parameters::sparse_linear_solver(traits));
+    const PME::Normal_driven_filter<Mesh> filter(mesh, PME::parameters::filter_settings(st).sparse_linear_solver(traits));
     pme_tool::Progress_bar bar("pme_denoise");
-    report = filter.apply(mesh, CGAL::parameters::default_values(), std::ref(bar));
+    report = filter.write(mesh, CGAL::parameters::default_values(), std::ref(bar));
   }
   catch(const PME::Invalid_input& e)
   {

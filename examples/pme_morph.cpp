@@ -166,7 +166,7 @@ int run(int argc, char** argv)
   }
   A = psi->key_shapes()[0];
   B = psi->key_shapes()[1];
-  auto shape_at = [&](double s) { return linear ? PME::linear_interpolation(A, B, s) : psi->interpolate(s); };
+  auto shape_at = [&](double s) { return linear ? PME::linear_interpolation(A, B, s) : psi->compute(s); };
 
   if(want_time)
   {
@@ -213,7 +213,7 @@ int run(int argc, char** argv)
         bar(i + 1, times.size());
       }
     else
-      psi->interpolate_sequence(times, write_frame, std::ref(bar));
+      psi->compute_sequence(times, write_frame, std::ref(bar));
     if(!pme_tool::output_process()) return 0;
     staged.publish();
   }

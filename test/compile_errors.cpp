@@ -4,6 +4,8 @@
 // compiles everything else it pulls in)
 #if defined(PME_CASE_solver_not_a_model)
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
+#elif defined(PME_CASE_filter_settings_as_argument)
+#include <Poisson_mesh_editing/denoise_by_normals.h>
 #else
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Eigen_simplicial_ldlt_traits.h>
@@ -26,6 +28,9 @@ void mistake(Mesh& m)
 #if defined(PME_CASE_settings_as_argument)
   // the settings as the constructor's second argument (the earlier form)
   PME::Poisson_deformation<Mesh> d(m, PME::Deformation_settings());
+#elif defined(PME_CASE_filter_settings_as_argument)
+  // the same for the normal filter
+  PME::Normal_driven_filter<Mesh> f(m, PME::Normal_filter_settings());
 #elif defined(PME_CASE_solver_not_a_model)
   // a solver that models neither concept
   auto maps = m.add_property_map<Mesh::Face_index, Eigen::Matrix3d>("f:map", Eigen::Matrix3d::Identity()).first;

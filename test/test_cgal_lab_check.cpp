@@ -284,7 +284,7 @@ TEST_CASE("CGAL Lab check: the session's results against the one-call functions"
     psi.set_transition_function(
       PME::region_transition(source, region(source), 0.1 * PME::bounding_box_diagonal(PME::read_indexed_mesh(source).points)));
     Mesh local = source;
-    psi.interpolate(1.0, local);
+    psi.write(1.0, local);
     compare("local morph t = 1", local, dir + "local.off");
   }
 

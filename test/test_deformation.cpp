@@ -119,7 +119,7 @@ TEMPLATE_TEST_CASE("no edit returns the mesh; constrained vertices end at their 
 
   d.translate(handle, Vector3d(0.3, -0.2, 0.5));
   d.rotate(handle, Eigen::AngleAxisd(0.7, Vector3d(1, 1, 0).normalized()).toRotationMatrix(), Vector3d(0, 0, 3));
-  const PME::Deformation_report& report = d.deform();
+  const PME::Deformation_report& report = d.write();
   // The propagated solve, naive editing's (a candidate start), then one per refinement iteration.
   CHECK(report.solves == 2 + report.refinement_iterations);
   CHECK(report.conditions == 2);
@@ -598,7 +598,7 @@ TEMPLATE_TEST_CASE("the one-call function equals the class", "[deformation]", PM
   Deformation<TestType> d(a);
   const auto top = fix_bottom_grab_top(d, bar);
   d.transform(top, T);
-  d.deform();
+  d.write();
   const Point_matrix Xa = pme_test::points_of(a);
   const Point_matrix X0 = PME::soup_points(bar.soup);
   std::vector<typename boost::graph_traits<TestType>::vertex_descriptor> fixed, handle;
@@ -648,7 +648,7 @@ TEMPLATE_TEST_CASE("bad boundary conditions and edits are refused, naming the cu
   };
   auto has = [](const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; };
 
-  CHECK(has(msg([&] { d.deform(); }), "no boundary condition"));
+  CHECK(has(msg([&] { d.write(); }), "no boundary condition"));
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {})); }), "no vertex"));
   CHECK(has(msg([&] { d.add_fixed(descriptors(d, {3, 5, 3})); }), "vertex 3 is given twice"));
   if constexpr(std::is_same<TestType, pme_test::Surface_mesh>::value)
@@ -1230,7 +1230,7 @@ TEST_CASE("multiresolution results do not depend on the vertex numbering", "[def
     const auto h = d.add_editable(descriptors(d, disc));
     d.translate(h, Vector3d(0, 0, 0.3));
     d.rotate(h, Eigen::AngleAxisd(0.4, Vector3d::UnitX()).toRotationMatrix(), Vector3d(0, 0, 0.3));
-    CHECK(d.deform().level == PME::Solve_level::Coarse_level);
+    CHECK(d.write().level == PME::Solve_level::Coarse_level);
     const Point_matrix X = pme_test::points_of(mesh);
     result[pass].resize(Eigen::Index(n), 3);
     for(std::size_t v = 0; v < n; ++v) // back into the generator's order
@@ -1261,7 +1261,7 @@ TEST_CASE("multiresolution deformation: targets met exactly, near the full-resol
   const auto h = d.add_editable(descriptors(d, disc));
   d.translate(h, Vector3d(0, 0, 0.3));
   d.rotate(h, Eigen::AngleAxisd(0.4, Vector3d::UnitX()).toRotationMatrix(), Vector3d(0, 0, 0.3));
-  const PME::Deformation_report& r = d.deform();
+  const PME::Deformation_report& r = d.write();
   CHECK(r.level == PME::Solve_level::Coarse_level);
   CHECK(r.pyramids == 1);
   REQUIRE(d.pyramid() != nullptr);
@@ -1293,12 +1293,12 @@ TEST_CASE("multiresolution deformation: targets met exactly, near the full-resol
   CHECK(std::abs(dm - d0) < 0.05 * d0);
   // a coarse solve again: the pyramid and the coarse factorization are kept
   d.translate(h, Vector3d(0, 0, 0.05));
-  d.deform();
+  d.write();
   CHECK(d.report().pyramids == 1);
   CHECK(d.report().factorizations == 2); // the coarse level's and the full mesh's
   // a new condition: a new pyramid, with its vertex on the coarse level
   const auto pin = d.add_fixed(descriptors(d, {int(X0.rows()) / 2 + 30}), PME::Condition_shape::Vertex);
-  d.deform();
+  d.write();
   CHECK(d.report().pyramids == 2);
   CHECK(d.report().level == PME::Solve_level::Coarse_level);
   const auto& top = d.pyramid()->coarsest().vertices;
@@ -1319,7 +1319,7 @@ TEST_CASE("multiresolution on a small mesh solves at full resolution and says so
   {
     const auto top = fix_bottom_grab_top(*x, bar);
     x->rotate(top, Eigen::AngleAxisd(0.5, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(0, 0, 4));
-    x->deform();
+    x->write();
   }
   CHECK(d.report().level == PME::Solve_level::Mesh_too_small);
   CHECK(d.pyramid() == nullptr);

@@ -163,7 +163,7 @@ TEST_CASE("the report counts the folds a run makes, not the faces it turns back"
     for(std::size_t f = 0; f < n.size(); ++f) CHECK(bool(d[f]) == (n[f].z() < 0.0));
   }
   CHECK(filter.flipped_faces(P0) == 0);
-  const PME::Filter_report rp = filter.apply(p);
+  const PME::Filter_report rp = filter.write(p);
   INFO("faces facing down: " << down_before << " before, " << facing_down(points_of(p), plane.triangles) << " after");
   CHECK(rp.flipped_faces == 0);
   // A fold the report must see: a shape with faces turned over elsewhere.
@@ -189,9 +189,9 @@ TEST_CASE("the report counts the folds a run makes, not the faces it turns back"
   gp.sigma_r = 0.2 * M_PI;
   st.filter = std::make_shared<PME::Guided_normal_filter>(gp);
   st.face_map = PME::Face_map::Rotation;
-  const PME::Normal_driven_filter<Mesh> fb(block, st);
+  const PME::Normal_driven_filter<Mesh> fb(block, PME::parameters::filter_settings(st));
   const std::vector<char> turned = fb.disagreeing_faces(points_of(block));
-  const PME::Filter_report rb = fb.apply(block);
+  const PME::Filter_report rb = fb.write(block);
   INFO("faces the noise turned " << std::count(turned.begin(), turned.end(), char(1)) << ", folds of the run "
                                  << rb.flipped_faces);
   CHECK(std::count(turned.begin(), turned.end(), char(1)) > 0);
@@ -368,9 +368,9 @@ TEMPLATE_TEST_CASE("constrained anchoring keeps each component's barycentre; sev
   const PME::Point_matrix X0 = points_of(m);
   PME::Normal_filter_settings st;
   st.anchoring = PME::Anchoring::Constrained;
-  const PME::Normal_driven_filter<TestType> filter(m, st);
+  const PME::Normal_driven_filter<TestType> filter(m, PME::parameters::filter_settings(st));
   CHECK(filter.report().components == 2);
-  const PME::Point_matrix X = filter.run();
+  const PME::Point_matrix X = filter.compute();
   const std::vector<int> comp = PME::vertex_components(m);
   for(int c = 0; c < 2; ++c)
   {
@@ -395,8 +395,8 @@ TEMPLATE_TEST_CASE("the filter object reuses its factorization and leaves its in
   TestType m = make_mesh<TestType>(noisy);
   const PME::Point_matrix X0 = points_of(m);
   PME::Normal_driven_filter<TestType> filter(m);
-  const PME::Point_matrix A = filter.run();
-  const PME::Point_matrix B = filter.run();
+  const PME::Point_matrix A = filter.compute();
+  const PME::Point_matrix B = filter.compute();
   CHECK(A == B);
   CHECK(points_of(m) == X0);
   // More iterations: the first five are the same as before.
@@ -404,26 +404,26 @@ TEMPLATE_TEST_CASE("the filter object reuses its factorization and leaves its in
   PME::Normal_filter_settings st = filter.settings();
   st.iterations = 8;
   filter.set_settings(st);
-  const PME::Point_matrix C = filter.run([&](std::size_t done, std::size_t total) {
+  const PME::Point_matrix C = filter.compute([&](std::size_t done, std::size_t total) {
     seen.push_back(done);
     CHECK(total == 8);
   });
   CHECK(seen == std::vector<std::size_t>{1, 2, 3, 4, 5, 6, 7, 8});
   CHECK(max_row_distance(C, A) > 0.0);
-  // apply() writes what run() returns.
-  filter.apply(m);
+  // write() writes what compute() returns.
+  filter.write(m);
   CHECK(max_row_distance(points_of(m), C) <= exact_tolerance<TestType>() * bbox_diagonal(C));
   // What is factored cannot change without a new object.
   st.screening_weight = 0.5;
   CHECK_THROWS_AS(filter.set_settings(st), PME::Invalid_input);
 }
 
-TEST_CASE("a large filter prepares its first iteration while it factors: the same result as run() alone",
+TEST_CASE("a large filter prepares its first iteration while it factors: the same result as compute() alone",
           "[denoising]")
 {
   // Above the size (65,536 faces) from which the constructor computes the
   // first iteration's right-hand side on another thread beside the
-  // factorization, for the first run() to take.
+  // factorization, for the first compute() to take.
   const PME::Triangle_soup clean = PME::make_cube_sphere(75);
   REQUIRE(clean.triangles.size() >= 65536);
   const double edge = PME::mean_edge_length(PME::soup_points(clean), clean.triangles);
@@ -431,19 +431,19 @@ TEST_CASE("a large filter prepares its first iteration while it factors: the sam
   const Surface_mesh m = make_mesh<Surface_mesh>(noisy);
   PME::Normal_filter_settings st;
   st.iterations = 2;
-  PME::Normal_driven_filter<Surface_mesh> filter(m, st);
-  const PME::Point_matrix A = filter.run(); // the first iteration from the constructor's right-hand side
-  const PME::Point_matrix B = filter.run(); // every iteration computed by run()
+  PME::Normal_driven_filter<Surface_mesh> filter(m, PME::parameters::filter_settings(st));
+  const PME::Point_matrix A = filter.compute(); // the first iteration from the constructor's right-hand side
+  const PME::Point_matrix B = filter.compute(); // every iteration computed by compute()
   CHECK(A == B);
   CHECK(max_row_distance(A, PME::soup_points(noisy)) > 0.1 * edge);
   // Settings changed between the constructor and the first run: the
   // constructor's right-hand side is not used.
-  PME::Normal_driven_filter<Surface_mesh> changed(m, st);
+  PME::Normal_driven_filter<Surface_mesh> changed(m, PME::parameters::filter_settings(st));
   st.filter = std::make_shared<PME::Gaussian_normal_filter>();
   changed.set_settings(st);
-  const PME::Point_matrix C = changed.run();
-  const PME::Normal_driven_filter<Surface_mesh> fresh(m, st);
-  CHECK(C == fresh.run());
+  const PME::Point_matrix C = changed.compute();
+  const PME::Normal_driven_filter<Surface_mesh> fresh(m, PME::parameters::filter_settings(st));
+  CHECK(C == fresh.compute());
   CHECK(max_row_distance(C, A) > 1e-3 * edge);
 }
 
@@ -473,7 +473,7 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
   }
   const auto n0 = PME::face_normals(PME::soup_points(g), g.triangles);
   auto changed = [&](const PME::Normal_filter_settings& st) {
-    const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+    const PME::Normal_driven_filter<Surface_mesh> filter(m, PME::parameters::filter_settings(st));
     const auto n = filter.filter_normals(PME::soup_points(g));
     std::vector<int> out;
     for(std::size_t f = 0; f < n.size(); ++f)
@@ -496,7 +496,7 @@ TEST_CASE("the neighbourhood: k edge-rings, or within 2 sigma_f along the surfac
   gp.rings = 0;
   gp.sigma_s = 1.0;
   st.filter = std::make_shared<PME::Gaussian_normal_filter>(gp);
-  const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+  const PME::Normal_driven_filter<Surface_mesh> filter(m, PME::parameters::filter_settings(st));
   const double radius = 2.0 * filter.report().mean_edge_length;
   const auto n = filter.filter_normals(PME::soup_points(g));
   std::size_t near_changed = 0, far_changed = 0;
@@ -534,7 +534,7 @@ TEST_CASE("the filtered normals are the bilateral formula's (the weight tables a
   PME::Normal_filter_settings st;
   const PME::Bilateral_normal_filter::Parameters bp;
   st.filter = std::make_shared<PME::Bilateral_normal_filter>(bp);
-  const PME::Normal_driven_filter<Surface_mesh> filter(m, st);
+  const PME::Normal_driven_filter<Surface_mesh> filter(m, PME::parameters::filter_settings(st));
   const double sf = bp.sigma_s * filter.report().mean_edge_length;
   std::vector<Eigen::Vector3d> c(F.size());
   std::vector<double> area(F.size());

@@ -41,8 +41,8 @@ void check_end_points(const Interpolator& psi)
   const PME::Point_matrix& A = psi.key_shapes()[0];
   const PME::Point_matrix& B = psi.key_shapes()[1];
   const double diag = PME::bounding_box_diagonal(A);
-  CHECK(PME::max_vertex_distance(psi.interpolate(0.0), A) < 1e-8 * diag);
-  CHECK(PME::max_vertex_distance(psi.interpolate(1.0), B) < 1e-8 * diag);
+  CHECK(PME::max_vertex_distance(psi.compute(0.0), A) < 1e-8 * diag);
+  CHECK(PME::max_vertex_distance(psi.compute(1.0), B) < 1e-8 * diag);
 }
 
 double ring_radius(const PME::Point_matrix& X, int r)
@@ -65,7 +65,7 @@ TEMPLATE_TEST_CASE("interpolation: end points reproduce source and target", "[in
   const double diag = PME::bounding_box_diagonal(B);
   // Through an output mesh as well.
   TestType out = a;
-  psi.interpolate(1.0, out);
+  psi.write(1.0, out);
   CHECK(PME::max_vertex_distance(PME::read_indexed_mesh(out).points, B) < 1e-8 * diag);
   // The one-call function.
   TestType out2 = a;
@@ -88,7 +88,7 @@ TEST_CASE("interpolation at scales 1e-6 and 1e6 and an offset of 1e8 is the scal
     const Mesh ma = make_mesh<Mesh>(pme_test::transformed(a, p.scale, p.offset));
     const Mesh mb = make_mesh<Mesh>(pme_test::transformed(b, p.scale, p.offset));
     const PME::Poisson_shape_interpolator<Mesh> psi(ma, mb);
-    return psi.interpolate(0.4);
+    return psi.compute(0.4);
   };
   const PME::Point_matrix one = run({1.0, Eigen::Vector3d::Zero()});
   for(const pme_test::Placement& p : pme_test::placements())
@@ -105,7 +105,7 @@ TEMPLATE_TEST_CASE("interpolation: identical key shapes give the source at every
   const PME::Poisson_shape_interpolator<TestType> psi(a, a);
   const PME::Point_matrix& A = psi.key_shapes()[0];
   for(double t : {0.0, 0.2, 0.5, 0.9, 1.0})
-    CHECK(PME::max_vertex_distance(psi.interpolate(t), A) < 1e-10 * PME::bounding_box_diagonal(A));
+    CHECK(PME::max_vertex_distance(psi.compute(t), A) < 1e-10 * PME::bounding_box_diagonal(A));
   CHECK(psi.report().max_rotation_angle < 1e-6);
 }
 
@@ -118,7 +118,7 @@ TEMPLATE_TEST_CASE("interpolation: a tube bent by 180 degrees keeps its volume, 
   const auto& F = psi.triangles();
   const double v0 = PME::enclosed_volume(psi.key_shapes()[0], F);
   const double v1 = PME::enclosed_volume(psi.key_shapes()[1], F);
-  const double vmid = PME::enclosed_volume(psi.interpolate(0.5), F);
+  const double vmid = PME::enclosed_volume(psi.compute(0.5), F);
   const double vlin = PME::enclosed_volume(PME::linear_interpolation(psi.key_shapes()[0], psi.key_shapes()[1], 0.5), F);
   INFO("volumes: source " << v0 << ", target " << v1 << ", Poisson mid " << vmid << ", linear mid " << vlin);
   CHECK(std::abs(vmid - v0) < 0.02 * v0);
@@ -142,7 +142,7 @@ TEMPLATE_TEST_CASE("interpolation: a bar twisted by 270 degrees morphs without f
   std::size_t flips = 0, flips_between_frames = 0;
   double worst_roundness = 0.0, worst_radius_change = 0.0;
   std::vector<std::pair<std::size_t, std::size_t>> progress_calls;
-  psi.interpolate_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
+  psi.compute_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
     flips += psi.count_flipped_faces(X, times[i]);
     flips_between_frames += PME::count_flipped_faces(X, F, PME::face_normals(previous, F));
     for(int r : {kAlong / 4, kAlong / 2, 3 * kAlong / 4})
@@ -173,7 +173,7 @@ TEMPLATE_TEST_CASE("interpolation: A to B at t matches B to A at 1 - t", "[inter
   const double diag = PME::bounding_box_diagonal(ab.key_shapes()[0]);
   double worst = 0.0;
   for(double t : {0.25, 0.5, 0.75})
-    worst = std::max(worst, PME::max_vertex_distance(ab.interpolate(t), ba.interpolate(1.0 - t)) / diag);
+    worst = std::max(worst, PME::max_vertex_distance(ab.compute(t), ba.compute(1.0 - t)) / diag);
   INFO("asymmetry " << worst << " of the diagonal");
   // Measured 1.7e-6 of the diagonal for this 90-degree bend: the two
   // directions solve on different domains (source A or B), so they agree
@@ -193,8 +193,8 @@ TEMPLATE_TEST_CASE("interpolation: several key shapes, reducing exactly to two",
   const PME::Poisson_shape_interpolator<TestType> two_as_list(Keys{std::cref(a), std::cref(b)});
   for(double t : {0.0, 0.3, 0.7, 1.0})
   {
-    CHECK(two.interpolate_weights({1.0 - t, t}) == two.interpolate(t));
-    CHECK(two_as_list.interpolate_weights({1.0 - t, t}) == two.interpolate(t));
+    CHECK(two.compute_weights({1.0 - t, t}) == two.compute(t));
+    CHECK(two_as_list.compute_weights({1.0 - t, t}) == two.compute(t));
   }
   const PME::Poisson_shape_interpolator<TestType> three(Keys{std::cref(a), std::cref(b), std::cref(c)});
   const double diag = PME::bounding_box_diagonal(three.key_shapes()[0]);
@@ -202,15 +202,15 @@ TEMPLATE_TEST_CASE("interpolation: several key shapes, reducing exactly to two",
   {
     std::vector<double> w(3, 0.0);
     w[k] = 1.0;
-    CHECK(PME::max_vertex_distance(three.interpolate_weights(w), three.key_shapes()[k]) < 1e-8 * diag);
+    CHECK(PME::max_vertex_distance(three.compute_weights(w), three.key_shapes()[k]) < 1e-8 * diag);
   }
   // A blend of all three keeps the tube's volume.
   const double v0 = PME::enclosed_volume(three.key_shapes()[0], three.triangles());
-  CHECK(PME::enclosed_volume(three.interpolate_weights({0.2, 0.4, 0.4}), three.triangles()) == Approx(v0).epsilon(0.02));
-  CHECK_THROWS_AS(three.interpolate_weights({0.5, 0.5}), PME::Invalid_input);
-  CHECK_THROWS_AS(three.interpolate_weights({0.5, 0.6, -0.1}), PME::Invalid_input);
-  CHECK_THROWS_WITH(three.interpolate_weights({0.5, 0.6, 0.1}), Contains("sum"));
-  CHECK_THROWS_AS(three.interpolate(0.5), PME::Invalid_input);
+  CHECK(PME::enclosed_volume(three.compute_weights({0.2, 0.4, 0.4}), three.triangles()) == Approx(v0).epsilon(0.02));
+  CHECK_THROWS_AS(three.compute_weights({0.5, 0.5}), PME::Invalid_input);
+  CHECK_THROWS_AS(three.compute_weights({0.5, 0.6, -0.1}), PME::Invalid_input);
+  CHECK_THROWS_WITH(three.compute_weights({0.5, 0.6, 0.1}), Contains("sum"));
+  CHECK_THROWS_AS(three.compute(0.5), PME::Invalid_input);
 }
 
 TEMPLATE_TEST_CASE("interpolation: local morphing through the transition function, and the anchor",
@@ -226,12 +226,12 @@ TEMPLATE_TEST_CASE("interpolation: local morphing through the transition functio
   const double diag = PME::bounding_box_diagonal(A);
   // The anchor moves linearly.
   for(double t : {0.0, 0.4, 1.0})
-    CHECK((psi.interpolate(t).row(0) - ((1 - t) * A.row(0) + t * B.row(0))).norm() < 1e-12 * diag);
+    CHECK((psi.compute(t).row(0) - ((1 - t) * A.row(0) + t * B.row(0))).norm() < 1e-12 * diag);
   // Local: only the upper half morphs. Height is read from the source.
   std::map<vd, double> height;
   for(vd v : vertices(a)) height[v] = get(CGAL::vertex_point, a, v).z();
   psi.set_transition_function([&](vd v, double t) { return height[v] > 0.5 * kLength ? t : 0.0; });
-  const PME::Point_matrix X = psi.interpolate(1.0);
+  const PME::Point_matrix X = psi.compute(1.0);
   double lower_motion = 0.0, upper_motion = 0.0;
   for(Eigen::Index i = 0; i < A.rows(); ++i)
   {
@@ -245,7 +245,7 @@ TEMPLATE_TEST_CASE("interpolation: local morphing through the transition functio
   CHECK(psi.count_flipped_faces(X, 1.0) == 0);
   CHECK_THROWS_WITH(psi.set_transition_function([](vd, double t) { return 0.5 + 0.5 * t; }), Contains("must be 0"));
   psi.set_transition_function([](vd, double t) { return 2.0 * t; });
-  CHECK_THROWS_WITH(psi.interpolate(0.75), Contains("not in [0, 1]"));
+  CHECK_THROWS_WITH(psi.compute(0.75), Contains("not in [0, 1]"));
 }
 
 TEMPLATE_TEST_CASE("interpolation: region_transition morphs a vertex region with a smooth ramp", "[interpolation]",
@@ -273,7 +273,7 @@ TEMPLATE_TEST_CASE("interpolation: region_transition morphs a vertex region with
   }
   PME::Poisson_shape_interpolator<TestType> psi(a, b, PME::parameters::anchor_vertex(*vertices(a).begin()));
   psi.set_transition_function(h);
-  const PME::Point_matrix X = psi.interpolate(1.0);
+  const PME::Point_matrix X = psi.compute(1.0);
   const PME::Point_matrix& A = psi.key_shapes()[0];
   const double diag = PME::bounding_box_diagonal(A);
   // The half away from the region stays within 1% of the diagonal (the
@@ -302,17 +302,17 @@ TEMPLATE_TEST_CASE("interpolation: a deformation blended into the morph", "[inte
   for(auto& p : fat.points) p = Eigen::Vector3d(1.5 * p.x(), 1.5 * p.y(), p.z()); // thicker tube
   const TestType edited = make_mesh<TestType>(fat);
   PME::Poisson_shape_interpolator<TestType> psi(a, b);
-  const PME::Point_matrix plain = psi.interpolate(0.5);
+  const PME::Point_matrix plain = psi.compute(0.5);
   psi.set_deformation(edited, 1.0);
-  const PME::Point_matrix X0 = psi.interpolate(0.0);
+  const PME::Point_matrix X0 = psi.compute(0.0);
   // At t = 0 and full weight: the edited shape, placed at the source's barycentre.
   const PME::Point_matrix E = PME::soup_points(fat);
   const Eigen::RowVector3d shift = psi.key_shapes()[0].colwise().mean() - E.colwise().mean();
   CHECK(PME::max_vertex_distance(X0, E.rowwise() + shift) < 1e-8 * PME::bounding_box_diagonal(E));
   // Mid-morph, the sections are 1.5 times as wide as without the deformation.
-  CHECK(ring_radius(psi.interpolate(0.5), kAlong / 2) == Approx(1.5 * ring_radius(plain, kAlong / 2)).epsilon(0.02));
+  CHECK(ring_radius(psi.compute(0.5), kAlong / 2) == Approx(1.5 * ring_radius(plain, kAlong / 2)).epsilon(0.02));
   psi.clear_deformation();
-  CHECK(psi.interpolate(0.5) == plain);
+  CHECK(psi.compute(0.5) == plain);
   CHECK_THROWS_AS(psi.set_deformation(edited, 1.5), PME::Invalid_input);
 }
 
@@ -344,7 +344,7 @@ TEMPLATE_TEST_CASE("interpolation: real compatible pairs", "[interpolation][data
     const double v1 = std::abs(PME::enclosed_volume(B, psi.triangles()));
     std::size_t flips = 0, linear_flips = 0;
     double vmin = 1e300, vmax = 0.0;
-    psi.interpolate_sequence({0.25, 0.5, 0.75}, [&](std::size_t i, const PME::Point_matrix& X) {
+    psi.compute_sequence({0.25, 0.5, 0.75}, [&](std::size_t i, const PME::Point_matrix& X) {
       const double t = 0.25 * double(i + 1);
       const double v = std::abs(PME::enclosed_volume(X, psi.triangles()));
       vmin = std::min(vmin, v);
@@ -399,16 +399,16 @@ TEMPLATE_TEST_CASE("interpolation: bad input is rejected and nothing is written"
 
   const TestType b = make_mesh<TestType>(PME::bent_copy(straight_tube(), 1.0, kLength));
   const PME::Poisson_shape_interpolator<TestType> psi(a, b);
-  CHECK_THROWS_AS(psi.interpolate(1.5), PME::Invalid_input);
-  CHECK_THROWS_AS(psi.interpolate(std::numeric_limits<double>::quiet_NaN()), PME::Invalid_input);
+  CHECK_THROWS_AS(psi.compute(1.5), PME::Invalid_input);
+  CHECK_THROWS_AS(psi.compute(std::numeric_limits<double>::quiet_NaN()), PME::Invalid_input);
   int frames = 0;
-  CHECK_THROWS_AS(psi.interpolate_sequence({0.0, 0.5, -0.1}, [&](std::size_t, const PME::Point_matrix&) { ++frames; }),
+  CHECK_THROWS_AS(psi.compute_sequence({0.0, 0.5, -0.1}, [&](std::size_t, const PME::Point_matrix&) { ++frames; }),
                   PME::Invalid_input);
   CHECK(frames == 0);
   // An incompatible output is left as it was.
   TestType out = fewer;
   const PME::Point_matrix before = PME::read_indexed_mesh(out).points;
-  CHECK_THROWS_AS(psi.interpolate(0.5, out), PME::Invalid_input);
+  CHECK_THROWS_AS(psi.write(0.5, out), PME::Invalid_input);
   CHECK(PME::read_indexed_mesh(out).points == before);
   CHECK_THROWS_AS(PME::interpolate_shapes(a, fewer, 0.5, out), PME::Invalid_input);
   CHECK(PME::read_indexed_mesh(out).points == before);
@@ -421,16 +421,16 @@ TEST_CASE("named parameters of our own chain with CGAL's")
   const Surface_mesh::Vertex_index v(kAround * 3);
   const auto np = PME::parameters::anchor_vertex(v, CGAL::parameters::vertex_point_map(a.points()));
   const PME::Poisson_shape_interpolator<Surface_mesh> psi(a, b, np);
-  const PME::Point_matrix X = psi.interpolate(0.5);
+  const PME::Point_matrix X = psi.compute(0.5);
   const Eigen::RowVector3d expect = 0.5 * (psi.key_shapes()[0].row(3 * kAround) + psi.key_shapes()[1].row(3 * kAround));
   CHECK((X.row(3 * kAround) - expect).norm() < 1e-12);
   // A CGAL tag after ours, with a dot: both read.
   const auto dotted = PME::parameters::anchor_vertex(v).vertex_point_map(a.points());
   const PME::Poisson_shape_interpolator<Surface_mesh> psi_dotted(a, b, dotted);
-  CHECK((psi_dotted.interpolate(0.5).row(3 * kAround) - expect).norm() < 1e-12);
+  CHECK((psi_dotted.compute(0.5).row(3 * kAround) - expect).norm() < 1e-12);
   // Without the anchor, the vertex is elsewhere: the parameter was read.
   const PME::Poisson_shape_interpolator<Surface_mesh> free_psi(a, b);
-  CHECK((free_psi.interpolate(0.5).row(3 * kAround) - expect).norm() > 1e-4);
+  CHECK((free_psi.compute(0.5).row(3 * kAround) - expect).norm() > 1e-4);
   // A vertex that is not the source's.
   CHECK_THROWS_WITH((PME::Poisson_shape_interpolator<Surface_mesh>(a, b, PME::parameters::anchor_vertex(
                        Surface_mesh::Vertex_index(1000000)))),

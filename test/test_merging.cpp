@@ -1088,7 +1088,7 @@ TEST_CASE("a Surface_mesh with removed, not collected elements gives the collect
       d.add_fixed(bottom);
       const auto h = d.add_editable(top);
       d.rotate(h, Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ()).toRotationMatrix(), Eigen::Vector3d(0.5, 0.5, 4.0));
-      const PME::Deformation_report& r = d.deform();
+      const PME::Deformation_report& r = d.write();
       CHECK(r.solves == 2 + r.refinement_iterations);
       return live_points(m);
     };
@@ -1153,9 +1153,10 @@ TEST_CASE("CGAL's form: (mesh, np) with the settings as a named parameter equals
     std::vector<SM::Face_index> rc, rd;
     for(SM::Face_index f : faces(clean)) if(rc.size() < 40) rc.push_back(f);
     for(SM::Face_index f : faces(dirty)) if(rd.size() < 40) rd.push_back(f);
-    const PME::Normal_driven_filter<SM> a(rc, clean, s), b(rd, dirty, PME::parameters::filter_settings(s));
+    const PME::Normal_driven_filter<SM> a(rc, clean, PME::parameters::filter_settings(s)),
+      b(rd, dirty, PME::parameters::filter_settings(s));
     CHECK(b.report().iterations == 2);
-    const Point_matrix Xa = a.run(), Xb = b.run();
+    const Point_matrix Xa = a.compute(), Xb = b.compute();
     CHECK(pme_test::max_row_distance(Xa, Xb) <= 1e-9);
     CHECK(pme_test::max_row_distance(Xa, live_points(clean)) > 0.0);
   }

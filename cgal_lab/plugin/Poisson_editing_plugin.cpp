@@ -892,7 +892,7 @@ private:
       s.refinement.measure = refined;  // a drag's preview skips the energy and fold count
       s.multiresolution.enabled = drags_on_coarse_level() && !refined;
       deformation_->set_settings(s);
-      deformation_->deform();
+      deformation_->write();
       last_solve_ms_ = double(timer.nsecsElapsed()) * 1e-6;
       drag_pending_ = !refined;
     }
@@ -939,7 +939,7 @@ private:
     const double t = double(t_slider_->value()) / t_slider_->maximum();
     t_label_->setText(QString("t = %1").arg(t, 0, 'f', 3));
     attempt([&] {
-      write_points(psi_->interpolate(t), *psi_frame_->face_graph());
+      write_points(psi_->compute(t), *psi_frame_->face_graph());
       psi_frame_->invalidate(Scene_item_rendering_helper::GEOMETRY);
       psi_frame_->itemChanged();
     });
@@ -962,7 +962,7 @@ private:
       std::vector<double> times;
       for(int i = 0; i < count; ++i) times.push_back(double(i) / (count - 1));
       SMesh frame = *psi_frame_->face_graph();
-      psi_->interpolate_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
+      psi_->compute_sequence(times, [&](std::size_t i, const PME::Point_matrix& X) {
         write_points(X, frame);
         QString error;
         if(ok && !write_off_atomically(frame, QDir(folder).filePath(QString("frame_%1.off").arg(i, 3, 10, QChar('0'))), error))

@@ -45,10 +45,10 @@ namespace Poisson_mesh_editing {
 /// conditions `BC = (I, P, F, S, R)` (Yu et al. 2004): vertex sets with
 /// positions, local frames (normal, tangent, binormal), scales and a
 /// strength field. Add fixed and editable conditions, edit the editable
-/// ones, call `deform()`.
+/// ones, call `write()`.
 ///
 /// Cost model: the factorization depends only on which vertices are
-/// constrained and is made on the first `deform()` after the set changes
+/// constrained and is made on the first `write()` after the set changes
 /// (adding or removing a condition); the distances depend only on a
 /// condition's vertices and are computed once per condition. An edit then
 /// costs the propagation, the right-hand side and one back-substitution.
@@ -66,7 +66,7 @@ public:
   /// A boundary condition's handle, returned by `add_fixed()` / `add_editable()`.
   using Condition = std::size_t;
 
-  /// Reads `tm` as the original shape; `deform()` writes into it through
+  /// Reads `tm` as the original shape; `write()` writes into it through
   /// the same point map.
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{vertex_point_map} \cgalParamDescription{positions, read and written}
@@ -133,7 +133,7 @@ public:
     return core_.add(Condition_kind::Editable, indices(vertices), shape, propagation);
   }
 
-  /// Removes a condition; its vertices become free (the next `deform()` refactors).
+  /// Removes a condition; its vertices become free (the next `write()` refactors).
   void remove(Condition c) { core_.remove(c); }
 
   /// Changes how a condition propagates (weighting, strength, radius);
@@ -201,7 +201,7 @@ public:
   }
 
   /// Moves one vertex of `c` to `p`. Its frame change is read from an
-  /// intermediate solve (see the manual): `deform()` first solves with the
+  /// intermediate solve (see the manual): `write()` first solves with the
   /// frames the conditions have, then gives each individually moved vertex
   /// the rotation that best fits its one-ring in that intermediate shape.
   void move_vertex(Condition c, vertex_descriptor v, const Eigen::Vector3d& p)
@@ -244,7 +244,7 @@ public:
 
   /// Makes the factorization for the current constrained set now, so that
   /// the next edit costs only propagation and back-substitution (otherwise
-  /// the first `compute()` or `deform()` after a change of the set does it).
+  /// the first `compute()` or `write()` after a change of the set does it).
   /// In multiresolution (`Multiresolution_settings`), builds the pyramid
   /// and factors its coarsest level.
   void prepare() { core_.prepare(); }
@@ -255,7 +255,7 @@ public:
   /// are added back (`report().level` says which). On any failure it
   /// throws (`Invalid_input`, `Solver_failure`) with the reason and the
   /// mesh is left as it was.
-  const Deformation_report& deform()
+  const Deformation_report& write()
   {
     core_.compute_into(result_);
     write_(result_);
@@ -267,8 +267,8 @@ public:
   /// it factors the whole mesh on its first call for a constrained set).
   Point_matrix compute_full_resolution() { return core_.compute_full_resolution(); }
 
-  /// As `deform()`, by a solve on the whole mesh (see `compute_full_resolution()`).
-  const Deformation_report& deform_full_resolution()
+  /// As `write()`, by a solve on the whole mesh (see `compute_full_resolution()`).
+  const Deformation_report& write_full_resolution()
   {
     result_ = core_.compute_full_resolution();
     write_(result_);
@@ -375,7 +375,7 @@ Deformation_report deform_by_boundary_conditions(TriangleMesh& tm, const FixedRa
     deformation.add_fixed(fixed_vertices, Condition_shape::Region, propagation);
   const auto handle = deformation.add_editable(handle_vertices, Condition_shape::Region, propagation);
   deformation.transform(handle, transformation);
-  deformation.deform();
+  deformation.write();
   return deformation.report();
 }
 

@@ -170,7 +170,7 @@ public:
 
   /// The in-between shape at time `t` in [0, 1], one row per vertex index.
   /// \throws Invalid_input if `t` is out of range
-  Point_matrix interpolate(double t) const
+  Point_matrix compute(double t) const
   {
     Eigen::MatrixXd rhs, x;
     frame_system(t, rhs, x);
@@ -194,11 +194,11 @@ public:
   /// \throws Invalid_input if `t` is out of range or `output` is not compatible;
   /// `output` is then unchanged
   template <class OutputMesh, class NP = CGAL::parameters::Default_named_parameters>
-  void interpolate(double t, OutputMesh& output, const NP& np = CGAL::parameters::default_values()) const
+  void write(double t, OutputMesh& output, const NP& np = CGAL::parameters::default_values()) const
   {
     Indexed_mesh<OutputMesh> out(output, np, "output");
     internal::check_same_connectivity(source_, out);
-    const Point_matrix X = interpolate(t);
+    const Point_matrix X = compute(t);
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     auto vpm = vertex_point_map_of(output, np);
@@ -208,17 +208,17 @@ public:
   /// Writes the in-between at time `t` through `vpm`, a writable property
   /// map keyed by the source's vertex descriptors.
   template <class VertexPointMap>
-  void interpolate_to_point_map(double t, VertexPointMap vpm) const
+  void write_to_point_map(double t, VertexPointMap vpm) const
   {
-    source_.write_points(interpolate(t), vpm);
+    source_.write_points(compute(t), vpm);
   }
 
   /// The shape at key-shape weights `w` (one per key shape, `w[0]` the
   /// source; non-negative, summing to 1). With two keys, `{1 - t, t}` is
-  /// `interpolate(t)` exactly. Rotations are blended as rotation vectors on
+  /// `compute(t)` exactly. Rotations are blended as rotation vectors on
   /// consistent branches (order independent), stretches linearly.
   /// \throws Invalid_input on a wrong count, a negative weight or a sum other than 1
-  Point_matrix interpolate_weights(const std::vector<double>& w) const
+  Point_matrix compute_weights(const std::vector<double>& w) const
   {
     check_weights(w);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(n()), 3), x(Eigen::Index(n()), 3);
@@ -233,7 +233,7 @@ public:
   /// `progress(done, total)` after each batch.
   /// \throws Invalid_input if a time is out of range (before any frame is made)
   template <class FrameConsumer>
-  void interpolate_sequence(const std::vector<double>& times, FrameConsumer&& frame,
+  void compute_sequence(const std::vector<double>& times, FrameConsumer&& frame,
                             const Progress_callback& progress = Progress_callback(), std::size_t batch = 1) const
   {
     for(double t : times) check_time(t);
@@ -361,15 +361,15 @@ private:
   void check_weights(const std::vector<double>& w) const
   {
     if(w.size() != keys_.size())
-      throw Invalid_input("interpolate_weights: " + std::to_string(w.size()) + " weights for " +
+      throw Invalid_input("compute_weights: " + std::to_string(w.size()) + " weights for " +
                           std::to_string(keys_.size()) + " key shapes");
     double s = 0.0;
     for(std::size_t i = 0; i < w.size(); ++i)
     {
-      if(!(w[i] >= 0.0)) throw Invalid_input("interpolate_weights: weight " + std::to_string(i) + " is negative or NaN");
+      if(!(w[i] >= 0.0)) throw Invalid_input("compute_weights: weight " + std::to_string(i) + " is negative or NaN");
       s += w[i];
     }
-    if(std::abs(s - 1.0) > 1e-9) throw Invalid_input("interpolate_weights: the weights sum to " + std::to_string(s) + ", not 1");
+    if(std::abs(s - 1.0) > 1e-9) throw Invalid_input("compute_weights: the weights sum to " + std::to_string(s) + ", not 1");
   }
 
   // Per-vertex transition states at time t (empty: constant t).
@@ -438,7 +438,7 @@ private:
   void add_frame(double t, Eigen::MatrixXd& rhs, Eigen::MatrixXd& x, Eigen::Index col) const
   {
     if(keys_.size() != 2)
-      throw Invalid_input("interpolation by time needs two key shapes; use interpolate_weights()");
+      throw Invalid_input("interpolation by time needs two key shapes; use compute_weights()");
     const std::vector<double> hv = vertex_states(t);
     add_weighted_frame([&](std::size_t f) { return two_key_weights(face_state(hv, f, t)); },
                        [&](std::size_t v) { return two_key_weights(hv.empty() ? t : hv[v]); }, rhs, x, col);
@@ -475,7 +475,7 @@ Interpolation_report interpolate_shapes(const TriangleMesh& source, const Triang
 {
   const Poisson_shape_interpolator<TriangleMesh, internal::Solver_traits_of<NP1, Default_solver_traits>> interpolator(
     source, target, np1, np2);
-  interpolator.interpolate(t, output, np_out);
+  interpolator.write(t, output, np_out);
   return interpolator.report();
 }
 

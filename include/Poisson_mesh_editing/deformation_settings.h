@@ -235,7 +235,7 @@ struct Deformation_settings
 };
 
 /// \ingroup PkgPoissonMeshEditingDeformation
-/// What the last `deform()` or `compute()` did.
+/// What the last `write()` or `compute()` did.
 struct Deformation_report
 {
   std::size_t conditions = 0;            ///< boundary conditions in use

@@ -104,6 +104,10 @@ Normal_filter_settings settings_from(const NamedParameters& np, bool smoothing)
   return s;
 }
 
+// Selects the filter's constructor that takes resolved settings.
+struct Resolved_settings
+{};
+
 } // namespace internal
 
 /// \ingroup PkgPoissonMeshEditingDenoising
@@ -113,7 +117,7 @@ Normal_filter_settings settings_from(const NamedParameters& np, bool smoothing)
 /// The Poisson operators are built on the mesh as given to the constructor,
 /// and the factored matrix depends only on them, on the vertices that may not
 /// move (constrained, or outside the region) and on the anchoring. So all
-/// iterations, and repeated `run()` calls, reuse one factorization; a new
+/// iterations, and repeated `compute()` calls, reuse one factorization; a new
 /// object (a refactorization) is needed when the mesh, the fixed vertices,
 /// the region, the anchoring or the screening weight change. `sigma_f`,
 /// `sigma_g` and the iteration counts can change between runs
@@ -132,45 +136,81 @@ public:
   /// `progress(done, total)`, called after each Poisson solve.
   using Progress_callback = std::function<void(std::size_t, std::size_t)>;
 
-  /// Reads the whole of `tm` and factors the system, in CGAL's form: the
-  /// settings as the named parameter `PME::parameters::filter_settings(s)`
-  /// (default `Normal_filter_settings()`), and the parameters of
-  /// `denoise_by_normals()` (`normal_filter`, `number_of_iterations`,
-  /// `sigma_f`, `sigma_g`, `neighborhood_rings`) over it, beside the maps below.
-  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
-  explicit Normal_driven_filter(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
-    : Normal_driven_filter(tm, settings_of(np), np)
-  {}
-
   /// Reads the whole of `tm` and factors the system. On a mesh of 65,536
   /// faces or more (and while that takes at most 5% of the memory the
   /// process can reach), the first iteration's right-hand side is computed
   /// on a second thread while the system is factored, and kept for the
-  /// first `run()` with the filter's buffers that computed it (about 250
+  /// first `compute()` with the filter's buffers that computed it (about 250
   /// bytes per face; the same result, to the bit, as computing it there).
-  /// \param tm the mesh to filter (read only; see `apply()`)
-  /// \param settings the filter's settings (checked)
-  /// \param np optional named parameters: `vertex_point_map`, `vertex_index_map`,
-  ///        `face_index_map`, `vertex_is_constrained_map` (vertices that must not
-  ///        move), `sparse_linear_solver`
+  /// \param tm the mesh to filter (read only; see `write()`)
+  /// \param np optional named parameters, in CGAL's form: the settings as
+  ///        `PME::parameters::filter_settings(s)` (default
+  ///        `Normal_filter_settings()`, checked), the parameters of
+  ///        `denoise_by_normals()` (`normal_filter`, `number_of_iterations`,
+  ///        `sigma_f`, `sigma_g`, `neighborhood_rings`) over it,
+  ///        `vertex_point_map`, `vertex_index_map`, `face_index_map`,
+  ///        `vertex_is_constrained_map` (vertices that must not move),
+  ///        `sparse_linear_solver`
   /// \throws Invalid_input on a non-triangle face, a non-finite coordinate,
   ///         a mesh with no edge of positive length or a setting out of range
-  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Normal_driven_filter(const TriangleMesh& tm, const Normal_filter_settings& settings,
-                       const NamedParameters& np = CGAL::parameters::default_values())
-    : mesh_(tm, np, "mesh")
-  {
-    initialize(tm, std::vector<char>(mesh_.number_of_faces(), 1), settings, np);
-  }
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters,
+            std::enable_if_t<!std::is_same_v<NamedParameters, Normal_filter_settings>, int> = 0>
+  explicit Normal_driven_filter(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+    : Normal_driven_filter(internal::Resolved_settings(), tm, settings_of(np), np)
+  {}
 
   /// Filters only the faces of `region` (a range of face descriptors of
   /// `tm`): a vertex that is not a corner of a region face does not move,
   /// and the faces outside the region keep their shape, so the border of the
   /// region stays continuous. Other parameters as above.
   /// \throws Invalid_input also if `region` is empty or names a face twice
-  template <class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm, const Normal_filter_settings& settings,
+  template <class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters,
+            std::enable_if_t<!std::is_same_v<NamedParameters, Normal_filter_settings>, int> = 0>
+  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm,
                        const NamedParameters& np = CGAL::parameters::default_values())
+    : Normal_driven_filter(internal::Resolved_settings(), region, tm, settings_of(np), np)
+  {}
+
+  /// Not a constructor: settings are a named parameter. A call
+  /// `Normal_driven_filter(tm, settings)` fails to compile with one message
+  /// naming the form to use, `Normal_driven_filter(tm,
+  /// PME::parameters::filter_settings(settings))`.
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Normal_driven_filter(const TriangleMesh& tm, const Normal_filter_settings&,
+                       const NamedParameters& = CGAL::parameters::default_values())
+    : Normal_driven_filter(tm)
+  {
+    static_assert(!std::is_same_v<NamedParameters, NamedParameters>,
+                  "Normal_driven_filter(mesh, settings): the settings are a named parameter, "
+                  "Normal_driven_filter(mesh, PME::parameters::filter_settings(settings))");
+  }
+
+  /// Not a constructor: as above, for a region,
+  /// `Normal_driven_filter(region, tm, PME::parameters::filter_settings(settings))`.
+  template <class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm, const Normal_filter_settings&,
+                       const NamedParameters& = CGAL::parameters::default_values())
+    : Normal_driven_filter(region, tm)
+  {
+    static_assert(!std::is_same_v<NamedParameters, NamedParameters>,
+                  "Normal_driven_filter(region, mesh, settings): the settings are a named parameter, "
+                  "Normal_driven_filter(region, mesh, PME::parameters::filter_settings(settings))");
+  }
+
+  /// \cond SKIP_IN_MANUAL
+  // The settings resolved already (the one-call functions: smoothing's
+  // defaults differ, and the pack's parameters must not apply twice).
+  template <class NamedParameters>
+  Normal_driven_filter(internal::Resolved_settings, const TriangleMesh& tm, const Normal_filter_settings& settings,
+                       const NamedParameters& np)
+    : mesh_(tm, np, "mesh")
+  {
+    initialize(tm, std::vector<char>(mesh_.number_of_faces(), 1), settings, np);
+  }
+
+  template <class FaceRange, class NamedParameters>
+  Normal_driven_filter(internal::Resolved_settings, const FaceRange& region, const TriangleMesh& tm,
+                       const Normal_filter_settings& settings, const NamedParameters& np)
     : mesh_(tm, np, "mesh")
   {
     std::vector<char> in_region(mesh_.number_of_faces(), 0);
@@ -185,13 +225,7 @@ public:
     if(count == 0) throw Invalid_input("region: no face given");
     initialize(tm, std::move(in_region), settings, np);
   }
-
-  /// The region form in CGAL's form (settings as `PME::parameters::filter_settings(s)`).
-  template <class FaceRange, class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Normal_driven_filter(const FaceRange& region, const TriangleMesh& tm,
-                       const NamedParameters& np = CGAL::parameters::default_values())
-    : Normal_driven_filter(region, tm, settings_of(np), np)
-  {}
+  /// \endcond
 
   Normal_driven_filter(const Normal_driven_filter&) = delete;
   Normal_driven_filter& operator=(const Normal_driven_filter&) = delete;
@@ -200,7 +234,7 @@ public:
   /// returns the result, one row per vertex index (a clean input, see
   /// `Filter_report::clean_input`, comes back unchanged). The object is unchanged.
   /// \throws Solver_failure if a solve fails
-  Point_matrix run(const Progress_callback& progress = Progress_callback()) const { return core_->run(progress); }
+  Point_matrix compute(const Progress_callback& progress = Progress_callback()) const { return core_->run(progress); }
 
   /// Runs the filter and writes the result into `tm` through `np`'s
   /// `vertex_point_map`; `face_normal_map` (if given) receives the unit
@@ -208,14 +242,14 @@ public:
   /// the filter was built from (checked; it may be that mesh). Nothing is
   /// written if anything fails.
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
-  Filter_report apply(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values(),
+  Filter_report write(TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values(),
                       const Progress_callback& progress = Progress_callback()) const
   {
     using CGAL::parameters::choose_parameter;
     using CGAL::parameters::get_parameter;
     Indexed_mesh<TriangleMesh> out(tm, np, "output");
     internal::check_same_connectivity(mesh_, out);
-    const Point_matrix X = run(progress);
+    const Point_matrix X = compute(progress);
     auto vpm = vertex_point_map_of(tm, np);
     out.write_points(X, vpm, point_construction_of<decltype(vpm)>(np));
     write_face_normals(out, X, get_parameter(np, CGAL::internal_np::face_normal));
@@ -314,8 +348,8 @@ template <class TriangleMesh, class NamedParameters, class... Region>
 Filter_report filter_in_place(TriangleMesh& tm, const NamedParameters& np, bool smoothing, const Region&... region)
 {
   const Normal_driven_filter<TriangleMesh, Filter_solver_traits<TriangleMesh, NamedParameters>> filter(
-    region..., tm, settings_from(np, smoothing), np);
-  return filter.apply(tm, np);
+    Resolved_settings(), region..., tm, settings_from(np, smoothing), np);
+  return filter.write(tm, np);
 }
 
 } // namespace internal

@@ -99,7 +99,7 @@ struct Filter_report
   /// Faces the run folded: more than 90 degrees from the normal one more
   /// pass of the filter gives them on the result (the filter itself would
   /// turn them over), and not so in the input (filled by
-  /// `Normal_driven_filter::apply()` and the one-call functions; the tools
+  /// `Normal_driven_filter::write()` and the one-call functions; the tools
   /// warn about them). A face the noise had turned over is not counted,
   /// nor are the two sides of a sharp crease.
   std::size_t flipped_faces = 0;
