@@ -135,7 +135,7 @@ void run_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_setting
     s.mode = naive ? PME::Editing_mode::Naive : PME::Editing_mode::Propagated;
     std::unique_ptr<PME::Poisson_merger<>> m;
     times[naive][0] = pme_bench::best_time(repeats, [&] {
-      m = std::make_unique<PME::Poisson_merger<>>(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+      m = std::make_unique<PME::Poisson_merger<>>(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
     });
     const double w = m->weight();
     Point_matrix X;
@@ -191,7 +191,7 @@ Face_shapes face_shapes(const PME::Poisson_merger<>& m, const Point_matrix& X)
 void quality_case(const char* name, const Mesh& a, const Mesh& b, PME::Merge_settings s, const std::vector<double>& weights)
 {
   const auto start = std::chrono::steady_clock::now();
-  PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   for(double w : weights)
   {
     if(w >= 0.0) m.set_weight(w);
@@ -292,7 +292,7 @@ void frames_table()
     for(int surface = 1; surface >= 0; --surface)
     {
       s.surface_frames = surface != 0;
-      PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+      PME::Poisson_merger<> m(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
       const Point_matrix X = m.compute();
       const Seam_quality q = seam_quality(m, X);
       std::printf("%-12s %-13s | %8.1f %8.1f %8.1f %8.2f | %7zu %9.2f\n", name, surface ? "surfaces" : "curve planes",

@@ -510,7 +510,7 @@ int run(int argc, char** argv)
   try
   {
     const auto t0 = std::chrono::steady_clock::now();
-    PME::Poisson_merger<> merger(a, ha, b, hb, s, CGAL::parameters::sparse_linear_solver(traits));
+    PME::Poisson_merger<> merger(a, ha, b, hb, PME::parameters::merge_settings(s, CGAL::parameters::sparse_linear_solver(traits)));
     Mesh result;
     const PME::Merge_report r = merger.write(result);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -70,7 +70,8 @@ endforeach()
 # only: the messages do not depend on the build type, and each case costs
 # a compile (about 10 s).
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  foreach(case settings_as_argument filter_settings_as_argument solver_not_a_model solver_type_mismatch)
+  foreach(case settings_as_argument filter_settings_as_argument merge_settings_as_argument solver_not_a_model
+               solver_type_mismatch)
     add_library(pme_compile_error_${case} OBJECT EXCLUDE_FROM_ALL compile_errors.cpp)
     target_compile_definitions(pme_compile_error_${case} PRIVATE PME_CASE_${case})
     target_link_libraries(pme_compile_error_${case} PRIVATE Poisson_mesh_editing)

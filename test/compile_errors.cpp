@@ -6,6 +6,8 @@
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
 #elif defined(PME_CASE_filter_settings_as_argument)
 #include <Poisson_mesh_editing/denoise_by_normals.h>
+#elif defined(PME_CASE_merge_settings_as_argument)
+#include <Poisson_mesh_editing/merge_at_boundaries.h>
 #else
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Eigen_simplicial_ldlt_traits.h>
@@ -31,6 +33,9 @@ void mistake(Mesh& m)
 #elif defined(PME_CASE_filter_settings_as_argument)
   // the same for the normal filter
   PME::Normal_driven_filter<Mesh> f(m, PME::Normal_filter_settings());
+#elif defined(PME_CASE_merge_settings_as_argument)
+  // the same for the merger
+  PME::Poisson_merger<> merger(m, Mesh::null_halfedge(), m, Mesh::null_halfedge(), PME::Merge_settings());
 #elif defined(PME_CASE_solver_not_a_model)
   // a solver that models neither concept
   auto maps = m.add_property_map<Mesh::Face_index, Eigen::Matrix3d>("f:map", Eigen::Matrix3d::Identity()).first;

@@ -26,6 +26,7 @@ check() { # case, the message expected
 }
 check settings_as_argument "Poisson_deformation(mesh, settings): the settings are a named parameter"
 check filter_settings_as_argument "Normal_driven_filter(mesh, settings): the settings are a named parameter"
+check merge_settings_as_argument "Poisson_merger(a, ha, b, hb, settings): the settings are a named parameter"
 check solver_not_a_model "sparse_linear_solver: the solver traits must model PoissonFactorizationTraits"
 check solver_type_mismatch "the sparse_linear_solver named parameter must have the class's SolverTraits type"
 exit $((fails > 0))

@@ -192,7 +192,7 @@ TEMPLATE_TEST_CASE("two sphere halves, one scaled by 1.5: closed, manifold, unfl
   // Naive merging (identity maps) piles the whole change up at the seam.
   PME::Merge_settings naive;
   naive.mode = PME::Editing_mode::Naive;
-  PME::Poisson_merger<> plain(upper, none, lower, none, naive);
+  PME::Poisson_merger<> plain(upper, none, lower, none, PME::parameters::merge_settings(naive));
   const std::vector<double> pn = radius_profile(plain, plain.compute(), up, low, 1.5, 24);
   double kink = 0.0, kink_naive = 0.0;
   for(std::size_t i = 0; i + 1 < pn.size(); ++i)
@@ -227,7 +227,7 @@ TEST_CASE("merging at scales 1e-6 and 1e6 and an offset of 1e8 is the scale-1 re
         s.direction = Eigen::Vector3d(0, 0, -1);
       }
       const auto none = boost::graph_traits<Mesh>::null_halfedge();
-      PME::Poisson_merger<> merger(a, none, b, none, s);
+      PME::Poisson_merger<> merger(a, none, b, none, PME::parameters::merge_settings(s));
       Mesh out;
       merger.write(out);
       return std::make_pair(pme_test::points_of(out), triangles_of(out));
@@ -354,7 +354,7 @@ TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
   s.correspondence = PME::Seam_correspondence::Projection;
   s.direction = Eigen::Vector3d(0.0, 0.0, -1.0);
   s.propagation.influence_radius = 1.0; // the top 0.5 of the tube and its cap keep their shape
-  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   const PME::Merge_report& built = merger.report();
   CHECK(built.cut_faces > 0);
   CHECK(built.boundary_a_vertices == 24);
@@ -457,8 +457,8 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   PME::Merge_settings edges = s;
   edges.exact_cut = false;
   edges.seam_flip_rings = 0;
-  PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
-  PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), edges);
+  PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
+  PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(edges));
   CHECK(exact.report().exact_cut);
   CHECK_FALSE(old.report().exact_cut);
   CHECK(exact.report().cut_snapped > 0);
@@ -529,7 +529,7 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   // CGAL's corefinement numbers its new vertices by memory address: the result must not depend on it
   std::vector<std::vector<double>> noise;
   for(int k = 0; k < 100; ++k) noise.emplace_back(std::size_t(17 * k + 1), 1.0);
-  PME::Poisson_merger<> again(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> again(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   const Point_matrix Z = again.compute();
   REQUIRE(Z.rows() == X.rows());
   CHECK((Z - X).cwiseAbs().maxCoeff() == 0.0);
@@ -602,8 +602,8 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
   {
     const Mesh saddle =
       pme_test::make_mesh<Mesh>(PME::make_height_field(60, 1.0, [&](double x, double y) { return c * (x * x - y * y); }));
-    PME::Poisson_merger<> leaning(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), s);
-    PME::Poisson_merger<> upright(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), flat);
+    PME::Poisson_merger<> leaning(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
+    PME::Poisson_merger<> upright(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), PME::parameters::merge_settings(flat));
     const Point_matrix X = leaning.compute(), Y = upright.compute();
     CHECK(leaning.report().flipped_faces == 0);
     const Topology top = topology(std::size_t(X.rows()), leaning.triangles());
@@ -645,7 +645,7 @@ TEST_CASE("very different jagged borders: no face folds, at any weight", "[mergi
   const Mesh b = pme_test::make_mesh<Mesh>(bottom);
   PME::Merge_settings kept;
   kept.unfold = false;
-  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge()), plain(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), kept);
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge()), plain(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(kept));
   CHECK(merger.report().seam_flips > 0); // the ears that the seam turns over were flipped away
   const int S = int(merger.report().seam_vertices);
   const std::size_t faces = merger.triangles().size();
@@ -785,7 +785,7 @@ TEST_CASE("cylindrical mapping wraps a patch's boundary around a cylinder", "[me
   s.correspondence = PME::Seam_correspondence::Cylindrical_mapping;
   s.axis_point = Eigen::Vector3d::Zero();
   s.axis_direction = Eigen::Vector3d::UnitZ();
-  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   const Point_matrix X = merger.compute();
   const Topology t = topology(std::size_t(X.rows()), merger.triangles());
   CHECK(t.manifold);
@@ -821,8 +821,8 @@ TEST_CASE("the chapter's dome wrapped onto a coarse cylinder: no seam face under
   PME::Merge_settings edges = s;
   edges.exact_cut = false;
   edges.seam_flip_rings = 0;
-  PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
-  PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), edges);
+  PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
+  PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(edges));
   const Point_matrix X = exact.compute(), Y = old.compute();
   REQUIRE(exact.report().exact_cut);
   CHECK(exact.report().flipped_faces == 0);
@@ -865,7 +865,7 @@ TEST_CASE("the class: weights 0 and 1 put the seam on A or B with one factorizat
   // with reorientation off, the same input is an orientation mismatch
   PME::Merge_settings s;
   s.reorient = false;
-  CHECK_THROWS_WITH((PME::Poisson_merger<>(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s)),
+  CHECK_THROWS_WITH((PME::Poisson_merger<>(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s))),
                     Catch::Contains("orientation mismatch"));
 }
 
@@ -896,9 +896,9 @@ TEST_CASE("seam smoothing softens the crease between a tube and a plane", "[merg
   };
   PME::Merge_settings s;
   s.correspondence = PME::Seam_correspondence::Projection;
-  PME::Poisson_merger<> sharp(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> sharp(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   s.seam_smoothing_rings = 3;
-  PME::Poisson_merger<> smooth(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), s);
+  PME::Poisson_merger<> smooth(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   const double before = crease(sharp, sharp.compute()), after = crease(smooth, smooth.compute());
   CHECK(smooth.report().smoothed_faces > 0);
   CHECK(before > 1.2);          // about 90 degrees

@@ -17,8 +17,8 @@
 // and edits), Propagation.h (distances, strengths, weights, averages),
 // Deformation_core.h (maps and solves). This file reads and writes the mesh.
 
-#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/deformation/Deformation_core.h>

@@ -14,9 +14,9 @@
 //     M_f = exp(sum_i w_i r_i) (w_0 I + sum_i w_i S_i)   [ * D_f(l) ]
 // which for two shapes at transition state h is R^h ((1 - h) I + h S).
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
-#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/face_rotations.h>

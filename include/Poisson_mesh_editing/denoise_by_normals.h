@@ -13,8 +13,8 @@
 // normal onto the filtered one. One screened Poisson solve per iteration
 // puts the rotated faces back together.
 
-#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
+#include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/filter_settings.h>
 #include <Poisson_mesh_editing/internal/filtering/Normal_filter_core.h>

@@ -11,10 +11,10 @@
 // over the edges (Boost Graph's Dijkstra) or the heat method of Crane et
 // al. (2013) on the engine's operators and factorization.
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/method_choices.h>
-#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 

@@ -6,10 +6,10 @@
 /// \file merge_at_boundaries.h
 /// Merging two meshes at open boundaries (Yu et al. 2004, 4.2).
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
-#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/filter_settings.h>
@@ -41,6 +41,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -97,8 +98,11 @@ public:
   /// `b_border` name a halfedge on the chosen border of each mesh (either
   /// direction); `null_halfedge()` picks the mesh's only border. With
   /// `Projection` or `Cylindrical_mapping` boundary B is made by the cut and
-  /// `b_border` is ignored. Named parameters `vertex_point_map`,
-  /// `vertex_index_map`, `face_index_map` of each mesh.
+  /// `b_border` is ignored. Named parameters, in CGAL's form: `np_a` has
+  /// the settings, `PME::parameters::merge_settings(s)` (default
+  /// `Merge_settings()`, checked), `sparse_linear_solver` and mesh A's
+  /// `vertex_point_map`, `vertex_index_map`, `face_index_map`; `np_b`
+  /// mesh B's maps.
   /// \throws Invalid_input (naming the mesh and the element) on a
   ///   non-triangle face, a non-finite coordinate, a mesh with no border or
   ///   several and none chosen, a halfedge not on a border, a non-manifold
@@ -107,14 +111,16 @@ public:
   ///   `reorient = false`, a line that misses mesh B, a cut that does not
   ///   separate, or a setting out of range.
   template <class MeshA, class MeshB, class NPA = CGAL::parameters::Default_named_parameters,
-            class NPB = CGAL::parameters::Default_named_parameters>
+            class NPB = CGAL::parameters::Default_named_parameters,
+            std::enable_if_t<!std::is_same_v<NPA, Merge_settings>, int> = 0>
   Poisson_merger(const MeshA& a, typename boost::graph_traits<MeshA>::halfedge_descriptor a_border, const MeshB& b,
                  typename boost::graph_traits<MeshB>::halfedge_descriptor b_border,
-                 const Merge_settings& settings = Merge_settings(),
                  const NPA& np_a = CGAL::parameters::default_values(),
                  const NPB& np_b = CGAL::parameters::default_values())
     : traits_(internal::solver_traits_from<SolverTraits>(np_a))
   {
+    const Merge_settings settings =
+      CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np_a, internal_np::merge_settings), Merge_settings());
     internal::check_merge_settings(settings);
     settings_ = settings;
     m_.settings = settings;
@@ -136,18 +142,20 @@ public:
     build(ua, va, ub, vb);
   }
 
-  /// The same in CGAL's form: the settings as the named parameter
-  /// `PME::parameters::merge_settings(s)` of `np_a`, beside mesh A's maps
-  /// and `sparse_linear_solver`; mesh B's maps in `np_b`.
-  template <class MeshA, class MeshB, class NPA, class NPB = CGAL::parameters::Default_named_parameters>
+  /// Not a constructor: settings are a named parameter of `np_a`. A call
+  /// `Poisson_merger(a, ha, b, hb, settings)` fails to compile with one
+  /// message naming the form to use, `Poisson_merger(a, ha, b, hb,
+  /// PME::parameters::merge_settings(settings))`.
+  template <class MeshA, class MeshB, class NPA = CGAL::parameters::Default_named_parameters,
+            class NPB = CGAL::parameters::Default_named_parameters>
   Poisson_merger(const MeshA& a, typename boost::graph_traits<MeshA>::halfedge_descriptor a_border, const MeshB& b,
-                 typename boost::graph_traits<MeshB>::halfedge_descriptor b_border, const NPA& np_a,
-                 const NPB& np_b = CGAL::parameters::default_values())
-    : Poisson_merger(a, a_border, b, b_border,
-                     CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np_a, internal_np::merge_settings),
-                                                        Merge_settings()),
-                     np_a, np_b)
-  {}
+                 typename boost::graph_traits<MeshB>::halfedge_descriptor b_border, const Merge_settings&,
+                 const NPA& = CGAL::parameters::default_values(), const NPB& = CGAL::parameters::default_values())
+    : Poisson_merger(a, a_border, b, b_border)
+  {
+    static_assert(!std::is_same_v<NPA, NPA>, "Poisson_merger(a, ha, b, hb, settings): the settings are a named "
+                                             "parameter, Poisson_merger(a, ha, b, hb, PME::parameters::merge_settings(settings))");
+  }
 
   Poisson_merger(const Poisson_merger&) = delete;
   Poisson_merger& operator=(const Poisson_merger&) = delete;
@@ -507,12 +515,8 @@ Merge_report merge_at_boundaries(const MeshA& mesh_a, typename boost::graph_trai
                                  const NPB& np_b = CGAL::parameters::default_values(),
                                  const NPOut& np_out = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const Merge_settings settings =
-    choose_parameter(get_parameter(np_a, internal_np::merge_settings), Merge_settings());
   Poisson_merger<internal::Solver_traits_of<NPA, Default_solver_traits>> merger(mesh_a, border_a, mesh_b, border_b,
-                                                                               settings, np_a, np_b);
+                                                                               np_a, np_b);
   return merger.write(output, np_out);
 }
 

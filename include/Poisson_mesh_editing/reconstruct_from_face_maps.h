@@ -6,9 +6,9 @@
 /// \file reconstruct_from_face_maps.h
 /// The engine in one call: positions from per-face linear maps and constraints.
 
+#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
-#include <Poisson_mesh_editing/Automatic_solver_traits.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/named_parameters.h>
