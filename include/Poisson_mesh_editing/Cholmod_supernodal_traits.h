@@ -9,6 +9,7 @@
 /// found, and then defines `PME_HAS_CHOLMOD`, which makes it the default's factorization).
 
 #include <Poisson_mesh_editing/internal/memory.h>
+#include <Poisson_mesh_editing/internal/split_factorization.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Core>
@@ -212,10 +213,10 @@ private:
 /// `Poisson_mesh_editing::Poisson_mesh_editing` target does where
 /// SuiteSparse was found, macro `PME_HAS_CHOLMOD`). Model of
 /// `PoissonFactorizationTraits` and of its split form (`analyze(A)`,
-/// `factor_bytes()`, `factorize(A)`). `Automatic_solver_traits` runs it
+/// `factor_bytes()`, `factorize(A)` after `analyze(A)`). `Automatic_solver_traits` runs it
 /// as `cholmod` (rank 20: its automatic factorization) where
 /// `PME_HAS_CHOLMOD` is defined.
-class Cholmod_supernodal_traits
+class Cholmod_supernodal_traits : public internal::Split_factorization<internal::Cholmod_decomposition<>>
 {
 public:
   /// `ordering`: see `Cholmod_ordering`.
@@ -227,34 +228,24 @@ public:
   template <class = void>
   bool analyze(const Eigen::SparseMatrix<double>& A)
   {
-    solver_ = std::make_shared<internal::Cholmod_decomposition<>>(ordering_);
-    solver_->analyzePattern(A);
-    return solver_->info() == Eigen::Success;
+    return this->analyze_with(A, ordering_);
   }
   /// The numeric factorization's memory estimate after `analyze()`: 1.2
   /// times the supernodal factor's storage (8 bytes per entry of its
   /// supernodes).
-  double factor_bytes() const { return solver_ ? solver_->factor_bytes() : 0.0; }
-  /// The numeric factorization after `analyze()`.
-  template <class = void>
-  bool factorize(const Eigen::SparseMatrix<double>& A)
-  {
-    if(!solver_) return false;
-    solver_->factorize(A);
-    return solver_->info() == Eigen::Success;
-  }
+  double factor_bytes() const { return this->solver_ ? this->solver_->factor_bytes() : 0.0; }
   /// Analysis and factorization.
   template <class = void>
   bool factor(const Eigen::SparseMatrix<double>& A)
   {
-    return analyze(A) && factorize(A);
+    return analyze(A) && this->factorize(A);
   }
   /// `A X = B` for every column of `B`. Not for concurrent calls on one
   /// object (CHOLMOD's work arrays are kept).
   template <class = void>
   bool solve(const Eigen::MatrixXd& B, Eigen::MatrixXd& X) const
   {
-    return solver_ && solver_->info() == Eigen::Success && solver_->solve_into(B, X);
+    return this->factored() && this->solver_->solve_into(B, X);
   }
   /// The name in messages.
   static const char* name() { return "CHOLMOD supernodal"; }
@@ -263,7 +254,6 @@ public:
 
 private:
   Cholmod_ordering ordering_;
-  std::shared_ptr<internal::Cholmod_decomposition<>> solver_;
 };
 
 } // namespace Poisson_mesh_editing
