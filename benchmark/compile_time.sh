@@ -99,7 +99,7 @@ if [ "$do_tu" = 1 ]; then
   cat > "$work/ours.cpp" <<'CPP'
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;

@@ -45,7 +45,7 @@
 #include "benchmark_support.h"
 
 #include <Poisson_mesh_editing/compare_meshes.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>

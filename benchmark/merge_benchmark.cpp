@@ -29,7 +29,7 @@
 //   merge_benchmark [--repeats K] [--data DIR] [--quality]
 #include "benchmark_support.h"
 
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 

@@ -7,7 +7,7 @@
 // mean edge lengths, and compares with the clean cube. Writes denoised.off,
 // denoised_more.off and smoothed_region.off.
 #include <Poisson_mesh_editing/compare_meshes.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 

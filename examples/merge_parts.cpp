@@ -8,7 +8,7 @@
 //   merge_parts
 // Writes sphere.off, seam_on_a.off, seam_on_b.off, attached.off and
 // attached_smoothed.off.
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

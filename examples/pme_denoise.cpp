@@ -7,7 +7,7 @@
 // code 1, no output file.
 #include "tool_options.h"
 
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <Poisson_mesh_editing/normal_filters.h>
 
 #include <boost/program_options.hpp>

@@ -9,7 +9,7 @@
 #include "tool_options.h"
 
 #include <Poisson_mesh_editing/IO/key_pairs_file.h>
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 #include <Poisson_mesh_editing/topology.h>
 
 #include <boost/program_options.hpp>

@@ -13,7 +13,7 @@
 #include <Poisson_mesh_editing/IO/mesh_file.h>
 #include <Poisson_mesh_editing/IO/write_mesh_file.h>
 #include <Poisson_mesh_editing/compare_surfaces.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <Poisson_mesh_editing/prepare_mesh.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 

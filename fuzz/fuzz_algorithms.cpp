@@ -12,7 +12,7 @@
 #include <Poisson_mesh_editing/IO/mesh_file.h>
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

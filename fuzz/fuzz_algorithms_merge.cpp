@@ -2,7 +2,7 @@
 // fuzz_algorithms.cpp): the merge, about as long to compile as the rest.
 #include "fuzz_algorithms_support.h"
 
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 
 namespace PME = Poisson_mesh_editing;
 

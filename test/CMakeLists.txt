@@ -64,19 +64,14 @@ foreach(source ${pme_test_sources})
   add_test(NAME ${name} COMMAND pme_tests "-#" "[#${name}]")
 endforeach()
 
-# Mistakes that must not compile, each with one message of ours: targets
-# outside `all`, built by the test (compile_errors.sh), which expects each
-# build to fail with that message and no other error. In the release tree
-# only: the messages do not depend on the build type, and each case costs
-# a compile (about 10 s).
+# Mistakes that must not compile, each with one message of ours: a target
+# outside `all`, built by the test (compile_errors.sh), which expects the
+# build to fail with those messages and no other error. In the release
+# tree only: the messages do not depend on the build type.
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
-  foreach(case settings_as_argument filter_settings_as_argument merge_settings_as_argument solver_not_a_model
-               solver_type_mismatch)
-    add_library(pme_compile_error_${case} OBJECT EXCLUDE_FROM_ALL compile_errors.cpp)
-    target_compile_definitions(pme_compile_error_${case} PRIVATE PME_CASE_${case})
-    target_link_libraries(pme_compile_error_${case} PRIVATE Poisson_mesh_editing)
-    target_compile_options(pme_compile_error_${case} PRIVATE -fsyntax-only)
-  endforeach()
+  add_library(pme_compile_errors OBJECT EXCLUDE_FROM_ALL compile_errors.cpp)
+  target_link_libraries(pme_compile_errors PRIVATE Poisson_mesh_editing)
+  target_compile_options(pme_compile_errors PRIVATE -fsyntax-only)
   add_test(NAME compile_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile_errors.sh ${CMAKE_BINARY_DIR})
 endif()
 

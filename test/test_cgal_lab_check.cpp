@@ -20,8 +20,8 @@
 // Keep the settings here and in session.js the same.
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 #include <Poisson_mesh_editing/shape_generators.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 

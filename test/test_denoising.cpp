@@ -5,7 +5,7 @@
 
 #include <Poisson_mesh_editing/compare_meshes.h>
 #include <Poisson_mesh_editing/Iterative_solver_traits.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
 #include <Poisson_mesh_editing/normal_filters.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/shape_generators.h>

@@ -3,8 +3,8 @@
 #include "test_support.h"
 
 #include <Poisson_mesh_editing/Poisson_deformation.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/IO/OFF.h>

@@ -21,8 +21,8 @@
 
 #include <Poisson_mesh_editing/Poisson_deformation.h>
 #include <Poisson_mesh_editing/Poisson_shape_interpolator.h>
-#include <Poisson_mesh_editing/denoise_by_normals.h>
-#include <Poisson_mesh_editing/merge_at_boundaries.h>
+#include <Poisson_mesh_editing/Normal_driven_filter.h>
+#include <Poisson_mesh_editing/Poisson_merger.h>
 
 #include "Scene_poisson_handle_item.h"
 #include "Scene_poisson_preview_item.h"

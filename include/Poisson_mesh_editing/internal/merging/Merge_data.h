@@ -6,7 +6,7 @@
 // What merging builds, step by step, on index arrays: the two parts and
 // their boundary loops (reading), the seam parameters (correspondence.h),
 // the seam and the stitched faces (stitching.h). Each step is a function
-// of this record; the front end (merge_at_boundaries.h) runs them in order.
+// of this record; the front end (Poisson_merger.h) runs them in order.
 
 #include <Poisson_mesh_editing/internal/merging/seam_tools.h>
 #include <Poisson_mesh_editing/merge_settings.h>

@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_DENOISE_BY_NORMALS_H
-#define PME_DENOISE_BY_NORMALS_H
+#ifndef PME_NORMAL_DRIVEN_FILTER_H
+#define PME_NORMAL_DRIVEN_FILTER_H
 
-/// \file denoise_by_normals.h
+/// \file Normal_driven_filter.h
 /// Normal-driven smoothing and denoising (Yu et al. 2004, 4.3).
 
 // Normal-driven smoothing and denoising (Yu et al. 2004, section 4.3) on
@@ -414,4 +414,4 @@ Filter_report smooth_by_normals(TriangleMesh& tm, const CGAL_NP_CLASS& np = CGAL
 
 } // namespace Poisson_mesh_editing
 
-#endif // PME_DENOISE_BY_NORMALS_H
+#endif // PME_NORMAL_DRIVEN_FILTER_H

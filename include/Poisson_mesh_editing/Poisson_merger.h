@@ -1,9 +1,9 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_MERGE_AT_BOUNDARIES_H
-#define PME_MERGE_AT_BOUNDARIES_H
+#ifndef PME_POISSON_MERGER_H
+#define PME_POISSON_MERGER_H
 
-/// \file merge_at_boundaries.h
+/// \file Poisson_merger.h
 /// Merging two meshes at open boundaries (Yu et al. 2004, 4.2).
 
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
@@ -541,4 +541,4 @@ Merge_report merge_at_boundaries(const MeshA& mesh_a, const MeshB& mesh_b, Outpu
 
 } // namespace Poisson_mesh_editing
 
-#endif // PME_MERGE_AT_BOUNDARIES_H
+#endif // PME_POISSON_MERGER_H
