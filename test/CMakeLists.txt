@@ -73,6 +73,7 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_link_libraries(pme_compile_errors PRIVATE Poisson_mesh_editing)
   target_compile_options(pme_compile_errors PRIVATE -fsyntax-only)
   add_test(NAME compile_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/compile_errors.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(compile_errors PROPERTIES COST 1000) # the longest: started first
 endif()
 
 # The command-line tools through their command lines.

@@ -2,7 +2,8 @@
 # Installs the library from a build folder to a temporary prefix, then
 # configures, builds and runs this outside project against it with
 # find_package (run by scripts/test.sh); where PETSc and mpiexec are
-# installed, also its PETSc component, run on two processes.
+# installed, through its PETSc component, and runs it again with PETSc's
+# solver on two processes.
 #   test/consumer/run.sh BUILD_DIR
 set -euo pipefail
 if [ $# -ne 1 ] || [ ! -f "$1/cmake_install.cmake" ]; then
@@ -22,5 +23,5 @@ cmake --build "$out" >/dev/null
 "$out"/pme_consumer
 if [ "$petsc" = ON ]; then
   # Open MPI refuses to start as root unless told; CI runs as root.
-  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpiexec --oversubscribe -np 2 "$out"/pme_consumer_petsc 2
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpiexec --oversubscribe -np 2 "$out"/pme_consumer petsc 2
 fi
