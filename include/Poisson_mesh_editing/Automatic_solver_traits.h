@@ -156,9 +156,6 @@ public:
     return list;
   }
 
-  /// The solver asked for: `"auto"` or one of `names()`.
-  const std::string& requested() const { return solver_; }
-
   /// Factors `A` (symmetric positive definite, both triangles stored; kept
   /// by reference for conjugate gradients) with the solver chosen as above.
   template <class = void>
