@@ -7,22 +7,12 @@
 /// Merging two meshes at open boundaries (Yu et al. 2004, 4.2).
 
 #include <Poisson_mesh_editing/Automatic_solver_traits.h>
-#include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h>
-#include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/face_map_guidance.h>
-#include <Poisson_mesh_editing/filter_settings.h>
-#include <Poisson_mesh_editing/internal/filtering/Normal_filter_core.h>
-#include <Poisson_mesh_editing/internal/merging/Merge_data.h>
-#include <Poisson_mesh_editing/internal/merging/correspondence.h>
-#include <Poisson_mesh_editing/internal/merging/seam_fields.h>
-#include <Poisson_mesh_editing/internal/merging/stitching.h>
-#include <Poisson_mesh_editing/named_parameters.h>
-#include <Poisson_mesh_editing/internal/merging/unfolding.h>
+#include <Poisson_mesh_editing/internal/merging/Merge_core.h>
+#include <Poisson_mesh_editing/internal/merging/seam_tools.h>
 #include <Poisson_mesh_editing/merge_settings.h>
-#include <Poisson_mesh_editing/normal_filters/Bilateral_normal_filter.h>
-#include <Poisson_mesh_editing/topology.h>
+#include <Poisson_mesh_editing/named_parameters.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -32,17 +22,11 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 
-#include <algorithm>
 #include <array>
-#include <map>
-#include <cmath>
-#include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -117,29 +101,41 @@ public:
                  typename boost::graph_traits<MeshB>::halfedge_descriptor b_border,
                  const NPA& np_a = CGAL::parameters::default_values(),
                  const NPB& np_b = CGAL::parameters::default_values())
-    : traits_(internal::solver_traits_from<SolverTraits>(np_a))
   {
     const Merge_settings settings =
       CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np_a, internal_np::merge_settings), Merge_settings());
-    internal::check_merge_settings(settings);
+    check_merge_settings(settings);
     settings_ = settings;
-    m_.settings = settings;
-    int ua = -1, va = -1, ub = -1, vb = -1;
-    read_part(a, a_border, np_a, "mesh A", m_.A, ua, va);
-    read_part(b, b_border, np_b, "mesh B", m_.B, ub, vb);
+    internal::Merge_input in;
+    int ua = -1, va = -1;
+    read_part(a, a_border, np_a, "mesh A", in.A, ua, va);
+    read_part(b, b_border, np_b, "mesh B", in.B, in.ub, in.vb);
     // The borders checked in the caller's numbering (so that errors name
     // the caller's vertices), then both parts numbered by position: the
     // result does not depend on the caller's numbering.
-    internal::choose_border(m_.A, ua, va);
-    if(!cutting(settings)) internal::choose_border(m_.B, ub, vb);
+    const bool cutting = internal::Merge_core<SolverTraits>::cutting(settings);
+    internal::choose_border(in.A, ua, va);
+    if(!cutting) internal::choose_border(in.B, in.ub, in.vb);
     for(int side = 0; side < 2; ++side)
     {
-      input_index_[side] = internal::number_by_position(side == 0 ? m_.A : m_.B);
-      for(int* v : side == 0 ? std::array<int*, 2>{&ua, &va} : std::array<int*, 2>{&ub, &vb})
+      input_index_[side] = internal::number_by_position(side == 0 ? in.A : in.B);
+      for(int* v : side == 0 ? std::array<int*, 2>{&ua, &va} : std::array<int*, 2>{&in.ub, &in.vb})
         if(*v >= 0) *v = input_index_[side][std::size_t(*v)];
     }
-    normalize();
-    build(ua, va, ub, vb);
+    in.LA = internal::choose_border(in.A, ua, va);
+    if(const int w = internal::vertex_outside_component(in.A, in.LA.front()); w >= 0)
+      throw Invalid_input("mesh A: vertex " + std::to_string(in.A.user(w)) + " is not connected to the chosen border");
+    if(!cutting && settings.correspondence == Seam_correspondence::Key_pairs)
+      for(const auto& k : settings.key_pairs)
+      {
+        if(k.first >= std::size_t(in.A.X.rows()))
+          throw Invalid_input("key pairs: vertex " + std::to_string(k.first) + " is not a vertex of mesh A");
+        if(k.second >= std::size_t(in.B.X.rows()))
+          throw Invalid_input("key pairs: vertex " + std::to_string(k.second) + " is not a vertex of mesh B");
+        in.keys.emplace_back(input_index_[0][k.first], input_index_[1][k.second]);
+      }
+    core_ = std::make_unique<internal::Merge_core<SolverTraits>>(std::move(in), settings,
+                                                                 internal::solver_traits_from<SolverTraits>(np_a));
   }
 
   /// Not a constructor: settings are a named parameter of `np_a`. A call
@@ -165,10 +161,10 @@ public:
   void set_weight(double w)
   {
     if(!(w >= 0.0 && w <= 1.0)) throw Invalid_input("merge: the weight must be in [0, 1], got " + std::to_string(w));
-    m_.weight = w;
+    core_->set_weight(w);
   }
   /// The seam weight in use.
-  double weight() const { return m_.weight; }
+  double weight() const { return core_->weight(); }
 
   /// The merged positions (one row per vertex of `triangles()`), writing
   /// nothing; updates `report()` (folded, unfolded and smoothed faces,
@@ -177,41 +173,7 @@ public:
   /// (plus the unfolding and the seam smoothing), and a factorization
   /// where the placed seam turns back (`Merge_report::seam_ears`).
   /// \throws Solver_failure if a solve fails
-  Point_matrix compute()
-  {
-    Eigen::MatrixXd x0 = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
-    const std::size_t S = m_.seam.size();
-    for(std::size_t s = 0; s < S; ++s)
-      x0.row(Eigen::Index(s)) = ((1.0 - m_.weight) * m_.seam[s].rest[0] + m_.weight * m_.seam[s].on_b).transpose();
-    for(std::size_t v = S; v < m_.n; ++v) x0.row(Eigen::Index(v)) = m_.rest_guess.row(Eigen::Index(v));
-    use(base_);
-    Eigen::MatrixXd x = x0;
-    internal::Unfolding_outcome u = solve(base_, x);
-    m_.report.seam_ears = 0;
-    // Where the placed seam turns back on itself (very different jagged
-    // borders), a face on it folds whatever its free corner does: ears of
-    // that part take the turn, for this weight (a factorization of its own).
-    for(int round = 0; round < 3 && m_.settings.unfold && u.folded_after > 0; ++round)
-    {
-      const std::size_t ears = internal::add_turn_ears(m_, x, u.folded, facing_);
-      if(ears == 0) break;
-      m_.report.seam_ears += ears;
-      variant_ = std::make_unique<System>();
-      make_system(*variant_);
-      current_ = variant_.get(); // m_ holds its faces already
-      x = x0;
-      const std::size_t before = u.folded_before;
-      u = solve(*variant_, x);
-      u.folded_before = before;
-    }
-    m_.report.folded_before_unfolding = u.folded_before;
-    m_.report.flipped_faces = u.folded_after;
-    m_.report.unfolded_vertices = u.moved;
-    Point_matrix X = x;
-    if(m_.settings.seam_smoothing_rings > 0) X = smooth_seam(X);
-    m_.report.weight = m_.weight;
-    return placed(X);
-  }
+  Point_matrix compute() { return core_->compute(); }
 
   /// Computes the merge and writes it into `out` (emptied first, its
   /// property maps kept), a model of `MutableFaceGraph`, through the named
@@ -222,21 +184,23 @@ public:
   Merge_report write(OutputMesh& out, const NPOut& np_out = CGAL::parameters::default_values())
   {
     const Point_matrix X = compute();
+    const std::vector<Triangle>& faces = triangles();
+    const std::size_t n = std::size_t(X.rows());
     // vertices on no face (the middle of a removed pocket) are dropped
-    std::vector<long> id(m_.n, -1);
-    for(const Triangle& t : m_.faces)
+    std::vector<long> id(n, -1);
+    for(const Triangle& t : faces)
       for(int c = 0; c < 3; ++c) id[std::size_t(t[c])] = 0;
     std::vector<Eigen::Vector3d> points;
-    points.reserve(m_.n);
-    for(std::size_t v = 0; v < m_.n; ++v)
+    points.reserve(n);
+    for(std::size_t v = 0; v < n; ++v)
       if(id[v] == 0)
       {
         id[v] = long(points.size());
         points.push_back(X.row(Eigen::Index(v)).transpose());
       }
     std::vector<std::vector<std::size_t>> polygons;
-    polygons.reserve(m_.faces.size());
-    for(const Triangle& t : m_.faces)
+    polygons.reserve(faces.size());
+    for(const Triangle& t : faces)
       polygons.push_back({std::size_t(id[std::size_t(t[0])]), std::size_t(id[std::size_t(t[1])]),
                           std::size_t(id[std::size_t(t[2])])});
     if(!CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
@@ -262,33 +226,23 @@ public:
   /// `write()` leaves such vertices out, so its vertex numbering can differ.
   /// The stitching of the last `compute()` (its seam ears; the same
   /// vertices and number of faces at every weight).
-  const std::vector<Triangle>& triangles() const { return m_.faces; }
+  const std::vector<Triangle>& triangles() const { return core_->stitching().faces; }
   /// 0 for a face from mesh A, 1 from mesh B.
-  const std::vector<int>& face_parts() const { return m_.face_part; }
+  const std::vector<int>& face_parts() const { return core_->stitching().face_part; }
   /// The merged vertex of vertex `v` of mesh A (`part` 0, input indices) or
   /// of mesh B after any cut (`part` 1); -1 if the cut removed it.
   int merged_vertex(int part, std::size_t v) const
   {
     const std::size_t w = std::size_t(input_index_[part != 0].at(v));
-    return part == 0 ? m_.map[0].at(w) : b_input_map(w);
+    return part == 0 ? core_->stitching().map[0].at(w) : core_->b_merged(w);
   }
   /// Rest positions of the merged vertices in their own part (for a seam
   /// vertex, on boundary A), one row per vertex.
-  Point_matrix rest_points() const { return placed(m_.rest_guess); }
+  Point_matrix rest_points() const { return core_->rest_points(); }
   /// The seam's vertices' positions on boundary A (`part` 0) or B (1).
-  Point_matrix seam_points(int part) const
-  {
-    Point_matrix P(Eigen::Index(m_.seam.size()), 3);
-    for(std::size_t s = 0; s < m_.seam.size(); ++s) P.row(Eigen::Index(s)) = m_.seam[s].rest[part != 0].transpose();
-    return placed(P);
-  }
+  Point_matrix seam_points(int part) const { return core_->seam_points(part); }
   /// What the construction and the last `compute()` did (lengths in mesh units).
-  Merge_report report() const
-  {
-    Merge_report r = m_.report;
-    r.max_seam_gap *= unit_;
-    return r;
-  }
+  Merge_report report() const { return core_->report(); }
   /// The settings in use.
   const Merge_settings& settings() const { return settings_; }
 
@@ -310,192 +264,9 @@ private:
     }
   }
 
-  // The merge runs on both parts moved to their common bounding box's
-  // centre and divided by its diagonal: every tolerance of the
-  // correspondence, the cut, the stitching and the unfolding then sees the
-  // same numbers (to rounding) at any scale and position, and the results
-  // are the normalized ones placed back.
-  void normalize()
-  {
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for(const internal::Merge_part* p : {&m_.A, &m_.B})
-      for(Eigen::Index i = 0; i < p->X.rows(); ++i)
-      {
-        lo = lo.cwiseMin(p->X.row(i).transpose());
-        hi = hi.cwiseMax(p->X.row(i).transpose());
-      }
-    const double diagonal = (hi - lo).norm();
-    if(!(diagonal > 0.0) || !std::isfinite(diagonal)) return;
-    origin_ = 0.5 * (lo + hi);
-    unit_ = diagonal;
-    for(internal::Merge_part* p : {&m_.A, &m_.B})
-      p->X = ((p->X.rowwise() - origin_.transpose()) / unit_).eval();
-    m_.settings.axis_point = (m_.settings.axis_point - origin_) / unit_;
-    Propagation_settings& prop = m_.settings.propagation;
-    if(prop.influence_radius > 0.0 && std::isfinite(prop.influence_radius)) prop.influence_radius /= unit_;
-    if(prop.sigma_d > 0.0) prop.sigma_d /= unit_;
-  }
-
-  // Positions of the normalized merge in mesh units.
-  Point_matrix placed(const Point_matrix& X) const
-  {
-    return ((X * unit_).rowwise() + origin_.transpose()).eval();
-  }
-
-  // Mesh B's vertex v (numbered by position) in the merged mesh.
-  int b_input_map(std::size_t v) const
-  {
-    const int w = m_.b_cut_index.empty() ? int(v) : m_.b_cut_index.at(v);
-    return w < 0 ? -1 : m_.map[1].at(std::size_t(w));
-  }
-
-  static bool cutting(const Merge_settings& s)
-  {
-    return s.correspondence == Seam_correspondence::Projection ||
-           s.correspondence == Seam_correspondence::Cylindrical_mapping;
-  }
-
-  void build(int ua, int va, int ub, int vb)
-  {
-    m_.LA = internal::choose_border(m_.A, ua, va);
-    if(const int w = internal::vertex_outside_component(m_.A, m_.LA.front()); w >= 0)
-      throw Invalid_input("mesh A: vertex " + std::to_string(m_.A.user(w)) + " is not connected to the chosen border");
-    m_.report.boundary_a_vertices = m_.LA.size();
-    const bool cutting = Poisson_merger::cutting(m_.settings);
-    m_.weight = m_.settings.weight >= 0.0 ? m_.settings.weight : (cutting ? 1.0 : 0.5);
-
-    std::vector<std::pair<int, int>> keys; // (vertex of A, vertex of B)
-    if(cutting) keys = internal::cut_b(m_);
-    else if(m_.settings.correspondence == Seam_correspondence::Key_pairs)
-      for(const auto& k : m_.settings.key_pairs)
-      {
-        if(k.first >= std::size_t(m_.A.X.rows()))
-          throw Invalid_input("key pairs: vertex " + std::to_string(k.first) + " is not a vertex of mesh A");
-        if(k.second >= std::size_t(m_.B.X.rows()))
-          throw Invalid_input("key pairs: vertex " + std::to_string(k.second) + " is not a vertex of mesh B");
-        keys.emplace_back(input_index_[0][k.first], input_index_[1][k.second]);
-      }
-    const std::vector<int> LB =
-      cutting ? internal::border_through(m_.B, keys.front().second) : internal::choose_border(m_.B, ub, vb);
-    if(const int w = internal::vertex_outside_component(m_.B, LB.front()); w >= 0)
-      throw Invalid_input("mesh B: vertex " + std::to_string(m_.B.user(w)) + " is not connected to the chosen border");
-    m_.report.boundary_b_vertices = LB.size();
-    if(m_.LA.size() < 3 || LB.size() < 3) throw Invalid_input("merge: a boundary has fewer than 3 vertices");
-
-    internal::correspond(m_, keys, LB);
-    internal::build_seam(m_);
-    internal::stitch(m_);
-    if(m_.faces.empty())
-      throw Invalid_input("merge: the stitched mesh has no face (each mesh is no more than its boundary); "
-                          "nothing to merge");
-    fields_.build(m_, traits_);
-    // The matrix depends only on the connectivity: factored once, here.
-    make_system(base_);
-    m_.report.solver = base_.solver->solver_description();
-  }
-
-  // One connectivity of the merged mesh and what is built on it.
-  struct System
-  {
-    std::vector<int> face_part; // (the faces are ops->faces())
-    std::vector<Eigen::Matrix3d> corners;
-    std::unique_ptr<Discrete_operators> ops;
-    std::unique_ptr<Face_map_guidance> guidance;
-    std::unique_ptr<Poisson_solver<SolverTraits>> solver;
-    std::unique_ptr<internal::Unfolding<>> unfolding;
-    std::vector<std::vector<int>> neighbours; // faces across each face's edges (built on first need)
-  };
-
-  // The system of the current faces of m_ (factored).
-  void make_system(System& sys)
-  {
-    sys.face_part = m_.face_part;
-    sys.corners = m_.corners;
-    sys.ops = std::make_unique<Discrete_operators>(m_.n, m_.faces, m_.corners);
-    sys.guidance = std::make_unique<Face_map_guidance>(*sys.ops); // the corners are the domain
-    std::vector<bool> constrained(m_.n, false);
-    for(std::size_t s = 0; s < m_.seam.size(); ++s) constrained[s] = true;
-    sys.solver = std::make_unique<Poisson_solver<SolverTraits>>(*sys.ops, constrained, traits_);
-    sys.unfolding = std::make_unique<internal::Unfolding<>>(m_.n, sys.ops->faces(), constrained);
-    ++m_.report.factorizations;
-  }
-
-  // The faces of `sys` become the merged mesh's.
-  void use(const System& sys)
-  {
-    if(current_ == &sys) return;
-    m_.faces = sys.ops->faces();
-    m_.face_part = sys.face_part;
-    m_.corners = sys.corners;
-    current_ = &sys;
-  }
-
-  // The Poisson solve on `sys` from the placed seam in `x` (the result in
-  // `x`), then the unfolding. Each face should face the way its map turns
-  // its rest normal; a face with its three corners on the seam, the way its
-  // neighbours do (its rest shape is a sliver of its part's border).
-  internal::Unfolding_outcome solve(System& sys, Eigen::MatrixXd& x)
-  {
-    const std::vector<Eigen::Matrix3d> maps = fields_.face_maps(m_, x);
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(m_.n), 3);
-    sys.guidance->add_divergence([&](std::size_t f) -> const Eigen::Matrix3d& { return maps[f]; }, rhs);
-    sys.solver->solve(rhs, x);
-    const std::vector<Triangle>& faces = sys.ops->faces();
-    const std::size_t S = m_.seam.size(), nf = faces.size();
-    std::vector<Eigen::Vector3d>& facing = facing_;
-    facing.assign(nf, Eigen::Vector3d::Zero());
-    auto on_seam = [&](std::size_t f) {
-      const Triangle& t = faces[f];
-      return std::size_t(t[0]) < S && std::size_t(t[1]) < S && std::size_t(t[2]) < S;
-    };
-    for(std::size_t f = 0; f < nf; ++f)
-      if(sys.ops->area(f) > 0.0 && !on_seam(f)) facing[f] = (maps[f] * sys.ops->normal(f)).normalized();
-    for(std::size_t f = 0; f < nf; ++f)
-      if(on_seam(f))
-      {
-        if(sys.neighbours.empty()) sys.neighbours = face_adjacency(faces); // on first need
-        for(int g : sys.neighbours[f])
-          if(!on_seam(std::size_t(g))) facing[f] += facing[std::size_t(g)];
-      }
-    if(m_.settings.unfold) return sys.unfolding->run(x, facing);
-    internal::Unfolding_outcome u;
-    u.folded = sys.unfolding->folded_faces(x, facing);
-    u.folded_before = u.folded_after = u.folded.size();
-    return u;
-  }
-
-  // Gaussian normal filtering of the faces near the seam, the rest held.
-  Point_matrix smooth_seam(const Point_matrix& X)
-  {
-    const std::vector<int> depth = internal::seam_depths(m_, m_.settings.seam_smoothing_rings - 1);
-    std::vector<char> region(m_.faces.size(), 0);
-    for(std::size_t f = 0; f < m_.faces.size(); ++f)
-    {
-      const Triangle& t = m_.faces[f];
-      region[f] = depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 || depth[std::size_t(t[2])] >= 0;
-    }
-    Normal_filter_settings fs;
-    fs.filter = std::make_shared<Gaussian_normal_filter>();
-    fs.face_map = Face_map::Rotation; // as measured in doc/merging.md
-    fs.iterations = m_.settings.seam_smoothing_iterations;
-    fs.anchoring = Anchoring::Constrained;
-    m_.report.smoothed_faces = std::size_t(std::count(region.begin(), region.end(), 1));
-    const internal::Normal_filter_core<SolverTraits> filter(X, m_.faces, std::move(region),
-                                                            std::vector<bool>(m_.n, false), fs, traits_);
-    return filter.run();
-  }
-
-  internal::Merge_data m_;
   std::array<std::vector<int>, 2> input_index_; // per part: the index by position of each of the caller's vertices
-  SolverTraits traits_;
-  internal::Seam_fields<SolverTraits> fields_;
-  Merge_settings settings_;                          // as given (m_.settings: normalized)
-  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero(); // normalize()
-  double unit_ = 1.0;
-  System base_;                     // the stitching of the construction
-  std::unique_ptr<System> variant_; // with the last weight's turn ears
-  const System* current_ = &base_;  // whose faces m_ holds
-  std::vector<Eigen::Vector3d> facing_; // of the last solve, per face
+  Merge_settings settings_;                      // as given
+  std::unique_ptr<internal::Merge_core<SolverTraits>> core_;
 };
 
 /// \ingroup PkgPoissonMeshEditingMerging

@@ -9,7 +9,8 @@
 // loops get seam parameters in [0, 1) from the keys (correspond).
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/merge_steps.h>
+#include <Poisson_mesh_editing/merge_settings.h>
 #include <Poisson_mesh_editing/internal/merging/exact_cut.h>
 #include <Poisson_mesh_editing/internal/merging/line_casting.h>
 #include <Poisson_mesh_editing/internal/merging/seam_tools.h>
@@ -28,31 +29,32 @@
 namespace Poisson_mesh_editing {
 namespace internal {
 
-// Projection / cylindrical mapping: cast boundary A onto B, cut B there;
-// the landing vertices become key pairs.
+// Projection / cylindrical mapping: cast boundary A (loop LA of A) onto B,
+// cut B there; the landing vertices become key pairs.
 template <class = void>
-inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
+inline Cut cut_b(const Merge_part& A, const std::vector<int>& LA, Merge_part B, const Merge_settings& settings)
 {
-  const std::size_t m = mg.LA.size();
+  Cut cut;
+  const std::size_t m = LA.size();
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for(int v : mg.LA) c += mg.A.X.row(v).transpose();
+  for(int v : LA) c += A.X.row(v).transpose();
   c /= double(m);
   std::vector<Eigen::Vector3d> origin(m), dir(m);
   std::vector<double> prefer(m, 0.0);
   double min_s = -std::numeric_limits<double>::infinity();
   Eigen::Vector3d centre_o, centre_d;
   double centre_prefer = 0.0;
-  const Line_caster caster(mg.B);
-  if(mg.settings.correspondence == Seam_correspondence::Projection)
+  const Line_caster caster(B);
+  if(settings.correspondence == Seam_correspondence::Projection)
   {
-    const Eigen::Vector3d d = mg.settings.direction.normalized();
-    for(std::size_t i = 0; i < m; ++i) { origin[i] = mg.A.X.row(mg.LA[i]).transpose(); dir[i] = d; }
+    const Eigen::Vector3d d = settings.direction.normalized();
+    for(std::size_t i = 0; i < m; ++i) { origin[i] = A.X.row(LA[i]).transpose(); dir[i] = d; }
     centre_o = c;
     centre_d = d;
   }
   else
   {
-    const Eigen::Vector3d ax = mg.settings.axis_direction.normalized(), o = mg.settings.axis_point;
+    const Eigen::Vector3d ax = settings.axis_direction.normalized(), o = settings.axis_point;
     Eigen::Vector3d er = (c - o) - (c - o).dot(ax) * ax;
     if(!(er.norm() > 0.0)) throw Invalid_input("merge: boundary A's centre lies on the cylinder axis");
     er.normalize();
@@ -66,7 +68,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
     // Boundary A on its mean plane (Newell normal), axes along the cylinder.
     Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
     for(std::size_t i = 0; i < m; ++i)
-      nrm += (mg.A.X.row(mg.LA[i]).transpose() - c).cross(mg.A.X.row(mg.LA[(i + 1) % m]).transpose() - c);
+      nrm += (A.X.row(LA[i]).transpose() - c).cross(A.X.row(LA[(i + 1) % m]).transpose() - c);
     Eigen::Vector3d ev = ax - ax.dot(nrm.normalized()) * nrm.normalized();
     if(!(nrm.norm() > 0.0) || !(ev.norm() > 1e-9))
       throw Invalid_input("merge: boundary A's mean plane is perpendicular to the cylinder axis");
@@ -75,7 +77,7 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
     if(eu.dot(et) < 0.0) eu = -eu;
     for(std::size_t i = 0; i < m; ++i)
     {
-      const Eigen::Vector3d q = mg.A.X.row(mg.LA[i]).transpose() - c;
+      const Eigen::Vector3d q = A.X.row(LA[i]).transpose() - c;
       const double theta = q.dot(eu) / r0, h = h0 + q.dot(ev);
       origin[i] = o + h * ax;
       dir[i] = std::cos(theta) * er + std::sin(theta) * et;
@@ -85,44 +87,46 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
     centre_d = er;
     centre_prefer = r0;
   }
-  mg.landing = Point_matrix::Zero(mg.A.X.rows(), 3);
+  cut.landing = Point_matrix::Zero(A.X.rows(), 3);
   std::vector<Line_hit> hits(m);
   for(std::size_t i = 0; i < m; ++i)
   {
     hits[i] = caster.cast(origin[i], dir[i], prefer[i], min_s);
     if(hits[i].face < 0)
-      throw Invalid_input("merge: the line from boundary vertex " + std::to_string(mg.A.user(mg.LA[i])) +
+      throw Invalid_input("merge: the line from boundary vertex " + std::to_string(A.user(LA[i])) +
                           " of mesh A misses mesh B");
-    mg.landing.row(mg.LA[i]) = hits[i].point.transpose();
+    cut.landing.row(LA[i]) = hits[i].point.transpose();
   }
-  if(mg.settings.exact_cut)
+  if(settings.exact_cut)
   {
     // B's faces split along the landing curve; B's border is then that curve.
     Refined_part r;
-    if(Exact_cutter<>::refine(mg.B, origin, dir, hits, mg.settings.cut_snap, r))
+    if(Exact_cutter<>::refine(B, origin, dir, hits, settings.cut_snap, r))
     {
       const Line_hit hc = Line_caster(r.part).cast(centre_o, centre_d, centre_prefer, min_s);
       if(hc.face >= 0)
       {
-        mg.B = std::move(r.part);
+        B = std::move(r.part);
         std::vector<int> cut_index;
-        mg.report.cut_faces = cut_along(mg.B, r.cycle, hc.face, cut_index);
-        mg.b_cut_index.assign(r.old_to_new.size(), -1);
-        for(std::size_t v = 0; v < r.old_to_new.size(); ++v) mg.b_cut_index[v] = cut_index[std::size_t(r.old_to_new[v])];
+        cut.cut_faces = cut_along(B, r.cycle, hc.face, cut_index);
+        cut.b_cut_index.assign(r.old_to_new.size(), -1);
+        for(std::size_t v = 0; v < r.old_to_new.size(); ++v) cut.b_cut_index[v] = cut_index[std::size_t(r.old_to_new[v])];
         std::vector<std::pair<int, int>> keys;
-        std::vector<char> used(std::size_t(mg.B.X.rows()), 0);
+        std::vector<char> used(std::size_t(B.X.rows()), 0);
         for(std::size_t i = 0; i < m; ++i)
         {
           const int w = cut_index[std::size_t(r.landing[i])];
           if(w < 0 || used[std::size_t(w)]) continue;
           used[std::size_t(w)] = 1;
-          keys.emplace_back(mg.LA[i], w);
+          keys.emplace_back(LA[i], w);
         }
-        mg.landing.resize(0, 3);
-        mg.report.exact_cut = true;
-        mg.report.cut_snapped = r.snapped;
+        cut.landing.resize(0, 3);
+        cut.exact = true;
+        cut.snapped = r.snapped;
         if(keys.empty()) throw Invalid_input("merge: no vertex of boundary A lands on the cut's border");
-        return keys;
+        cut.keys = std::move(keys);
+        cut.b = std::move(B);
+        return cut;
       }
     }
   }
@@ -132,61 +136,66 @@ inline std::vector<std::pair<int, int>> cut_b(Merge_data& mg)
   for(std::size_t i = 0; i < m; ++i)
   {
     const Line_hit& h = hits[i];
-    int best = mg.B.F[std::size_t(h.face)][0];
+    int best = B.F[std::size_t(h.face)][0];
     for(int k = 1; k < 3; ++k)
     {
-      const int w = mg.B.F[std::size_t(h.face)][k];
-      if((mg.B.X.row(w).transpose() - h.point).norm() < (mg.B.X.row(best).transpose() - h.point).norm()) best = w;
+      const int w = B.F[std::size_t(h.face)][k];
+      if((B.X.row(w).transpose() - h.point).norm() < (B.X.row(best).transpose() - h.point).norm()) best = w;
     }
     if(!snapped.empty() && snapped.back() == best) continue;
     snapped.push_back(best);
-    source.push_back(mg.LA[i]);
+    source.push_back(LA[i]);
   }
   while(snapped.size() > 1 && snapped.back() == snapped.front()) { snapped.pop_back(); source.pop_back(); }
   const Line_hit hc = caster.cast(centre_o, centre_d, centre_prefer, min_s);
   if(hc.face < 0) throw Invalid_input("merge: the line from boundary A's centre misses mesh B");
-  const std::vector<int> cycle = closed_simple_path(mg.B, snapped);
+  const std::vector<int> cycle = closed_simple_path(B, snapped);
   if(cycle.size() < 3)
     throw Invalid_input("merge: boundary A lands on fewer than 3 vertices of mesh B (" + std::to_string(cycle.size()) + ")");
-  std::vector<char> on(std::size_t(mg.B.X.rows()), 0);
+  std::vector<char> on(std::size_t(B.X.rows()), 0);
   for(int v : cycle) on[std::size_t(v)] = 1;
-  mg.report.cut_faces = cut_along(mg.B, cycle, hc.face, mg.b_cut_index);
+  cut.cut_faces = cut_along(B, cycle, hc.face, cut.b_cut_index);
   std::vector<std::pair<int, int>> keys;
-  std::vector<char> used(std::size_t(mg.B.X.rows()), 0);
+  std::vector<char> used(std::size_t(B.X.rows()), 0);
   for(std::size_t k = 0; k < snapped.size(); ++k)
   {
     if(!on[std::size_t(snapped[k])]) continue;
-    const int w = mg.b_cut_index[std::size_t(snapped[k])];
+    const int w = cut.b_cut_index[std::size_t(snapped[k])];
     if(w < 0 || used[std::size_t(w)]) continue;
     used[std::size_t(w)] = 1;
     keys.emplace_back(source[k], w);
   }
   if(keys.empty()) throw Invalid_input("merge: no vertex of boundary A lands on the cut's border");
-  return keys;
+  cut.keys = std::move(keys);
+  cut.b = std::move(B);
+  return cut;
 }
 
-// Seam parameters of both loops: mg.LA and mg.LB (B aligned: its order runs
-// against its own border, so that the stitched faces agree), both
-// starting at the first key at t = 0.
+// Seam parameters of both loops: loop LA of A and B's border (B aligned: its
+// order runs against its own border, so that the stitched faces agree),
+// both starting at the first key at t = 0. `reorient`: B's faces may be
+// reversed (else a correspondence that needs it is refused).
 template <class = void>
-inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, std::vector<int> border_b)
+inline Correspondence correspond(const Merge_part& A, const std::vector<int>& LA, const Merge_part& B,
+                                 const std::vector<int>& border_b, std::vector<std::pair<int, int>> keys, bool reorient)
 {
-  const std::size_t na = mg.LA.size(), nb = border_b.size();
-  std::vector<int> pos_a(std::size_t(mg.A.X.rows()), -1), pos_b(std::size_t(mg.B.X.rows()), -1);
-  for(std::size_t i = 0; i < na; ++i) pos_a[std::size_t(mg.LA[i])] = int(i);
+  Correspondence result;
+  const std::size_t na = LA.size(), nb = border_b.size();
+  std::vector<int> pos_a(std::size_t(A.X.rows()), -1), pos_b(std::size_t(B.X.rows()), -1);
+  for(std::size_t i = 0; i < na; ++i) pos_a[std::size_t(LA[i])] = int(i);
   for(std::size_t j = 0; j < nb; ++j) pos_b[std::size_t(border_b[j])] = int(j);
   // direction: +1 = B runs with its own border (needs reversing its faces)
   int direction = 0;
   if(keys.empty())
   {
     // automatic: a single key chosen by the best arc-length alignment
-    const std::vector<double> ta = loop_parameters(mg.A.X, mg.LA, {0}, loop_smoothing(na));
+    const std::vector<double> ta = loop_parameters(A.X, LA, {0}, loop_smoothing(na));
     double best = std::numeric_limits<double>::infinity();
     for(int dir : {-1, 1})
     {
       std::vector<int> order(nb);
       for(std::size_t j = 0; j < nb; ++j) order[j] = border_b[dir > 0 ? j : (nb - j) % nb];
-      const std::vector<double> tb0 = loop_parameters(mg.B.X, order, {0}, loop_smoothing(nb));
+      const std::vector<double> tb0 = loop_parameters(B.X, order, {0}, loop_smoothing(nb));
       for(std::size_t j = 0; j < nb; ++j)
       {
         // start at order[j]: shift parameters
@@ -198,8 +207,8 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
           double u = tb0[(j + k) % nb] - tb0[j];
           tb[k] = u < 0.0 ? u + 1.0 : u;
         }
-        const double cost = alignment_cost(mg.A.X, mg.LA, ta, mg.B.X, rotated, tb);
-        if(cost < best) { best = cost; direction = dir; keys.assign(1, {mg.LA[0], rotated[0]}); }
+        const double cost = alignment_cost(A.X, LA, ta, B.X, rotated, tb);
+        if(cost < best) { best = cost; direction = dir; keys.assign(1, {LA[0], rotated[0]}); }
       }
     }
   }
@@ -208,23 +217,23 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
   for(const auto& k : keys)
   {
     if(pos_a[std::size_t(k.first)] < 0)
-      throw Invalid_input("key pairs: vertex " + std::to_string(mg.A.user(k.first)) + " of mesh A is not on boundary A");
+      throw Invalid_input("key pairs: vertex " + std::to_string(A.user(k.first)) + " of mesh A is not on boundary A");
     if(pos_b[std::size_t(k.second)] < 0)
-      throw Invalid_input("key pairs: vertex " + std::to_string(mg.B.user(k.second)) + " of mesh B is not on boundary B");
+      throw Invalid_input("key pairs: vertex " + std::to_string(B.user(k.second)) + " of mesh B is not on boundary B");
   }
   std::sort(keys.begin(), keys.end(), [&](const auto& x, const auto& y) {
     return pos_a[std::size_t(x.first)] < pos_a[std::size_t(y.first)];
   });
   for(std::size_t k = 1; k < keys.size(); ++k)
     if(keys[k].first == keys[k - 1].first)
-      throw Invalid_input("key pairs: vertex " + std::to_string(mg.A.user(keys[k].first)) + " of mesh A is in two pairs");
+      throw Invalid_input("key pairs: vertex " + std::to_string(A.user(keys[k].first)) + " of mesh A is in two pairs");
   {
     std::vector<int> bs;
     for(const auto& k : keys) bs.push_back(k.second);
     std::sort(bs.begin(), bs.end());
     for(std::size_t k = 1; k < bs.size(); ++k)
       if(bs[k] == bs[k - 1])
-        throw Invalid_input("key pairs: vertex " + std::to_string(mg.B.user(bs[k])) + " of mesh B is in two pairs");
+        throw Invalid_input("key pairs: vertex " + std::to_string(B.user(bs[k])) + " of mesh B is in two pairs");
   }
   const std::size_t K = keys.size();
   if(direction == 0 && K >= 3)
@@ -253,10 +262,10 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
       {
         const int d = (pos_b[std::size_t(keys[k + 1].second)] - pos_b[std::size_t(keys[k].second)] + int(nb)) % int(nb);
         if((2 * d < int(nb)) != (up >= 0))
-          throw Invalid_input("key pairs out of order: pair (" + std::to_string(mg.A.user(keys[k + 1].first)) + ", " +
-                              std::to_string(mg.B.user(keys[k + 1].second)) +
-                              ") goes back along boundary B after pair (" + std::to_string(mg.A.user(keys[k].first)) +
-                              ", " + std::to_string(mg.B.user(keys[k].second)) + ")");
+          throw Invalid_input("key pairs out of order: pair (" + std::to_string(A.user(keys[k + 1].first)) + ", " +
+                              std::to_string(B.user(keys[k + 1].second)) +
+                              ") goes back along boundary B after pair (" + std::to_string(A.user(keys[k].first)) +
+                              ", " + std::to_string(B.user(keys[k].second)) + ")");
       }
       throw Invalid_input("key pairs out of order: the B vertices turn around boundary B more than once");
     }
@@ -265,18 +274,18 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
     // loops rotated to start at the first key
     const int a0 = pos_a[std::size_t(keys[0].first)];
     std::vector<int> la(na);
-    for(std::size_t i = 0; i < na; ++i) la[i] = mg.LA[(std::size_t(a0) + i) % na];
+    for(std::size_t i = 0; i < na; ++i) la[i] = LA[(std::size_t(a0) + i) % na];
     order.resize(nb);
     const int b0 = pos_b[std::size_t(keys[0].second)];
     for(std::size_t j = 0; j < nb; ++j)
       order[j] = border_b[std::size_t(((b0 + (dir > 0 ? int(j) : -int(j))) % int(nb) + int(nb)) % int(nb))];
     std::vector<int> ka, kb;
-    std::vector<int> at_a(std::size_t(mg.A.X.rows()), -1), at_b(std::size_t(mg.B.X.rows()), -1);
+    std::vector<int> at_a(std::size_t(A.X.rows()), -1), at_b(std::size_t(B.X.rows()), -1);
     for(std::size_t i = 0; i < na; ++i) at_a[std::size_t(la[i])] = int(i);
     for(std::size_t j = 0; j < nb; ++j) at_b[std::size_t(order[j])] = int(j);
     for(const auto& k : keys) { ka.push_back(at_a[std::size_t(k.first)]); kb.push_back(at_b[std::size_t(k.second)]); }
-    ta = loop_parameters(mg.A.X, la, ka, loop_smoothing(na));
-    tb = loop_parameters(mg.B.X, order, kb, loop_smoothing(nb));
+    ta = loop_parameters(A.X, la, ka, loop_smoothing(na));
+    tb = loop_parameters(B.X, order, kb, loop_smoothing(nb));
     return la;
   };
   std::vector<int> order;
@@ -290,24 +299,23 @@ inline void correspond(Merge_data& mg, std::vector<std::pair<int, int>> keys, st
       std::vector<int> o;
       std::vector<double> a, b;
       const std::vector<int> la = params(dir, o, a, b);
-      const double cost = alignment_cost(mg.A.X, la, a, mg.B.X, o, b);
+      const double cost = alignment_cost(A.X, la, a, B.X, o, b);
       if(cost < best) { best = cost; direction = dir; }
     }
   }
-  mg.LA = params(direction, order, ta, tb);
+  result.LA = params(direction, order, ta, tb);
   if(direction > 0)
   {
-    if(!mg.settings.reorient)
+    if(!reorient)
       throw Invalid_input("merge: orientation mismatch: the correspondence runs boundary B the same way as "
                           "boundary A, so mesh B's faces would have to be reversed (reorient is off)");
-    for(Triangle& t : mg.B.F) std::swap(t[1], t[2]);
-    mg.report.reoriented_b = true;
+    result.reverse_b = true;
   }
-  mg.LB = order;
-  mg.tA = ta;
-  mg.tB = tb;
-  mg.key_param.clear();
-  for(std::size_t k = 0; k < K; ++k) mg.key_param.push_back(double(k) / double(K));
+  result.LB = std::move(order);
+  result.tA = std::move(ta);
+  result.tB = std::move(tb);
+  for(std::size_t k = 0; k < K; ++k) result.key_param.push_back(double(k) / double(K));
+  return result;
 }
 
 } // namespace internal

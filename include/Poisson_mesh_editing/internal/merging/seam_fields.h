@@ -11,7 +11,8 @@
 
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/internal/deformation/Condition_propagation.h>
-#include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/merge_steps.h>
+#include <Poisson_mesh_editing/merge_settings.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 
@@ -32,34 +33,40 @@ template <class SolverTraits>
 class Seam_fields
 {
 public:
-  // Each part with its loop as one editable closed curve: its propagation
-  // carries the seam's frame changes inward.
-  void build(const Merge_data& mg, const SolverTraits& traits)
+  // Each part with its loop (of the correspondence) as one editable closed
+  // curve: its propagation carries the seam's frame changes inward. The
+  // seam's frames are those of the stitching `st`.
+  void build(const Merge_part& A, const Merge_part& B, const Correspondence& c, const Stitching& st,
+             const Merge_settings& settings, const SolverTraits& traits)
   {
-    if(mg.settings.mode == Editing_mode::Naive) return;
-    const Merge_part* parts[2] = {&mg.A, &mg.B};
-    const std::vector<int>* loops[2] = {&mg.LA, &mg.LB};
+    naive_ = settings.mode == Editing_mode::Naive;
+    if(naive_) return;
+    surface_frames_ = settings.surface_frames;
+    window_ = std::size_t(std::max(1, int(std::lround(settings.tangent_window * double(st.S())))));
+    const Merge_part* parts[2] = {&A, &B};
+    loops_[0] = c.LA;
+    loops_[1] = c.LB;
     for(int side = 0; side < 2; ++side)
     {
       Part_field& pf = field_[side];
       const Merge_part& p = *parts[side];
       Deformation_settings ds;
-      ds.distances = mg.settings.distances;
+      ds.distances = settings.distances;
       // The seam's changes vary little between neighbouring samples: the
       // eigenvector average (the face maps' too) serves, at less cost.
       ds.averaging = Quaternion_averaging::Order_independent;
       pf.propagation = std::make_unique<Condition_propagation<SolverTraits>>(p.X, p.F, ds, traits);
-      pf.condition = pf.propagation->add(Condition_kind::Editable, *loops[side], Condition_shape::Closed_curve,
-                                         mg.settings.propagation);
+      pf.condition = pf.propagation->add(Condition_kind::Editable, loops_[side], Condition_shape::Closed_curve,
+                                         settings.propagation);
       const Condition_data& d = pf.propagation->condition(pf.condition);
       for(std::size_t k = 0; k < d.vertices.size(); ++k) pf.frames.push_back(d.R[k] * d.F0[k]);
     }
     // the borders' frames and leans depend on the rest shapes only
-    const std::array<std::vector<Eigen::Vector3d>, 2> normals = seam_surface_normals(mg);
+    const std::array<std::vector<Eigen::Vector3d>, 2> normals = seam_surface_normals(st);
     for(int side = 0; side < 2; ++side)
     {
-      border_frames_[side] = curve_frames(mg, side, Eigen::MatrixXd());
-      lean_[side] = leans(mg, border_frames_[side], normals[std::size_t(side)]);
+      border_frames_[side] = curve_frames(st, side, Eigen::MatrixXd());
+      lean_[side] = leans(border_frames_[side], normals[std::size_t(side)]);
     }
   }
 
@@ -70,11 +77,12 @@ public:
   // placed seam's frame is also turned about its tangent: the placed seam
   // leans (1 - w) times A's lean plus w times B's (leans()), and the side
   // turns by the difference from its own lean.
-  void seam_changes(const Merge_data& mg, int side, const Eigen::MatrixXd& x, std::vector<Eigen::Quaterniond>& q, std::vector<double>& s) const
+  void seam_changes(const Stitching& st, double weight, int side, const Eigen::MatrixXd& x,
+                    std::vector<Eigen::Quaterniond>& q, std::vector<double>& s) const
   {
-    const std::size_t S = mg.seam.size();
+    const std::size_t S = st.S();
     const Curve_frames& own = border_frames_[side];
-    const Curve_frames seam = curve_frames(mg, 2, x);
+    const Curve_frames seam = curve_frames(st, 2, x);
     q.assign(S, Eigen::Quaterniond::Identity());
     s.assign(S, 1.0);
     for(std::size_t i = 0; i < S; ++i)
@@ -82,9 +90,9 @@ public:
       const double c0 = own.chord[i], c1 = seam.chord[i];
       if(!(c0 > 0.0) || !(c1 > 0.0)) continue;
       Eigen::Matrix3d F1 = seam.F[i];
-      if(mg.settings.surface_frames)
+      if(surface_frames_)
       {
-        const double twist = (1.0 - mg.weight) * lean_[0][i] + mg.weight * lean_[1][i] - lean_[side][i];
+        const double twist = (1.0 - weight) * lean_[0][i] + weight * lean_[1][i] - lean_[side][i];
         F1 = Eigen::AngleAxisd(twist, F1.col(1)).toRotationMatrix() * F1;
       }
       q[i] = Eigen::Quaterniond(F1 * own.F[i].transpose()).normalized();
@@ -92,12 +100,14 @@ public:
     }
   }
 
-  // Per-face maps s R of the propagated changes (identity in naive mode).
-  std::vector<Eigen::Matrix3d> face_maps(const Merge_data& mg, const Eigen::MatrixXd& x)
+  // Per-face maps s R of the propagated changes (identity in naive mode)
+  // for the faces of `mg` (the stitching built on, or one with other faces
+  // on the same vertices), the seam placed at x (rows 0 .. S-1) by `weight`.
+  std::vector<Eigen::Matrix3d> face_maps(const Stitching& mg, double weight, const Eigen::MatrixXd& x)
   {
     std::vector<Eigen::Matrix3d> maps(mg.faces.size(), Eigen::Matrix3d::Identity());
-    if(mg.settings.mode == Editing_mode::Naive) return maps;
-    const std::size_t S = mg.seam.size();
+    if(naive_) return maps;
+    const std::size_t S = mg.S();
     // per side, the rotation and scale of every merged vertex of that side
     std::vector<Eigen::Quaterniond> vq[2];
     std::vector<double> vs[2];
@@ -105,12 +115,12 @@ public:
     {
       std::vector<Eigen::Quaterniond> sq;
       std::vector<double> ss;
-      seam_changes(mg, side, x, sq, ss);
-      vq[side].assign(mg.n, Eigen::Quaterniond::Identity());
-      vs[side].assign(mg.n, 1.0);
+      seam_changes(mg, weight, side, x, sq, ss);
+      vq[side].assign(mg.n(), Eigen::Quaterniond::Identity());
+      vs[side].assign(mg.n(), 1.0);
       for(std::size_t i = 0; i < S; ++i) { vq[side][i] = sq[i]; vs[side][i] = ss[i]; }
       const Part_field& pf = field_[side];
-      const std::vector<int>& L = side == 0 ? mg.LA : mg.LB;
+      const std::vector<int>& L = loops_[side];
       for(std::size_t k = 0; k < L.size(); ++k)
       {
         const std::size_t seam = std::size_t(mg.map[side][std::size_t(L[k])]);
@@ -169,10 +179,10 @@ private:
     std::vector<double> chord;
   };
 
-  static Curve_frames curve_frames(const Merge_data& mg, int which, const Eigen::MatrixXd& x)
+  Curve_frames curve_frames(const Stitching& mg, int which, const Eigen::MatrixXd& x) const
   {
-    const std::size_t S = mg.seam.size();
-    const std::size_t k = window(mg) % S;
+    const std::size_t S = mg.S();
+    const std::size_t k = window_ % S;
     auto curve = [&](std::size_t i) -> Eigen::Vector3d {
       return which == 2 ? Eigen::Vector3d(x.row(Eigen::Index(i)).transpose()) : mg.seam[i].rest[which];
     };
@@ -198,12 +208,6 @@ private:
     return cf;
   }
 
-  // Seam vertices on each side of a tangent chord.
-  static std::size_t window(const Merge_data& mg)
-  {
-    return std::size_t(std::max(1, int(std::lround(mg.settings.tangent_window * double(mg.seam.size())))));
-  }
-
   // How far a part's surface leans about the seam tangent at each seam
   // vertex, against its mean lean along the whole seam (the angle from the
   // border frame's normal to the surface normal, both orthogonal to the
@@ -212,9 +216,9 @@ private:
   // plane) leans 0 everywhere; a saddle-shaped border leans back and forth.
   // Only how the angle between the two surfaces varies along the seam is
   // followed, never the angle itself.
-  static std::vector<double> leans(const Merge_data& mg, const Curve_frames& border, const std::vector<Eigen::Vector3d>& normals)
+  std::vector<double> leans(const Curve_frames& border, const std::vector<Eigen::Vector3d>& normals) const
   {
-    const std::size_t S = mg.seam.size(), k = window(mg);
+    const std::size_t S = normals.size(), k = window_;
     std::vector<double> phi(S, 0.0);
     std::vector<char> valid(S, 0);
     double sc = 0.0, ss = 0.0;
@@ -253,6 +257,9 @@ private:
     std::size_t condition = 0;
     std::vector<Eigen::Matrix3d> frames; // original frames of the loop vertices
   };
+  bool naive_ = false, surface_frames_ = false;
+  std::size_t window_ = 1;           // seam vertices on each side of a tangent chord
+  std::vector<int> loops_[2];        // each part's loop (its vertices in the part's numbering)
   Part_field field_[2];
   Curve_frames border_frames_[2];     // of border A and border B, at the seam vertices
   std::array<std::vector<double>, 2> lean_; // each part's lean at the seam vertices (leans())

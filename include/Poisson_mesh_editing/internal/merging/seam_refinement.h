@@ -23,7 +23,7 @@
 // where they are, and each new vertex takes its rotation from the vertices
 // it was made from (a Centre).
 
-#include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/merge_steps.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
 
@@ -45,14 +45,13 @@ template <class = void>
 class Seam_refiner
 {
 public:
-  // `rest`: the rest positions of the merged vertices so far (seam vertices
-  // excepted); new vertices are appended to it. The faces of the part with
+  // New vertices are appended to the stitching's rest positions. The faces of the part with
   // a corner within `rings` vertex rings of the seam are refined (the
   // edges to the others stay, as if they were borders).
-  Seam_refiner(Merge_data& mg, std::vector<Eigen::Vector3d>& rest, int side, int rings = 8)
-      : mg_(mg), rest_(rest), side_(side), S_(mg.seam.size()), first_(rest.size())
+  Seam_refiner(Stitching& mg, int side, int rings = 8)
+      : mg_(mg), rest_(mg.rest), side_(side), S_(mg.S()), first_(mg.rest.size())
   {
-    const std::vector<int> depth = ring_depths(rest.size(), mg_.faces, S_, rings);
+    const std::vector<int> depth = ring_depths(rest_.size(), mg_.faces, S_, rings);
     for(std::size_t f = 0; f < mg_.faces.size(); ++f)
     {
       const Triangle& t = mg_.faces[f];
@@ -471,7 +470,7 @@ private:
     }
   }
 
-  Merge_data& mg_;
+  Stitching& mg_;
   std::vector<Eigen::Vector3d>& rest_;
   int side_;
   std::size_t S_, first_;

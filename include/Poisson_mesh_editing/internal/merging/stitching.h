@@ -9,7 +9,7 @@
 // removed; stitch), with each face's rest corners in its own part.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/merging/Merge_data.h>
+#include <Poisson_mesh_editing/internal/merging/merge_steps.h>
 #include <Poisson_mesh_editing/internal/merging/seam_refinement.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
@@ -30,23 +30,26 @@ namespace Poisson_mesh_editing {
 namespace internal {
 
 // The seam: both loops' vertices by parameter, near pairs made one.
+// `landing`: where A's border vertices landed on B (rows of A), or empty;
+// `snap_tolerance`: Merge_settings::snap_tolerance.
 template <class = void>
-inline void build_seam(Merge_data& mg)
+inline Seam build_seam(const Merge_part& A, const Merge_part& B, const Correspondence& c, const Point_matrix& landing,
+                       double snap_tolerance)
 {
+  Seam seam;
   struct Event { double t; int key; int side; int pos; };
   std::vector<Event> ev;
-  const std::size_t na = mg.LA.size(), nb = mg.LB.size();
+  const std::size_t na = c.LA.size(), nb = c.LB.size();
   auto is_key = [&](double t) {
-    return std::binary_search(mg.key_param.begin(), mg.key_param.end(), t) ? 0 : 1;
+    return std::binary_search(c.key_param.begin(), c.key_param.end(), t) ? 0 : 1;
   };
-  for(std::size_t i = 0; i < na; ++i) ev.push_back({mg.tA[i], is_key(mg.tA[i]), 0, int(i)});
-  for(std::size_t j = 0; j < nb; ++j) ev.push_back({mg.tB[j], is_key(mg.tB[j]), 1, int(j)});
+  for(std::size_t i = 0; i < na; ++i) ev.push_back({c.tA[i], is_key(c.tA[i]), 0, int(i)});
+  for(std::size_t j = 0; j < nb; ++j) ev.push_back({c.tB[j], is_key(c.tB[j]), 1, int(j)});
   std::sort(ev.begin(), ev.end(), [](const Event& x, const Event& y) {
     return x.t != y.t ? x.t < y.t : (x.key != y.key ? x.key < y.key : x.side < y.side);
   });
   // snapping distance: a fraction of the mean spacing of the denser loop
-  const double snap = mg.settings.snap_tolerance / double(std::max(na, nb));
-  mg.seam.clear();
+  const double snap = snap_tolerance / double(std::max(na, nb));
   for(std::size_t e = 0; e < ev.size();)
   {
     Seam_vertex s;
@@ -61,28 +64,28 @@ inline void build_seam(Merge_data& mg)
       if(keys || near)
       {
         s.pos[y.side] = y.pos;
-        ++mg.report.snapped_pairs;
+        ++seam.snapped_pairs;
         ++e;
       }
     }
     ++e;
-    mg.seam.push_back(s);
+    seam.vertices.push_back(s);
   }
   // wrap: the last event and the first (the key at t = 0) are paired already.
   double gap = 0.0;
-  for(Seam_vertex& s : mg.seam)
+  for(Seam_vertex& s : seam.vertices)
   {
-    s.rest[0] = s.pos[0] >= 0 ? Eigen::Vector3d(mg.A.X.row(mg.LA[std::size_t(s.pos[0])]).transpose())
-                              : loop_point(mg.A.X, mg.LA, mg.tA, s.t);
-    s.rest[1] = s.pos[1] >= 0 ? Eigen::Vector3d(mg.B.X.row(mg.LB[std::size_t(s.pos[1])]).transpose())
-                              : loop_point(mg.B.X, mg.LB, mg.tB, s.t);
+    s.rest[0] = s.pos[0] >= 0 ? Eigen::Vector3d(A.X.row(c.LA[std::size_t(s.pos[0])]).transpose())
+                              : loop_point(A.X, c.LA, c.tA, s.t);
+    s.rest[1] = s.pos[1] >= 0 ? Eigen::Vector3d(B.X.row(c.LB[std::size_t(s.pos[1])]).transpose())
+                              : loop_point(B.X, c.LB, c.tB, s.t);
     // A cut's border follows B's edges (a staircase under a smooth rim);
     // weight 1 puts the seam on the curve where A's border landed instead.
-    s.on_b = mg.landing.rows() > 0 ? loop_point(mg.landing, mg.LA, mg.tA, s.t) : s.rest[1];
+    s.on_b = landing.rows() > 0 ? loop_point(landing, c.LA, c.tA, s.t) : s.rest[1];
     gap = std::max(gap, (s.rest[0] - s.rest[1]).norm());
   }
-  mg.report.max_seam_gap = gap;
-  mg.report.seam_vertices = mg.seam.size();
+  seam.max_gap = gap;
+  return seam;
 }
 
 // Where both boundaries go around an ear (a face with its three corners
@@ -91,7 +94,7 @@ inline void build_seam(Merge_data& mg)
 // are removed, so the seam takes the short cut; the middle seam vertex is
 // then on no face (write() drops it).
 template <class = void>
-inline void remove_pockets(Merge_data& mg, std::size_t S)
+inline void remove_pockets(Stitching& mg, std::size_t S)
 {
   std::map<std::array<int, 3>, std::vector<std::size_t>> on_seam;
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
@@ -107,17 +110,17 @@ inline void remove_pockets(Merge_data& mg, std::size_t S)
     if(e.second.size() == 2 && mg.face_part[e.second[0]] != mg.face_part[e.second[1]])
     {
       drop[e.second[0]] = drop[e.second[1]] = 1;
-      ++mg.report.pockets_removed;
+      ++mg.pockets_removed;
     }
-  if(mg.report.pockets_removed > 0) remove_faces(mg, drop);
+  if(mg.pockets_removed > 0) remove_faces(mg, drop);
 }
 
 // Each merged vertex's distance in vertex rings from the seam (0 on it),
 // up to `rings`; -1 beyond.
 template <class = void>
-inline std::vector<int> seam_depths(const Merge_data& mg, int rings)
+inline std::vector<int> seam_depths(const Stitching& mg, int rings)
 {
-  return ring_depths(mg.n, mg.faces, mg.seam.size(), rings);
+  return ring_depths(mg.n(), mg.faces, mg.S(), rings);
 }
 
 // The merged faces' edges (undirected) and the up to two faces at each.
@@ -127,7 +130,7 @@ template <class = void>
 inline std::uint64_t undirected_key(int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); }
 
 template <class = void>
-inline Edge_faces edge_faces(const Merge_data& mg)
+inline Edge_faces edge_faces(const Stitching& mg)
 {
   Edge_faces at;
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
@@ -139,14 +142,6 @@ inline Edge_faces edge_faces(const Merge_data& mg)
   return at;
 }
 
-// A merged vertex's rest position in part `side` (seam vertices have one per part).
-template <class = void>
-inline Eigen::Vector3d rest_in(const Merge_data& mg, int side, int v)
-{
-  return std::size_t(v) < mg.seam.size() ? mg.seam[std::size_t(v)].rest[side]
-                                         : Eigen::Vector3d(mg.rest_guess.row(v).transpose());
-}
-
 template <class = void>
 inline Eigen::Vector3d triangle_normal(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
@@ -155,7 +150,7 @@ inline Eigen::Vector3d triangle_normal(const Eigen::Vector3d& a, const Eigen::Ve
 
 // The corner of face f opposite its edge b -> a (-1 if it has no such edge).
 template <class = void>
-inline int opposite_corner(const Merge_data& mg, int f, int a, int b)
+inline int opposite_corner(const Stitching& mg, int f, int a, int b)
 {
   const Triangle& t = mg.faces[std::size_t(f)];
   for(int j = 0; j < 3; ++j)
@@ -177,13 +172,13 @@ inline bool flip_keeps_facing(const Eigen::Vector3d& pa, const Eigen::Vector3d& 
 // Flips edge a -> b of f1 = (a, b, c), shared with f2 = (b, a, d), into
 // f1 = (a, d, c) and f2 = (d, b, c), both of part `side`, with their rest corners anew.
 template <class = void>
-inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, int a, int b, int c, int d,
+inline void flip_edge(Stitching& mg, Edge_faces& at, int side, int f1, int f2, int a, int b, int c, int d,
                       bool count = true)
 {
   mg.faces[std::size_t(f1)] = Triangle{{a, d, c}};
   mg.faces[std::size_t(f2)] = Triangle{{d, b, c}};
   for(int f : {f1, f2})
-    for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = rest_in(mg, side, mg.faces[std::size_t(f)][r]).transpose();
+    for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = mg.rest_in(side, mg.faces[std::size_t(f)][r]).transpose();
   at.erase(undirected_key(a, b));
   at[undirected_key(c, d)] = {{f1, f2}};
   auto move = [&](int u, int v, int from, int to) {
@@ -192,7 +187,7 @@ inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, 
   };
   move(a, d, f2, f1);
   move(b, c, f1, f2);
-  if(count) ++mg.report.seam_flips;
+  if(count) ++mg.seam_flips;
 }
 
 // Edge flips near the seam (ours): the split and fanned faces of both
@@ -204,14 +199,14 @@ inline void flip_edge(Merge_data& mg, Edge_faces& at, int side, int f1, int f2, 
 // 5 at a centre vertex: the flip must not change the part's shape), until no flip helps. The
 // seam and every vertex stay; the flipped faces get their rest corners anew.
 template <class = void>
-inline void flip_near_seam(Merge_data& mg, int rings)
+inline void flip_near_seam(Stitching& mg, int rings)
 {
-  const std::size_t S = mg.seam.size();
+  const std::size_t S = mg.S();
   const std::vector<int> depth = seam_depths(mg, rings);
   const auto key = &undirected_key<>;
   Edge_faces at = edge_faces(mg);
   auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
-  std::vector<char> centre(mg.n, 0);
+  std::vector<char> centre(mg.n(), 0);
   for(const Centre& c : mg.centres) centre[std::size_t(c.vertex)] = 1;
   std::vector<std::uint64_t> queue;
   for(const auto& e : at) queue.push_back(e.first);
@@ -242,8 +237,8 @@ inline void flip_near_seam(Merge_data& mg, int rings)
     if(!(near(a) && near(b) && near(c) && near(d))) continue;
     const bool at_centre = centre[std::size_t(a)] || centre[std::size_t(b)] || centre[std::size_t(c)] || centre[std::size_t(d)];
     if(at.count(key(c, d))) continue;
-    const Eigen::Vector3d pa = rest_in(mg, side, a), pb = rest_in(mg, side, b), pc = rest_in(mg, side, c),
-                          pd = rest_in(mg, side, d);
+    const Eigen::Vector3d pa = mg.rest_in(side, a), pb = mg.rest_in(side, b), pc = mg.rest_in(side, c),
+                          pd = mg.rest_in(side, d);
     const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
     if(!(n1.norm() > 0.0 && n2.norm() > 0.0) || n1.normalized().dot(n2.normalized()) < (at_centre ? centre_coplanar : coplanar)) continue;
     if(!flip_keeps_facing(pa, pb, pc, pd)) continue;
@@ -265,16 +260,16 @@ inline void flip_near_seam(Merge_data& mg, int rings)
 // shape), which leaves two faces with a free corner each. Ears that face the
 // same way on both borders stay (a part cut and merged back keeps its faces).
 template <class = void>
-inline void remove_seam_ears(Merge_data& mg)
+inline void remove_seam_ears(Stitching& mg)
 {
-  const std::size_t S = mg.seam.size();
+  const std::size_t S = mg.S();
   const auto key = &undirected_key<>;
   Edge_faces at = edge_faces(mg);
   const std::array<std::vector<Eigen::Vector3d>, 2> surface = seam_surface_normals(mg);
   auto folding_ear = [&](std::size_t f) {
     const Triangle& t = mg.faces[f];
     const int other = 1 - mg.face_part[f];
-    const Eigen::Vector3d n = triangle_normal(rest_in(mg, other, t[0]), rest_in(mg, other, t[1]), rest_in(mg, other, t[2]));
+    const Eigen::Vector3d n = triangle_normal(mg.rest_in(other, t[0]), mg.rest_in(other, t[1]), mg.rest_in(other, t[2]));
     const Eigen::Vector3d N = surface[std::size_t(other)][std::size_t(t[0])] + surface[std::size_t(other)][std::size_t(t[1])] +
                               surface[std::size_t(other)][std::size_t(t[2])];
     return !(n.dot(N) > 0.0);
@@ -318,7 +313,7 @@ inline void remove_seam_ears(Merge_data& mg)
         if(mg.face_part[std::size_t(f2)] != side) continue;
         const int d = opposite_corner(mg, f2, a, b);
         if(d < 0 || std::size_t(d) < S || at.count(key(c, d))) continue;
-        if(!flip_keeps_facing(rest_in(mg, side, a), rest_in(mg, side, b), rest_in(mg, side, c), rest_in(mg, side, d)))
+        if(!flip_keeps_facing(mg.rest_in(side, a), mg.rest_in(side, b), mg.rest_in(side, c), mg.rest_in(side, d)))
           continue;
         flip_edge(mg, at, side, int(f1), f2, a, b, c, d);
         changed = true;
@@ -338,10 +333,10 @@ inline void remove_seam_ears(Merge_data& mg)
 // chord. Of the two edges, the one whose ear faces the old faces' way most
 // in x is flipped (none if neither faces that way). Returns the flips.
 template <class = void>
-inline std::size_t add_turn_ears(Merge_data& mg, const Eigen::MatrixXd& x, const std::vector<int>& folded,
+inline std::size_t add_turn_ears(Stitching& mg, const Eigen::MatrixXd& x, const std::vector<int>& folded,
                                  const std::vector<Eigen::Vector3d>& facing)
 {
-  const std::size_t S = mg.seam.size();
+  const std::size_t S = mg.S();
   Edge_faces at = edge_faces(mg);
   std::vector<char> touched(mg.faces.size(), 0);
   auto X = [&](int v) { return Eigen::Vector3d(x.row(v).transpose()); };
@@ -379,15 +374,19 @@ inline std::size_t add_turn_ears(Merge_data& mg, const Eigen::MatrixXd& x, const
   return flips;
 }
 
-// The merged faces: each part's faces with its border edges split at the
-// seam vertices inserted into them.
+// The merged faces: each part's faces (B's as aligned by the
+// correspondence) with its border edges split at the seam vertices
+// inserted into them, flat pockets removed. `exact_cut`: the seam is held on
+// B's surface (A's ears get a centre vertex, A's dense splits may).
 template <class = void>
-inline void stitch(Merge_data& mg)
+inline Stitching stitch(const Merge_part& A, const Merge_part& B, const Correspondence& c, Seam seam, bool exact_cut)
 {
-  const std::size_t S = mg.seam.size();
+  Stitching mg;
+  mg.seam = std::move(seam.vertices);
+  const std::size_t S = mg.S();
   std::size_t next = S;
-  const Merge_part* parts[2] = {&mg.A, &mg.B};
-  const std::vector<int>* loops[2] = {&mg.LA, &mg.LB};
+  const Merge_part* parts[2] = {&A, &B};
+  const std::vector<int>* loops[2] = {&c.LA, &c.LB};
   std::vector<std::unordered_map<std::uint64_t, std::vector<int>>> inserts(2);
   for(int side = 0; side < 2; ++side)
   {
@@ -416,7 +415,8 @@ inline void stitch(Merge_data& mg)
     for(std::size_t v = 0; v < mg.map[side].size(); ++v)
       if(mg.map[side][v] < 0) mg.map[side][v] = int(next++);
   }
-  std::vector<Eigen::Vector3d> rest(next);
+  std::vector<Eigen::Vector3d>& rest = mg.rest;
+  rest.resize(next);
   for(std::size_t s = 0; s < S; ++s) rest[s] = mg.seam[s].rest[0];
   for(int side = 0; side < 2; ++side)
     for(std::size_t v = 0; v < mg.map[side].size(); ++v)
@@ -424,10 +424,6 @@ inline void stitch(Merge_data& mg)
       const std::size_t m = std::size_t(mg.map[side][v]);
       if(m >= S) rest[m] = parts[side]->X.row(Eigen::Index(v)).transpose();
     }
-  mg.faces.clear();
-  mg.face_part.clear();
-  mg.corners.clear();
-  mg.centres.clear();
   for(int side = 0; side < 2; ++side)
   {
     auto rest_of = [&](int m) -> Eigen::Vector3d {
@@ -460,7 +456,7 @@ inline void stitch(Merge_data& mg)
       // After an exact cut the seam is held on B's surface, so a face of A
       // with its three corners on the seam (an ear of A's border) would be
       // pressed flat onto B, either way up: it gets a free centre vertex.
-      const bool ear = mg.report.exact_cut && side == 0 && std::size_t(m[0]) < S && std::size_t(m[1]) < S &&
+      const bool ear = exact_cut && side == 0 && std::size_t(m[0]) < S && std::size_t(m[1]) < S &&
                        std::size_t(m[2]) < S;
       if(split == 0 && !ear) { emit(m[0], m[1], m[2], {rest_of(m[0]), rest_of(m[1]), rest_of(m[2])}); continue; }
       std::vector<int> poly;
@@ -473,7 +469,7 @@ inline void stitch(Merge_data& mg)
       }
       const Eigen::Vector3d rc = (rest_of(m[0]) + rest_of(m[1]) + rest_of(m[2])) / 3.0;
       bool fan = split == 1;
-      if(fan && mg.report.exact_cut && side == 0 && poly.size() > 4)
+      if(fan && exact_cut && side == 0 && poly.size() > 4)
       {
         // After a cut, A's border edges receive the crossings of a denser B:
         // a face with one edge split more than once is fanned from its apex
@@ -498,7 +494,7 @@ inline void stitch(Merge_data& mg)
       const int centre = int(next++);
       rest.push_back(rc);
       mg.centres.push_back({centre, side, {m[0], m[1], m[2]}});
-      ++mg.report.centre_vertices;
+      ++mg.centre_vertices;
       for(std::size_t i = 0; i < poly.size(); ++i)
       {
         const int p = poly[i], q = poly[(i + 1) % poly.size()];
@@ -507,23 +503,28 @@ inline void stitch(Merge_data& mg)
     }
   }
   remove_pockets(mg, S);
-  if(mg.report.exact_cut)
+  return mg;
+}
+
+// The stitching refined for shape at the seam: after an exact cut, both
+// parts' faces graded towards the seam's spacing (Seam_refiner); then edges
+// flipped within `flip_rings` rings of the seam (flip_near_seam; none if
+// 0), and away from ears the seam would fold (remove_seam_ears).
+template <class = void>
+inline Stitching refine(Stitching mg, bool exact_cut, int flip_rings)
+{
+  if(exact_cut)
   {
-    mg.report.refined_vertices = Seam_refiner(mg, rest, 0).run();
-    mg.report.refined_vertices += Seam_refiner(mg, rest, 1).run();
+    mg.refined_vertices = Seam_refiner<>(mg, 0).run();
+    mg.refined_vertices += Seam_refiner<>(mg, 1).run();
   }
-  next = rest.size();
-  mg.n = next;
-  mg.rest_guess.resize(Eigen::Index(mg.n), 3);
-  for(std::size_t v = 0; v < mg.n; ++v) mg.rest_guess.row(Eigen::Index(v)) = rest[v].transpose();
-  std::vector<char> used(mg.n, 0);
+  std::vector<char> used(mg.n(), 0);
   for(const Triangle& t : mg.faces)
     for(int c = 0; c < 3; ++c) used[std::size_t(t[c])] = 1;
-  mg.report.vertices = std::size_t(std::count(used.begin(), used.end(), 1));
-  mg.report.faces = mg.faces.size();
-  const int flips = mg.settings.seam_flip_rings >= 0 ? mg.settings.seam_flip_rings : (mg.b_cut_index.empty() ? 0 : 2);
-  if(flips > 0) flip_near_seam(mg, flips);
+  mg.vertices = std::size_t(std::count(used.begin(), used.end(), 1));
+  if(flip_rings > 0) flip_near_seam(mg, flip_rings);
   remove_seam_ears(mg);
+  return mg;
 }
 
 } // namespace internal

@@ -1,15 +1,19 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_MERGING_MERGE_DATA_H
-#define PME_INTERNAL_MERGING_MERGE_DATA_H
+#ifndef PME_INTERNAL_MERGING_MERGE_STEPS_H
+#define PME_INTERNAL_MERGING_MERGE_STEPS_H
 
-// What merging builds, step by step, on index arrays: the two parts and
-// their boundary loops (reading), the seam parameters (correspondence.h),
-// the seam and the stitched faces (stitching.h). Each step is a function
-// of this record; the front end (Poisson_merger.h) runs them in order.
+// The results of merging's steps, each made by one step and read by the
+// later ones (index arrays, no mesh type; Merge_core.h runs the steps):
+//   cut_b()       Cut             (projection, cylindrical mapping) B cut where A's border landed
+//   correspond()  Correspondence  both loops and their seam parameters
+//   build_seam()  Seam            the seam's vertices, by parameter
+//   stitch()      Stitching       the merged faces, each with its part and rest corners
+//   refine()      Stitching       the same, refined and flipped for shape at the seam
+// then the frames (Seam_fields) and the solve (Merge_core).
 
+#include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/internal/merging/seam_tools.h>
-#include <Poisson_mesh_editing/merge_settings.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -18,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace Poisson_mesh_editing {
@@ -41,32 +46,65 @@ struct Centre
   std::vector<int> corners;
 };
 
-struct Merge_data
+// B cut along the curve where A's border landed (cut_b).
+struct Cut
 {
-  Merge_settings settings;
-  Merge_part A, B;
-  std::vector<int> LA, LB;                   // the boundary loops (B aligned with A after correspond())
-  std::vector<double> tA, tB, key_param;     // seam parameters of the loops' vertices; of the keys
-  std::vector<int> b_cut_index;              // after a cut: the new index of every input vertex of B (-1: cut away)
-  Point_matrix landing;                      // Projection / mapping: where each border vertex of A landed on B
-  std::vector<Seam_vertex> seam;
+  Merge_part b;                          // B's side that is kept, its border on the curve
+  std::vector<std::pair<int, int>> keys; // (vertex of A, vertex of the cut B): the landings
+  std::vector<int> b_cut_index;          // the cut B's index of every vertex of B (-1: cut away)
+  Point_matrix landing;                  // where each border vertex of A landed (rows of A; empty after an exact cut)
+  std::size_t cut_faces = 0;             // faces of B cut away
+  bool exact = false;                    // B's faces split along the curve
+  std::size_t snapped = 0;               // exact cut: crossings merged into B's vertices
+};
+
+// Both loops with their seam parameters in [0, 1), from the first key at 0
+// (correspond). B's loop runs against its own border: B's faces must be
+// reversed when `reverse_b`.
+struct Correspondence
+{
+  std::vector<int> LA, LB;
+  std::vector<double> tA, tB, key_param; // of the loops' vertices; of the keys
+  bool reverse_b = false;
+};
+
+// The seam: both loops' vertices by parameter, near pairs made one (build_seam).
+struct Seam
+{
+  std::vector<Seam_vertex> vertices;
+  std::size_t snapped_pairs = 0;
+  double max_gap = 0.0; // largest distance between the two rest positions of a seam vertex
+};
+
+// The merged connectivity (stitch, then refine): merged vertices 0 .. S-1
+// are the seam's, then A's and B's others and the vertices added.
+struct Stitching
+{
+  std::vector<Seam_vertex> seam;             // the seam it was built on
   std::vector<int> map[2];                   // merged vertex of every vertex of A / B
-  std::vector<Triangle> faces;               // the merged faces (seam vertices first)
+  std::vector<Triangle> faces;
   std::vector<int> face_part;                // 0: from A, 1: from B
   std::vector<Eigen::Matrix3d> corners;      // each face's rest corners in its own part
   std::vector<Centre> centres;
-  std::size_t n = 0;                         // merged vertices
-  Point_matrix rest_guess;                   // rest positions of the merged vertices
-  double weight = 0.5;
-  Merge_report report;
+  std::vector<Eigen::Vector3d> rest;         // rest position of every merged vertex (seam vertices: on A)
+  std::size_t centre_vertices = 0, pockets_removed = 0, refined_vertices = 0, seam_flips = 0;
+  std::size_t vertices = 0;                  // merged vertices on a face (after refinement)
+
+  std::size_t n() const { return rest.size(); }
+  std::size_t S() const { return seam.size(); }
+  // Merged vertex v's rest position in part `side` (seam vertices have one per part).
+  Eigen::Vector3d rest_in(int side, int v) const
+  {
+    return std::size_t(v) < seam.size() ? seam[std::size_t(v)].rest[side] : rest[std::size_t(v)];
+  }
 };
 
 // Each part's rest surface normal at every seam vertex: the area-weighted
 // normals of its stitched faces there (inserted seam points included).
 template <class = void>
-inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const Merge_data& mg)
+inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const Stitching& mg)
 {
-  const std::size_t S = mg.seam.size();
+  const std::size_t S = mg.S();
   std::array<std::vector<Eigen::Vector3d>, 2> normals;
   for(std::vector<Eigen::Vector3d>& n : normals) n.assign(S, Eigen::Vector3d::Zero());
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
@@ -100,7 +138,7 @@ inline std::vector<int> ring_depths(std::size_t n, const std::vector<Triangle>& 
 
 // Removes the merged faces marked in `drop` (with their parts and corners).
 template <class = void>
-inline void remove_faces(Merge_data& mg, const std::vector<char>& drop)
+inline void remove_faces(Stitching& mg, const std::vector<char>& drop)
 {
   std::size_t k = 0;
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
@@ -134,4 +172,4 @@ inline int loop_smoothing(std::size_t n) { return int(std::min<std::size_t>(n, 2
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_MERGING_MERGE_DATA_H
+#endif // PME_INTERNAL_MERGING_MERGE_STEPS_H
