@@ -333,13 +333,11 @@ TEST_CASE("the merge does not depend on how the parts are numbered, nor on scale
       const auto placed = run(pme_test::transformed(a, scale, Eigen::Vector3d::Zero()),
                               pme_test::transformed(b, scale, Eigen::Vector3d::Zero()));
       REQUIRE(placed.first.rows() == one.first.rows());
-      // Hemispheres: the scale-1 result to rounding. Projection: 8.2e-4 of the
-      // diagonal apart (283 vertices near one seam point; the same at 1e-6,
-      // 1e6, 1e-30, 1e30, none at powers of 2, and the same before the merge
-      // was numbered by position): a decision of the cut or the refinement
-      // near a tie goes the other way with the rounding of the normalized
-      // coordinates. The issue's target is 1e-9: missed there.
-      CHECK(point_set_distance(placed.first / scale, one.first) < (projection ? 1e-3 : 1e-9) * diag);
+      // The scale-1 result to rounding, the projection's too: its cut B is
+      // numbered by position, and the refinement orders equal edge lengths
+      // by index at every scale (1e-14 of the diagonal measured from 1e-38
+      // to 1e38; 8.2e-4 before, at every scale not a power of 2).
+      CHECK(point_set_distance(placed.first / scale, one.first) < 1e-9 * diag);
     }
   }
 }

@@ -75,6 +75,7 @@ public:
       report_.cut_faces = cut.cut_faces;
       report_.exact_cut = cut.exact;
       report_.cut_snapped = cut.snapped;
+      renumber_cut_b(keys);
     }
     const std::vector<int> LB = cutting(settings_) ? border_through(B_, keys.front().second) : choose_border(B_, in.ub, in.vb);
     if(const int w = vertex_outside_component(B_, LB.front()); w >= 0)
@@ -208,6 +209,21 @@ private:
     Propagation_settings& prop = settings_.propagation;
     if(prop.influence_radius > 0.0 && std::isfinite(prop.influence_radius)) prop.influence_radius /= unit_;
     if(prop.sigma_d > 0.0) prop.sigma_d /= unit_;
+  }
+
+  // The cut B numbered by position (the order of its vertices came from the
+  // cut's arithmetic, the corefinement's visits of B's faces: at another
+  // scale it differs), so that every step after it sees the same numbering
+  // at every scale. Messages still name the caller's vertices.
+  void renumber_cut_b(std::vector<std::pair<int, int>>& keys)
+  {
+    std::vector<int> users(std::size_t(B_.X.rows()));
+    for(std::size_t v = 0; v < users.size(); ++v) users[v] = B_.user(int(v));
+    const std::vector<int> index = number_by_position(B_);
+    for(int& v : B_.input) v = users[std::size_t(v)];
+    for(int& w : b_cut_index_)
+      if(w >= 0) w = index[std::size_t(w)];
+    for(std::pair<int, int>& k : keys) k.second = index[std::size_t(k.second)];
   }
 
   // Positions of the normalized merge in the parts' units.

@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -98,6 +99,12 @@ struct Stitching
     return std::size_t(v) < seam.size() ? seam[std::size_t(v)].rest[side] : rest[std::size_t(v)];
   }
 };
+
+// A length (or any measure of about the parts' size, which the merge makes
+// 1) rounded to 2^-40: a sort by it, then by index, orders lengths equal in
+// a part (a grid's edges) the same way at every scale, where the lengths
+// themselves differ by the rounding of the scaled coordinates.
+inline double tie_rounded(double l) { return std::round(std::ldexp(l, 40)); }
 
 // Each part's rest surface normal at every seam vertex: the area-weighted
 // normals of its stitched faces there (inserted seam points included).

@@ -176,7 +176,7 @@ private:
       const int a = int(e.first >> 32), b = int(std::uint32_t(e.first));
       if(a > b || face_at(b, a) < 0) continue; // interior edges of the part, once
       const double l = (P(a) - P(b)).norm();
-      if(l > ratio * size_at(0.5 * (P(a) + P(b)), grading)) longer.emplace_back(-l, a, b);
+      if(l > ratio * size_at(0.5 * (P(a) + P(b)), grading)) longer.emplace_back(-tie_rounded(l), a, b);
     }
     std::sort(longer.begin(), longer.end());
     std::size_t splits = 0;
@@ -233,7 +233,7 @@ private:
       if(dead_[std::size_t(v) - first_]) continue;
       // its neighbours, nearest first
       std::vector<std::pair<double, int>> nb;
-      for(const auto& e : out_edges(v)) nb.emplace_back((P(e) - P(v)).norm(), e);
+      for(const auto& e : out_edges(v)) nb.emplace_back(tie_rounded((P(e) - P(v)).norm()), e);
       if(nb.size() < 3) continue;
       std::sort(nb.begin(), nb.end());
       const int w = nb.front().second;
