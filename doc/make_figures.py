@@ -604,18 +604,30 @@ def fig_merging(run):
     for out, extra in (("edge_cut.off", ["--edge-cut"]), ("exact_cut.off", [])):
         run.tool("examples/pme_merge", run.path("tube24.off"), run.path("field80.off"), "-o", run.path(out),
                  "--project", "0,0,-1", "--radius", 0.5, *extra)
+    # The worst case of the density pairs (merge_benchmark --quality): a
+    # 120 x 30 tube of radius 0.31 onto bumps 160, both dense.
+    run.generate("tube120.off", "open-tube", 120, 30, 0.31, 0.15, 0.6, 1)
+    run.generate("field160.off", "bumps", 160, 1, 0.06)
+    for out, extra in (("dense_edge_cut.off", ["--edge-cut"]), ("dense_exact_cut.off", [])):
+        run.tool("examples/pme_merge", run.path("tube120.off"), run.path("field160.off"), "-o", run.path(out),
+                 "--project", "0,0,-1", "--radius", 0.5, *extra)
 
-    def close_up(path):
-        """The faces of a merged mesh within a quarter of the seam, near the plane."""
+    def close_up(path, lo=(-0.05, -0.05), hi=(0.42, 0.42), top=0.12):
+        """The faces of a merged mesh within a box over the seam (a quarter by default), near the plane."""
         V, F = read_mesh(path)
-        keep = [f for f in F if all(V[i][0] > -0.05 and V[i][1] > -0.05 and V[i][0] < 0.42 and V[i][1] < 0.42
-                                    and V[i][2] < 0.12 for i in f)]
+        keep = [f for f in F if all(lo[0] < V[i][0] < hi[0] and lo[1] < V[i][1] < hi[1] and V[i][2] < top for i in f)]
         used = sorted({i for f in keep for i in f})
         at = {v: k for k, v in enumerate(used)}
         return [V[i] for i in used], [tuple(at[i] for i in f) for f in keep]
 
     render("merging_seam", [Panel(*close_up(run.path("edge_cut.off")), 0, 0, "cut along B's edges", ORANGE, edges=True),
                             Panel(*close_up(run.path("exact_cut.off")), 1, 0, "exact cut", BLUE, edges=True)],
+           yaw=-135, pitch=55, width=1150)
+    dense = dict(lo=(0.19, 0.08), hi=(0.33, 0.22), top=0.09)
+    render("merging_dense", [Panel(*close_up(run.path("dense_edge_cut.off"), **dense), 0, 0, "cut along B's edges",
+                                   ORANGE, edges=True),
+                             Panel(*close_up(run.path("dense_exact_cut.off"), **dense), 1, 0,
+                                   "exact cut, both parts refined", BLUE, edges=True)],
            yaw=-135, pitch=55, width=1150)
     # Seam frames on a saddle: a 32-gon tube cast down onto z = 0.5 (x^2 - y^2),
     # with curve-plane frames and with frames following the surfaces.
