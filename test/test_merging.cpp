@@ -596,13 +596,28 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
   s.correspondence = PME::Seam_correspondence::Projection;
   PME::Merge_settings flat = s;
   flat.surface_frames = false;
-  for(double c : {0.0, 0.5})
+  // the smallest angle of the faces with a seam corner
+  auto seam_angle = [](const PME::Poisson_merger<>& m, const Point_matrix& X) {
+    double a = 180.0;
+    for(const Triangle& t : m.triangles())
+      if(std::size_t(std::min({t[0], t[1], t[2]})) < m.report().seam_vertices) a = std::min(a, min_angle(X, t) * 180.0 / M_PI);
+    return a;
+  };
+  for(double c : {0.0, 0.5, 1.0})
   {
+    INFO("saddle c = " << c);
     const Mesh saddle =
       pme_test::make_mesh<Mesh>(PME::make_height_field(60, 1.0, [&](double x, double y) { return c * (x * x - y * y); }));
     PME::Poisson_merger<> leaning(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
+    const Point_matrix X = leaning.compute();
+    // B's faces curve by about 4 degrees per edge at c = 1: the refinement's
+    // flips and merges for curved parts keep the seam well shaped (measured
+    // 15.0, 22.6 and 22.3 degrees at c = 0, 0.5, 1; 12.2 and 10.6 at c = 0.5
+    // and 1 with the rules for flat parts alone)
+    CHECK(seam_angle(leaning, X) > (c == 0.0 ? 14.9 : 20.0));
+    if(c == 1.0) continue;
     PME::Poisson_merger<> upright(tube, Mesh::null_halfedge(), saddle, Mesh::null_halfedge(), PME::parameters::merge_settings(flat));
-    const Point_matrix X = leaning.compute(), Y = upright.compute();
+    const Point_matrix Y = upright.compute();
     CHECK(leaning.report().flipped_faces == 0);
     const Topology top = topology(std::size_t(X.rows()), leaning.triangles());
     CHECK(top.manifold);

@@ -13,15 +13,18 @@
 // seam's local edge length plus `grading` times the distance to that seam
 // vertex, the least over the seam); faces are flipped for their smallest
 // angle where they are coplanar (or, on a curved part, where the new
-// diagonal is within 1% of its length from the old one); new vertices are
-// moved towards their neighbours' mean within their plane where their
-// faces are flat, else along the edge they were made on, where that raises
-// the smallest angle of their faces; and a new vertex with one edge much
-// shorter than its others (two midpoints made close together) is merged
-// into that edge's other end where its faces are flat. Every vertex stays
-// on the part's rest surface, the seam and the part's own vertices stay
-// where they are, and each new vertex takes its rotation from the vertices
-// it was made from (a Centre).
+// diagonal is within 1% of its length from the old one, 2% for a face under
+// 15 degrees); new vertices are moved towards their neighbours' mean within
+// their plane where their faces are flat, else along the edge they were
+// made on, where that raises the smallest angle of their faces; and a new
+// vertex with one edge much shorter than its others (two midpoints made
+// close together, or a midpoint next to a seam vertex) is merged into that
+// edge's other end where its faces are flat, or within 5 degrees of flat
+// with the surface moving by at most 2% of the vertex's longest edge. Every
+// vertex stays on the part's rest surface (a flip or a merge on a curved
+// part moves the surface by no more than those bounds), the seam and the
+// part's own vertices stay where they are, and each new vertex takes its
+// rotation from the vertices it was made from (a Centre).
 
 #include <Poisson_mesh_editing/internal/merging/merge_steps.h>
 #include <Poisson_mesh_editing/shape_measures.h>
@@ -220,10 +223,12 @@ private:
   }
 
   // A new vertex with an edge much shorter than its others (two midpoints
-  // made close together, which no flip separates) is merged into the
-  // vertex at that edge's other end, when its faces are flat (so the part's
-  // surface stays), no face folds, and the smallest angle of its faces
-  // rises. Returns the merges.
+  // made close together, or a midpoint next to a seam vertex, which no flip
+  // separates) is merged into the vertex at that edge's other end, when its
+  // faces are flat (so the part's surface stays) or, on a curved part,
+  // within 5 degrees of flat and the vertex is within 2% of its longest
+  // edge from every new face's plane; no face folds, and the smallest angle
+  // of its faces rises. Returns the merges.
   std::size_t collapse_short_edges()
   {
     dead_.resize(rest_.size() - first_, 0); // (no vertex is added after the splits)
@@ -237,19 +242,20 @@ private:
       if(nb.size() < 3) continue;
       std::sort(nb.begin(), nb.end());
       const int w = nb.front().second;
-      if(std::size_t(w) < S_ || !(nb.front().first < 0.4 * nb.back().first)) continue;
+      if(!(nb.front().first < 0.4 * nb.back().first)) continue;
       const std::vector<int> fs = fan(v, w);
       if(fs.size() < 3) continue;
       const Eigen::Vector3d n0 = normal(fs[0]);
-      bool flat = true;
+      bool flat = true, nearly_flat = true;
       double before = M_PI;
       for(int f : fs)
       {
         flat = flat && coplanar(n0, normal(f));
+        nearly_flat = nearly_flat && coplanar(n0, normal(f), 5.0);
         const Triangle& t = mg_.faces[std::size_t(f)];
         before = std::min(before, smallest_angle(P(t[0]), P(t[1]), P(t[2])));
       }
-      if(!flat) continue;
+      if(!flat && !nearly_flat) continue;
       // the link condition: v and w share only the two faces' third corners
       const int c = third(fs.front(), v, w), d = third(face_at(w, v), w, v);
       std::vector<int> nv = out_edges(v), nw = out_edges(w);
@@ -261,7 +267,7 @@ private:
          std::count(common.begin(), common.end(), d) != 1)
         continue;
       const int f_vw = fs.front(), f_wv = face_at(w, v);
-      double after = M_PI;
+      double after = M_PI, moved = 0.0;
       bool folds = false;
       for(int f : fs)
       {
@@ -272,8 +278,10 @@ private:
         const Eigen::Vector3d m = (q[1] - q[0]).cross(q[2] - q[0]);
         if(!(m.dot(normal(f)) > 0.0)) folds = true;
         after = std::min(after, smallest_angle(q[0], q[1], q[2]));
+        // on a curved part: the surface moves by v's distance from the new faces
+        if(!flat && m.norm() > 0.0) moved = std::max(moved, std::abs((P(v) - q[0]).dot(m.normalized())));
       }
-      if(folds || !(after > before + 1e-9)) continue;
+      if(folds || !(after > before + 1e-9) || moved > 0.02 * (P(nb.back().second) - P(v)).norm()) continue;
       unindex(f_vw);
       unindex(f_wv);
       dead_faces_.push_back(f_vw);
@@ -389,13 +397,15 @@ private:
       const Eigen::Vector3d pa = P(a), pb = P(b), pc = P(c), pd = P(d);
       const Eigen::Vector3d n1 = normal(f1), n2 = normal(f2);
       // coplanar, or (a curved part) the new diagonal within 1% of its
-      // length from the old one (and the faces within 10 degrees)
+      // length from the old one (2% for a face under 15 degrees) and the
+      // faces within 10 degrees
+      const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
+      const double bound = before < 15.0 * M_PI / 180.0 ? 0.02 : 0.01;
       if(!coplanar(n1, n2) &&
-         !(coplanar(n1, n2, 10.0) && segment_distance(pa, pb, pc, pd) <= 0.01 * (pc - pd).norm()))
+         !(coplanar(n1, n2, 10.0) && segment_distance(pa, pb, pc, pd) <= bound * (pc - pd).norm()))
         continue;
       const Eigen::Vector3d m1 = (pd - pa).cross(pc - pa), m2 = (pb - pd).cross(pc - pd);
       if(!(m1.dot(n1) > 0.0 && m2.dot(n1) > 0.0)) continue; // the quad is convex
-      const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
       const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
       if(!(after > before + 1e-9)) continue;
       assign(f1, a, d, c);
