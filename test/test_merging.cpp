@@ -479,12 +479,13 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   // B's side of the seam: no sliver (measured 18.7 degrees; 3.7 cut along B's edges);
   // A's side: the coarse rim's faces, split by several crossings each, are
   // refined towards the seam's spacing (measured 25.2 degrees; 7.9 with
-  // centre vertices only, 2.6 cut along B's edges)
+  // centre vertices only), after a cut along B's edges too (17.3; 2.6
+  // before the refinement ran after that cut)
   const std::array<double, 2> now = seam_angles(exact, X), before = seam_angles(old, Y);
   CHECK(now[1] > 15.0 * M_PI / 180.0);
   CHECK(now[1] > 3.0 * before[1]);
   CHECK(now[0] > 15.0 * M_PI / 180.0);
-  CHECK(now[0] > 5.0 * before[0]);
+  CHECK(before[0] > 15.0 * M_PI / 180.0);
   CHECK(exact.report().refined_vertices > 0);
   // no face under 10 degrees anywhere (the tube's own cap fan has 15)
   double smallest = M_PI;
@@ -840,12 +841,14 @@ TEST_CASE("the chapter's dome wrapped onto a coarse cylinder: no seam face under
   REQUIRE(exact.report().exact_cut);
   CHECK(exact.report().flipped_faces == 0);
   CHECK(topology(std::size_t(X.rows()), exact.triangles()).borders == 2);
-  // measured: A's side 24.2, B's 15.4 degrees (cut along B's edges: 10.6 and 15.4); a
+  // measured: A's side 24.2, B's 15.4 degrees (cut along B's edges: 25.5 and
+  // 15.4, A's side refined after that cut too; 10.6 before it was); a
   // crossing next to a landing, the base of a thin face of B, is merged into it
   const std::array<double, 2> now = seam_angles(exact, X), before = seam_angles(old, Y);
   CHECK(now[0] > 15.0 * M_PI / 180.0);
   CHECK(now[1] > 15.0 * M_PI / 180.0);
-  CHECK(now[0] > 1.5 * before[0]);
+  CHECK(before[0] > 15.0 * M_PI / 180.0);
+  CHECK(before[1] > 15.0 * M_PI / 180.0);
 }
 
 TEST_CASE("the class: weights 0 and 1 put the seam on A or B with one factorization; reversed B is reoriented",

@@ -95,7 +95,9 @@ public:
     report_.max_seam_gap = seam.max_gap;
     report_.seam_vertices = seam.vertices.size();
     const int flip_rings = settings_.seam_flip_rings >= 0 ? settings_.seam_flip_rings : (b_cut_index_.empty() ? 0 : 2);
-    st_ = refine(stitch(A_, B_, corr_, std::move(seam), report_.exact_cut), report_.exact_cut, flip_rings);
+    // the graded refinement after any cut (exact, or along B's edges where
+    // the corefinement could not run): the seam then has A's landings
+    st_ = refine(stitch(A_, B_, corr_, std::move(seam), report_.exact_cut), !b_cut_index_.empty(), flip_rings);
     report_.centre_vertices = st_.centre_vertices;
     report_.pockets_removed = st_.pockets_removed;
     report_.refined_vertices = st_.refined_vertices;

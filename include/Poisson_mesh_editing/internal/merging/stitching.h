@@ -506,14 +506,14 @@ inline Stitching stitch(const Merge_part& A, const Merge_part& B, const Correspo
   return mg;
 }
 
-// The stitching refined for shape at the seam: after an exact cut, both
-// parts' faces graded towards the seam's spacing (Seam_refiner); then edges
+// The stitching refined for shape at the seam: after a cut (`graded`),
+// both parts' faces graded towards the seam's spacing (Seam_refiner); then edges
 // flipped within `flip_rings` rings of the seam (flip_near_seam; none if
 // 0), and away from ears the seam would fold (remove_seam_ears).
 template <class = void>
-inline Stitching refine(Stitching mg, bool exact_cut, int flip_rings)
+inline Stitching refine(Stitching mg, bool graded, int flip_rings)
 {
-  if(exact_cut)
+  if(graded)
   {
     mg.refined_vertices = Seam_refiner<>(mg, 0).run();
     mg.refined_vertices += Seam_refiner<>(mg, 1).run();
