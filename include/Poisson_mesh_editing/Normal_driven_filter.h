@@ -318,7 +318,7 @@ private:
                                 CGAL::Static_boolean_property_map<vertex_descriptor, false>());
     core_ = std::make_unique<internal::Normal_filter_core<SolverTraits>>(
       mesh_.read_points(vpm), mesh_.triangles(), std::move(in_region), mesh_.read_vertex_flags(vcm), settings,
-      internal::solver_traits_from<SolverTraits>(np));
+      internal::solver_traits_from<SolverTraits>(np), std::make_shared<Automatic_normal_filter>());
   }
 
   template <class FaceNormalMap>

@@ -18,7 +18,7 @@
 #include <Poisson_mesh_editing/filter_settings.h>
 #include <Poisson_mesh_editing/internal/memory.h>
 #include <Poisson_mesh_editing/internal/parallel.h>
-#include <Poisson_mesh_editing/normal_filters/Automatic_normal_filter.h>
+#include <Poisson_mesh_editing/Normal_filter.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/topology.h>
@@ -29,13 +29,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
-#include <future>
 #include <initializer_list>
 #include <limits>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -51,9 +52,13 @@ class Normal_filter_core
 public:
   using Progress_callback = std::function<void(std::size_t, std::size_t)>;
 
+  // `default_filter`: the filter where the settings name none (the front's
+  // automatic one; merging always names its filter).
   Normal_filter_core(Point_matrix X0, std::vector<Triangle> faces, std::vector<char> in_region,
-                     std::vector<bool> fixed, const Normal_filter_settings& settings, const SolverTraits& traits)
-    : X0_(std::move(X0)), F_(std::move(faces)), in_region_(std::move(in_region))
+                     std::vector<bool> fixed, const Normal_filter_settings& settings, const SolverTraits& traits,
+                     std::shared_ptr<const Normal_filter> default_filter = nullptr)
+    : X0_(std::move(X0)), F_(std::move(faces)), in_region_(std::move(in_region)),
+      default_filter_(std::move(default_filter))
   {
     check_filter_settings(settings);
     settings_ = settings;
@@ -93,8 +98,8 @@ public:
     // automatic solver's budget, read while it factors, then moves by at
     // most that share, and a mesh near the memory's limit keeps the peak it
     // had (the filter's buffers after the factorization's transients, not
-    // beside them). The future is a local: if factoring throws, its
-    // destructor waits for the thread before the members go.
+    // beside them). If factoring throws, the thread is joined before the
+    // members go; what the preparation throws is thrown here after it.
     auto prepare_filter = [this] {
       adjacency_ = face_adjacency_lists(F_);
       build_patches();
@@ -115,14 +120,27 @@ public:
       iteration_rhs(X0_, ws->filter, ws->guidance, first_rhs_);
       prepared_buffers_ = std::move(ws);
     };
-    std::future<void> prepared;
+    std::exception_ptr preparation_error;
+    std::thread preparing;
+    struct Joined
+    {
+      std::thread& t;
+      ~Joined()
+      {
+        if(t.joinable()) t.join();
+      }
+    } joined{preparing};
     if(F.size() >= overlap_threshold &&
        overlap_bytes_per_face * double(F.size()) <=
          overlap_memory_share * (internal::resident_memory_bytes() + internal::available_memory_bytes()))
-      prepared = std::async(std::launch::async, prepare_filter);
+      preparing = std::thread([&] {
+        try { prepare_filter(); }
+        catch(...) { preparation_error = std::current_exception(); }
+      });
     else prepare_filter();
     solver_ = std::make_unique<Poisson_solver<SolverTraits>>(*ops_, fixed, screening, traits);
-    if(prepared.valid()) prepared.get();
+    if(preparing.joinable()) preparing.join();
+    if(preparation_error) std::rethrow_exception(preparation_error);
 
     report_.degenerate_faces = ops_->degenerate_faces().size();
     report_.components = ops_->number_of_components();
@@ -259,8 +277,8 @@ private:
   // it chooses for this input (in the buffers `ws`).
   void choose_filter(Workspace& ws)
   {
-    std::shared_ptr<const Normal_filter> f = settings_.filter;
-    if(!f) f = std::make_shared<Automatic_normal_filter>();
+    std::shared_ptr<const Normal_filter> f = settings_.filter ? settings_.filter : default_filter_;
+    if(!f) throw Invalid_input("normal filter: no filter given (please report this)");
     ws.geometry.compute(X0_, F_);
     std::shared_ptr<const Normal_filter> chosen = f->choose(domain_, ws.geometry, ws.filter);
     filter_ = chosen ? chosen : f;
@@ -391,6 +409,7 @@ private:
   Point_matrix X0_;
   std::vector<Triangle> F_;
   std::vector<char> in_region_;
+  std::shared_ptr<const Normal_filter> default_filter_; // where the settings name no filter
   Normal_filter_settings settings_;
   std::unique_ptr<Discrete_operators> ops_;
   Flat_lists adjacency_; // the faces sharing an edge with each face

@@ -22,7 +22,7 @@
 
 #include <Eigen/Core>
 
-#include <Eigen/LU>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -210,10 +210,11 @@ private:
       for(std::size_t j = i + 1; j < m; ++j)
         for(std::size_t k = j + 1; k < m; ++k)
         {
-          Eigen::Matrix3d M;
-          M << A[i].transpose(), A[j].transpose(), A[k].transpose();
-          if(std::abs(M.determinant()) < 1e-12) continue;
-          const Eigen::Vector3d z = M.partialPivLu().solve(Eigen::Vector3d(b[i], b[j], b[k]));
+          // the vertex of the three planes, by Cramer's rule
+          const Eigen::Vector3d jk = A[j].cross(A[k]), ki = A[k].cross(A[i]), ij = A[i].cross(A[j]);
+          const double det = A[i].dot(jk);
+          if(std::abs(det) < 1e-12) continue;
+          const Eigen::Vector3d z = (b[i] * jk + b[j] * ki + b[k] * ij) / det;
           if(!(z.z() > best_t)) continue;
           bool ok = true;
           for(std::size_t r = 0; r < m && ok; ++r) ok = A[r].dot(z) <= b[r] + 1e-12 * (1.0 + std::abs(b[r]));
