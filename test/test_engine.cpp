@@ -9,7 +9,7 @@
 #include <Poisson_mesh_editing/Poisson_solver.h>
 #include <Poisson_mesh_editing/Solver_registry.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
-#include <Poisson_mesh_editing/internal/sparse_products.h>
+#include <Poisson_mesh_editing/internal/solvers/sparse_products.h>
 #include <Poisson_mesh_editing/mesh_checks.h>
 #include <Poisson_mesh_editing/reconstruct_from_face_maps.h>
 

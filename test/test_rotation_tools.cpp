@@ -1,5 +1,5 @@
 // Properties of the rotation tools: each could fail if the tool were wrong.
-#include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
+#include <Poisson_mesh_editing/internal/base/small_symmetric_eigen.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 
 #include <Eigen/Eigenvalues>

@@ -12,7 +12,7 @@
 #include <Poisson_mesh_editing/Solver_registry.h>
 #include <Poisson_mesh_editing/Sparse_solver_traits.h>
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/memory.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
 #ifdef PME_HAS_CHOLMOD
 // the default's factorization where the package found SuiteSparse
 #include <Poisson_mesh_editing/Cholmod_supernodal_traits.h>

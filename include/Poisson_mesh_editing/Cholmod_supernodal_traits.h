@@ -8,8 +8,8 @@
 /// The program links CHOLMOD (the package's target does when SuiteSparse is
 /// found, and then defines `PME_HAS_CHOLMOD`, which makes it the default's factorization).
 
-#include <Poisson_mesh_editing/internal/memory.h>
-#include <Poisson_mesh_editing/internal/split_factorization.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
+#include <Poisson_mesh_editing/internal/solvers/split_factorization.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/Core>

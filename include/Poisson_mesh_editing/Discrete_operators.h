@@ -10,8 +10,8 @@
 #include <Poisson_mesh_editing/Indexed_mesh.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>
-#include <Poisson_mesh_editing/internal/memory.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -6,7 +6,7 @@
 /// \file Eigen_simplicial_ldlt_traits.h
 /// Eigen's `SimplicialLDLT` as a solver model (`ldlt` in `Automatic_solver_traits`).
 
-#include <Poisson_mesh_editing/internal/split_factorization.h>
+#include <Poisson_mesh_editing/internal/solvers/split_factorization.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>

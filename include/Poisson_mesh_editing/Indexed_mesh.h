@@ -10,7 +10,7 @@
 // on plain arrays and know no mesh type.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/memory.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <CGAL/boost/graph/helpers.h>

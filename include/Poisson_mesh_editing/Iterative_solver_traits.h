@@ -9,8 +9,8 @@
 /// warm-started from the values passed in.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/Aggregation_multigrid.h>
-#include <Poisson_mesh_editing/internal/sparse_products.h>
+#include <Poisson_mesh_editing/internal/solvers/Aggregation_multigrid.h>
+#include <Poisson_mesh_editing/internal/solvers/sparse_products.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>

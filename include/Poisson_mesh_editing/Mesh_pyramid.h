@@ -9,10 +9,10 @@
 /// vertices, and each finer vertex encoded against the next coarser surface.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/types.h>
 
-#include <Poisson_mesh_editing/internal/Half_edge_collapser.h>
+#include <Poisson_mesh_editing/internal/pyramid/Half_edge_collapser.h>
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>

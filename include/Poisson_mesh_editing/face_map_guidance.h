@@ -13,8 +13,8 @@
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/memory.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 
 #include <Eigen/Core>
 

@@ -16,7 +16,7 @@
 // called. Calls are unchanged.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
+#include <Poisson_mesh_editing/internal/base/small_symmetric_eigen.h>
 #include <Poisson_mesh_editing/method_choices.h>
 
 #include <Eigen/Core>

@@ -11,7 +11,7 @@
 
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/Indexed_mesh.h> // read_indexed_mesh(), which callers of the measures use
-#include <Poisson_mesh_editing/internal/memory.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
 #include <Poisson_mesh_editing/types.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/topology.h>

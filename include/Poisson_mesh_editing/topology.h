@@ -9,8 +9,8 @@
 /// home of these; every algorithm asks here.
 
 #include <Poisson_mesh_editing/exceptions.h>
-#include <Poisson_mesh_editing/internal/memory.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/types.h>
 
 #include <algorithm>

@@ -15,7 +15,7 @@
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/internal/deformation/Condition_propagation.h>
 #include <Poisson_mesh_editing/internal/deformation/Rigidity_refinement.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/types.h>
 

@@ -12,7 +12,7 @@
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/geodesic_distances.h>
 #include <Poisson_mesh_editing/internal/deformation/Condition_set.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>
 

@@ -24,8 +24,8 @@
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/deformation_settings.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
-#include <Poisson_mesh_editing/internal/Anderson_acceleration.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/Anderson_acceleration.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/topology.h>
 #include <Poisson_mesh_editing/types.h>

@@ -16,8 +16,8 @@
 #include <Poisson_mesh_editing/exceptions.h>
 #include <Poisson_mesh_editing/face_map_guidance.h>
 #include <Poisson_mesh_editing/filter_settings.h>
-#include <Poisson_mesh_editing/internal/memory.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/memory.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/Normal_filter.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 #include <Poisson_mesh_editing/shape_measures.h>

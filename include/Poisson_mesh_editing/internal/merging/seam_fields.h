@@ -13,7 +13,7 @@
 #include <Poisson_mesh_editing/internal/deformation/Condition_propagation.h>
 #include <Poisson_mesh_editing/internal/merging/merge_steps.h>
 #include <Poisson_mesh_editing/merge_settings.h>
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 #include <Poisson_mesh_editing/rotation_tools.h>
 
 #include <Eigen/Core>

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_SPLIT_FACTORIZATION_H
-#define PME_INTERNAL_SPLIT_FACTORIZATION_H
+#ifndef PME_INTERNAL_SOLVERS_SPLIT_FACTORIZATION_H
+#define PME_INTERNAL_SOLVERS_SPLIT_FACTORIZATION_H
 
 // The split form of PoissonFactorizationTraits (analyze, factorize, factor,
 // solve) over an Eigen sparse decomposition, for the factorization models.
@@ -49,4 +49,4 @@ protected:
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_SPLIT_FACTORIZATION_H
+#endif // PME_INTERNAL_SOLVERS_SPLIT_FACTORIZATION_H

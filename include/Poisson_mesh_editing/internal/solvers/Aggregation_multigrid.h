@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_AGGREGATION_MULTIGRID_H
-#define PME_INTERNAL_AGGREGATION_MULTIGRID_H
+#ifndef PME_INTERNAL_SOLVERS_AGGREGATION_MULTIGRID_H
+#define PME_INTERNAL_SOLVERS_AGGREGATION_MULTIGRID_H
 
 // A smoothed-aggregation algebraic multigrid V-cycle (Vanek, Mandel and
 // Brezina 1996), the preconditioner of Conjugate_gradient_traits with
@@ -19,7 +19,7 @@
 // way down and up, so that the preconditioner is symmetric positive
 // definite as conjugate gradients need.
 
-#include <Poisson_mesh_editing/internal/sparse_products.h>
+#include <Poisson_mesh_editing/internal/solvers/sparse_products.h>
 #include <Poisson_mesh_editing/topology.h>
 
 #include <Eigen/Core>
@@ -311,4 +311,4 @@ private:
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_AGGREGATION_MULTIGRID_H
+#endif // PME_INTERNAL_SOLVERS_AGGREGATION_MULTIGRID_H

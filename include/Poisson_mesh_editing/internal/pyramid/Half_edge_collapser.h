@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_HALF_EDGE_COLLAPSER_H
-#define PME_INTERNAL_HALF_EDGE_COLLAPSER_H
+#ifndef PME_INTERNAL_PYRAMID_HALF_EDGE_COLLAPSER_H
+#define PME_INTERNAL_PYRAMID_HALF_EDGE_COLLAPSER_H
 
 // Mesh simplification by half-edge collapses on index arrays, for the mesh
 // pyramid (Mesh_pyramid.h): a removed vertex merges into a neighbour that
@@ -327,4 +327,4 @@ private:
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_HALF_EDGE_COLLAPSER_H
+#endif // PME_INTERNAL_PYRAMID_HALF_EDGE_COLLAPSER_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_ANDERSON_ACCELERATION_H
-#define PME_INTERNAL_ANDERSON_ACCELERATION_H
+#ifndef PME_INTERNAL_BASE_ANDERSON_ACCELERATION_H
+#define PME_INTERNAL_BASE_ANDERSON_ACCELERATION_H
 
 // Anderson acceleration of a fixed-point iteration x <- G(x) (type II,
 // Walker and Ni 2011; as Peng et al. 2018 use it for local-global geometry
@@ -14,7 +14,7 @@
 // it only weighs a correction of the plain step, whose own value is exact,
 // and a difference that is zero (a held vertex's row) stays exactly zero.
 
-#include <Poisson_mesh_editing/internal/small_symmetric_eigen.h>
+#include <Poisson_mesh_editing/internal/base/small_symmetric_eigen.h>
 
 #include <Eigen/Core>
 
@@ -99,4 +99,4 @@ private:
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_ANDERSON_ACCELERATION_H
+#endif // PME_INTERNAL_BASE_ANDERSON_ACCELERATION_H

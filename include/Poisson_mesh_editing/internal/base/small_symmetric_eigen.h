@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_SMALL_SYMMETRIC_EIGEN_H
-#define PME_INTERNAL_SMALL_SYMMETRIC_EIGEN_H
+#ifndef PME_INTERNAL_BASE_SMALL_SYMMETRIC_EIGEN_H
+#define PME_INTERNAL_BASE_SMALL_SYMMETRIC_EIGEN_H
 
 // The eigen decomposition A = V diag(d) V^T of a small symmetric matrix
 // (the 4x4 quaternion moments, Anderson acceleration's depth x depth Gram
@@ -74,4 +74,4 @@ void small_symmetric_eigen(Matrix A, Vector& d, Matrix& V)
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_SMALL_SYMMETRIC_EIGEN_H
+#endif // PME_INTERNAL_BASE_SMALL_SYMMETRIC_EIGEN_H

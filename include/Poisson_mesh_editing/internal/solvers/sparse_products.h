@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_SPARSE_PRODUCTS_H
-#define PME_INTERNAL_SPARSE_PRODUCTS_H
+#ifndef PME_INTERNAL_SOLVERS_SPARSE_PRODUCTS_H
+#define PME_INTERNAL_SOLVERS_SPARSE_PRODUCTS_H
 
 // The sparse products of the iterative solvers (conjugate gradients and the
 // multigrid cycle), in parallel over blocks of rows. A column-major matrix M
@@ -12,7 +12,7 @@
 // of a fixed size and added in block order, so that no result depends on
 // the number of threads.
 
-#include <Poisson_mesh_editing/internal/parallel.h>
+#include <Poisson_mesh_editing/internal/base/parallel.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
@@ -208,4 +208,4 @@ inline void symmetrize(Eigen::SparseMatrix<double>& C)
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_SPARSE_PRODUCTS_H
+#endif // PME_INTERNAL_SOLVERS_SPARSE_PRODUCTS_H

@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_PARALLEL_H
-#define PME_INTERNAL_PARALLEL_H
+#ifndef PME_INTERNAL_BASE_PARALLEL_H
+#define PME_INTERNAL_BASE_PARALLEL_H
 
 // One loop over independent items, run by oneTBB when the library is built
 // with it (PME_HAS_TBB) and there are enough items, serially otherwise.
@@ -43,4 +43,4 @@ void for_each_index(std::size_t n, const Body& body, std::size_t grain = 1024,
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_PARALLEL_H
+#endif // PME_INTERNAL_BASE_PARALLEL_H

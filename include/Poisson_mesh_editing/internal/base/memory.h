@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Poisson_mesh_editing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#ifndef PME_INTERNAL_MEMORY_H
-#define PME_INTERNAL_MEMORY_H
+#ifndef PME_INTERNAL_BASE_MEMORY_H
+#define PME_INTERNAL_BASE_MEMORY_H
 
 // What memory this process holds and can still get, for the choices made
 // by size: the automatic solver's budget, the normal filter's overlap; and
@@ -120,4 +120,4 @@ void resize_large(Eigen::PlainObjectBase<Derived>& m, Eigen::Index rows, Eigen::
 } // namespace internal
 } // namespace Poisson_mesh_editing
 
-#endif // PME_INTERNAL_MEMORY_H
+#endif // PME_INTERNAL_BASE_MEMORY_H
