@@ -55,9 +55,11 @@ class Merge_core
 public:
   // Runs the steps up to the factorization; `settings` checked by the caller.
   Merge_core(Merge_input in, const Merge_settings& settings, const SolverTraits& traits)
-    : settings_(settings), A_(std::move(in.A)), B_(std::move(in.B)), traits_(traits)
+    : settings_(settings), traits_(traits)
   {
-    normalize();
+    Merge_part& A = in.A;
+    Merge_part& B = in.B; // cut and aligned below
+    normalize(A, B);
     const std::vector<int>& LA = in.LA;
     report_.boundary_a_vertices = LA.size();
     weight_ = settings_.weight >= 0.0 ? settings_.weight : (cutting(settings_) ? 1.0 : 0.5);
@@ -67,37 +69,37 @@ public:
     Point_matrix landing;
     if(cutting(settings_))
     {
-      Cut cut = cut_b(A_, LA, std::move(B_), settings_);
-      B_ = std::move(cut.b);
+      Cut cut = cut_b(A, LA, std::move(B), settings_);
+      B = std::move(cut.b);
       keys = std::move(cut.keys);
       landing = std::move(cut.landing);
       b_cut_index_ = std::move(cut.b_cut_index);
       report_.cut_faces = cut.cut_faces;
       report_.exact_cut = cut.exact;
       report_.cut_snapped = cut.snapped;
-      renumber_cut_b(keys);
+      renumber_cut_b(B, keys);
     }
-    const std::vector<int> LB = cutting(settings_) ? border_through(B_, keys.front().second) : choose_border(B_, in.ub, in.vb);
-    if(const int w = vertex_outside_component(B_, LB.front()); w >= 0)
-      throw Invalid_input("mesh B: vertex " + std::to_string(B_.user(w)) + " is not connected to the chosen border");
+    const std::vector<int> LB = cutting(settings_) ? border_through(B, keys.front().second) : choose_border(B, in.ub, in.vb);
+    if(const int w = vertex_outside_component(B, LB.front()); w >= 0)
+      throw Invalid_input("mesh B: vertex " + std::to_string(B.user(w)) + " is not connected to the chosen border");
     report_.boundary_b_vertices = LB.size();
     if(LA.size() < 3 || LB.size() < 3) throw Invalid_input("merge: a boundary has fewer than 3 vertices");
 
     // correspond, seam, stitch, refine
-    corr_ = correspond(A_, LA, B_, LB, std::move(keys), settings_.reorient);
+    corr_ = correspond(A, LA, B, LB, std::move(keys), settings_.reorient);
     if(corr_.reverse_b)
     {
-      for(Triangle& t : B_.F) std::swap(t[1], t[2]);
+      for(Triangle& t : B.F) std::swap(t[1], t[2]);
       report_.reoriented_b = true;
     }
-    Seam seam = build_seam(A_, B_, corr_, landing, settings_.snap_tolerance);
+    Seam seam = build_seam(A, B, corr_, landing, settings_.snap_tolerance);
     report_.snapped_pairs = seam.snapped_pairs;
     report_.max_seam_gap = seam.max_gap;
     report_.seam_vertices = seam.vertices.size();
     const int flip_rings = settings_.seam_flip_rings >= 0 ? settings_.seam_flip_rings : (b_cut_index_.empty() ? 0 : 2);
     // the graded refinement after any cut (exact, or along B's edges where
     // the corefinement could not run): the seam then has A's landings
-    st_ = refine(stitch(A_, B_, corr_, std::move(seam), report_.exact_cut), !b_cut_index_.empty(), flip_rings);
+    st_ = refine(stitch(A, B, corr_, std::move(seam), report_.exact_cut), !b_cut_index_.empty(), flip_rings);
     report_.centre_vertices = st_.centre_vertices;
     report_.pockets_removed = st_.pockets_removed;
     report_.refined_vertices = st_.refined_vertices;
@@ -107,11 +109,9 @@ public:
     if(st_.faces.empty())
       throw Invalid_input("merge: the stitched mesh has no face (each mesh is no more than its boundary); "
                           "nothing to merge");
-    rest_.resize(Eigen::Index(st_.n()), 3);
-    for(std::size_t v = 0; v < st_.n(); ++v) rest_.row(Eigen::Index(v)) = st_.rest[v].transpose();
 
     // frames, then the system (it depends only on the connectivity: factored once, here)
-    fields_.build(A_, B_, corr_, st_, settings_, traits_);
+    fields_.build(A, B, corr_, st_, settings_, traits_);
     make_system(base_);
     report_.solver = base_.solver->solver_description();
   }
@@ -129,7 +129,7 @@ public:
     const std::size_t S = st_.S();
     for(std::size_t s = 0; s < S; ++s)
       x0.row(Eigen::Index(s)) = ((1.0 - weight_) * st_.seam[s].rest[0] + weight_ * st_.seam[s].on_b).transpose();
-    for(std::size_t v = S; v < st_.n(); ++v) x0.row(Eigen::Index(v)) = rest_.row(Eigen::Index(v));
+    for(std::size_t v = S; v < st_.n(); ++v) x0.row(Eigen::Index(v)) = st_.rest[v].transpose();
     use(base_);
     Eigen::MatrixXd x = x0;
     Unfolding_outcome u = solve(base_, x);
@@ -167,7 +167,12 @@ public:
     const int w = b_cut_index_.empty() ? int(v) : b_cut_index_.at(v);
     return w < 0 ? -1 : st_.map[1].at(std::size_t(w));
   }
-  Point_matrix rest_points() const { return placed(rest_); }
+  Point_matrix rest_points() const
+  {
+    Point_matrix R(Eigen::Index(st_.n()), 3);
+    for(std::size_t v = 0; v < st_.n(); ++v) R.row(Eigen::Index(v)) = st_.rest[v].transpose();
+    return placed(R);
+  }
   Point_matrix seam_points(int part) const
   {
     Point_matrix P(Eigen::Index(st_.S()), 3);
@@ -193,10 +198,10 @@ private:
   // correspondence, the cut, the stitching and the unfolding then sees the
   // same numbers (to rounding) at any scale and position, and the results
   // are the normalized ones placed back.
-  void normalize()
+  void normalize(Merge_part& A, Merge_part& B)
   {
     Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for(const Merge_part* p : {&A_, &B_})
+    for(const Merge_part* p : {&A, &B})
       for(Eigen::Index i = 0; i < p->X.rows(); ++i)
       {
         lo = lo.cwiseMin(p->X.row(i).transpose());
@@ -206,7 +211,7 @@ private:
     if(!(diagonal > 0.0) || !std::isfinite(diagonal)) return;
     origin_ = 0.5 * (lo + hi);
     unit_ = diagonal;
-    for(Merge_part* p : {&A_, &B_}) p->X = ((p->X.rowwise() - origin_.transpose()) / unit_).eval();
+    for(Merge_part* p : {&A, &B}) p->X = ((p->X.rowwise() - origin_.transpose()) / unit_).eval();
     settings_.axis_point = (settings_.axis_point - origin_) / unit_;
     Propagation_settings& prop = settings_.propagation;
     if(prop.influence_radius > 0.0 && std::isfinite(prop.influence_radius)) prop.influence_radius /= unit_;
@@ -217,12 +222,12 @@ private:
   // cut's arithmetic, the corefinement's visits of B's faces: at another
   // scale it differs), so that every step after it sees the same numbering
   // at every scale. Messages still name the caller's vertices.
-  void renumber_cut_b(std::vector<std::pair<int, int>>& keys)
+  void renumber_cut_b(Merge_part& B, std::vector<std::pair<int, int>>& keys)
   {
-    std::vector<int> users(std::size_t(B_.X.rows()));
-    for(std::size_t v = 0; v < users.size(); ++v) users[v] = B_.user(int(v));
-    const std::vector<int> index = number_by_position(B_);
-    for(int& v : B_.input) v = users[std::size_t(v)];
+    std::vector<int> users(std::size_t(B.X.rows()));
+    for(std::size_t v = 0; v < users.size(); ++v) users[v] = B.user(int(v));
+    const std::vector<int> index = number_by_position(B);
+    for(int& v : B.input) v = users[std::size_t(v)];
     for(int& w : b_cut_index_)
       if(w >= 0) w = index[std::size_t(w)];
     for(std::pair<int, int>& k : keys) k.second = index[std::size_t(k.second)];
@@ -323,14 +328,12 @@ private:
   }
 
   Merge_settings settings_; // normalized
-  Merge_part A_, B_;        // normalized; B as cut and aligned
   SolverTraits traits_;
   Eigen::Vector3d origin_ = Eigen::Vector3d::Zero(); // normalize()
   double unit_ = 1.0;
   std::vector<int> b_cut_index_;
   Correspondence corr_;
   Stitching st_;            // faces of the system in use (current_)
-  Point_matrix rest_;       // rest positions of the merged vertices (seam vertices: on A)
   Seam_fields<SolverTraits> fields_;
   double weight_ = 0.5;
   Merge_report report_;
