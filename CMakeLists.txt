@@ -24,6 +24,18 @@ if(PROJECT_IS_TOP_LEVEL AND EXISTS "${PME_CGAL_LAB_ARCHIVE}")
 endif()
 option(PME_CGAL_LAB "Build CGAL Lab with the Poisson editing plugin, and its headless check" ${pme_lab_default})
 option(PME_WARNINGS_AS_ERRORS "Fail the build of the project's own programs on a compiler warning" OFF)
+# The fuzz targets (fuzz/) as entry points of the test program, in the
+# sanitizer preset (test/CMakeLists.txt, scripts/fuzz.sh). Every program of
+# such a build, the precompiled headers' host included, is compiled with
+# libFuzzer's coverage flag (the precompiled headers must fit), which
+# instruments only the files fuzz/coverage_allowlist.txt names.
+option(PME_TEST_FUZZ_TARGETS "Add the fuzz targets to the test program (Clang, sanitizers)" OFF)
+if(PME_TEST_FUZZ_TARGETS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "PME_TEST_FUZZ_TARGETS needs Clang (libFuzzer); the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link "-fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/fuzz/coverage_allowlist.txt")
+endif()
 
 # Our own programs (tests, examples, benchmarks) compile with these warnings;
 # CGAL, Eigen and Boost are system headers, so the warnings are about our code.
@@ -31,7 +43,7 @@ option(PME_WARNINGS_AS_ERRORS "Fail the build of the project's own programs on a
 # matrix storage (JacobiSVD<Matrix3d>) as maybe uninitialized where it is
 # inlined into our functions, at -O1 and -O2; a false positive we cannot fix.
 function(pme_warnings target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wno-maybe-uninitialized)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   if(PME_WARNINGS_AS_ERRORS)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -4,9 +4,10 @@
 // reconstructed, interpolated, deformed and merged with a copy of itself.
 // Refusals (Poisson_mesh_editing::Error) are expected; any other exception,
 // a crash, a sanitizer report, a hang or a non-finite result written into
-// the mesh is a bug. Run by scripts/fuzz.sh.
-// (Two translation units, compiled side by side: this one, the reader and
-// the first five calls; fuzz_algorithms_merge.cpp, the merge.)
+// the mesh is a bug. Compiled into the sanitizer preset's test program
+// (test/CMakeLists.txt) and run by scripts/fuzz.sh.
+// (Two sources: this one, the reader and the first five calls;
+// fuzz_algorithms_merge.cpp, the merge, in the other unity batch.)
 #include "fuzz_algorithms_support.h"
 
 #include <Poisson_mesh_editing/IO/mesh_file.h>
@@ -24,12 +25,9 @@
 #include <string>
 #include <vector>
 
-namespace PME = Poisson_mesh_editing;
-using pme_fuzz::Kernel;
-using pme_fuzz::Mesh;
-using pme_fuzz::attempt;
+namespace pme_fuzz {
 
-namespace {
+namespace PME = Poisson_mesh_editing;
 
 struct Identity_maps
 {
@@ -40,9 +38,7 @@ struct Identity_maps
   friend Eigen::Matrix3d get(const Identity_maps&, Mesh::Face_index) { return Eigen::Matrix3d::Identity(); }
 };
 
-} // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+int algorithms(const std::uint8_t* data, std::size_t size)
 {
   const std::string body(reinterpret_cast<const char*>(data), size);
   std::istringstream in(body, std::ios::binary);
@@ -89,3 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   pme_fuzz::merge_with_copy(input, m);
   return 0;
 }
+
+} // namespace pme_fuzz
+
+int pme_fuzz_algorithms(const std::uint8_t* data, std::size_t size) { return pme_fuzz::algorithms(data, size); }

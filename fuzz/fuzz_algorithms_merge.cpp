@@ -1,5 +1,5 @@
-// The algorithms' fuzz target, its second translation unit (see
-// fuzz_algorithms.cpp): the merge, about as long to compile as the rest.
+// The algorithms' fuzz target, its second source (see fuzz_algorithms.cpp):
+// the merge, in the unity batch of the merging tests.
 #include "fuzz_algorithms_support.h"
 
 #include <Poisson_mesh_editing/Poisson_merger.h>

@@ -1,6 +1,7 @@
-// What the algorithms' fuzz target shares between its two translation
-// units (fuzz_algorithms.cpp, fuzz_algorithms_merge.cpp: compiled side by
-// side by scripts/fuzz.sh, each about half of the compiling).
+// What the algorithms' fuzz target shares between its two sources
+// (fuzz_algorithms.cpp, fuzz_algorithms_merge.cpp: in the sanitizer
+// preset's test program, each in the unity batch that instantiates the
+// same algorithms, test/CMakeLists.txt).
 #ifndef PME_FUZZ_ALGORITHMS_SUPPORT_H
 #define PME_FUZZ_ALGORITHMS_SUPPORT_H
 

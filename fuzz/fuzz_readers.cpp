@@ -6,7 +6,8 @@
 // exception, a crash, a sanitizer report, an allocation above the limit
 // given to libFuzzer, an accepted mesh with an index out of range or a
 // written file that does not read back with the same vertices is a bug.
-// Run by scripts/fuzz.sh.
+// Compiled into the sanitizer preset's test program (test/CMakeLists.txt)
+// and run by scripts/fuzz.sh.
 #include <Poisson_mesh_editing/IO/deformation_files.h>
 #include <Poisson_mesh_editing/IO/key_pairs_file.h>
 #include <Poisson_mesh_editing/IO/mesh_file.h>
@@ -21,9 +22,9 @@
 #include <string>
 #include <unistd.h>
 
-namespace PME = Poisson_mesh_editing;
+namespace pme_fuzz {
 
-namespace {
+namespace PME = Poisson_mesh_editing;
 
 // The side-file readers take a path: one scratch file per process.
 const std::string& scratch_path()
@@ -43,9 +44,7 @@ void write_scratch(const std::string& body)
   out << body;
 }
 
-} // namespace
-
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+int readers(const std::uint8_t* data, std::size_t size)
 {
   if(size < 1) return 0;
   const int which = data[0] % 7;
@@ -100,3 +99,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   return 0;
 }
+
+} // namespace pme_fuzz
+
+int pme_fuzz_readers(const std::uint8_t* data, std::size_t size) { return pme_fuzz::readers(data, size); }

@@ -21,7 +21,7 @@ presets=("$@")
 mkdir -p build
 
 # Side jobs: work of one process each that needs nothing from the phases
-# after it (building the fuzzers, the outside project, the figures) runs at
+# after it (the outside project, the figures) runs at
 # the lowest priority beside them, on the core a build or a test run leaves
 # idle (a configure step, the last unity batch alone, the serial CGAL Lab
 # session). Each writes build/side-NAME.log, printed when it is waited for;
@@ -51,17 +51,15 @@ cleanup() {
 }
 trap cleanup EXIT
 
-side fuzz-build bash scripts/fuzz.sh --build-only
-
 for preset in "${presets[@]}"; do
   phase "preset $preset"
   # Release builds the two benchmarks the figures need (the others are
   # targets by name: cmake --build --preset release --target engine_benchmark);
-  # the sanitizer preset builds the library's tests in the same two unity
-  # batches as release, runs the mesh-generic ones on Surface_mesh only
-  # (release runs them on every mesh type), and builds no tools (their tests
-  # run in release; the readers and algorithms they call are fuzzed under
-  # ASan below).
+  # the sanitizer preset (Clang) builds the library's tests in the same two
+  # unity batches as release, with the fuzz targets in them, runs the
+  # mesh-generic ones on Surface_mesh only (release runs them on every mesh
+  # type), and builds no tools (their tests run in release; the readers and
+  # algorithms they call are fuzzed under ASan below).
   extra=()
   [ "$preset" = release ] && extra=(-DPME_BENCHMARKS="deform_benchmark;denoise_benchmark" -DPME_CGAL_LAB_USER_PLUGINS=OFF)
   cmake --preset "$preset" "${extra[@]}" >/dev/null
@@ -82,7 +80,8 @@ phase "install and find_package from an outside project (side job)"
 wait_side consumer
 
 phase "fuzzing: the readers and the one-call functions (libFuzzer, ASan, UBSan; scripts/fuzz.sh)"
-wait_side fuzz-build
+# The fuzz targets are in the sanitizer preset's test program (built above
+# when that preset ran; fuzz.sh builds it otherwise).
 bash scripts/fuzz.sh "${PME_FUZZ_SECONDS:-20}"
 
 phase "the Doxygen reference (fails on any warning)"

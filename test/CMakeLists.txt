@@ -27,6 +27,24 @@ option(PME_TEST_UNITY "Compile the test sources as two unity batches" ON)
 set(pme_test_batch_a test_merging.cpp test_interpolation.cpp test_engine_errors.cpp test_rotation_tools.cpp)
 set(pme_test_batch_b test_engine.cpp test_denoising.cpp test_deformation.cpp test_files.cpp)
 set(pme_test_sources ${pme_test_batch_a} ${pme_test_batch_b})
+# The fuzz targets (fuzz/) as entry points of this program, in the sanitizer
+# preset (PME_TEST_FUZZ_TARGETS, CMakeLists.txt): `pme_tests
+# --fuzz=fuzz_readers ...` runs libFuzzer on one of them (scripts/fuzz.sh).
+# In the batches that instantiate the same readers and algorithms, they cost
+# a fraction of the programs of their own they were (doc/layout.md).
+set(pme_fuzz_sources "")
+if(PME_TEST_FUZZ_TARGETS)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.fuzzer_no_main-x86_64.a
+                  OUTPUT_VARIABLE pme_fuzzer_library OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(NOT EXISTS "${pme_fuzzer_library}")
+    message(FATAL_ERROR "PME_TEST_FUZZ_TARGETS: libFuzzer's library not found (Debian's libclang-rt-14-dev)")
+  endif()
+  set(pme_fuzz_dir "${PROJECT_SOURCE_DIR}/fuzz")
+  list(APPEND pme_test_batch_a "${pme_fuzz_dir}/fuzz_algorithms_merge.cpp")
+  list(APPEND pme_test_batch_b "${pme_fuzz_dir}/fuzz_readers.cpp" "${pme_fuzz_dir}/fuzz_algorithms.cpp")
+  set(pme_fuzz_sources "${pme_fuzz_dir}/fuzz_readers.cpp" "${pme_fuzz_dir}/fuzz_algorithms.cpp"
+                       "${pme_fuzz_dir}/fuzz_algorithms_merge.cpp")
+endif()
 # The CGAL Lab check's comparisons (hidden test cases that
 # test/tools/test_cgal_lab.sh runs around the session; no ctest entry of
 # their own): in the first batch, the lighter one, which already
@@ -36,7 +54,12 @@ if(PME_CGAL_LAB)
   set(pme_hidden_test_sources test_cgal_lab_check.cpp)
   list(APPEND pme_test_batch_a test_cgal_lab_check.cpp)
 endif()
-add_executable(pme_tests ${pme_test_sources} ${pme_hidden_test_sources} $<TARGET_OBJECTS:pme_catch_main>)
+add_executable(pme_tests ${pme_test_sources} ${pme_hidden_test_sources} ${pme_fuzz_sources}
+               $<TARGET_OBJECTS:pme_catch_main>)
+if(PME_TEST_FUZZ_TARGETS)
+  target_compile_definitions(pme_catch_main PRIVATE PME_TEST_FUZZ_TARGETS)
+  target_link_libraries(pme_tests PRIVATE "${pme_fuzzer_library}")
+endif()
 pme_warnings(pme_tests)
 pme_precompiled_headers(pme_tests)
 # At -O2 in the release build (the level Debian builds its packages at):
