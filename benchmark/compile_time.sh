@@ -83,8 +83,10 @@ if [ "$do_headers" = 1 ]; then
   for h in $headers; do
     include_file "$work/h.cpp" "Poisson_mesh_editing/$h"
     extra=()
-    # The PETSc header needs the include paths of PETSc and MPI.
+    # The PETSc header needs the include paths of PETSc and MPI, CHOLMOD's
+    # SuiteSparse's (as CMake's SuiteSparse lookup gives them).
     [ "$h" = Petsc_solver_traits.h ] && read -r -a extra < <(pkg-config --cflags PETSc mpi 2>/dev/null || true)
+    [ "$h" = Cholmod_supernodal_traits.h ] && extra=(-I/usr/include/suitesparse)
     read -r t _ < <(measure "$work/h.cpp" -fsyntax-only "${extra[@]}")
     if [ "$t" = fail ]; then
       printf '%-48s %8s %8s\n' "$h" "n/a" "(does not compile here: a package missing?)"
