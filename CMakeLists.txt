@@ -28,7 +28,7 @@ option(PME_WARNINGS_AS_ERRORS "Fail the build of the project's own programs on a
 # sanitizer preset (test/CMakeLists.txt, scripts/fuzz.sh). Every program of
 # such a build, the precompiled headers' host included, is compiled with
 # libFuzzer's coverage flag (the precompiled headers must fit), which
-# instruments only the files fuzz/coverage_allowlist.txt names.
+# instruments only the functions fuzz/coverage_allowlist.txt names.
 option(PME_TEST_FUZZ_TARGETS "Add the fuzz targets to the test program (Clang, sanitizers)" OFF)
 if(PME_TEST_FUZZ_TARGETS)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -83,8 +83,8 @@ if [ "$do_headers" = 1 ]; then
   for h in $headers; do
     include_file "$work/h.cpp" "Poisson_mesh_editing/$h"
     extra=()
-    # The PETSc header needs the include paths of PETSc and MPI, CHOLMOD's
-    # SuiteSparse's (as CMake's SuiteSparse lookup gives them).
+    # The PETSc header needs the include paths of PETSc and MPI; CHOLMOD's
+    # header needs SuiteSparse's (Debian's path, as CMake finds it).
     [ "$h" = Petsc_solver_traits.h ] && read -r -a extra < <(pkg-config --cflags PETSc mpi 2>/dev/null || true)
     [ "$h" = Cholmod_supernodal_traits.h ] && extra=(-I/usr/include/suitesparse)
     read -r t _ < <(measure "$work/h.cpp" -fsyntax-only "${extra[@]}")

@@ -34,16 +34,18 @@ set(pme_test_sources ${pme_test_batch_a} ${pme_test_batch_b})
 # a fraction of the programs of their own they were (doc/layout.md).
 set(pme_fuzz_sources "")
 if(PME_TEST_FUZZ_TARGETS)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.fuzzer_no_main-x86_64.a
+  set(pme_fuzzer_name libclang_rt.fuzzer_no_main-${CMAKE_SYSTEM_PROCESSOR}.a)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${pme_fuzzer_name}
                   OUTPUT_VARIABLE pme_fuzzer_library OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT EXISTS "${pme_fuzzer_library}")
-    message(FATAL_ERROR "PME_TEST_FUZZ_TARGETS: libFuzzer's library not found (Debian's libclang-rt-14-dev)")
+    message(FATAL_ERROR "PME_TEST_FUZZ_TARGETS: libFuzzer's ${pme_fuzzer_name} not found (Debian's libclang-rt-14-dev)")
   endif()
-  set(pme_fuzz_dir "${PROJECT_SOURCE_DIR}/fuzz")
-  list(APPEND pme_test_batch_a "${pme_fuzz_dir}/fuzz_algorithms_merge.cpp")
-  list(APPEND pme_test_batch_b "${pme_fuzz_dir}/fuzz_readers.cpp" "${pme_fuzz_dir}/fuzz_algorithms.cpp")
-  set(pme_fuzz_sources "${pme_fuzz_dir}/fuzz_readers.cpp" "${pme_fuzz_dir}/fuzz_algorithms.cpp"
-                       "${pme_fuzz_dir}/fuzz_algorithms_merge.cpp")
+  # the merge beside the merging tests, the rest beside the files' and engine's
+  set(pme_fuzz_batch_a "${PROJECT_SOURCE_DIR}/fuzz/fuzz_algorithms_merge.cpp")
+  set(pme_fuzz_batch_b "${PROJECT_SOURCE_DIR}/fuzz/fuzz_readers.cpp" "${PROJECT_SOURCE_DIR}/fuzz/fuzz_algorithms.cpp")
+  list(APPEND pme_test_batch_a ${pme_fuzz_batch_a})
+  list(APPEND pme_test_batch_b ${pme_fuzz_batch_b})
+  set(pme_fuzz_sources ${pme_fuzz_batch_a} ${pme_fuzz_batch_b})
 endif()
 # The CGAL Lab check's comparisons (hidden test cases that
 # test/tools/test_cgal_lab.sh runs around the session; no ctest entry of
