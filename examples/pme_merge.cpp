@@ -418,7 +418,9 @@ int run(int argc, char** argv)
                 "instead of splitting its faces along the landing curve, and flip no seam edge")(
     "plane-frames", "seam frames from the curves' tangents and mean planes only, not following how the "
                     "surfaces lean along a non-planar seam")(
-    "no-reorient", "refuse, instead of reversing B's faces, when the boundaries run the same way");
+    "no-reorient", "refuse, instead of reversing B's faces, when the boundaries run the same way")(
+    "fixed-faces", "no reshaping of the seam's faces after the solve (flips, collapses): one connectivity "
+                   "for every weight, with the slivers the solve made");
   pme_tool::add_solver_option(opts, solver);
   pme_tool::Io_options io;
   io.add_to(opts);
@@ -449,6 +451,7 @@ int run(int argc, char** argv)
   }
   if(vm.count("plane-frames")) s.surface_frames = false;
   if(vm.count("no-reorient")) s.reorient = false;
+  if(vm.count("fixed-faces")) s.reshape_seam = false;
   if(!project.empty())
   {
     const std::vector<double> d = numbers("project", project, 3);
@@ -531,6 +534,9 @@ int run(int argc, char** argv)
                 << " vertices moved" << (r.seam_ears ? ", " + std::to_string(r.seam_ears) + " seam ears" : std::string()) << ")";
     if(r.flipped_faces) std::cerr << ", WARNING: " << r.flipped_faces << " faces flipped";
     if(r.smoothed_faces) std::cerr << ", " << r.smoothed_faces << " seam faces smoothed";
+    if(r.reshape_flips || r.collapsed_vertices)
+      std::cerr << ", seam faces reshaped (" << r.reshape_flips << " edges flipped, " << r.collapsed_vertices
+                << " vertices collapsed)";
     std::cerr << ", " << seconds << " s)\n";
   }
   catch(const PME::Invalid_input& e)

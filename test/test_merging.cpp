@@ -53,6 +53,7 @@ struct Topology
 {
   std::size_t borders = 0;
   bool manifold = true;
+  std::size_t unused = 0; // vertices on no face (write() leaves them out)
 };
 
 // Manifold: each directed edge once, each vertex's faces one fan; borders counted.
@@ -70,7 +71,7 @@ Topology topology(std::size_t n, const std::vector<Triangle>& F)
   for(std::size_t v = 0; v < n; ++v)
   {
     const std::vector<int>& fs = around[v];
-    if(fs.empty()) { t.manifold = false; continue; }
+    if(fs.empty()) { ++t.unused; continue; }
     // faces around v connected through edges at v
     std::vector<char> seen(fs.size(), 0);
     std::vector<std::size_t> stack(1, 0);
@@ -360,6 +361,7 @@ TEST_CASE("a cylinder attached onto a bumpy plane by projection", "[merging]")
   const std::vector<Triangle>& F = merger.triangles();
   const Topology top = topology(std::size_t(X.rows()), F);
   CHECK(top.manifold);
+  CHECK(top.unused == merger.report().collapsed_vertices + merger.report().pockets_removed);
   CHECK(top.borders == 1); // the plane's outer border only: the seam is closed
   CHECK(merger.report().flipped_faces == 0);
   // weight 1 (automatic for projection): the seam lies on the curve where the
@@ -455,6 +457,7 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   PME::Merge_settings edges = s;
   edges.exact_cut = false;
   edges.seam_flip_rings = 0;
+  edges.reshape_seam = false; // (reshaped after the solve: 24.5 degrees on B's side)
   PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(edges));
   CHECK(exact.report().exact_cut);
@@ -464,6 +467,7 @@ TEST_CASE("the exact cut splits B's faces along the landing curve: well-shaped f
   const Point_matrix X = exact.compute(), Y = old.compute();
   const Topology top = topology(std::size_t(X.rows()), exact.triangles());
   CHECK(top.manifold);
+  CHECK(top.unused == exact.report().collapsed_vertices + exact.report().pockets_removed);
   CHECK(top.borders == 1);
   CHECK(exact.report().flipped_faces == 0);
   // every seam vertex lies on the field's (piecewise linear) surface and on the
@@ -622,6 +626,7 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
     CHECK(leaning.report().flipped_faces == 0);
     const Topology top = topology(std::size_t(X.rows()), leaning.triangles());
     CHECK(top.manifold);
+    CHECK(top.unused == leaning.report().collapsed_vertices + leaning.report().pockets_removed);
     CHECK(top.borders == 1);
     REQUIRE(X.rows() == Y.rows());
     const std::array<double, 2> lean = crease_spread(leaning, X), stiff = crease_spread(upright, Y);
@@ -646,17 +651,35 @@ TEST_CASE("seam frames from the surfaces' normals make a tube lean with a saddle
   }
 }
 
-TEST_CASE("very different jagged borders: no face folds, at any weight", "[merging]")
+namespace {
+// The merge benchmark's jagged case: zigzags of amplitude 0.12 and 0.08 (7 and
+// 5 periods) on spheres of ring spacing about 0.10 and 0.14, the lower one 1.2 times larger.
+std::pair<pme_test::Surface_mesh, pme_test::Surface_mesh> jagged_parts()
 {
   using Mesh = pme_test::Surface_mesh;
-  // the merge benchmark's jagged case: zigzags of amplitude 0.12 and 0.08 (7 and
-  // 5 periods) on spheres of ring spacing about 0.10 and 0.14, the lower one 1.2 times larger
   const Triangle_soup fine = PME::make_uv_sphere(30, 48), coarse = PME::make_uv_sphere(22, 31);
   auto zig = [](const Eigen::Vector3d& c, double amp, double freq) { return c.z() - amp * std::sin(freq * std::atan2(c.y(), c.x())); };
   Triangle_soup bottom = PME::select_faces(coarse, [&](const Eigen::Vector3d& c) { return zig(c, 0.08, 5.0) < 0.0; });
   for(Eigen::Vector3d& p : bottom.points) p *= 1.2;
-  const Mesh a = pme_test::make_mesh<Mesh>(PME::select_faces(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.12, 7.0) > 0.0; }));
-  const Mesh b = pme_test::make_mesh<Mesh>(bottom);
+  return {pme_test::make_mesh<Mesh>(PME::select_faces(fine, [&](const Eigen::Vector3d& c) { return zig(c, 0.12, 7.0) > 0.0; })),
+          pme_test::make_mesh<Mesh>(bottom)};
+}
+
+// The smallest angle (degrees) of the faces with a seam corner.
+double seam_smallest_angle(const PME::Poisson_merger<>& m, const Point_matrix& X)
+{
+  double least = 180.0;
+  for(const Triangle& t : m.triangles())
+    if(std::size_t(std::min({t[0], t[1], t[2]})) < m.report().seam_vertices)
+      least = std::min(least, PME::smallest_angle(X.row(t[0]), X.row(t[1]), X.row(t[2])) * 180.0 / M_PI);
+  return least;
+}
+} // namespace
+
+TEST_CASE("very different jagged borders: no face folds, at any weight", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const auto [a, b] = jagged_parts();
   PME::Merge_settings kept;
   kept.unfold = false;
   PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge()), plain(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(kept));
@@ -684,7 +707,8 @@ TEST_CASE("very different jagged borders: no face folds, at any weight", "[mergi
     CHECK(inward <= 3);
     CHECK(merger.report().flipped_faces == 0);
     CHECK(merger.report().folded_before_unfolding == plain.report().flipped_faces);
-    CHECK(merger.triangles().size() == faces); // ears are flips: as many faces
+    // ears and the reshaping's flips keep the faces; each collapse takes two
+    CHECK(merger.triangles().size() + 2 * merger.report().collapsed_vertices == faces);
     solve_folds += plain.report().flipped_faces;
     ears += merger.report().seam_ears;
     // the seam stays where the weight puts it; without new ears, only the
@@ -707,6 +731,50 @@ TEST_CASE("very different jagged borders: no face folds, at any weight", "[mergi
   Mesh out;
   merger.write(out); // a manifold mesh with the weight's ears
   CHECK(CGAL::is_valid_polygon_mesh(out));
+}
+
+TEST_CASE("jagged borders: the seam's faces reshaped in the merged positions, no sliver, no vertex moved", "[merging]")
+{
+  using Mesh = pme_test::Surface_mesh;
+  const auto [a, b] = jagged_parts();
+  PME::Merge_settings fixed;
+  fixed.reshape_seam = false;
+  PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge()),
+    plain(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(fixed));
+  for(double w : {0.25, 0.5, 0.75})
+  {
+    INFO("weight " << w);
+    merger.set_weight(w);
+    plain.set_weight(w);
+    const Point_matrix X = merger.compute(), Y = plain.compute();
+    // the same solve: the reshaping moves no vertex
+    CHECK((X - Y).cwiseAbs().maxCoeff() == 0.0);
+    // measured: 11.7, 14.8, 13.2 degrees reshaped; 1.9, 0.7, 0.6 as solved
+    CHECK(seam_smallest_angle(plain, Y) < 3.0);
+    CHECK(seam_smallest_angle(merger, X) > 10.0);
+    CHECK(merger.report().reshape_flips > 100);
+    CHECK(plain.report().reshape_flips == 0);
+    CHECK(plain.triangles().size() == plain.report().faces);
+    CHECK(merger.triangles().size() == merger.report().faces);
+    // a collapsed vertex is on no face, and the vertices of both parts map to one that is
+    std::vector<char> used(std::size_t(X.rows()), 0);
+    for(const Triangle& t : merger.triangles())
+      for(int v : t) used[std::size_t(v)] = 1;
+    CHECK(std::size_t(std::count(used.begin(), used.end(), 1)) == merger.report().vertices);
+    CHECK(merger.report().vertices + merger.report().collapsed_vertices == plain.report().vertices);
+    for(const Mesh* part : {&a, &b})
+      for(std::size_t v = 0; v < num_vertices(*part); ++v)
+      {
+        const int m = merger.merged_vertex(part == &b, v);
+        CHECK((m < 0 || used[std::size_t(m)]));
+      }
+    Mesh out;
+    merger.write(out);
+    CHECK(CGAL::is_valid_polygon_mesh(out));
+    CHECK(num_vertices(out) == merger.report().vertices);
+    // the reshaped faces of the last compute() are the ones written
+    CHECK(num_faces(out) == merger.triangles().size());
+  }
 }
 
 TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")
@@ -768,7 +836,8 @@ TEST_CASE("jagged boundaries with different vertex counts merge by arc length an
     CHECK(inward == 0);
     CHECK(worst > 0.5 * M_PI / 180.0);
     CHECK(X.rows() == Eigen::Index(top.points.size() + bottom.points.size() + r.centre_vertices) -
-                        Eigen::Index(r.boundary_a_vertices + r.boundary_b_vertices - r.seam_vertices));
+                        Eigen::Index(r.boundary_a_vertices + r.boundary_b_vertices - r.seam_vertices) -
+                        Eigen::Index(r.collapsed_vertices));
   }
 }
 
@@ -803,6 +872,7 @@ TEST_CASE("cylindrical mapping wraps a patch's boundary around a cylinder", "[me
   const Point_matrix X = merger.compute();
   const Topology t = topology(std::size_t(X.rows()), merger.triangles());
   CHECK(t.manifold);
+  CHECK(t.unused == merger.report().collapsed_vertices + merger.report().pockets_removed);
   CHECK(t.borders == 2); // the cylinder's two ends
   CHECK(merger.report().cut_faces > 0);
   CHECK(merger.report().flipped_faces == 0);
@@ -835,6 +905,7 @@ TEST_CASE("the chapter's dome wrapped onto a coarse cylinder: no seam face under
   PME::Merge_settings edges = s;
   edges.exact_cut = false;
   edges.seam_flip_rings = 0;
+  edges.reshape_seam = false; // (reshaped after the solve: 24.5 degrees on B's side)
   PME::Poisson_merger<> exact(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(s));
   PME::Poisson_merger<> old(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(edges));
   const Point_matrix X = exact.compute(), Y = old.compute();

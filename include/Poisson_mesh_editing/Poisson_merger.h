@@ -234,7 +234,7 @@ public:
   int merged_vertex(int part, std::size_t v) const
   {
     const std::size_t w = std::size_t(input_index_[part != 0].at(v));
-    return part == 0 ? core_->stitching().map[0].at(w) : core_->b_merged(w);
+    return part == 0 ? core_->a_merged(w) : core_->b_merged(w);
   }
   /// Rest positions of the merged vertices in their own part (for a seam
   /// vertex, on boundary A), one row per vertex.

@@ -126,14 +126,26 @@ struct Merge_settings
   /// ears are made for that weight (see the manual). `false`: the solve's
   /// result as it is (`Merge_report::flipped_faces` counts its folds).
   bool unfold = true;
+  /// Reshaping after the solve (ours): the faces at the seam are
+  /// re-triangulated for shape where the merged positions made them
+  /// slivers: edges within two rings of the seam flipped for the smallest
+  /// angle (the surface moving by at most 5% of the quad's longer diagonal,
+  /// 8% where a face is under 10 degrees; no sharper crease than the one
+  /// replaced, or 30 degrees), and the short edge of a needle at the seam
+  /// (under 15 degrees, its shortest edge under 0.3 of its longest)
+  /// collapsed into its seam vertex. No vertex moves; a collapsed vertex is
+  /// on no face (`write()` leaves it out). The faces then depend on the
+  /// weight; `false` keeps one connectivity for every weight (a sweep of
+  /// weights to animate), with the slivers.
+  bool reshape_seam = true;
 };
 
 /// \ingroup PkgPoissonMeshEditingMerging
 /// What a merge did.
 struct Merge_report
 {
-  std::size_t vertices = 0;              ///< vertices of the merged mesh
-  std::size_t faces = 0;                 ///< faces of the merged mesh
+  std::size_t vertices = 0;              ///< vertices of the merged mesh (on a face: after the last compute's collapses)
+  std::size_t faces = 0;                 ///< faces of the merged mesh (after the last compute's collapses)
   std::size_t boundary_a_vertices = 0;   ///< vertices of boundary A
   std::size_t boundary_b_vertices = 0;   ///< vertices of boundary B (after a cut)
   std::size_t seam_vertices = 0;         ///< vertices of the seam in the result
@@ -153,6 +165,8 @@ struct Merge_report
   std::size_t unfolded_vertices = 0;     ///< vertices the unfolding moved
   std::size_t seam_ears = 0;             ///< faces made for the last weight where the placed seam turns back
   std::size_t smoothed_faces = 0;        ///< faces filtered by the seam smoothing
+  std::size_t reshape_flips = 0;         ///< edges the last compute's reshaping flipped (`Merge_settings::reshape_seam`)
+  std::size_t collapsed_vertices = 0;    ///< vertices the last compute's reshaping collapsed (on no face)
   std::size_t factorizations = 0;        ///< factorizations made
   /// The solver that ran (`Poisson_solver::solver_description()`: with the
   /// default `Automatic_solver_traits`, what it chose and why).

@@ -111,15 +111,18 @@ template <class = void>
 inline double smallest_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
   const Eigen::Vector3d p[3] = {a, b, c};
-  double m = M_PI;
-  for(int k = 0; k < 3; ++k)
+  // the angle opposite the shortest edge (one arctangent: the merge's
+  // reshaping asks for it at every edge near the seam after each compute)
+  int k = 0;
+  double shortest = (b - c).squaredNorm();
+  for(int j = 1; j < 3; ++j)
   {
-    const Eigen::Vector3d u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
-    const double nu = u.norm(), nv = v.norm();
-    if(!(nu > 0.0 && nv > 0.0)) return 0.0;
-    m = std::min(m, std::acos(std::clamp(u.dot(v) / (nu * nv), -1.0, 1.0)));
+    const double l = (p[(j + 1) % 3] - p[(j + 2) % 3]).squaredNorm();
+    if(l < shortest) { shortest = l; k = j; }
   }
-  return m;
+  const Eigen::Vector3d u = p[(k + 1) % 3] - p[k], v = p[(k + 2) % 3] - p[k];
+  if(!(u.squaredNorm() > 0.0 && v.squaredNorm() > 0.0)) return 0.0;
+  return std::atan2(u.cross(v).norm(), u.dot(v));
 }
 
 /// \ingroup PkgPoissonMeshEditingMeasures

@@ -84,6 +84,8 @@ expect_ok "projection, cut along B's edges" "$merge" tube.off plane.off -o edge_
 expect_true "B was cut along its edges" grep -q "faces of B cut out along its edges" "$work/err.txt"
 expect_true "the two cuts differ" bash -c "! cmp -s attached.off edge_cut.off"
 expect_true "no face flipped (projection)" bash -c "! grep -q WARNING '$work/err.txt'"
+expect_ok "projection, one connectivity for every weight" "$merge" tube.off plane.off -o fixed.off --project 0,0,-1 --fixed-faces
+expect_true "nothing reshaped with --fixed-faces" bash -c "! grep -q 'seam faces reshaped' '$work/err.txt'"
 expect_ok "tube onto a saddle, frames following the surfaces" "$merge" tube.off saddle.off -o leaning.off --project 0,0,-1
 expect_ok "tube onto a saddle, curve-plane frames" "$merge" tube.off saddle.off -o upright.off --project 0,0,-1 --plane-frames
 expect_true "the frames differ on a saddle" bash -c "! cmp -s leaning.off upright.off"

@@ -8,7 +8,8 @@
 // (merge_steps.h): cut B (projection, cylindrical mapping) -> correspond ->
 // seam -> stitch -> refine -> frames (Seam_fields) -> per weight: place the
 // seam, the frames' face maps, one Poisson solve, the unfolding, the seam
-// smoothing. `Poisson_merger` is this core behind two meshes.
+// smoothing, the reshaping of the seam's faces. `Poisson_merger` is this
+// core behind two meshes.
 
 #include <Poisson_mesh_editing/Discrete_operators.h>
 #include <Poisson_mesh_editing/Poisson_solver.h>
@@ -19,6 +20,7 @@
 #include <Poisson_mesh_editing/internal/merging/correspondence.h>
 #include <Poisson_mesh_editing/internal/merging/merge_steps.h>
 #include <Poisson_mesh_editing/internal/merging/seam_fields.h>
+#include <Poisson_mesh_editing/internal/merging/seam_reshaping.h>
 #include <Poisson_mesh_editing/internal/merging/stitching.h>
 #include <Poisson_mesh_editing/internal/merging/unfolding.h>
 #include <Poisson_mesh_editing/merge_settings.h>
@@ -155,17 +157,32 @@ public:
     report_.unfolded_vertices = u.moved;
     Point_matrix X = x;
     if(settings_.seam_smoothing_rings > 0) X = smooth_seam(X);
+    report_.reshape_flips = report_.collapsed_vertices = 0;
+    report_.vertices = st_.vertices;
+    into_.clear();
+    if(settings_.reshape_seam)
+    {
+      const Reshape_outcome r = reshape_seam(st_, X, into_);
+      report_.reshape_flips = r.flips;
+      report_.collapsed_vertices = r.collapses;
+      report_.vertices = st_.vertices - r.collapses;
+      current_ = nullptr; // st_'s faces are this weight's own: the next compute takes the system's again
+    }
+    report_.faces = st_.faces.size();
     report_.weight = weight_;
     return placed(X);
   }
 
   // The stitching of the last compute() (its seam ears).
   const Stitching& stitching() const { return st_; }
+  // Merged vertex of part A's vertex v (by position); after the last
+  // compute()'s collapses, the vertex it went into.
+  int a_merged(std::size_t v) const { return kept(st_.map[0].at(v)); }
   // Merged vertex of part B's vertex v (by position, before any cut); -1 if cut away.
   int b_merged(std::size_t v) const
   {
     const int w = b_cut_index_.empty() ? int(v) : b_cut_index_.at(v);
-    return w < 0 ? -1 : st_.map[1].at(std::size_t(w));
+    return w < 0 ? -1 : kept(st_.map[1].at(std::size_t(w)));
   }
   Point_matrix rest_points() const
   {
@@ -231,6 +248,13 @@ private:
     for(int& w : b_cut_index_)
       if(w >= 0) w = index[std::size_t(w)];
     for(std::pair<int, int>& k : keys) k.second = index[std::size_t(k.second)];
+  }
+
+  // The vertex that merged vertex v went into by the reshaping's collapses (v if none).
+  int kept(int v) const
+  {
+    while(v >= 0 && std::size_t(v) < into_.size() && into_[std::size_t(v)] >= 0) v = into_[std::size_t(v)];
+    return v;
   }
 
   // Positions of the normalized merge in the parts' units.
@@ -341,6 +365,7 @@ private:
   std::unique_ptr<System> variant_; // with the last weight's turn ears
   const System* current_ = &base_;  // whose faces st_ holds
   std::vector<Eigen::Vector3d> facing_; // of the last solve, per face
+  std::vector<int> into_;               // the last compute's collapses: vertex -> where it went (-1: stays)
 };
 
 } // namespace internal

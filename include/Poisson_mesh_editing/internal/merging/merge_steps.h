@@ -129,16 +129,18 @@ inline std::array<std::vector<Eigen::Vector3d>, 2> seam_surface_normals(const St
 template <class = void>
 inline std::vector<int> ring_depths(std::size_t n, const std::vector<Triangle>& faces, std::size_t sources, int rings)
 {
-  const std::vector<std::vector<int>> ring = vertex_rings(n, faces);
-  std::vector<int> depth(n, -1), frontier;
-  for(std::size_t s = 0; s < sources && s < n; ++s) { depth[s] = 0; frontier.push_back(int(s)); }
-  for(int d = 1; d <= rings && !frontier.empty(); ++d)
+  // one sweep over the faces per ring (no adjacency built: the merge calls
+  // this after each compute, on meshes much larger than the band)
+  std::vector<int> depth(n, -1);
+  for(std::size_t s = 0; s < sources && s < n; ++s) depth[s] = 0;
+  for(int d = 1; d <= rings; ++d)
   {
-    std::vector<int> next;
-    for(int v : frontier)
-      for(int w : ring[std::size_t(v)])
-        if(depth[std::size_t(w)] < 0) { depth[std::size_t(w)] = d; next.push_back(w); }
-    frontier = std::move(next);
+    bool grew = false;
+    for(const Triangle& t : faces)
+      if(depth[std::size_t(t[0])] == d - 1 || depth[std::size_t(t[1])] == d - 1 || depth[std::size_t(t[2])] == d - 1)
+        for(int v : t)
+          if(depth[std::size_t(v)] < 0) { depth[std::size_t(v)] = d; grew = true; }
+    if(!grew) break;
   }
   return depth;
 }
@@ -159,6 +161,21 @@ inline void remove_faces(Stitching& mg, const std::vector<char>& drop)
   mg.faces.resize(k);
   mg.face_part.resize(k);
   mg.corners.resize(k);
+}
+
+// The distance between segments pq and rs (a flip from diagonal pq to rs
+// moves the surface by no more).
+template <class = void>
+inline double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
+                               const Eigen::Vector3d& s)
+{
+  const Eigen::Vector3d u = q - p, v = s - r, w = p - r;
+  const double a = u.dot(u), b = u.dot(v), c = v.dot(v), d = u.dot(w), e = v.dot(w);
+  const double den = a * c - b * b;
+  double sc = den > 1e-300 ? std::clamp((b * e - c * d) / den, 0.0, 1.0) : 0.0;
+  double tc = c > 0.0 ? std::clamp((b * sc + e) / c, 0.0, 1.0) : 0.0;
+  sc = a > 0.0 ? std::clamp((b * tc - d) / a, 0.0, 1.0) : 0.0;
+  return (w + sc * u - tc * v).norm();
 }
 
 // The border cycle of B through vertex v.

@@ -357,20 +357,6 @@ private:
     rest_ = std::move(kept);
   }
 
-  // The distance between segments pq and rs (a flip from diagonal pq to rs
-  // moves the surface by no more).
-  static double segment_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& q, const Eigen::Vector3d& r,
-                                 const Eigen::Vector3d& s)
-  {
-    const Eigen::Vector3d u = q - p, v = s - r, w = p - r;
-    const double a = u.dot(u), b = u.dot(v), c = v.dot(v), d = u.dot(w), e = v.dot(w);
-    const double den = a * c - b * b;
-    double sc = den > 1e-300 ? std::clamp((b * e - c * d) / den, 0.0, 1.0) : 0.0;
-    double tc = c > 0.0 ? std::clamp((b * sc + e) / c, 0.0, 1.0) : 0.0;
-    sc = a > 0.0 ? std::clamp((b * tc - d) / a, 0.0, 1.0) : 0.0;
-    return (w + sc * u - tc * v).norm();
-  }
-
   // Max-min angle flips of coplanar face pairs touching a new or seam vertex.
   void flip_for_shape()
   {

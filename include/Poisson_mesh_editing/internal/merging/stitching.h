@@ -129,16 +129,21 @@ using Edge_faces = std::unordered_map<std::uint64_t, std::array<int, 2>>;
 template <class = void>
 inline std::uint64_t undirected_key(int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); }
 
+// (`depth` given: only the faces with a corner at depth >= 0, the band that
+// a step near the seam works in; an edge at a vertex of depth >= 0 then has
+// all its faces)
 template <class = void>
-inline Edge_faces edge_faces(const Stitching& mg)
+inline Edge_faces edge_faces(const Stitching& mg, const std::vector<int>* depth = nullptr)
 {
   Edge_faces at;
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
-    for(int c = 0; c < 3; ++c)
-    {
-      auto it = at.emplace(undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), std::array<int, 2>{{-1, -1}}).first;
-      it->second[it->second[0] < 0 ? 0 : 1] = int(f);
-    }
+    if(!depth || (*depth)[std::size_t(mg.faces[f][0])] >= 0 || (*depth)[std::size_t(mg.faces[f][1])] >= 0 ||
+       (*depth)[std::size_t(mg.faces[f][2])] >= 0)
+      for(int c = 0; c < 3; ++c)
+      {
+        auto it = at.emplace(undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), std::array<int, 2>{{-1, -1}}).first;
+        it->second[it->second[0] < 0 ? 0 : 1] = int(f);
+      }
   return at;
 }
 
@@ -190,31 +195,47 @@ inline void flip_edge(Stitching& mg, Edge_faces& at, int side, int f1, int f2, i
   if(count) ++mg.seam_flips;
 }
 
-// Edge flips near the seam (ours): the split and fanned faces of both
-// boundaries, and the faces of a cut, are re-triangulated for shape. An
-// edge shared by two faces of one part, within `rings` vertex rings of the
-// seam, not joining two seam vertices (nor becoming such an edge in A), is flipped when that raises the
-// smaller of the two faces' smallest angles, in that part's rest geometry,
-// and the two faces are nearly coplanar there (normals within 30 degrees,
-// 5 at a centre vertex: the flip must not change the part's shape), until no flip helps. The
-// seam and every vertex stay; the flipped faces get their rest corners anew.
-template <class = void>
-inline void flip_near_seam(Stitching& mg, int rings)
+// Max-min angle edge flips near the seam, the engine of the flips in the
+// parts' rest shape (flip_near_seam) and in the merged shape
+// (reshape_seam): an edge shared by two faces of one part (so never the
+// seam itself), with its four corners within `rings` vertex rings of the
+// seam, is flipped when that raises the smaller of the two faces' smallest
+// angles at the positions `P(side, v)` and `accept(pa, pb, pc, pd,
+// at_centre)` allows it (a -> b the edge, c and d the opposite corners;
+// `at_centre`: one of them is a centre vertex), until no flip helps.
+// `in_rest`: also no chord between two seam vertices flipped, nor a face of
+// A made with three seam corners (before the solve, such a face has no free
+// vertex: pressed flat onto B after a cut). Only pairs with a face whose
+// smallest angle is under `below` (radians) are tried. Every vertex stays;
+// the flipped faces get their rest corners anew. Returns the flips.
+template <class Position, class Accept>
+inline std::size_t flip_for_shape(Stitching& mg, int rings, const Position& P, const Accept& accept, bool in_rest,
+                                  double below = M_PI)
 {
   const std::size_t S = mg.S();
   const std::vector<int> depth = seam_depths(mg, rings);
   const auto key = &undirected_key<>;
-  Edge_faces at = edge_faces(mg);
+  Edge_faces at = edge_faces(mg, &depth); // an edge with near corners has all its faces (and c-d below, if it exists)
   auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
   std::vector<char> centre(mg.n(), 0);
   for(const Centre& c : mg.centres) centre[std::size_t(c.vertex)] = 1;
+  std::vector<double> shape(mg.faces.size(), -1.0); // smallest angle per face, on first need
+  auto shape_of = [&](int f) {
+    double& s = shape[std::size_t(f)];
+    if(s < 0.0)
+    {
+      const Triangle& t = mg.faces[std::size_t(f)];
+      const int side = mg.face_part[std::size_t(f)];
+      s = smallest_angle(P(side, t[0]), P(side, t[1]), P(side, t[2]));
+    }
+    return s;
+  };
   std::vector<std::uint64_t> queue;
-  for(const auto& e : at) queue.push_back(e.first);
+  for(const auto& e : at)
+    if(e.second[1] >= 0 && (below >= M_PI || std::min(shape_of(e.second[0]), shape_of(e.second[1])) < below))
+      queue.push_back(e.first);
   std::sort(queue.begin(), queue.end()); // a deterministic order
-  // (5 degrees at a centre vertex: its faces may not reach across a crease
-  // of the part, a tube's facets, which would tilt them off both facets)
-  const double coplanar = std::cos(30.0 * M_PI / 180.0), centre_coplanar = std::cos(5.0 * M_PI / 180.0);
-  std::size_t budget = 20 * queue.size() + 100;
+  std::size_t budget = 20 * queue.size() + 100, flips = 0;
   while(!queue.empty() && budget-- > 0)
   {
     const std::uint64_t k = queue.back();
@@ -231,24 +252,45 @@ inline void flip_near_seam(Stitching& mg, int rings)
       if(key(t1[i], t1[(i + 1) % 3]) == k) { a = t1[i]; b = t1[(i + 1) % 3]; c = t1[(i + 2) % 3]; }
     const int d = a < 0 ? -1 : opposite_corner(mg, f2, a, b);
     if(d < 0 || c == d) continue;
-    if(std::size_t(a) < S && std::size_t(b) < S) continue; // the seam stays
-    // nor may a face of A get three seam corners (pressed flat onto B after a cut)
-    if(side == 0 && std::size_t(c) < S && std::size_t(d) < S) continue;
+    if(in_rest && ((std::size_t(a) < S && std::size_t(b) < S) || (side == 0 && std::size_t(c) < S && std::size_t(d) < S)))
+      continue;
     if(!(near(a) && near(b) && near(c) && near(d))) continue;
     const bool at_centre = centre[std::size_t(a)] || centre[std::size_t(b)] || centre[std::size_t(c)] || centre[std::size_t(d)];
     if(at.count(key(c, d))) continue;
-    const Eigen::Vector3d pa = mg.rest_in(side, a), pb = mg.rest_in(side, b), pc = mg.rest_in(side, c),
-                          pd = mg.rest_in(side, d);
-    const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
-    if(!(n1.norm() > 0.0 && n2.norm() > 0.0) || n1.normalized().dot(n2.normalized()) < (at_centre ? centre_coplanar : coplanar)) continue;
-    if(!flip_keeps_facing(pa, pb, pc, pd)) continue;
-    const double before = std::min(smallest_angle(pa, pb, pc), smallest_angle(pb, pa, pd));
+    const double before = std::min(shape_of(f1), shape_of(f2));
+    if(!(before < below)) continue;
+    const Eigen::Vector3d pa = P(side, a), pb = P(side, b), pc = P(side, c), pd = P(side, d);
     const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
-    if(!(after > before + 1e-9)) continue;
-    flip_edge(mg, at, side, f1, f2, a, b, c, d);
+    if(!(after > before + 1e-9) || !accept(pa, pb, pc, pd, at_centre)) continue;
+    flip_edge(mg, at, side, f1, f2, a, b, c, d, in_rest);
+    shape[std::size_t(f1)] = shape[std::size_t(f2)] = -1.0;
+    ++flips;
     for(const auto& e : {std::make_pair(a, d), std::make_pair(d, b), std::make_pair(b, c), std::make_pair(c, a)})
       queue.push_back(key(e.first, e.second));
   }
+  return flips;
+}
+
+// Edge flips near the seam (ours): the split and fanned faces of both
+// boundaries, and the faces of a cut, are re-triangulated for shape in each
+// part's rest geometry (flip_for_shape), where the two faces are nearly
+// coplanar there (normals within 30 degrees, 5 at a centre vertex: the
+// flip must not change the part's shape) and the quad is convex.
+template <class = void>
+inline void flip_near_seam(Stitching& mg, int rings)
+{
+  // (5 degrees at a centre vertex: its faces may not reach across a crease
+  // of the part, a tube's facets, which would tilt them off both facets)
+  const double coplanar = std::cos(30.0 * M_PI / 180.0), centre_coplanar = std::cos(5.0 * M_PI / 180.0);
+  auto rest = [&mg](int side, int v) { return mg.rest_in(side, v); };
+  auto flat = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& pc,
+                  const Eigen::Vector3d& pd, bool at_centre) {
+    const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
+    return n1.norm() > 0.0 && n2.norm() > 0.0 &&
+           n1.normalized().dot(n2.normalized()) >= (at_centre ? centre_coplanar : coplanar) &&
+           flip_keeps_facing(pa, pb, pc, pd);
+  };
+  flip_for_shape(mg, rings, rest, flat, true);
 }
 
 // Ears (ours): a face with its three corners on the seam has no free vertex:
