@@ -546,11 +546,37 @@ def write_height_field(path, n, height):
         for i in range(n):
             a = j * (n + 1) + i
             F += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+    write_off(path, V, F)
+    return V, F
+
+
+def write_off(path, V, F):
     with open(path, "w") as f:
         f.write("OFF\n%d %d 0\n" % (len(V), len(F)))
-        f.writelines("%.17g %.17g %.17g\n" % v for v in V)
-        f.writelines("3 %d %d %d\n" % t for t in F)
-    return V, F
+        f.writelines("%.17g %.17g %.17g\n" % tuple(v) for v in V)
+        f.writelines("3 %d %d %d\n" % tuple(t) for t in F)
+
+
+def write_sphere_part(path, n_lat, n_lon, radius, keep):
+    """The faces of a UV sphere (n_lat bands, n_lon segments) whose centroid
+    passes keep(x, y, z), with their vertices, written as OFF."""
+    V = [(0.0, 0.0, radius)]
+    for i in range(1, n_lat):
+        t = math.pi * i / n_lat
+        V += [(radius * math.sin(t) * math.cos(2 * math.pi * j / n_lon),
+               radius * math.sin(t) * math.sin(2 * math.pi * j / n_lon), radius * math.cos(t)) for j in range(n_lon)]
+    V.append((0.0, 0.0, -radius))
+    ring = lambda i, j: 1 + (i - 1) * n_lon + j % n_lon
+    F = [(0, ring(1, j), ring(1, j + 1)) for j in range(n_lon)]
+    for i in range(1, n_lat - 1):
+        for j in range(n_lon):
+            a, b, c, d = ring(i, j), ring(i, j + 1), ring(i + 1, j + 1), ring(i + 1, j)
+            F += [(a, d, c), (a, c, b)]
+    F += [(len(V) - 1, ring(n_lat - 1, j + 1), ring(n_lat - 1, j)) for j in range(n_lon)]
+    F = [f for f in F if keep(*[sum(V[k][c] for k in f) / 3 for c in range(3)])]
+    used = sorted({k for f in F for k in f})
+    at = {v: k for k, v in enumerate(used)}
+    write_off(path, [V[k] for k in used], [tuple(at[k] for k in f) for f in F])
 
 
 def fig_merging(run):
@@ -641,6 +667,29 @@ def fig_merging(run):
                               Panel(*read_mesh(run.path("leaning.off")), 1, 0, "frames following the surfaces", BLUE,
                                     edges=True)],
            yaw=40, pitch=12, width=820)
+    # The worst case of the seam's shape: two spheres cut along different
+    # zigzags (the merge benchmark's jagged case), merged at weight 0.5 with
+    # one connectivity for every weight and with the faces reshaped.
+    zig = lambda x, y, z, amp, freq: z - amp * math.sin(freq * math.atan2(y, x))
+    write_sphere_part(run.path("zig_top.off"), 30, 48, 1.0, lambda x, y, z: zig(x, y, z, 0.12, 7) > 0)
+    write_sphere_part(run.path("zig_bottom.off"), 22, 31, 1.2, lambda x, y, z: zig(x, y, z, 0.08 * 1.2, 5) < 0)
+    for out, extra in (("zig_fixed.off", ["--fixed-faces"]), ("zig_reshaped.off", [])):
+        run.tool("examples/pme_merge", run.path("zig_top.off"), run.path("zig_bottom.off"), "-o", run.path(out),
+                 "--weight", 0.5, *extra)
+
+    def band(path):
+        """The faces of a merged sphere near its equator, on the side facing the camera."""
+        V, F = read_mesh(path)
+        keep = [f for f in F if all(abs(V[i][2]) < 0.45 and V[i][0] > 0.1 for i in f)]
+        used = sorted({i for f in keep for i in f})
+        at = {v: k for k, v in enumerate(used)}
+        return [V[i] for i in used], [tuple(at[i] for i in f) for f in keep]
+
+    render("merging_jagged", [Panel(*band(run.path("zig_fixed.off")), 0, 0, "as solved (--fixed-faces)", ORANGE,
+                                    edges=True),
+                              Panel(*band(run.path("zig_reshaped.off")), 1, 0, "reshaped (the default)", BLUE,
+                                    edges=True)],
+           yaw=90, pitch=0, width=1150)
 
 
 def fig_engine(run):

@@ -221,16 +221,18 @@ public:
     return report();
   }
 
-  /// The merged triangles (seam vertices first: `0 .. seam_vertices - 1`).
-  /// A seam vertex may be on no face (see `Merge_report::pockets_removed`);
+  /// The merged triangles (seam vertices first: `0 .. seam_vertices - 1`)
+  /// of the last `compute()`: its seam ears and its reshaping
+  /// (`Merge_settings::reshape_seam`), so they can differ between weights
+  /// (the same vertices at every weight). A vertex may be on no face (see
+  /// `Merge_report::pockets_removed`, `Merge_report::collapsed_vertices`);
   /// `write()` leaves such vertices out, so its vertex numbering can differ.
-  /// The stitching of the last `compute()` (its seam ears; the same
-  /// vertices and number of faces at every weight).
   const std::vector<Triangle>& triangles() const { return core_->stitching().faces; }
   /// 0 for a face from mesh A, 1 from mesh B.
   const std::vector<int>& face_parts() const { return core_->stitching().face_part; }
   /// The merged vertex of vertex `v` of mesh A (`part` 0, input indices) or
-  /// of mesh B after any cut (`part` 1); -1 if the cut removed it.
+  /// of mesh B after any cut (`part` 1); -1 if the cut removed it; after a
+  /// collapse of the last `compute()`'s reshaping, the vertex it went into.
   int merged_vertex(int part, std::size_t v) const
   {
     const std::size_t w = std::size_t(input_index_[part != 0].at(v));
