@@ -26,7 +26,7 @@
 // leaves it out) and `into` names where it went.
 
 #include <Poisson_mesh_editing/internal/merging/merge_steps.h>
-#include <Poisson_mesh_editing/internal/merging/stitching.h>
+#include <Poisson_mesh_editing/internal/merging/stitching.h> // flip_for_shape, triangle_normal, seam_depths
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -82,15 +82,26 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
     if(depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 || depth[std::size_t(t[2])] >= 0)
       for(int v : t) around[std::size_t(v)].push_back(int(f));
   }
-  const Edge_faces at = edge_faces(mg, &depth);
-  std::vector<char> on_border(mg.n(), 0), touched(mg.n(), 0), dead(nf, 0);
-  for(const auto& e : at) // (right at the band's vertices, which alone are asked)
-    if(e.second[1] < 0)
+  // the corners next to v over its faces, sorted: each twice, once across a border edge
+  auto next_to = [&](int v) {
+    std::vector<int> n;
+    for(int g : around[std::size_t(v)])
+      for(int w : mg.faces[std::size_t(g)])
+        if(w != v) n.push_back(w);
+    std::sort(n.begin(), n.end());
+    return n;
+  };
+  auto on_border = [](const std::vector<int>& n) {
+    for(std::size_t i = 0; i < n.size();)
     {
-      const Triangle& t = mg.faces[std::size_t(e.second[0])];
-      for(int c = 0; c < 3; ++c)
-        if(undirected_key(t[c], t[(c + 1) % 3]) == e.first) on_border[std::size_t(t[c])] = on_border[std::size_t(t[(c + 1) % 3])] = 1;
+      std::size_t j = i;
+      while(j < n.size() && n[j] == n[i]) ++j;
+      if(j - i == 1) return true;
+      i = j;
     }
+    return false;
+  };
+  std::vector<char> touched(mg.n(), 0), dead(nf, 0);
   std::size_t collapses = 0;
   for(const auto& [f, shortest] : needles)
   {
@@ -99,23 +110,13 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
     int u = t[shortest], v = t[(shortest + 1) % 3]; // v goes into u
     const bool su = std::size_t(u) < S, sv = std::size_t(v) < S;
     if((sv && !su) || (su == sv && v < u)) std::swap(u, v);
-    if(on_border[std::size_t(u)] || on_border[std::size_t(v)]) continue;
-    const auto e = at.find(undirected_key(u, v));
-    if(e == at.end() || e->second[1] < 0) continue;
+    std::vector<int> nu = next_to(u), nv = next_to(v);
+    if(on_border(nu) || on_border(nv)) continue; // (so the edge u-v has two faces)
     // the link condition: u and v have exactly the edge's two opposite corners as common neighbours
-    std::vector<int> nu, nv;
-    for(int g : around[std::size_t(u)])
-      for(int w : mg.faces[std::size_t(g)]) nu.push_back(w);
-    for(int g : around[std::size_t(v)])
-      for(int w : mg.faces[std::size_t(g)]) nv.push_back(w);
-    for(std::vector<int>* n : {&nu, &nv})
-    {
-      std::sort(n->begin(), n->end());
-      n->erase(std::unique(n->begin(), n->end()), n->end());
-    }
+    for(std::vector<int>* n : {&nu, &nv}) n->erase(std::unique(n->begin(), n->end()), n->end());
     std::vector<int> common;
     std::set_intersection(nu.begin(), nu.end(), nv.begin(), nv.end(), std::back_inserter(common));
-    if(common.size() != 4) continue; // u, v and the two opposite corners
+    if(common.size() != 2) continue;
     double before = M_PI, after = M_PI, distance = 0.0, longest = 0.0;
     bool keeps = true;
     for(int g : around[std::size_t(v)])

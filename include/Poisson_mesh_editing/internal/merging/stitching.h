@@ -262,7 +262,7 @@ inline std::size_t flip_for_shape(Stitching& mg, int rings, const Position& P, c
     const Eigen::Vector3d pa = P(side, a), pb = P(side, b), pc = P(side, c), pd = P(side, d);
     const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
     if(!(after > before + 1e-9) || !accept(pa, pb, pc, pd, at_centre)) continue;
-    flip_edge(mg, at, side, f1, f2, a, b, c, d, in_rest);
+    flip_edge(mg, at, side, f1, f2, a, b, c, d, in_rest); // (Merge_report::seam_flips counts the construction's)
     shape[std::size_t(f1)] = shape[std::size_t(f2)] = -1.0;
     ++flips;
     for(const auto& e : {std::make_pair(a, d), std::make_pair(d, b), std::make_pair(b, c), std::make_pair(c, a)})
