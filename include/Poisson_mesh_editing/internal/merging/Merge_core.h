@@ -162,7 +162,9 @@ public:
     into_.clear();
     if(settings_.reshape_seam)
     {
-      const Reshape_outcome r = reshape_seam(st_, X, into_);
+      // (the construction's faces: their band is kept for the next computes)
+      if(current_ == &base_ && base_band_.depth.empty()) base_band_ = flip_band(st_, 2);
+      const Reshape_outcome r = reshape_seam(st_, X, into_, current_ == &base_ ? &base_band_ : nullptr);
       report_.reshape_flips = r.flips;
       report_.collapsed_vertices = r.collapses;
       report_.vertices = st_.vertices - r.collapses;
@@ -366,6 +368,7 @@ private:
   const System* current_ = &base_;  // whose faces st_ holds
   std::vector<Eigen::Vector3d> facing_; // of the last solve, per face
   std::vector<int> into_;               // the last compute's collapses: vertex -> where it went (-1: stays)
+  Flip_band base_band_;                 // the reshaping's band on base_'s faces (once needed)
 };
 
 } // namespace internal

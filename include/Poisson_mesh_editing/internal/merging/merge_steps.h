@@ -150,7 +150,8 @@ template <class = void>
 inline void remove_faces(Stitching& mg, const std::vector<char>& drop)
 {
   std::size_t k = 0;
-  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+  while(k < mg.faces.size() && !drop[k]) ++k; // (the faces before the first that goes stay where they are)
+  for(std::size_t f = k; f < mg.faces.size(); ++f)
     if(!drop[f])
     {
       mg.faces[k] = mg.faces[f];

@@ -47,21 +47,27 @@ struct Reshape_outcome
   std::size_t flips = 0, collapses = 0;
 };
 
-// One pass of needle collapses (see above) at the positions x; a vertex
-// touched by a collapse waits for the next pass. Returns the collapses.
+// One pass of needle collapses (see above) at the positions x, in the
+// flips' band (whose edge table it keeps up to date); a vertex touched by a
+// collapse waits for the next pass (and is marked in `touched`). The faces
+// that go are marked in `dead` (they stay in mg.faces, on no edge of the
+// band, for the caller to remove). Returns the collapses.
 template <class = void>
-inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, std::vector<int>& into)
+inline std::size_t collapse_seam_needles(Stitching& mg, Flip_band& band, const Point_matrix& x, std::vector<int>& into,
+                                         std::vector<char>& touched, std::vector<char>& dead)
 {
-  const std::size_t S = mg.S(), nf = mg.faces.size();
+  touched.assign(mg.n(), 0);
+  const std::size_t S = mg.S();
   auto P = [&x](int v) -> Eigen::Vector3d { return x.row(Eigen::Index(v)).transpose(); };
-  // the needles first (most computes have none: nothing else is built)
-  const double needle = 15.0 * M_PI / 180.0, turn = std::cos(45.0 * M_PI / 180.0);
-  std::vector<std::pair<std::size_t, int>> needles; // face, its shortest edge's first corner
-  for(std::size_t f = 0; f < nf; ++f)
+  // the needles first (most computes have none: nothing else is built);
+  // every face with a seam corner is in the band
+  const double needle = std::pow(std::sin(15.0 * M_PI / 180.0), 2), turn = std::cos(45.0 * M_PI / 180.0);
+  std::vector<std::pair<int, int>> needles; // face, its shortest edge's first corner
+  for(int f : band.faces)
   {
-    const Triangle& t = mg.faces[f];
-    if(!(std::size_t(t[0]) < S || std::size_t(t[1]) < S || std::size_t(t[2]) < S)) continue;
-    if(!(smallest_angle(P(t[0]), P(t[1]), P(t[2])) < needle)) continue;
+    const Triangle& t = mg.faces[std::size_t(f)];
+    if(dead[std::size_t(f)] || !(std::size_t(t[0]) < S || std::size_t(t[1]) < S || std::size_t(t[2]) < S)) continue;
+    if(!(smallest_angle_key(P(t[0]), P(t[1]), P(t[2])) < needle)) continue;
     int shortest = 0;
     double ls = 0.0, ll = 0.0;
     for(int c = 0; c < 3; ++c)
@@ -73,19 +79,32 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
     if(ls < 0.3 * ll) needles.emplace_back(f, shortest);
   }
   if(needles.empty()) return 0;
-  // the band: the faces at the vertices of faces with a seam corner (all faces of those vertices)
-  const std::vector<int> depth = seam_depths(mg, 1);
-  std::vector<std::vector<int>> around(mg.n());
-  for(std::size_t f = 0; f < nf; ++f)
+  // each band vertex's faces (all of them), in one array: first[v] .. first[v + 1]
+  std::vector<int> first(mg.n() + 1, 0), faces_at;
+  for(int f : band.faces)
+    if(!dead[std::size_t(f)])
+      for(int v : mg.faces[std::size_t(f)]) ++first[std::size_t(v) + 1];
+  for(std::size_t v = 0; v < mg.n(); ++v) first[v + 1] += first[v];
+  faces_at.resize(std::size_t(first.back()));
   {
-    const Triangle& t = mg.faces[f];
-    if(depth[std::size_t(t[0])] >= 0 || depth[std::size_t(t[1])] >= 0 || depth[std::size_t(t[2])] >= 0)
-      for(int v : t) around[std::size_t(v)].push_back(int(f));
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for(int f : band.faces)
+      if(!dead[std::size_t(f)])
+        for(int v : mg.faces[std::size_t(f)]) faces_at[std::size_t(fill[std::size_t(v)]++)] = f;
   }
+  struct Span
+  {
+    const int *b, *e;
+    const int* begin() const { return b; }
+    const int* end() const { return e; }
+  };
+  auto around = [&](int v) {
+    return Span{faces_at.data() + first[std::size_t(v)], faces_at.data() + first[std::size_t(v) + 1]};
+  };
   // the corners next to v over its faces, sorted: each twice, once across a border edge
   auto next_to = [&](int v) {
     std::vector<int> n;
-    for(int g : around[std::size_t(v)])
+    for(int g : around(v))
       for(int w : mg.faces[std::size_t(g)])
         if(w != v) n.push_back(w);
     std::sort(n.begin(), n.end());
@@ -101,12 +120,11 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
     }
     return false;
   };
-  std::vector<char> touched(mg.n(), 0), dead(nf, 0);
   std::size_t collapses = 0;
   for(const auto& [f, shortest] : needles)
   {
-    const Triangle t = mg.faces[f];
-    if(dead[f] || touched[std::size_t(t[0])] || touched[std::size_t(t[1])] || touched[std::size_t(t[2])]) continue;
+    const Triangle t = mg.faces[std::size_t(f)];
+    if(dead[std::size_t(f)] || touched[std::size_t(t[0])] || touched[std::size_t(t[1])] || touched[std::size_t(t[2])]) continue;
     int u = t[shortest], v = t[(shortest + 1) % 3]; // v goes into u
     const bool su = std::size_t(u) < S, sv = std::size_t(v) < S;
     if((sv && !su) || (su == sv && v < u)) std::swap(u, v);
@@ -119,7 +137,7 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
     if(common.size() != 2) continue;
     double before = M_PI, after = M_PI, distance = 0.0, longest = 0.0;
     bool keeps = true;
-    for(int g : around[std::size_t(v)])
+    for(int g : around(v))
     {
       const Triangle& old = mg.faces[std::size_t(g)];
       before = std::min(before, smallest_angle(P(old[0]), P(old[1]), P(old[2])));
@@ -136,7 +154,15 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
       distance = std::max(distance, std::abs((P(v) - P(now[0])).dot(n1.normalized())));
     }
     if(!keeps || !(after > before) || distance > 0.2 * longest) continue;
-    for(int g : around[std::size_t(v)])
+    // the band's edges at u or v go, then come back from the faces that stay
+    auto edges_at = [&](int g, int w, const auto& visit) {
+      const Triangle& tg = mg.faces[std::size_t(g)];
+      for(int c = 0; c < 3; ++c)
+        if(tg[c] == w || tg[(c + 1) % 3] == w) visit(undirected_key(tg[c], tg[(c + 1) % 3]));
+    };
+    for(int w : {u, v})
+      for(int g : around(w)) edges_at(g, w, [&](std::uint64_t k) { band.at.erase(k); });
+    for(int g : around(v))
     {
       Triangle& tg = mg.faces[std::size_t(g)];
       if(std::find(tg.begin(), tg.end(), u) != tg.end()) { dead[std::size_t(g)] = 1; continue; }
@@ -145,46 +171,57 @@ inline std::size_t collapse_seam_needles(Stitching& mg, const Point_matrix& x, s
       for(int r = 0; r < 3; ++r)
         mg.corners[std::size_t(g)].row(r) = mg.rest_in(mg.face_part[std::size_t(g)], tg[r]).transpose();
     }
+    for(int w : {u, v})
+      for(int g : around(w))
+        if(!dead[std::size_t(g)])
+          edges_at(g, u, [&](std::uint64_t k) {
+            Edge_faces::Faces& e = band.at[k];
+            if(e[0] != g && e[1] != g) e[e[0] < 0 ? 0 : 1] = g;
+          });
     for(int w : nv) touched[std::size_t(w)] = 1;
     for(int w : nu) touched[std::size_t(w)] = 1;
     into[std::size_t(v)] = u;
     ++collapses;
   }
-  if(collapses > 0) remove_faces(mg, dead);
   return collapses;
 }
 
 // Re-triangulates the faces at the seam for shape at the merged positions
 // x (see above); `into` gets, per merged vertex, the vertex it went into
-// (-1: it stays).
+// (-1: it stays). `start`: flip_band(mg, 2) of these faces if the caller
+// keeps it (the faces of a system, the same at every compute).
 template <class = void>
-inline Reshape_outcome reshape_seam(Stitching& mg, const Point_matrix& x, std::vector<int>& into)
+inline Reshape_outcome reshape_seam(Stitching& mg, const Point_matrix& x, std::vector<int>& into,
+                                    const Flip_band* start = nullptr)
 {
   Reshape_outcome out;
   into.assign(mg.n(), -1);
   auto placed = [&x](int, int v) -> Eigen::Vector3d { return x.row(Eigen::Index(v)).transpose(); };
   const double crease = std::cos(30.0 * M_PI / 180.0), sliver = 10.0 * M_PI / 180.0;
   auto accept = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& pc,
-                    const Eigen::Vector3d& pd, bool) {
+                    const Eigen::Vector3d& pd, bool, double s1, double s2) {
     const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
     const Eigen::Vector3d m1 = triangle_normal(pa, pd, pc), m2 = triangle_normal(pd, pb, pc);
     if(!(n1.norm() > 0.0 && n2.norm() > 0.0 && m1.norm() > 0.0 && m2.norm() > 0.0)) return false;
     // a sliver's own normal says little: the better shaped face decides the way
-    const double s1 = smallest_angle(pa, pb, pc), s2 = smallest_angle(pb, pa, pd);
     const Eigen::Vector3d& way = s1 >= s2 ? n1 : n2;
     if(!(m1.dot(way) > 0.0 && m2.dot(way) > 0.0)) return false;
     if(m1.normalized().dot(m2.normalized()) < std::min(crease, n1.normalized().dot(n2.normalized()))) return false;
     const double bound = std::min(s1, s2) < sliver ? 0.08 : 0.05;
     return segment_distance(pa, pb, pc, pd) <= bound * std::max((pa - pb).norm(), (pc - pd).norm());
   };
+  Flip_band band = start ? *start : flip_band(mg, 2);
+  std::vector<char> touched, dead(mg.faces.size(), 0);
   for(int round = 0;; ++round)
   {
-    out.flips += flip_for_shape(mg, 2, placed, accept, false, 30.0 * M_PI / 180.0);
+    // (after the first pass, the flips start where the collapses changed faces)
+    out.flips += flip_for_shape(mg, band, placed, accept, false, 30.0 * M_PI / 180.0, round == 0 ? nullptr : &touched);
     if(round == 3) break;
-    const std::size_t c = collapse_seam_needles(mg, x, into);
+    const std::size_t c = collapse_seam_needles(mg, band, x, into, touched, dead);
     out.collapses += c;
     if(c == 0) break;
   }
+  if(out.collapses > 0) remove_faces(mg, dead);
   return out;
 }
 

@@ -123,28 +123,144 @@ inline std::vector<int> seam_depths(const Stitching& mg, int rings)
   return ring_depths(mg.n(), mg.faces, mg.S(), rings);
 }
 
-// The merged faces' edges (undirected) and the up to two faces at each.
-using Edge_faces = std::unordered_map<std::uint64_t, std::array<int, 2>>;
-
 template <class = void>
 inline std::uint64_t undirected_key(int a, int b) { return edge_key(std::min(a, b), std::max(a, b)); }
 
-// (`depth` given: only the faces with a corner at depth >= 0, the band that
-// a step near the seam works in; an edge at a vertex of depth >= 0 then has
-// all its faces)
-template <class = void>
-inline Edge_faces edge_faces(const Stitching& mg, const std::vector<int>* depth = nullptr)
+// The merged faces' edges (undirected keys) and the up to two faces at each
+// ({-1, -1} when none): an open-addressing table in one array (the steps
+// near the seam build one per pass, after every compute: a node per edge
+// cost more than the flips it serves). Key 0 (the edge 0 - 0) never occurs.
+class Edge_faces
 {
-  Edge_faces at;
+public:
+  using Faces = std::array<int, 2>;
+  explicit Edge_faces(std::size_t expected = 16) { rehash(expected); }
+  // The faces at edge k, nullptr if it is not an edge.
+  Faces* find(std::uint64_t k)
+  {
+    const std::size_t i = slot(k);
+    return keys_[i] == k ? &faces_[i] : nullptr;
+  }
+  bool contains(std::uint64_t k) const { return keys_[slot(k)] == k; }
+  // The faces at edge k, made an edge with no face if it was none.
+  Faces& operator[](std::uint64_t k)
+  {
+    std::size_t i = slot(k);
+    if(keys_[i] == k) return faces_[i];
+    if(2 * (used_ + 1) > keys_.size())
+    {
+      rehash(2 * size_ + 2);
+      i = slot(k);
+    }
+    if(keys_[i] == 0) ++used_;
+    keys_[i] = k;
+    faces_[i] = Faces{{-1, -1}};
+    ++size_;
+    return faces_[i];
+  }
+  void erase(std::uint64_t k)
+  {
+    const std::size_t i = slot(k);
+    if(keys_[i] != k) return;
+    keys_[i] = gone; // (probes go on past it)
+    --size_;
+  }
+  // Visits every edge: f(key, faces).
+  template <class F>
+  void for_each(const F& f) const
+  {
+    for(std::size_t i = 0; i < keys_.size(); ++i)
+      if(keys_[i] != 0 && keys_[i] != gone) f(keys_[i], faces_[i]);
+  }
+
+private:
+  static constexpr std::uint64_t gone = ~std::uint64_t(0);
+  // k's slot if present, else the first free or gone slot on its probe
+  std::size_t slot(std::uint64_t k) const
+  {
+    const std::size_t mask = keys_.size() - 1;
+    std::size_t i = std::size_t((k * 0x9E3779B97F4A7C15ull) >> 20) & mask, reuse = keys_.size();
+    for(;; i = (i + 1) & mask)
+    {
+      if(keys_[i] == k) return i;
+      if(keys_[i] == 0) return reuse < keys_.size() ? reuse : i;
+      if(keys_[i] == gone && reuse == keys_.size()) reuse = i;
+    }
+  }
+  void rehash(std::size_t expected)
+  {
+    std::size_t n = 16;
+    while(n < 2 * expected) n *= 2;
+    std::vector<std::uint64_t> keys(n, 0);
+    std::vector<Faces> faces(n);
+    keys.swap(keys_);
+    faces.swap(faces_);
+    used_ = size_ = 0;
+    for(std::size_t i = 0; i < keys.size(); ++i)
+      if(keys[i] != 0 && keys[i] != gone) (*this)[keys[i]] = faces[i];
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<Faces> faces_;
+  std::size_t used_ = 0, size_ = 0; // slots not free; edges
+};
+
+template <class = void>
+inline Edge_faces edge_faces(const Stitching& mg)
+{
+  Edge_faces at(3 * mg.faces.size() / 2 + 3);
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
-    if(!depth || (*depth)[std::size_t(mg.faces[f][0])] >= 0 || (*depth)[std::size_t(mg.faces[f][1])] >= 0 ||
-       (*depth)[std::size_t(mg.faces[f][2])] >= 0)
-      for(int c = 0; c < 3; ++c)
-      {
-        auto it = at.emplace(undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), std::array<int, 2>{{-1, -1}}).first;
-        it->second[it->second[0] < 0 ? 0 : 1] = int(f);
-      }
+    for(int c = 0; c < 3; ++c)
+    {
+      Edge_faces::Faces& e = at[undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3])];
+      e[e[0] < 0 ? 0 : 1] = int(f);
+    }
   return at;
+}
+
+// The band that the flips near the seam work in: each merged vertex's
+// distance in rings from the seam (-1 beyond the band's rings), the faces
+// with a corner in the band and their edges (each such edge with all its
+// faces). Flips and collapses in the band keep its faces' indices.
+struct Flip_band
+{
+  std::vector<int> depth, faces;
+  Edge_faces at;
+};
+
+template <class = void>
+inline Flip_band flip_band(const Stitching& mg, int rings)
+{
+  Flip_band band;
+  band.depth = seam_depths(mg, rings);
+  for(std::size_t f = 0; f < mg.faces.size(); ++f)
+  {
+    const Triangle& t = mg.faces[f];
+    if(band.depth[std::size_t(t[0])] >= 0 || band.depth[std::size_t(t[1])] >= 0 || band.depth[std::size_t(t[2])] >= 0)
+      band.faces.push_back(int(f));
+  }
+  band.at = Edge_faces(3 * band.faces.size() / 2 + 3);
+  for(int f : band.faces)
+    for(int c = 0; c < 3; ++c)
+    {
+      Edge_faces::Faces& e = band.at[undirected_key(mg.faces[std::size_t(f)][c], mg.faces[std::size_t(f)][(c + 1) % 3])];
+      e[e[0] < 0 ? 0 : 1] = f;
+    }
+  return band;
+}
+
+// The squared sine of a triangle's smallest angle (which is at most 60
+// degrees, so this orders triangles as the angle does, without an
+// arctangent: the flips ask for it at every edge near the seam).
+template <class = void>
+inline double smallest_angle_key(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  const Eigen::Vector3d p[3] = {a, b, c};
+  double l[3];
+  for(int j = 0; j < 3; ++j) l[j] = (p[(j + 1) % 3] - p[(j + 2) % 3]).squaredNorm(); // opposite corner j
+  const int k = l[0] <= l[1] ? (l[0] <= l[2] ? 0 : 2) : (l[1] <= l[2] ? 1 : 2);
+  const double lu = l[(k + 2) % 3], lv = l[(k + 1) % 3]; // the edges at corner k
+  if(!(lu > 0.0 && lv > 0.0)) return 0.0;
+  return (p[(k + 1) % 3] - p[k]).cross(p[(k + 2) % 3] - p[k]).squaredNorm() / (lu * lv);
 }
 
 template <class = void>
@@ -185,7 +301,7 @@ inline void flip_edge(Stitching& mg, Edge_faces& at, int side, int f1, int f2, i
   for(int f : {f1, f2})
     for(int r = 0; r < 3; ++r) mg.corners[std::size_t(f)].row(r) = mg.rest_in(side, mg.faces[std::size_t(f)][r]).transpose();
   at.erase(undirected_key(a, b));
-  at[undirected_key(c, d)] = {{f1, f2}};
+  at[undirected_key(c, d)] = Edge_faces::Faces{{f1, f2}};
   auto move = [&](int u, int v, int from, int to) {
     for(int& g : at[undirected_key(u, v)])
       if(g == from) g = to;
@@ -198,51 +314,67 @@ inline void flip_edge(Stitching& mg, Edge_faces& at, int side, int f1, int f2, i
 // Max-min angle edge flips near the seam, the engine of the flips in the
 // parts' rest shape (flip_near_seam) and in the merged shape
 // (reshape_seam): an edge shared by two faces of one part (so never the
-// seam itself), with its four corners within `rings` vertex rings of the
-// seam, is flipped when that raises the smaller of the two faces' smallest
+// seam itself), with its four corners in the band (`rings` vertex rings of the
+// seam), is flipped when that raises the smaller of the two faces' smallest
 // angles at the positions `P(side, v)` and `accept(pa, pb, pc, pd,
-// at_centre)` allows it (a -> b the edge, c and d the opposite corners;
-// `at_centre`: one of them is a centre vertex), until no flip helps.
+// at_centre, s1, s2)` allows it (a -> b the edge, c and d the opposite corners;
+// `at_centre`: one of them is a centre vertex; s1, s2: the smallest angles
+// of (a, b, c) and (b, a, d)), until no flip helps. `seeds` given (per
+// merged vertex): only edges at a marked vertex start the queue (a pass
+// after local changes; the flips then spread from them).
 // `in_rest`: also no chord between two seam vertices flipped, nor a face of
 // A made with three seam corners (before the solve, such a face has no free
 // vertex: pressed flat onto B after a cut). Only pairs with a face whose
 // smallest angle is under `below` (radians) are tried. Every vertex stays;
 // the flipped faces get their rest corners anew. Returns the flips.
+// (The band's table follows the flips: a later pass on the same band
+// needs no new one.)
 template <class Position, class Accept>
-inline std::size_t flip_for_shape(Stitching& mg, int rings, const Position& P, const Accept& accept, bool in_rest,
-                                  double below = M_PI)
+inline std::size_t flip_for_shape(Stitching& mg, Flip_band& band, const Position& P, const Accept& accept,
+                                  bool in_rest, double below = M_PI, const std::vector<char>* seeds = nullptr)
 {
   const std::size_t S = mg.S();
-  const std::vector<int> depth = seam_depths(mg, rings);
+  const std::vector<int>& depth = band.depth;
   const auto key = &undirected_key<>;
-  Edge_faces at = edge_faces(mg, &depth); // an edge with near corners has all its faces (and c-d below, if it exists)
+  Edge_faces& at = band.at; // an edge with near corners has all its faces (and c-d below, if it exists)
   auto near = [&](int v) { return depth[std::size_t(v)] >= 0; };
   std::vector<char> centre(mg.n(), 0);
   for(const Centre& c : mg.centres) centre[std::size_t(c.vertex)] = 1;
-  std::vector<double> shape(mg.faces.size(), -1.0); // smallest angle per face, on first need
+  std::vector<double> shape(mg.faces.size(), -1.0); // smallest_angle_key per face, on first need
   auto shape_of = [&](int f) {
     double& s = shape[std::size_t(f)];
     if(s < 0.0)
     {
       const Triangle& t = mg.faces[std::size_t(f)];
       const int side = mg.face_part[std::size_t(f)];
-      s = smallest_angle(P(side, t[0]), P(side, t[1]), P(side, t[2]));
+      s = smallest_angle_key(P(side, t[0]), P(side, t[1]), P(side, t[2]));
     }
     return s;
   };
+  auto angle = [](double key) { return std::asin(std::sqrt(std::min(key, 1.0))); };
+  const double below_key = below >= M_PI / 2 ? 2.0 : std::pow(std::sin(below), 2);
+  // the queue in the band's face order (deterministic), each edge once
   std::vector<std::uint64_t> queue;
-  for(const auto& e : at)
-    if(e.second[1] >= 0 && (below >= M_PI || std::min(shape_of(e.second[0]), shape_of(e.second[1])) < below))
-      queue.push_back(e.first);
-  std::sort(queue.begin(), queue.end()); // a deterministic order
+  for(int f : band.faces)
+  {
+    const Triangle& t = mg.faces[std::size_t(f)];
+    for(int c = 0; c < 3; ++c)
+    {
+      if(seeds && !(*seeds)[std::size_t(t[c])] && !(*seeds)[std::size_t(t[(c + 1) % 3])]) continue;
+      const std::uint64_t k = key(t[c], t[(c + 1) % 3]);
+      const Edge_faces::Faces* e = at.find(k);
+      if(e && (*e)[0] == f && (*e)[1] >= 0 && (below_key > 1.0 || std::min(shape_of((*e)[0]), shape_of((*e)[1])) < below_key))
+        queue.push_back(k);
+    }
+  }
   std::size_t budget = 20 * queue.size() + 100, flips = 0;
   while(!queue.empty() && budget-- > 0)
   {
     const std::uint64_t k = queue.back();
     queue.pop_back();
-    const auto it = at.find(k);
-    if(it == at.end() || it->second[1] < 0) continue;
-    const int f1 = it->second[0], f2 = it->second[1];
+    const Edge_faces::Faces* e = at.find(k);
+    if(!e || (*e)[1] < 0) continue;
+    const int f1 = (*e)[0], f2 = (*e)[1];
     const int side = mg.face_part[std::size_t(f1)];
     if(mg.face_part[std::size_t(f2)] != side) continue;
     // f1 = (a, b, c) with a -> b, f2 = (b, a, d)
@@ -256,12 +388,12 @@ inline std::size_t flip_for_shape(Stitching& mg, int rings, const Position& P, c
       continue;
     if(!(near(a) && near(b) && near(c) && near(d))) continue;
     const bool at_centre = centre[std::size_t(a)] || centre[std::size_t(b)] || centre[std::size_t(c)] || centre[std::size_t(d)];
-    if(at.count(key(c, d))) continue;
+    if(at.contains(key(c, d))) continue;
     const double before = std::min(shape_of(f1), shape_of(f2));
-    if(!(before < below)) continue;
+    if(!(before < below_key)) continue;
     const Eigen::Vector3d pa = P(side, a), pb = P(side, b), pc = P(side, c), pd = P(side, d);
-    const double after = std::min(smallest_angle(pa, pd, pc), smallest_angle(pd, pb, pc));
-    if(!(after > before + 1e-9) || !accept(pa, pb, pc, pd, at_centre)) continue;
+    const double after = std::min(smallest_angle_key(pa, pd, pc), smallest_angle_key(pd, pb, pc));
+    if(!(after > before + 1e-9) || !accept(pa, pb, pc, pd, at_centre, angle(shape_of(f1)), angle(shape_of(f2)))) continue;
     flip_edge(mg, at, side, f1, f2, a, b, c, d, in_rest); // (Merge_report::seam_flips counts the construction's)
     shape[std::size_t(f1)] = shape[std::size_t(f2)] = -1.0;
     ++flips;
@@ -269,6 +401,14 @@ inline std::size_t flip_for_shape(Stitching& mg, int rings, const Position& P, c
       queue.push_back(key(e.first, e.second));
   }
   return flips;
+}
+
+template <class Position, class Accept>
+inline std::size_t flip_for_shape(Stitching& mg, int rings, const Position& P, const Accept& accept, bool in_rest,
+                                  double below = M_PI)
+{
+  Flip_band band = flip_band(mg, rings);
+  return flip_for_shape(mg, band, P, accept, in_rest, below);
 }
 
 // Edge flips near the seam (ours): the split and fanned faces of both
@@ -284,7 +424,7 @@ inline void flip_near_seam(Stitching& mg, int rings)
   const double coplanar = std::cos(30.0 * M_PI / 180.0), centre_coplanar = std::cos(5.0 * M_PI / 180.0);
   auto rest = [&mg](int side, int v) { return mg.rest_in(side, v); };
   auto flat = [&](const Eigen::Vector3d& pa, const Eigen::Vector3d& pb, const Eigen::Vector3d& pc,
-                  const Eigen::Vector3d& pd, bool at_centre) {
+                  const Eigen::Vector3d& pd, bool at_centre, double, double) {
     const Eigen::Vector3d n1 = triangle_normal(pa, pb, pc), n2 = triangle_normal(pb, pa, pd);
     return n1.norm() > 0.0 && n2.norm() > 0.0 &&
            n1.normalized().dot(n2.normalized()) >= (at_centre ? centre_coplanar : coplanar) &&
@@ -349,12 +489,12 @@ inline void remove_seam_ears(Stitching& mg)
       {
         const Triangle t1 = mg.faces[f1];
         const int a = t1[i], b = t1[(i + 1) % 3], c = t1[(i + 2) % 3];
-        const auto it = at.find(key(a, b));
-        if(it == at.end() || it->second[1] < 0) continue;
-        const int f2 = it->second[0] == int(f1) ? it->second[1] : it->second[0];
+        const Edge_faces::Faces* e = at.find(key(a, b));
+        if(!e || (*e)[1] < 0) continue;
+        const int f2 = (*e)[0] == int(f1) ? (*e)[1] : (*e)[0];
         if(mg.face_part[std::size_t(f2)] != side) continue;
         const int d = opposite_corner(mg, f2, a, b);
-        if(d < 0 || std::size_t(d) < S || at.count(key(c, d))) continue;
+        if(d < 0 || std::size_t(d) < S || at.contains(key(c, d))) continue;
         if(!flip_keeps_facing(mg.rest_in(side, a), mg.rest_in(side, b), mg.rest_in(side, c), mg.rest_in(side, d)))
           continue;
         flip_edge(mg, at, side, int(f1), f2, a, b, c, d);
@@ -395,12 +535,12 @@ inline std::size_t add_turn_ears(Stitching& mg, const Eigen::MatrixXd& x, const 
     {
       const int a = t[k], b = t[(k + 1) % 3], c = t[(k + 2) % 3];
       if(seam(a) && seam(b)) continue; // the seam edge stays
-      const auto it = at.find(undirected_key(a, b));
-      if(it == at.end() || it->second[1] < 0) continue;
-      const int f2 = it->second[0] == f ? it->second[1] : it->second[0];
+      const Edge_faces::Faces* e = at.find(undirected_key(a, b));
+      if(!e || (*e)[1] < 0) continue;
+      const int f2 = (*e)[0] == f ? (*e)[1] : (*e)[0];
       if(touched[std::size_t(f2)] || mg.face_part[std::size_t(f2)] != side) continue;
       const int d = opposite_corner(mg, f2, a, b);
-      if(d < 0 || !seam(d) || d == c || at.count(undirected_key(c, d))) continue;
+      if(d < 0 || !seam(d) || d == c || at.contains(undirected_key(c, d))) continue;
       const Eigen::Vector3d N = facing[std::size_t(f)] + facing[std::size_t(f2)];
       // the new faces are (a, d, c) and (d, b, c); the one without v is the ear
       const Eigen::Vector3d ear = seam(a) ? triangle_normal(X(a), X(d), X(c)) : triangle_normal(X(d), X(b), X(c));
