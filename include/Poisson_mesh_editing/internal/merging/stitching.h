@@ -130,11 +130,13 @@ inline std::uint64_t undirected_key(int a, int b) { return edge_key(std::min(a, 
 // ({-1, -1} when none): an open-addressing table in one array (the steps
 // near the seam build one per pass, after every compute: a node per edge
 // cost more than the flips it serves). Key 0 (the edge 0 - 0) never occurs.
-class Edge_faces
+// (A template, as Seam_refiner: compiled where the merge is instantiated.)
+template <class = void>
+class Edge_table
 {
 public:
   using Faces = std::array<int, 2>;
-  explicit Edge_faces(std::size_t expected = 16) { rehash(expected); }
+  explicit Edge_table(std::size_t expected = 16) { rehash(expected); }
   // The faces at edge k, nullptr if it is not an edge.
   Faces* find(std::uint64_t k)
   {
@@ -203,6 +205,7 @@ private:
   std::vector<Faces> faces_;
   std::size_t used_ = 0, size_ = 0; // slots not free; edges
 };
+using Edge_faces = Edge_table<>;
 
 template <class = void>
 inline Edge_faces edge_faces(const Stitching& mg)
