@@ -211,11 +211,16 @@ inline Reshape_outcome reshape_seam(Stitching& mg, const Point_matrix& x, std::v
     return segment_distance(pa, pb, pc, pd) <= bound * std::max((pa - pb).norm(), (pc - pd).norm());
   };
   Flip_band band = start ? *start : flip_band(mg, 2);
-  std::vector<char> touched, dead(mg.faces.size(), 0);
+  // The first pass starts from the edges at a vertex within one ring of the
+  // seam (the flips spread from there into the second ring: on every
+  // benchmark case the same smallest angles and creases as from the whole
+  // band, in less time), a
+  // later one where the collapses changed faces.
+  std::vector<char> touched(mg.n(), 0), dead(mg.faces.size(), 0);
+  for(std::size_t v = 0; v < mg.n(); ++v) touched[v] = band.depth[v] == 0 || band.depth[v] == 1;
   for(int round = 0;; ++round)
   {
-    // (after the first pass, the flips start where the collapses changed faces)
-    out.flips += flip_for_shape(mg, band, placed, accept, false, 30.0 * M_PI / 180.0, round == 0 ? nullptr : &touched);
+    out.flips += flip_for_shape(mg, band, placed, accept, false, 30.0 * M_PI / 180.0, &touched);
     if(round == 3) break;
     const std::size_t c = collapse_seam_needles(mg, band, x, into, touched, dead);
     out.collapses += c;
