@@ -741,6 +741,7 @@ TEST_CASE("jagged borders: the seam's faces reshaped in the merged positions, no
   fixed.reshape_seam = false;
   PME::Poisson_merger<> merger(a, Mesh::null_halfedge(), b, Mesh::null_halfedge()),
     plain(a, Mesh::null_halfedge(), b, Mesh::null_halfedge(), PME::parameters::merge_settings(fixed));
+  std::vector<Triangle> at_half; // the faces of weight 0.5, after weight 0.25
   for(double w : {0.25, 0.5, 0.75})
   {
     INFO("weight " << w);
@@ -774,7 +775,15 @@ TEST_CASE("jagged borders: the seam's faces reshaped in the merged positions, no
     CHECK(num_vertices(out) == merger.report().vertices);
     // the reshaped faces of the last compute() are the ones written
     CHECK(num_faces(out) == merger.triangles().size());
+    if(w == 0.5) at_half = merger.triangles();
   }
+  // A compute's faces depend on its weight only, not on the computes before
+  // (the reshaping starts each time from the system's faces and its band):
+  // weight 0.5 again after 0.75 gives the faces it gave after 0.25.
+  merger.set_weight(0.5);
+  merger.compute();
+  CHECK(merger.triangles() == at_half);
+  CHECK(merger.report().reshape_flips > 100);
 }
 
 TEST_CASE("jagged boundaries with different vertex counts merge by arc length and by key pairs", "[merging]")
