@@ -26,7 +26,7 @@
 // leaves it out) and `into` names where it went.
 
 #include <Poisson_mesh_editing/internal/merging/merge_steps.h>
-#include <Poisson_mesh_editing/internal/merging/stitching.h> // flip_for_shape, triangle_normal, seam_depths
+#include <Poisson_mesh_editing/internal/merging/stitching.h> // flip_band, flip_for_shape, smallest_angle_key, triangle_normal
 #include <Poisson_mesh_editing/shape_measures.h>
 #include <Poisson_mesh_editing/types.h>
 
@@ -174,10 +174,7 @@ inline std::size_t collapse_seam_needles(Stitching& mg, Flip_band& band, const P
     for(int w : {u, v})
       for(int g : around(w))
         if(!dead[std::size_t(g)])
-          edges_at(g, u, [&](std::uint64_t k) {
-            Edge_faces::Faces& e = band.at[k];
-            if(e[0] != g && e[1] != g) e[e[0] < 0 ? 0 : 1] = g;
-          });
+          edges_at(g, u, [&](std::uint64_t k) { band.at.add(k, g); });
     for(int w : nv) touched[std::size_t(w)] = 1;
     for(int w : nu) touched[std::size_t(w)] = 1;
     into[std::size_t(v)] = u;
@@ -214,8 +211,7 @@ inline Reshape_outcome reshape_seam(Stitching& mg, const Point_matrix& x, std::v
   // The first pass starts from the edges at a vertex within one ring of the
   // seam (the flips spread from there into the second ring: on every
   // benchmark case the same smallest angles and creases as from the whole
-  // band, in less time), a
-  // later one where the collapses changed faces.
+  // band, in less time), a later one where the collapses changed faces.
   std::vector<char> touched(mg.n(), 0), dead(mg.faces.size(), 0);
   for(std::size_t v = 0; v < mg.n(); ++v) touched[v] = band.depth[v] == 0 || band.depth[v] == 1;
   for(int round = 0;; ++round)

@@ -167,12 +167,11 @@ public:
     keys_[i] = gone; // (probes go on past it)
     --size_;
   }
-  // Visits every edge: f(key, faces).
-  template <class F>
-  void for_each(const F& f) const
+  // Adds face f to edge k (once).
+  void add(std::uint64_t k, int f)
   {
-    for(std::size_t i = 0; i < keys_.size(); ++i)
-      if(keys_[i] != 0 && keys_[i] != gone) f(keys_[i], faces_[i]);
+    Faces& e = (*this)[k];
+    if(e[0] != f && e[1] != f) e[e[0] < 0 ? 0 : 1] = f;
   }
 
 private:
@@ -212,11 +211,7 @@ inline Edge_faces edge_faces(const Stitching& mg)
 {
   Edge_faces at(3 * mg.faces.size() / 2 + 3);
   for(std::size_t f = 0; f < mg.faces.size(); ++f)
-    for(int c = 0; c < 3; ++c)
-    {
-      Edge_faces::Faces& e = at[undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3])];
-      e[e[0] < 0 ? 0 : 1] = int(f);
-    }
+    for(int c = 0; c < 3; ++c) at.add(undirected_key(mg.faces[f][c], mg.faces[f][(c + 1) % 3]), int(f));
   return at;
 }
 
@@ -243,11 +238,7 @@ inline Flip_band flip_band(const Stitching& mg, int rings)
   }
   band.at = Edge_faces(3 * band.faces.size() / 2 + 3);
   for(int f : band.faces)
-    for(int c = 0; c < 3; ++c)
-    {
-      Edge_faces::Faces& e = band.at[undirected_key(mg.faces[std::size_t(f)][c], mg.faces[std::size_t(f)][(c + 1) % 3])];
-      e[e[0] < 0 ? 0 : 1] = f;
-    }
+    for(int c = 0; c < 3; ++c) band.at.add(undirected_key(mg.faces[std::size_t(f)][c], mg.faces[std::size_t(f)][(c + 1) % 3]), f);
   return band;
 }
 
